@@ -1,0 +1,26 @@
+#include "core/error.hpp"
+
+#include <gtest/gtest.h>
+
+namespace asymov {
+
+TEST(InputError, MessageCarriesFileLineAndColumn) {
+  InputError e({"domain.pddl", 12, 5}, "unknown predicate 'at'");
+  EXPECT_STREQ(e.what(), "domain.pddl:12:5: error: unknown predicate 'at'");
+  EXPECT_EQ(e.exitCode(), ExitCode::kInputError);
+}
+
+TEST(InputError, UnsupportedHasItsOwnKindAndExitCode) {
+  InputError e({"d.pddl", 3, 1}, "durative actions", /*unsupported=*/true);
+  EXPECT_STREQ(e.what(), "d.pddl:3:1: unsupported: durative actions");
+  EXPECT_EQ(e.exitCode(), ExitCode::kUnsupported);
+}
+
+TEST(InputError, LocationWithoutLineIsJustTheFile) {
+  InputError e({"missing.pddl", 0, 0}, "cannot open file");
+  EXPECT_STREQ(e.what(), "missing.pddl: error: cannot open file");
+  InputError bare({}, "no file");
+  EXPECT_STREQ(bare.what(), "error: no file");
+}
+
+}  // namespace asymov

@@ -1,0 +1,41 @@
+#include "core/stop_condition.hpp"
+
+#include <gtest/gtest.h>
+
+#include <thread>
+
+namespace asymov {
+
+TEST(StopCondition, NeverStops) {
+  StopCondition c;
+  for (int i = 0; i < 1000; ++i) EXPECT_FALSE(c(i));
+  EXPECT_EQ(c.reason(), "");
+}
+
+TEST(StopCondition, StepLimit) {
+  auto c = StopCondition::stepLimit(10);
+  EXPECT_FALSE(c(9));
+  EXPECT_TRUE(c(10));
+  EXPECT_EQ(c.reason(), "step limit");
+}
+
+TEST(StopCondition, TimeLimitFires) {
+  auto c = StopCondition::timeLimit(0.02);
+  EXPECT_FALSE(c());
+  std::this_thread::sleep_for(std::chrono::milliseconds(40));
+  bool stopped = false;
+  for (int i = 0; i < 64 && !stopped; ++i) stopped = c();
+  EXPECT_TRUE(stopped);
+  EXPECT_EQ(c.reason(), "time limit");
+}
+
+TEST(StopCondition, ComposedStopsOnEitherAndNamesTheReason) {
+  bool flag = false;
+  auto c = StopCondition::timeLimit(100) | StopCondition::when([&] { return flag; }, "solved");
+  EXPECT_FALSE(c(5));
+  flag = true;
+  EXPECT_TRUE(c(5));
+  EXPECT_EQ(c.reason(), "solved");
+}
+
+}  // namespace asymov
