@@ -161,7 +161,7 @@ class Validator {
     return k;
   }
   static std::string atomText(const std::string& predicate, const std::vector<std::string>& args) {
-    return "(" + key(predicate, args) + ")";
+    return fmt::format("({})", key(predicate, args));
   }
 
   static const std::string& lookup(const Binding& b, const pddl::Term& t) {
@@ -195,9 +195,14 @@ class Validator {
   std::string text(const pddl::Condition& c, const Binding& b) const {
     using K = pddl::Condition::Kind;
     auto list = [&](const char* op) {
-      std::string s = std::string("(") + op;
-      for (const auto& ch : c.children) s += " " + text(ch, b);
-      return s + ")";
+      std::string s(1, '(');
+      s += op;
+      for (const auto& ch : c.children) {
+        s += ' ';
+        s += text(ch, b);
+      }
+      s += ')';
+      return s;
     };
     auto vars = [&] {
       std::string s = "(";
@@ -207,12 +212,12 @@ class Validator {
     switch (c.kind) {
       case K::kAtom: return atomText(c.atom.predicate, groundArgs(c.atom.arguments, b));
       case K::kEquals: return atomText("=", groundArgs(c.atom.arguments, b));
-      case K::kNot: return "(not " + text(c.children[0], b) + ")";
+      case K::kNot: return fmt::format("(not {})", text(c.children[0], b));
       case K::kAnd: return list("and");
       case K::kOr: return list("or");
       case K::kImply: return list("imply");
-      case K::kExists: return "(exists " + vars() + " " + text(c.children[0], b) + ")";
-      case K::kForall: return "(forall " + vars() + " " + text(c.children[0], b) + ")";
+      case K::kExists: return fmt::format("(exists {} {})", vars(), text(c.children[0], b));
+      case K::kForall: return fmt::format("(forall {} {})", vars(), text(c.children[0], b));
     }
     return "";
   }
