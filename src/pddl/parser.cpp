@@ -276,7 +276,9 @@ class ParserBase {
   // A valid name; `what` says which ("domain name", "action name", ...).
   const Token& expectName(const std::string& what) {
     const Token& t = next();
-    if (t.kind != Kind::kWord) fail(t, "expected " + what + ", found " + describe(t));
+    if (t.kind != Kind::kWord)
+      fail(t, std::string("expected ") + (what[0] == 'a' ? "an " : "a ") + what + ", found " +
+                  describe(t));
     checkName(t, what);
     return t;
   }
@@ -687,20 +689,21 @@ class DomainParser : public ParserBase {
     std::vector<const Token*> group;
     auto flush = [&](const std::vector<std::pair<std::string, const Token*>>& spec) {
       std::vector<std::string> parents;
-      for (const auto& [name, tok] : spec) {
-        if (name != "object") declare(name, *tok);
-        parents.push_back(name);
-      }
+      for (const auto& entry : spec) parents.push_back(entry.first);
+      const bool hasParent = std::any_of(parents.begin(), parents.end(),
+                                         [](const std::string& p) { return p != "object"; });
       for (const Token* t : group) {
         const std::string name(t->text);
         if (name == "object") {
-          if (std::any_of(parents.begin(), parents.end(),
-                          [](const std::string& p) { return p != "object"; }))
-            fail(*t, "the root type 'object' cannot have a parent type");
+          if (hasParent) fail(*t, "the root type 'object' cannot have a parent type");
           continue;
         }
-        addParents(declare(name, *t), parents);
+        declare(name, *t);
       }
+      for (const auto& [name, tok] : spec)
+        if (name != "object") declare(name, *tok);
+      for (const Token* t : group)
+        if (t->text != "object") addParents(declare(std::string(t->text), *t), parents);
       group.clear();
     };
     while (!atClose()) {

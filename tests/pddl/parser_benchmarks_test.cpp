@@ -69,7 +69,7 @@ const std::map<std::string, Expected> kExpected = {
     {"citycar-opt14-adl", {7, 10, 4, 0, 11, 19, 1, true}},
 };
 
-TEST(ParserBenchmarks, EveryBundledInstanceParsesWithTheExpectedCounts) {
+TEST(PddlParserBenchmarks, EveryBundledInstanceParsesWithTheExpectedCounts) {
   const auto problems = referenceProblems();
   ASSERT_EQ(problems.size(), 21u);
   for (const auto& [name, problemFile] : problems) {
@@ -91,7 +91,7 @@ TEST(ParserBenchmarks, EveryBundledInstanceParsesWithTheExpectedCounts) {
   }
 }
 
-TEST(ParserBenchmarks, EachInstanceParsesInAFewMilliseconds) {
+TEST(PddlParserBenchmarks, EachInstanceParsesInAFewMilliseconds) {
   for (const auto& [name, problemFile] : referenceProblems()) {
     SCOPED_TRACE(name);
     const std::string domainText = readText(kDir + name + "/domain.pddl");
@@ -112,7 +112,7 @@ TEST(ParserBenchmarks, EachInstanceParsesInAFewMilliseconds) {
 }
 
 // Spot checks of content, beyond counts.
-TEST(ParserBenchmarks, ContentOfSomeInstances) {
+TEST(PddlParserBenchmarks, ContentOfSomeInstances) {
   Domain storage = parseDomainFile(kDir + "storage/domain.pddl");
   EXPECT_EQ(storage.name, "storage-propositional");
   EXPECT_TRUE(storage.isSubtype("storearea", "surface"));  // area is declared under surface too

@@ -33,7 +33,7 @@ const char* kGripper = R"(
     :effect (and (at-robby ?to) (not (at-robby ?from)))))
 )";
 
-TEST(Parser, UntypedStripsDomain) {
+TEST(PddlParser, UntypedStripsDomain) {
   Domain d = parseDomain(kGripper, "g.pddl");
   EXPECT_EQ(d.name, "gripper-strips");
   EXPECT_EQ(d.file, "g.pddl");
@@ -63,7 +63,7 @@ TEST(Parser, UntypedStripsDomain) {
   EXPECT_EQ(argNames(move.effect.children[1].atom), std::vector<std::string>{"?from"});
 }
 
-TEST(Parser, NodesKeepTheirSourceLocation) {
+TEST(PddlParser, NodesKeepTheirSourceLocation) {
   Domain d = parseDomain(kGripper, "g.pddl");
   EXPECT_EQ(d.where.str(), "g.pddl:2:1");
   EXPECT_EQ(d.predicates[0].where.str(), "g.pddl:3:17");     // "room"
@@ -76,7 +76,7 @@ TEST(Parser, NodesKeepTheirSourceLocation) {
   EXPECT_EQ(d.actions[0].effect.children[1].where.str(), "g.pddl:7:33");  // '(' of (not ...)
 }
 
-TEST(Parser, NamesAreLowerCased) {
+TEST(PddlParser, NamesAreLowerCased) {
   Domain d = parseDomain(R"((DEFINE (Domain MyDomain)
     (:Requirements :STRIPS :Typing)
     (:TYPES Block)
@@ -102,7 +102,7 @@ TEST(Parser, NamesAreLowerCased) {
   EXPECT_EQ(argNames(p.init[0]), (std::vector<std::string>{"a", "b"}));
 }
 
-TEST(Parser, CommentsAreSkipped) {
+TEST(PddlParser, CommentsAreSkipped) {
   Domain d = parseDomain(R"(; a comment before everything
 (define (domain c) ; after a token (with a paren in it
   ;; (:action fake :parameters ())
@@ -128,7 +128,7 @@ const char* kTyped = R"(
     :effect (and (at ?t ?to) (not (at ?t ?from)))))
 )";
 
-TEST(Parser, TypeHierarchy) {
+TEST(PddlParser, TypeHierarchy) {
   Domain d = parseDomain(kTyped, "t.pddl");
   ASSERT_EQ(d.types.size(), 5u);
   EXPECT_EQ(d.types[0].name, "vehicle");
@@ -159,7 +159,7 @@ TEST(Parser, TypeHierarchy) {
   EXPECT_EQ(argNames(p.goal.atom), (std::vector<std::string>{"t1", "lyon"}));
 }
 
-TEST(Parser, ParentTypesNeedNotBeDeclaredAndTypesMayBeRepeated) {
+TEST(PddlParser, ParentTypesNeedNotBeDeclaredAndTypesMayBeRepeated) {
   // As in IPC storage: "area" first under object, then under surface; "thing" only as a parent.
   Domain d = parseDomain(R"((define (domain s) (:requirements :typing)
       (:types hoist surface area - object
@@ -183,7 +183,7 @@ TEST(Parser, ParentTypesNeedNotBeDeclaredAndTypesMayBeRepeated) {
   EXPECT_TRUE(d.isSubtype("box", "thing"));
 }
 
-TEST(Parser, EitherTypes) {
+TEST(PddlParser, EitherTypes) {
   Domain d = parseDomain(R"((define (domain e) (:requirements :typing)
       (:types crate storearea place)
       (:constants depot - place)
@@ -203,7 +203,7 @@ TEST(Parser, EitherTypes) {
   EXPECT_EQ(p.init.size(), 2u);
 }
 
-TEST(Parser, ConstantsAreUsableInActionsAndProblems) {
+TEST(PddlParser, ConstantsAreUsableInActionsAndProblems) {
   Domain d = parseDomain(R"((define (domain k) (:requirements :typing)
       (:types machine part)
       (:constants polisher lathe - machine)
@@ -227,7 +227,7 @@ TEST(Parser, ConstantsAreUsableInActionsAndProblems) {
   EXPECT_EQ(argNames(p.init[0]), std::vector<std::string>{"lathe"});
 }
 
-TEST(Parser, NegativePreconditions) {
+TEST(PddlParser, NegativePreconditions) {
   Domain d = parseDomain(R"((define (domain n) (:requirements :negative-preconditions)
       (:predicates (p ?x) (q))
       (:action a :parameters (?x) :precondition (and (not (p ?x)) (q)) :effect (p ?x))))",
@@ -243,7 +243,7 @@ TEST(Parser, NegativePreconditions) {
   EXPECT_EQ(d.actions[0].effect.kind, EK::kAdd);  // a single atom as the whole effect
 }
 
-TEST(Parser, DisjunctionAndImplication) {
+TEST(PddlParser, DisjunctionAndImplication) {
   Domain d = parseDomain(R"((define (domain o) (:requirements :disjunctive-preconditions)
       (:predicates (p ?x) (q ?x) (r))
       (:action a :parameters (?x)
@@ -261,7 +261,7 @@ TEST(Parser, DisjunctionAndImplication) {
   EXPECT_TRUE(pre.children[2].children.empty());
 }
 
-TEST(Parser, Equality) {
+TEST(PddlParser, Equality) {
   Domain d = parseDomain(R"((define (domain q) (:requirements :equality)
       (:constants home)
       (:predicates (at ?x ?y))
@@ -281,7 +281,7 @@ TEST(Parser, Equality) {
   EXPECT_EQ(eq.atom.arguments[1].name, "home");
 }
 
-TEST(Parser, ExistentialAndUniversalPreconditions) {
+TEST(PddlParser, ExistentialAndUniversalPreconditions) {
   Domain d = parseDomain(R"((define (domain x)
       (:requirements :typing :existential-preconditions :universal-preconditions)
       (:types passenger floor)
@@ -309,7 +309,7 @@ TEST(Parser, ExistentialAndUniversalPreconditions) {
   EXPECT_TRUE(d.actions[0].effect.children.empty());
 }
 
-TEST(Parser, QuantifiedGoals) {
+TEST(PddlParser, QuantifiedGoals) {
   Domain d = parseDomain(R"((define (domain g) (:requirements :adl)
       (:types ball) (:predicates (at ?b - ball) (red ?b - ball))))",
                          "g.pddl");
@@ -323,7 +323,7 @@ TEST(Parser, QuantifiedGoals) {
   EXPECT_EQ(p.goal.children[1].children[0].atom.arguments[0].name, "?c");
 }
 
-TEST(Parser, ConditionalAndUniversalEffects) {
+TEST(PddlParser, ConditionalAndUniversalEffects) {
   Domain d = parseDomain(R"((define (domain w) (:requirements :typing :conditional-effects)
       (:types part colour)
       (:predicates (painted ?x - part ?c - colour) (busy) (done))
@@ -356,7 +356,7 @@ TEST(Parser, ConditionalAndUniversalEffects) {
   EXPECT_EQ(argNames(inner.children[0].children[0].atom), (std::vector<std::string>{"?x", "?old"}));
 }
 
-TEST(Parser, AdlAndQuantifiedPreconditionsImplyTheirParts) {
+TEST(PddlParser, AdlAndQuantifiedPreconditionsImplyTheirParts) {
   Domain adl = parseDomain("(define (domain a) (:requirements :adl))", "a.pddl");
   for (const char* r : {"adl", "strips", "typing", "negative-preconditions",
                         "disjunctive-preconditions", "equality", "quantified-preconditions",
@@ -391,7 +391,7 @@ const char* kCosts = R"(
     :effect (increase (total-cost) 2.5)))
 )";
 
-TEST(Parser, ActionCostsInTheDomain) {
+TEST(PddlParser, ActionCostsInTheDomain) {
   Domain d = parseDomain(kCosts, "c.pddl");
   ASSERT_EQ(d.functions.size(), 3u);
   EXPECT_EQ(d.functions[0].name, "total-cost");
@@ -418,7 +418,7 @@ TEST(Parser, ActionCostsInTheDomain) {
   EXPECT_TRUE(d.actions[1].precondition.children.empty());
 }
 
-TEST(Parser, ActionCostsInTheProblem) {
+TEST(PddlParser, ActionCostsInTheProblem) {
   Domain d = parseDomain(kCosts, "c.pddl");
   Problem p = parseProblem(R"((define (problem cp) (:domain costs)
       (:objects x y - place)
@@ -443,7 +443,7 @@ TEST(Parser, ActionCostsInTheProblem) {
   EXPECT_FALSE(noMetric.minimizeTotalCost);
 }
 
-TEST(Parser, HarmlessThingsFromRealFilesAreAccepted) {
+TEST(PddlParser, HarmlessThingsFromRealFilesAreAccepted) {
   Domain d = parseDomain(R"((define (domain h)
       (:requirements :strips :typing)
       (:types thing - object)
@@ -470,13 +470,13 @@ TEST(Parser, HarmlessThingsFromRealFilesAreAccepted) {
   EXPECT_TRUE(p.goal.children.empty());
 }
 
-TEST(Parser, RepeatedVariablesInPredicateDeclarationsAreAccepted) {
+TEST(PddlParser, RepeatedVariablesInPredicateDeclarationsAreAccepted) {
   // logistics00 declares (in ?obj ?obj).
   Domain d = parseDomain("(define (domain l) (:predicates (in ?obj ?obj)))", "l.pddl");
   EXPECT_EQ(names(d.predicates[0].parameters), (std::vector<std::string>{"?obj", "?obj"}));
 }
 
-TEST(Parser, SectionOrderDoesNotMatter) {
+TEST(PddlParser, SectionOrderDoesNotMatter) {
   Domain d = parseDomain(R"((define (domain r)
       (:action a :effect (and) :precondition (p ?x) :parameters (?x - t))
       (:predicates (p ?x - t))
@@ -491,7 +491,7 @@ TEST(Parser, SectionOrderDoesNotMatter) {
   EXPECT_EQ(p.goal.atom.arguments[0].name, "o");
 }
 
-TEST(Parser, QuantifiedVariablesAreScoped) {
+TEST(PddlParser, QuantifiedVariablesAreScoped) {
   // ?y is bound inside the forall only; a later ?y elsewhere must again be bound by something.
   Domain d = parseDomain(R"((define (domain s) (:predicates (p ?x) (q ?x ?y))
       (:action a :parameters (?x)
@@ -506,7 +506,7 @@ TEST(Parser, QuantifiedVariablesAreScoped) {
                InputError);
 }
 
-TEST(Parser, DomainFilesAndProblemFilesAreRead) {
+TEST(PddlParser, DomainFilesAndProblemFilesAreRead) {
   const std::string dir = std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/gripper/";
   Domain d = parseDomainFile(dir + "domain.pddl");
   EXPECT_EQ(d.file, dir + "domain.pddl");
