@@ -1,0 +1,147 @@
+#include "motion/lazy_validation.hpp"
+
+#include <fmt/core.h>
+
+#include <stdexcept>
+
+namespace asymov::motion {
+
+std::string Blockage::describe(const Roadmap& roadmap, std::span<const Obstacle> obstacles) const {
+  const std::string who = obstacle < obstacles.size() && !obstacles[obstacle].name.empty()
+                              ? obstacles[obstacle].name
+                              : fmt::format("obstacle {}", obstacle);
+  if (node.valid())
+    return fmt::format("node {} ({}) collides with {}", node.value(),
+                       roadmap.space().format(roadmap.config(node)), who);
+  const RoadmapEdge& e = roadmap.edge(edge);
+  return fmt::format("edge {} (node {} to node {}) is blocked by {}", edge.value(), e.a.value(),
+                     e.b.value(), who);
+}
+
+LazyValidator::LazyValidator(const Roadmap& roadmap, double resolution)
+    : roadmap_(&roadmap),
+      unused_([](const Config&) { return true; }),
+      validator_(roadmap.space(), unused_, resolution) {}
+
+std::optional<bool> LazyValidator::known(std::uint64_t key, std::uint32_t slot) const {
+  auto it = cache_.find(key);
+  if (it == cache_.end()) return std::nullopt;
+  auto jt = it->second.find(slot);
+  if (jt == it->second.end()) return std::nullopt;
+  return jt->second;
+}
+
+std::optional<bool> LazyValidator::knownNode(NodeId n, std::uint64_t key) const {
+  return known(key, nodeSlot(n));
+}
+
+std::optional<bool> LazyValidator::knownEdge(EdgeId e, std::uint64_t key) const {
+  return known(key, edgeSlot(e));
+}
+
+bool LazyValidator::nodeValid(NodeId n, const Obstacle& obstacle) {
+  if (!obstacle.checker) throw std::invalid_argument("lazy validation: obstacle without checker");
+  const Config& q = roadmap_->config(n);
+  auto& slots = cache_[obstacle.key];
+  if (auto it = slots.find(nodeSlot(n)); it != slots.end()) {
+    ++stats_.cacheHits;
+    return it->second;
+  }
+  ++stats_.nodeChecks;
+  ++stats_.stateChecks;
+  const bool free = obstacle.checker->isValid(q);
+  slots.emplace(nodeSlot(n), free);
+  return free;
+}
+
+bool LazyValidator::edgeValid(EdgeId e, const Obstacle& obstacle) {
+  if (!obstacle.checker) throw std::invalid_argument("lazy validation: obstacle without checker");
+  const RoadmapEdge& edge = roadmap_->edge(e);
+  {
+    auto& slots = cache_[obstacle.key];
+    if (auto it = slots.find(edgeSlot(e)); it != slots.end()) {
+      ++stats_.cacheHits;
+      return it->second;
+    }
+  }
+  // An edge is free when both its ends and its interior are.
+  bool free = nodeValid(edge.a, obstacle) && nodeValid(edge.b, obstacle);
+  if (free) {
+    ++stats_.edgeChecks;
+    const std::uint64_t before = validator_.stateChecks();
+    free = validator_.checkMotionWith(*obstacle.checker, roadmap_->config(edge.a), roadmap_->config(edge.b));
+    stats_.stateChecks += validator_.stateChecks() - before;
+  }
+  cache_[obstacle.key].emplace(edgeSlot(e), free);
+  return free;
+}
+
+std::optional<Blockage> LazyValidator::checkPath(const RoadmapPath& path,
+                                                 std::span<const Obstacle> obstacles) {
+  // Nodes first: one check each, and a blocked node rules out two edges.
+  for (NodeId n : path.nodes)
+    for (std::size_t o = 0; o < obstacles.size(); ++o)
+      if (!nodeValid(n, obstacles[o])) return Blockage{o, n, EdgeId::invalid()};
+  for (EdgeId e : path.edges)
+    for (std::size_t o = 0; o < obstacles.size(); ++o)
+      if (!edgeValid(e, obstacles[o])) return Blockage{o, NodeId::invalid(), e};
+  return std::nullopt;
+}
+
+std::optional<std::pair<std::size_t, std::size_t>> LazyValidator::checkPath(
+    const Path& path, std::span<const Obstacle> obstacles) {
+  const auto& w = path.waypoints();
+  for (std::size_t i = 0; i < w.size(); ++i)
+    for (std::size_t o = 0; o < obstacles.size(); ++o) {
+      ++stats_.stateChecks;
+      if (!obstacles[o].checker->isValid(w[i])) return std::pair{i, o};
+    }
+  for (std::size_t i = 0; i + 1 < w.size(); ++i)
+    for (std::size_t o = 0; o < obstacles.size(); ++o) {
+      const std::uint64_t before = validator_.stateChecks();
+      const bool free = validator_.checkMotionWith(*obstacles[o].checker, w[i], w[i + 1]);
+      stats_.stateChecks += validator_.stateChecks() - before;
+      if (!free) return std::pair{i, o};
+    }
+  return std::nullopt;
+}
+
+LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<const NodeId> to,
+                                       std::span<const Obstacle> obstacles, const StopCondition& stop) {
+  LazyPathResult result;
+  SearchOptions options;
+  options.nodeAllowed = [&](NodeId n) {
+    for (const Obstacle& o : obstacles)
+      if (knownNode(n, o.key) == false) return false;
+    return true;
+  };
+  options.edgeAllowed = [&](EdgeId e) {
+    for (const Obstacle& o : obstacles)
+      if (knownEdge(e, o.key) == false) return false;
+    return true;
+  };
+  while (true) {
+    if (stop(result.searches)) {
+      result.failure = fmt::format("{} after {} searches", stop.reason(), result.searches);
+      return result;
+    }
+    ++result.searches;
+    std::optional<RoadmapPath> candidate = shortestPath(*roadmap_, from, to, options);
+    if (!candidate) {
+      result.failure = result.blockages.empty()
+                           ? "the start and goal nodes are not connected in the roadmap"
+                           : fmt::format("every roadmap path is blocked ({} blockages found, first: {})",
+                                         result.blockages.size(),
+                                         result.blockages.front().describe(*roadmap_, obstacles));
+      return result;
+    }
+    std::optional<Blockage> blocked = checkPath(*candidate, obstacles);
+    if (!blocked) {
+      result.path = std::move(candidate);
+      return result;
+    }
+    result.blockages.push_back(*blocked);
+  }
+}
+
+}  // namespace asymov::motion

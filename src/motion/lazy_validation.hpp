@@ -1,0 +1,97 @@
+#pragma once
+// Lazy validation of roadmap paths against movable bodies (aSyMov §5.4). Roadmaps are built as
+// if the robot were alone in the static world; before a path is used, its nodes and edges are
+// checked against the other robots and objects at their current poses. Each movable body at a
+// pose is an Obstacle with a key: the verdict for (node or edge, key) is cached, so a body that
+// has not moved is never checked twice against the same edge, and a search that finds a blocked
+// edge searches again around it (findPath) re-using every verdict so far.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/stop_condition.hpp"
+#include "motion/graph_search.hpp"
+#include "motion/motion_validator.hpp"
+#include "motion/roadmap.hpp"
+
+namespace asymov::motion {
+
+// One movable body at one pose, as seen by the roadmap's robot.
+struct Obstacle {
+  // Identifies the body and its pose: two obstacles with equal keys must block the same
+  // configurations (the geometry glue hashes body id and pose; see geometry_glue.hpp).
+  std::uint64_t key = 0;
+  // Checks the robot at a configuration against this body alone. Not owned.
+  ValidityChecker* checker = nullptr;
+  std::string name;  // for reports ("box-1 at (2.0, 3.0)")
+};
+
+// The first thing found blocked on a path.
+struct Blockage {
+  std::size_t obstacle = 0;   // index into the obstacle list given
+  NodeId node;                // the blocked node, or invalid
+  EdgeId edge;                // the blocked edge, or invalid
+  std::string describe(const Roadmap& roadmap, std::span<const Obstacle> obstacles) const;
+};
+
+struct LazyStats {
+  std::uint64_t stateChecks = 0;  // configurations checked against obstacles
+  std::uint64_t nodeChecks = 0;   // (node, obstacle) verdicts computed
+  std::uint64_t edgeChecks = 0;   // (edge, obstacle) verdicts computed
+  std::uint64_t cacheHits = 0;    // verdicts re-used
+};
+
+struct LazyPathResult {
+  std::optional<RoadmapPath> path;  // valid against every obstacle
+  std::size_t searches = 0;          // graph searches made
+  std::vector<Blockage> blockages;   // what was found blocked on the way
+  std::string failure;               // when no path: why
+};
+
+class LazyValidator {
+ public:
+  // Throws std::invalid_argument unless resolution > 0.
+  LazyValidator(const Roadmap& roadmap, double resolution);
+
+  const Roadmap& roadmap() const { return *roadmap_; }
+
+  bool nodeValid(NodeId n, const Obstacle& obstacle);
+  bool edgeValid(EdgeId e, const Obstacle& obstacle);
+  // Verdict known already (without checking): nullopt when not yet checked.
+  std::optional<bool> knownNode(NodeId n, std::uint64_t key) const;
+  std::optional<bool> knownEdge(EdgeId e, std::uint64_t key) const;
+
+  // Every node, then every edge of the path against every obstacle; nullopt when all free.
+  std::optional<Blockage> checkPath(const RoadmapPath& path, std::span<const Obstacle> obstacles);
+  // A path of any waypoints (a shortcut path), not cached: index of the first blocked segment
+  // (waypoint i to i + 1, or the waypoint itself) and the obstacle, or nullopt.
+  std::optional<std::pair<std::size_t, std::size_t>> checkPath(const Path& path,
+                                                               std::span<const Obstacle> obstacles);
+
+  // The cheapest roadmap path from `from` to `to` that is free of the obstacles: search, check
+  // lazily, exclude what is blocked, search again, until a path checks free, the sets are
+  // disconnected, or `stop` says so (polled with the number of searches).
+  LazyPathResult findPath(std::span<const NodeId> from, std::span<const NodeId> to,
+                          std::span<const Obstacle> obstacles, const StopCondition& stop = {});
+
+  const LazyStats& stats() const { return stats_; }
+  // Forgets every verdict about this key (the body's geometry changed under the same key).
+  void forget(std::uint64_t key) { cache_.erase(key); }
+
+ private:
+  static std::uint32_t nodeSlot(NodeId n) { return static_cast<std::uint32_t>(n.value()); }
+  static std::uint32_t edgeSlot(EdgeId e) { return static_cast<std::uint32_t>(e.value()) | 0x80000000u; }
+  std::optional<bool> known(std::uint64_t key, std::uint32_t slot) const;
+
+  const Roadmap* roadmap_;
+  FunctionChecker unused_;  // the validator's own checker; only checkMotionWith is used
+  MotionValidator validator_;
+  // key -> (slot -> free?)
+  std::unordered_map<std::uint64_t, std::unordered_map<std::uint32_t, bool>> cache_;
+  LazyStats stats_;
+};
+
+}  // namespace asymov::motion

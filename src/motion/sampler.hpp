@@ -1,0 +1,58 @@
+#pragma once
+// Where roadmap growth draws its candidate configurations from. A sampler proposes one
+// configuration per call; the grower then checks it against its validity checker. A sampler may
+// fail (returns false), which counts as an unsuccessful sample in the growth statistics.
+//
+// Constrained samplers (grasp∩placement: a placement of the object on a support, a grasp from
+// its grasp set, then the robot configuration by inverse kinematics) implement this same
+// interface; see ik.hpp for the generic pose-target sampler and geometry_glue.hpp for the
+// concrete ones.
+#include <memory>
+#include <string>
+
+#include "core/rng.hpp"
+#include "motion/config_space.hpp"
+#include "motion/motion_validator.hpp"
+
+namespace asymov::motion {
+
+class Sampler {
+ public:
+  virtual ~Sampler() = default;
+  // Writes a candidate into `out` (resized as needed). False when no candidate was found.
+  virtual bool sample(Rng& rng, Config& out) = 0;
+  virtual std::string name() const = 0;
+};
+
+// Uniform over the space's bounds.
+class UniformSampler final : public Sampler {
+ public:
+  explicit UniformSampler(const ConfigurationSpace& space) : space_(&space) {}
+  bool sample(Rng& rng, Config& out) override;
+  std::string name() const override { return "uniform"; }
+
+ private:
+  const ConfigurationSpace* space_;
+};
+
+// The bridge test (Hsu et al. 2003) mixed with uniform sampling: with probability
+// `uniformFraction` a uniform sample; otherwise a colliding q1, a colliding q2 drawn at metric
+// distance ~ sigma around it, and their midpoint proposed (free midpoints of colliding pairs lie
+// mostly in narrow passages). Uses the validator's checker for q1 and q2 (counted there).
+class BridgeTestSampler final : public Sampler {
+ public:
+  // Throws std::invalid_argument unless sigma > 0 and 0 <= uniformFraction <= 1.
+  BridgeTestSampler(const ConfigurationSpace& space, MotionValidator& validator, double sigma,
+                    double uniformFraction = 0.5);
+  bool sample(Rng& rng, Config& out) override;
+  std::string name() const override { return "bridge-test"; }
+
+ private:
+  const ConfigurationSpace* space_;
+  MotionValidator* validator_;
+  double sigma_;
+  double uniformFraction_;
+  Config q1_, q2_;
+};
+
+}  // namespace asymov::motion

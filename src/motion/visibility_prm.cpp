@@ -1,0 +1,64 @@
+#include "motion/visibility_prm.hpp"
+
+#include <algorithm>
+
+namespace asymov::motion {
+
+VisibilityPrm::VisibilityPrm(Roadmap& roadmap, MotionValidator& validator,
+                             std::unique_ptr<Sampler> sampler, GrowerOptions options)
+    : RoadmapGrower(roadmap, validator, std::move(sampler), std::move(options)) {}
+
+void VisibilityPrm::refreshGuards() {
+  const Roadmap& map = roadmap();
+  for (; scannedNodes_ < map.nodeCount(); ++scannedNodes_) {
+    const NodeId n(static_cast<std::int32_t>(scannedNodes_));
+    const NodeRole role = map.node(n).role;
+    if (role == NodeRole::kGuard || role == NodeRole::kSpecific) guards_.push_back(n);
+  }
+}
+
+void VisibilityPrm::doStep(GrowthStats& stats) {
+  if (!drawFreeSample(sample_, stats)) return;
+  refreshGuards();
+  Roadmap& map = roadmap();
+  const ConfigurationSpace& space = map.space();
+  const double maxDist = options().maxConnectionDistance;
+
+  // Nearest guards first: they are the most likely to be visible.
+  candidates_.clear();
+  for (NodeId g : guards_) {
+    const double d = space.distance(sample_, map.config(g));
+    if (d <= maxDist) candidates_.push_back({d, g});
+  }
+  std::sort(candidates_.begin(), candidates_.end(), [](const Candidate& a, const Candidate& b) {
+    return a.distance != b.distance ? a.distance < b.distance : a.guard < b.guard;
+  });
+
+  // One visible guard per component is enough.
+  visible_.clear();
+  for (const Candidate& c : candidates_) {
+    const ComponentId comp = map.componentOf(c.guard);
+    const bool seen = std::any_of(visible_.begin(), visible_.end(),
+                                  [&](const auto& v) { return v.first == comp; });
+    if (seen) continue;
+    ++stats.connectionAttempts;
+    if (validator().checkMotion(sample_, map.config(c.guard))) visible_.emplace_back(comp, c.guard);
+  }
+
+  if (visible_.empty()) {
+    addNode(sample_, NodeRole::kGuard, stats);  // picked up as a guard by the next refresh
+    return;
+  }
+  if (visible_.size() == 1) {
+    ++rejected_;
+    return;
+  }
+  const NodeId connector = addNode(sample_, NodeRole::kConnector, stats);
+  for (const auto& [comp, guard] : visible_) {
+    const std::size_t before = map.edgeCount();
+    map.addEdge(connector, guard, space.distance(sample_, map.config(guard)));
+    stats.edgesAdded += map.edgeCount() - before;
+  }
+}
+
+}  // namespace asymov::motion

@@ -1,0 +1,46 @@
+#pragma once
+// Visibility PRM (Siméon, Laumond and Nissoux 2000): a free sample that sees no guard becomes a
+// guard (a new component); one that sees guards of two or more components becomes a connector
+// joined to one visible guard of each (merging them); one that sees a single component is
+// dropped. The roadmap stays small, and the rate of dropped samples estimates how much of the
+// free space is already covered. Nodes added by addConfiguration count as guards.
+#include <string>
+#include <vector>
+
+#include "motion/roadmap_grower.hpp"
+
+namespace asymov::motion {
+
+class VisibilityPrm final : public RoadmapGrower {
+ public:
+  VisibilityPrm(Roadmap& roadmap, MotionValidator& validator, std::unique_ptr<Sampler> sampler = nullptr,
+                GrowerOptions options = {});
+
+  std::string name() const override { return "visibility-prm"; }
+
+  // Samples dropped because they saw a single component, since construction.
+  std::uint64_t rejectedSamples() const { return rejected_; }
+  // The guards, in creation order.
+  const std::vector<NodeId>& guards() { refreshGuards(); return guards_; }
+
+ protected:
+  void doStep(GrowthStats& stats) override;
+
+ private:
+  // Picks up guards and specific nodes added to the roadmap since the last call (by this or
+  // any other grower).
+  void refreshGuards();
+
+  std::vector<NodeId> guards_;
+  std::size_t scannedNodes_ = 0;
+  std::uint64_t rejected_ = 0;
+  Config sample_;
+  struct Candidate {
+    double distance;
+    NodeId guard;
+  };
+  std::vector<Candidate> candidates_;
+  std::vector<std::pair<ComponentId, NodeId>> visible_;
+};
+
+}  // namespace asymov::motion
