@@ -1,0 +1,549 @@
+#include "geometry/collision.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
+
+#include "geometry/collision_geometry.hpp"
+
+namespace asymov::geometry {
+
+// ---------------------------------------------------------------------------------------------
+// Names and reports
+
+std::string describe(const World& world, const CollisionPart& part) {
+  const Shape* shape = nullptr;
+  std::string out;
+  if (part.kind == CollisionPart::Kind::kStatic) {
+    const StaticBody& body = world.staticBody(part.body());
+    out = body.name;
+    shape = &body.shapes.at(static_cast<std::size_t>(part.shape));
+  } else {
+    const Robot& robot = world.robot(part.robot());
+    const Body& link = robot.link(part.link);
+    out = robot.name();
+    if (robot.linkCount() > 1 || robot.controlled()) out += "/" + link.name;
+    shape = &link.shapes.at(static_cast<std::size_t>(part.shape));
+  }
+  if (!shape->name.empty()) out += ":" + shape->name;
+  return out;
+}
+
+const char* categoryName(PairCategory category) {
+  switch (category) {
+    case PairCategory::kSelf: return "self-collision";
+    case PairCategory::kRobotStatic: return "robot vs static";
+    case PairCategory::kRobotRobot: return "robot vs robot";
+    case PairCategory::kRobotObject: return "robot vs object";
+    case PairCategory::kObjectStatic: return "object vs static";
+    case PairCategory::kObjectObject: return "object vs object";
+  }
+  return "?";
+}
+
+PairCategory category(const CollisionPair& pair) {
+  using Kind = CollisionPart::Kind;
+  if (pair.self || (pair.a.kind != Kind::kStatic && pair.a.kind == pair.b.kind &&
+                    pair.a.owner == pair.b.owner))
+    return PairCategory::kSelf;
+  Kind a = pair.a.kind;
+  Kind b = pair.b.kind;
+  if (a == Kind::kStatic) std::swap(a, b);
+  if (b == Kind::kStatic) return a == Kind::kRobot ? PairCategory::kRobotStatic : PairCategory::kObjectStatic;
+  if (a == Kind::kRobot && b == Kind::kRobot) return PairCategory::kRobotRobot;
+  if (a == Kind::kObject && b == Kind::kObject) return PairCategory::kObjectObject;
+  return PairCategory::kRobotObject;
+}
+
+void CollisionReport::add(const CollisionPair& pair) {
+  for (const auto& p : pairs)
+    if ((p.a == pair.a && p.b == pair.b) || (p.a == pair.b && p.b == pair.a)) return;
+  pairs.push_back(pair);
+}
+
+std::vector<std::string> CollisionReport::describe(const World& world) const {
+  std::vector<std::string> lines;
+  for (const auto& p : pairs)
+    lines.push_back(std::string(categoryName(category(p))) + ": " +
+                    geometry::describe(world, p.a) + " -- " + geometry::describe(world, p.b));
+  return lines;
+}
+
+// ---------------------------------------------------------------------------------------------
+// ObstacleSet
+
+ObstacleSet::ObstacleSet(const World& world) : world_(&world) {}
+
+void ObstacleSet::add(const ComposedRobot& robot, std::span<const double> q) {
+  const RobotId id = robot.robot();
+  if (!id.valid() || id.value() < 0 || id.value() >= world_->robotCount())
+    throw std::invalid_argument("ObstacleSet::add: invalid robot id");
+  if (contains(id)) throw std::invalid_argument("ObstacleSet::add: '" + world_->robot(id).name() + "' is already in the set");
+  for (const auto& a : robot.attachments())
+    if (contains(a.object))
+      throw std::invalid_argument("ObstacleSet::add: '" + world_->robot(a.object).name() + "' is already in the set");
+  const Robot& r = world_->robot(id);
+  std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(r.linkCount()));
+  r.forwardKinematics(q, poses);
+  addPosedRobot(id, poses);
+  for (std::size_t k = 0; k < robot.attachments().size(); ++k) {
+    Eigen::Isometry3d pose = robot.loadPose(*world_, k, poses);
+    addPosedRobot(robot.attachments()[k].object, std::span<const Eigen::Isometry3d>(&pose, 1));
+  }
+}
+
+void ObstacleSet::addObject(RobotId object, const Eigen::Isometry3d& pose) {
+  if (!object.valid() || object.value() < 0 || object.value() >= world_->robotCount())
+    throw std::invalid_argument("ObstacleSet::addObject: invalid id");
+  const Robot& r = world_->robot(object);
+  if (r.linkCount() != 1)
+    throw std::invalid_argument("ObstacleSet::addObject: '" + r.name() + "' has several links");
+  if (contains(object)) throw std::invalid_argument("ObstacleSet::addObject: '" + r.name() + "' is already in the set");
+  addPosedRobot(object, std::span<const Eigen::Isometry3d>(&pose, 1));
+}
+
+void ObstacleSet::addState(const WorldState& state, const ComposedRobot* except) {
+  for (std::size_t i = 0; i < state.configurations.size(); ++i) {
+    RobotId id(static_cast<int>(i));
+    if (state.configurations[i].empty() || (except && except->involves(id))) continue;
+    add(ComposedRobot(id), state.configurations[i]);
+  }
+}
+
+void ObstacleSet::addPosedRobot(RobotId id, std::span<const Eigen::Isometry3d> linkPoses) {
+  const Robot& r = world_->robot(id);
+  members_.push_back(id);
+  for (int s = 0; s < static_cast<int>(r.shapes().size()); ++s) {
+    const RobotShapeRef& ref = r.shapes()[static_cast<std::size_t>(s)];
+    const Shape& shape = r.shape(s);
+    Part part;
+    part.robot = id;
+    part.shape = s;
+    part.pose = linkPoses[static_cast<std::size_t>(ref.link)] * shape.pose;
+    part.bounds = transformBounds(kindBounds(shape.kind), part.pose);
+    bounds_.extend(part.bounds);
+    parts_.push_back(part);
+  }
+}
+
+void ObstacleSet::clear() {
+  parts_.clear();
+  members_.clear();
+  bounds_.setEmpty();
+}
+
+bool ObstacleSet::contains(RobotId id) const {
+  return std::find(members_.begin(), members_.end(), id) != members_.end();
+}
+
+// ---------------------------------------------------------------------------------------------
+// CollisionChecker
+
+namespace {
+
+using Object = fcl::CollisionObjectd;
+
+const CollisionPart& tagOf(const Object* o) {
+  return *static_cast<const CollisionPart*>(o->getUserData());
+}
+
+bool overlaps(const fcl::AABBd& a, const Eigen::AlignedBox3d& b) {
+  return !(a.min_.x() > b.max().x() || a.min_.y() > b.max().y() || a.min_.z() > b.max().z() ||
+           b.min().x() > a.max_.x() || b.min().y() > a.max_.y() || b.min().z() > a.max_.z());
+}
+
+}  // namespace
+
+struct CollisionChecker::Impl {
+  struct RobotSlot {
+    std::vector<std::unique_ptr<Object>> objects;  // one per flat shape
+    std::vector<CollisionPart> tags;
+    std::vector<Eigen::Isometry3d> shapePoses;  // shape in link frame
+    std::vector<int> shapeLinks;
+    std::vector<Eigen::Isometry3d> linkPoses;  // scratch for forward kinematics
+  };
+
+  // One shape of the posed mover.
+  struct MoverShape {
+    Object* object;
+    bool isLoad;
+  };
+
+  struct CollideData {
+    Impl* impl;
+    CollisionReport* report;
+    bool collided = false;
+  };
+
+  struct DistanceData {
+    Impl* impl;
+    bool wantPoints;
+    DistanceReport best;
+  };
+
+  std::shared_ptr<const World> world;
+  const detail::CollisionGeometryCache* cache = nullptr;
+  std::vector<std::unique_ptr<Object>> staticObjects;
+  std::vector<CollisionPart> staticTags;
+  fcl::DynamicAABBTreeCollisionManagerd staticManager;
+  std::vector<RobotSlot> robots;
+  std::vector<MoverShape> mover;
+  Eigen::AlignedBox3d moverBounds;
+  CheckStats stats;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  fcl::DistanceRequestd distanceRequest;
+  fcl::DistanceResultd distanceResult;
+
+  explicit Impl(std::shared_ptr<const World> w) : world(std::move(w)) {
+    if (!world) throw std::invalid_argument("CollisionChecker: no world");
+    cache = &world->collisionGeometry();
+    const auto statics = world->staticBodies();
+    std::size_t nStatic = 0;
+    for (const auto& body : statics)
+      if (body.collides) nStatic += body.shapes.size();
+    staticTags.reserve(nStatic);  // tags are pointed to by the objects: no reallocation
+    for (std::size_t b = 0; b < statics.size(); ++b) {
+      if (!statics[b].collides) continue;
+      for (std::size_t s = 0; s < statics[b].shapes.size(); ++s) {
+        auto object = std::make_unique<Object>(cache->statics[b][s]);
+        object->setTransform(statics[b].pose * statics[b].shapes[s].pose);
+        object->computeAABB();
+        staticTags.push_back(CollisionPart{CollisionPart::Kind::kStatic, static_cast<int>(b), 0,
+                                           static_cast<int>(s)});
+        object->setUserData(&staticTags.back());
+        staticObjects.push_back(std::move(object));
+      }
+    }
+    std::vector<Object*> raw;
+    for (auto& o : staticObjects) raw.push_back(o.get());
+    if (!raw.empty()) {
+      staticManager.registerObjects(raw);
+      staticManager.setup();
+    }
+
+    robots.resize(static_cast<std::size_t>(world->robotCount()));
+    std::size_t maxShapes = 0;
+    for (int r = 0; r < world->robotCount(); ++r) {
+      const Robot& robot = world->robot(RobotId(r));
+      RobotSlot& slot = robots[static_cast<std::size_t>(r)];
+      const auto kind = robot.controlled() ? CollisionPart::Kind::kRobot : CollisionPart::Kind::kObject;
+      const auto shapes = robot.shapes();
+      slot.tags.reserve(shapes.size());
+      for (std::size_t s = 0; s < shapes.size(); ++s) {
+        slot.objects.push_back(std::make_unique<Object>(cache->robots[static_cast<std::size_t>(r)][s]));
+        slot.tags.push_back(CollisionPart{kind, r, shapes[s].link, shapes[s].shape});
+        slot.objects.back()->setUserData(&slot.tags.back());
+        slot.shapePoses.push_back(robot.shape(static_cast<int>(s)).pose);
+        slot.shapeLinks.push_back(shapes[s].link);
+      }
+      slot.linkPoses.assign(static_cast<std::size_t>(robot.linkCount()), Eigen::Isometry3d::Identity());
+      maxShapes += shapes.size();
+    }
+    mover.reserve(maxShapes);
+    request.num_max_contacts = 1;
+  }
+
+  void checkRobotId(RobotId id) const {
+    if (!id.valid() || id.value() < 0 || id.value() >= world->robotCount())
+      throw std::invalid_argument("CollisionChecker: invalid robot id");
+  }
+
+  void poseSlotShapes(RobotSlot& slot, bool isLoad) {
+    for (std::size_t s = 0; s < slot.objects.size(); ++s) {
+      Object* o = slot.objects[s].get();
+      o->setTransform(slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])] * slot.shapePoses[s]);
+      o->computeAABB();
+      const fcl::AABBd& box = o->getAABB();
+      moverBounds.extend(Eigen::AlignedBox3d(box.min_, box.max_));
+      mover.push_back(MoverShape{o, isLoad});
+    }
+  }
+
+  // Forward kinematics of the mover and its loads; fills `mover`.
+  void poseMover(const ComposedRobot& m, std::span<const double> q) {
+    checkRobotId(m.robot());
+    RobotSlot& slot = robots[m.robot().index()];
+    const Robot& robot = world->robot(m.robot());
+    robot.forwardKinematics(q, slot.linkPoses);
+    mover.clear();
+    moverBounds.setEmpty();
+    poseSlotShapes(slot, false);
+    for (const Attachment& a : m.attachments()) {
+      checkRobotId(a.object);
+      RobotSlot& load = robots[a.object.index()];
+      load.linkPoses[0] = robot.framePose(a.frame, slot.linkPoses) * a.frameToObject;
+      poseSlotShapes(load, true);
+    }
+  }
+
+  bool narrow(const Object* a, const Object* b) {
+    ++stats.narrowphaseTests;
+    result.clear();
+    fcl::collide(a, b, request, result);
+    return result.isCollision();
+  }
+
+  static bool collideCallback(Object* o1, Object* o2, void* raw) {
+    auto* data = static_cast<CollideData*>(raw);
+    if (!data->impl->narrow(o1, o2)) return false;
+    data->collided = true;
+    if (!data->report) return true;
+    const CollisionPart& t1 = tagOf(o1);
+    const CollisionPart& t2 = tagOf(o2);
+    if (t1.kind == CollisionPart::Kind::kStatic)
+      data->report->add(CollisionPair{t2, t1, false});
+    else
+      data->report->add(CollisionPair{t1, t2, false});
+    return false;
+  }
+
+  static bool distanceCallback(Object* o1, Object* o2, void* raw, double& dist) {
+    auto* data = static_cast<DistanceData*>(raw);
+    Impl& impl = *data->impl;
+    ++impl.stats.narrowphaseTests;
+    impl.distanceResult.clear();
+    double d = fcl::distance(o1, o2, impl.distanceRequest, impl.distanceResult);
+    if (d < 0) d = 0;
+    if (d < data->best.distance) {
+      bool firstIsStatic = tagOf(o1).kind == CollisionPart::Kind::kStatic;
+      data->best.distance = d;
+      data->best.a = tagOf(firstIsStatic ? o2 : o1);
+      data->best.b = tagOf(firstIsStatic ? o1 : o2);
+      if (data->wantPoints) {
+        data->best.pointA = impl.distanceResult.nearest_points[firstIsStatic ? 1 : 0];
+        data->best.pointB = impl.distanceResult.nearest_points[firstIsStatic ? 0 : 1];
+      }
+    }
+    dist = data->best.distance;
+    return data->best.distance <= 0.0;
+  }
+
+  // Static world, mover already posed.
+  bool staticCollision(CollisionReport* report) {
+    if (staticObjects.empty()) return false;
+    CollideData data{this, report};
+    for (const MoverShape& s : mover) {
+      staticManager.collide(s.object, &data, &collideCallback);
+      if (data.collided && !report) return true;
+    }
+    return data.collided;
+  }
+
+  bool testPair(const Object* a, const Object* b, bool self, CollisionReport* report) {
+    if (!a->getAABB().overlap(b->getAABB())) return false;
+    if (!narrow(a, b)) return false;
+    if (report) report->add(CollisionPair{tagOf(a), tagOf(b), self});
+    return true;
+  }
+
+  // Self-collision, mover already posed.
+  bool selfCollision(const ComposedRobot& m, CollisionReport* report) {
+    const Robot& robot = world->robot(m.robot());
+    RobotSlot& slot = robots[m.robot().index()];
+    bool collided = false;
+    for (const auto& [la, lb] : robot.selfCollisionPairs()) {
+      auto [a0, a1] = robot.linkShapeRange(la);
+      auto [b0, b1] = robot.linkShapeRange(lb);
+      for (int i = a0; i < a1; ++i)
+        for (int j = b0; j < b1; ++j)
+          if (testPair(slot.objects[static_cast<std::size_t>(i)].get(),
+                       slot.objects[static_cast<std::size_t>(j)].get(), true, report)) {
+            if (!report) return true;
+            collided = true;
+          }
+    }
+    const auto attachments = m.attachments();
+    for (std::size_t k = 0; k < attachments.size(); ++k) {
+      const AttachmentFrame& frame = robot.frame(attachments[k].frame);
+      RobotSlot& load = robots[attachments[k].object.index()];
+      for (auto& lo : load.objects) {
+        for (std::size_t s = 0; s < slot.objects.size(); ++s) {
+          int link = slot.shapeLinks[s];
+          if (link == frame.link ||
+              std::find(frame.touchLinks.begin(), frame.touchLinks.end(), link) != frame.touchLinks.end())
+            continue;
+          if (testPair(lo.get(), slot.objects[s].get(), true, report)) {
+            if (!report) return true;
+            collided = true;
+          }
+        }
+        for (std::size_t k2 = k + 1; k2 < attachments.size(); ++k2)
+          for (auto& other : robots[attachments[k2].object.index()].objects)
+            if (testPair(lo.get(), other.get(), true, report)) {
+              if (!report) return true;
+              collided = true;
+            }
+      }
+    }
+    return collided;
+  }
+
+  void checkObstacles(const ComposedRobot& m, const ObstacleSet& obstacles) const {
+    if (&obstacles.world() != world.get())
+      throw std::invalid_argument("CollisionChecker: the obstacle set belongs to another world");
+    if (obstacles.contains(m.robot()))
+      throw std::invalid_argument("CollisionChecker: the obstacle set contains the robot itself");
+    for (const auto& a : m.attachments())
+      if (obstacles.contains(a.object))
+        throw std::invalid_argument("CollisionChecker: the obstacle set contains a held object");
+  }
+
+  // Obstacles, mover already posed.
+  bool obstacleCollision(const ObstacleSet& obstacles, CollisionReport* report) {
+    if (obstacles.parts().empty() || !moverBounds.intersects(obstacles.bounds())) return false;
+    bool collided = false;
+    for (const MoverShape& s : mover) {
+      const fcl::AABBd& box = s.object->getAABB();
+      if (!overlaps(box, obstacles.bounds())) continue;
+      for (const auto& part : obstacles.parts()) {
+        if (!overlaps(box, part.bounds)) continue;
+        ++stats.narrowphaseTests;
+        result.clear();
+        const auto& geometry = cache->robots[part.robot.index()][static_cast<std::size_t>(part.shape)];
+        fcl::collide(s.object->collisionGeometry().get(), s.object->getTransform(), geometry.get(),
+                     part.pose, request, result);
+        if (!result.isCollision()) continue;
+        collided = true;
+        if (!report) return true;
+        const CollisionPart& other =
+            robots[part.robot.index()].tags[static_cast<std::size_t>(part.shape)];
+        report->add(CollisionPair{tagOf(s.object), other, false});
+      }
+    }
+    return collided;
+  }
+
+  double obstacleDistance(const ObstacleSet& obstacles, DistanceReport* closest) {
+    DistanceReport best;
+    fcl::DistanceRequestd req(closest != nullptr);
+    for (const MoverShape& s : mover) {
+      for (const auto& part : obstacles.parts()) {
+        ++stats.narrowphaseTests;
+        distanceResult.clear();
+        const auto& geometry = cache->robots[part.robot.index()][static_cast<std::size_t>(part.shape)];
+        double d = fcl::distance(s.object->collisionGeometry().get(), s.object->getTransform(),
+                                 geometry.get(), part.pose, req, distanceResult);
+        if (d < 0) d = 0;
+        if (d < best.distance) {
+          best.distance = d;
+          best.a = tagOf(s.object);
+          best.b = robots[part.robot.index()].tags[static_cast<std::size_t>(part.shape)];
+          best.pointA = distanceResult.nearest_points[0];
+          best.pointB = distanceResult.nearest_points[1];
+        }
+        if (best.distance <= 0) break;
+      }
+      if (best.distance <= 0) break;
+    }
+    if (closest) *closest = best;
+    return best.distance;
+  }
+};
+
+CollisionChecker::CollisionChecker(std::shared_ptr<const World> world)
+    : impl_(std::make_unique<Impl>(std::move(world))) {}
+CollisionChecker::~CollisionChecker() = default;
+CollisionChecker::CollisionChecker(CollisionChecker&&) noexcept = default;
+CollisionChecker& CollisionChecker::operator=(CollisionChecker&&) noexcept = default;
+
+const World& CollisionChecker::world() const { return *impl_->world; }
+const std::shared_ptr<const World>& CollisionChecker::worldPointer() const { return impl_->world; }
+const CheckStats& CollisionChecker::stats() const { return impl_->stats; }
+void CollisionChecker::resetStats() { impl_->stats = CheckStats{}; }
+
+bool CollisionChecker::collidesWithStatic(const ComposedRobot& robot, std::span<const double> q,
+                                          CollisionReport* report) {
+  ++impl_->stats.checks;
+  impl_->poseMover(robot, q);
+  return impl_->staticCollision(report);
+}
+
+bool CollisionChecker::selfCollides(const ComposedRobot& robot, std::span<const double> q,
+                                    CollisionReport* report) {
+  ++impl_->stats.checks;
+  impl_->poseMover(robot, q);
+  return impl_->selfCollision(robot, report);
+}
+
+bool CollisionChecker::collidesWithObstacles(const ComposedRobot& robot, std::span<const double> q,
+                                             const ObstacleSet& obstacles, CollisionReport* report) {
+  impl_->checkObstacles(robot, obstacles);
+  ++impl_->stats.checks;
+  impl_->poseMover(robot, q);
+  return impl_->obstacleCollision(obstacles, report);
+}
+
+bool CollisionChecker::inCollision(const ComposedRobot& robot, std::span<const double> q,
+                                   CollisionReport* report) {
+  ++impl_->stats.checks;
+  impl_->poseMover(robot, q);
+  bool self = impl_->selfCollision(robot, report);
+  if (self && !report) return true;
+  return impl_->staticCollision(report) || self;
+}
+
+bool CollisionChecker::inCollision(const ComposedRobot& robot, std::span<const double> q,
+                                   const ObstacleSet& obstacles, CollisionReport* report) {
+  impl_->checkObstacles(robot, obstacles);
+  ++impl_->stats.checks;
+  impl_->poseMover(robot, q);
+  bool self = impl_->selfCollision(robot, report);
+  if (self && !report) return true;
+  bool fixed = impl_->staticCollision(report);
+  if (fixed && !report) return true;
+  return impl_->obstacleCollision(obstacles, report) || self || fixed;
+}
+
+double CollisionChecker::distanceToStatic(const ComposedRobot& robot, std::span<const double> q,
+                                          DistanceReport* closest) {
+  ++impl_->stats.distanceQueries;
+  impl_->poseMover(robot, q);
+  Impl::DistanceData data{impl_.get(), closest != nullptr, DistanceReport{}};
+  impl_->distanceRequest.enable_nearest_points = closest != nullptr;
+  if (!impl_->staticObjects.empty()) {
+    for (const auto& s : impl_->mover) {
+      impl_->staticManager.distance(s.object, &data, &Impl::distanceCallback);
+      if (data.best.distance <= 0) break;
+    }
+  }
+  if (closest) *closest = data.best;
+  return data.best.distance;
+}
+
+double CollisionChecker::distanceToObstacles(const ComposedRobot& robot, std::span<const double> q,
+                                             const ObstacleSet& obstacles, DistanceReport* closest) {
+  impl_->checkObstacles(robot, obstacles);
+  ++impl_->stats.distanceQueries;
+  impl_->poseMover(robot, q);
+  return impl_->obstacleDistance(obstacles, closest);
+}
+
+CollisionReport CollisionChecker::checkState(const WorldState& state) {
+  const World& w = *impl_->world;
+  if (state.configurations.size() != static_cast<std::size_t>(w.robotCount()))
+    throw std::invalid_argument("CollisionChecker::checkState: the state has " +
+                                std::to_string(state.configurations.size()) +
+                                " configurations for " + std::to_string(w.robotCount()) +
+                                " robots and objects");
+  CollisionReport report;
+  for (int i = 0; i < w.robotCount(); ++i) {
+    const auto& qi = state.configurations[static_cast<std::size_t>(i)];
+    if (qi.empty()) continue;
+    ComposedRobot mover{RobotId(i)};
+    inCollision(mover, qi, &report);
+    ObstacleSet later(w);
+    for (int j = i + 1; j < w.robotCount(); ++j) {
+      const auto& qj = state.configurations[static_cast<std::size_t>(j)];
+      if (!qj.empty()) later.add(ComposedRobot(RobotId(j)), qj);
+    }
+    collidesWithObstacles(mover, qi, later, &report);
+  }
+  return report;
+}
+
+}  // namespace asymov::geometry

@@ -1,0 +1,316 @@
+#include "geometry/robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <unordered_set>
+
+#include "geometry/pose.hpp"
+
+namespace asymov::geometry {
+
+namespace {
+constexpr double kPi = std::numbers::pi;
+
+[[noreturn]] void fail(const std::string& robot, const std::string& text) {
+  throw std::invalid_argument("robot '" + robot + "': " + text);
+}
+
+std::size_t expectedLimitCount(JointType type) {
+  switch (type) {
+    case JointType::kFixed: return 0;
+    case JointType::kPlanar: return 2;
+    case JointType::kFree: return 3;
+    case JointType::kPrismatic: return 1;
+    case JointType::kRevolute: return 1;
+  }
+  return 0;
+}
+}  // namespace
+
+const char* jointTypeName(JointType type) {
+  switch (type) {
+    case JointType::kFixed: return "fixed";
+    case JointType::kPlanar: return "planar";
+    case JointType::kFree: return "free";
+    case JointType::kPrismatic: return "prismatic";
+    case JointType::kRevolute: return "revolute";
+  }
+  return "?";
+}
+
+int jointVariableCount(JointType type) {
+  switch (type) {
+    case JointType::kFixed: return 0;
+    case JointType::kPlanar: return 3;
+    case JointType::kFree: return 6;
+    case JointType::kPrismatic: return 1;
+    case JointType::kRevolute: return 1;
+  }
+  return 0;
+}
+
+Eigen::Isometry3d jointMotion(const Joint& joint, const double* v) {
+  switch (joint.type) {
+    case JointType::kFixed: return Eigen::Isometry3d::Identity();
+    case JointType::kPlanar: return planarPose(v[0], v[1], v[2]);
+    case JointType::kFree: return poseFromXyzRpy(v[0], v[1], v[2], v[3], v[4], v[5]);
+    case JointType::kPrismatic: {
+      Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+      m.translation() = joint.axis * v[0];
+      return m;
+    }
+    case JointType::kRevolute: {
+      Eigen::Isometry3d m = Eigen::Isometry3d::Identity();
+      m.linear() = Eigen::AngleAxisd(v[0], joint.axis).toRotationMatrix();
+      return m;
+    }
+  }
+  return Eigen::Isometry3d::Identity();
+}
+
+Robot::Robot(RobotDescription description) : d_(std::move(description)) {
+  const std::string& rn = d_.name;
+  if (rn.empty()) throw std::invalid_argument("a robot needs a name");
+  const int nLinks = linkCount();
+  if (nLinks == 0) fail(rn, "has no links");
+
+  std::unordered_set<std::string> names;
+  for (int i = 0; i < nLinks; ++i) {
+    const Body& link = d_.links[static_cast<std::size_t>(i)];
+    if (link.name.empty()) fail(rn, "link " + std::to_string(i) + " has no name");
+    if (!names.insert(link.name).second) fail(rn, "two links are named '" + link.name + "'");
+    for (std::size_t s = 0; s < link.shapes.size(); ++s)
+      validateShape(link.shapes[s], "robot '" + rn + "', link '" + link.name + "', shape " +
+                                        std::to_string(s));
+  }
+
+  names.clear();
+  parentJoint_.assign(static_cast<std::size_t>(nLinks), -1);
+  std::vector<std::vector<int>> childJoints(static_cast<std::size_t>(nLinks));
+  std::vector<int> rootJoints;
+  for (std::size_t j = 0; j < d_.joints.size(); ++j) {
+    Joint& joint = d_.joints[j];
+    if (joint.name.empty()) fail(rn, "joint " + std::to_string(j) + " has no name");
+    const std::string what = "joint '" + joint.name + "'";
+    if (!names.insert(joint.name).second) fail(rn, "two joints are named '" + joint.name + "'");
+    if (joint.child < 0 || joint.child >= nLinks) fail(rn, what + " has no valid child link");
+    if (joint.parent < -1 || joint.parent >= nLinks) fail(rn, what + " has no valid parent link");
+    if (joint.parent == joint.child) fail(rn, what + " joins a link to itself");
+    if (parentJoint_[static_cast<std::size_t>(joint.child)] != -1)
+      fail(rn, "link '" + d_.links[static_cast<std::size_t>(joint.child)].name +
+                   "' is the child of two joints");
+    parentJoint_[static_cast<std::size_t>(joint.child)] = static_cast<int>(j);
+    if (joint.parent == -1)
+      rootJoints.push_back(static_cast<int>(j));
+    else
+      childJoints[static_cast<std::size_t>(joint.parent)].push_back(static_cast<int>(j));
+    if (!joint.origin.matrix().allFinite()) fail(rn, what + " has a non-finite origin");
+    if (joint.type == JointType::kPrismatic || joint.type == JointType::kRevolute) {
+      double n = joint.axis.norm();
+      if (!std::isfinite(n) || n < 1e-9) fail(rn, what + " has a zero axis");
+      joint.axis /= n;
+    }
+    std::size_t expected = expectedLimitCount(joint.type);
+    bool optional = joint.type == JointType::kRevolute;
+    if (joint.limits.size() != expected && !(optional && joint.limits.empty()))
+      fail(rn, what + " (" + jointTypeName(joint.type) + ") needs " + std::to_string(expected) +
+                   " limit pair(s), got " + std::to_string(joint.limits.size()));
+    for (const auto& [lo, hi] : joint.limits)
+      if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+        fail(rn, what + " has limits with lower > upper or not finite");
+  }
+  if (rootJoints.size() != 1)
+    fail(rn, "needs exactly one joint whose parent is the world, has " +
+                 std::to_string(rootJoints.size()));
+  baseJoint_ = rootJoints.front();
+  for (int l = 0; l < nLinks; ++l)
+    if (parentJoint_[static_cast<std::size_t>(l)] == -1)
+      fail(rn, "link '" + d_.links[static_cast<std::size_t>(l)].name +
+                   "' is not the child of any joint");
+
+  // Parents before children; links not reached from the world are on a cycle.
+  jointOrder_.push_back(baseJoint_);
+  for (std::size_t k = 0; k < jointOrder_.size(); ++k) {
+    int child = d_.joints[static_cast<std::size_t>(jointOrder_[k])].child;
+    for (int j : childJoints[static_cast<std::size_t>(child)]) jointOrder_.push_back(j);
+  }
+  if (jointOrder_.size() != d_.joints.size())
+    fail(rn, "its joints form a cycle (some links are not connected to the world)");
+
+  for (std::size_t j = 0; j < d_.joints.size(); ++j) {
+    const Joint& joint = d_.joints[j];
+    firstVariable_.push_back(static_cast<int>(variables_.size()));
+    auto add = [&](const std::string& suffix, VariableKind kind, double lo, double hi) {
+      variables_.push_back(
+          Variable{suffix.empty() ? joint.name : joint.name + "." + suffix, kind, lo, hi});
+    };
+    const auto& lim = joint.limits;
+    switch (joint.type) {
+      case JointType::kFixed: break;
+      case JointType::kPlanar:
+        add("x", VariableKind::kLinear, lim[0].first, lim[0].second);
+        add("y", VariableKind::kLinear, lim[1].first, lim[1].second);
+        add("yaw", VariableKind::kWrappingAngle, -kPi, kPi);
+        break;
+      case JointType::kFree:
+        add("x", VariableKind::kLinear, lim[0].first, lim[0].second);
+        add("y", VariableKind::kLinear, lim[1].first, lim[1].second);
+        add("z", VariableKind::kLinear, lim[2].first, lim[2].second);
+        add("roll", VariableKind::kWrappingAngle, -kPi, kPi);
+        add("pitch", VariableKind::kAngle, -kPi / 2, kPi / 2);
+        add("yaw", VariableKind::kWrappingAngle, -kPi, kPi);
+        break;
+      case JointType::kPrismatic:
+        add("", VariableKind::kLinear, lim[0].first, lim[0].second);
+        break;
+      case JointType::kRevolute:
+        if (lim.empty())
+          add("", VariableKind::kWrappingAngle, -kPi, kPi);
+        else
+          add("", VariableKind::kAngle, lim[0].first, lim[0].second);
+        break;
+    }
+  }
+
+  names.clear();
+  for (auto& frame : d_.frames) {
+    if (frame.name.empty()) fail(rn, "an attachment frame has no name");
+    if (!names.insert(frame.name).second)
+      fail(rn, "two attachment frames are named '" + frame.name + "'");
+    if (frame.link < 0 || frame.link >= nLinks)
+      fail(rn, "attachment frame '" + frame.name + "' is on no valid link");
+    for (int t : frame.touchLinks)
+      if (t < 0 || t >= nLinks)
+        fail(rn, "attachment frame '" + frame.name + "' names an invalid touch link");
+    if (!frame.pose.matrix().allFinite())
+      fail(rn, "attachment frame '" + frame.name + "' has a non-finite pose");
+  }
+  for (auto& [a, b] : d_.allowedCollisions) {
+    if (a < 0 || a >= nLinks || b < 0 || b >= nLinks)
+      fail(rn, "an allowed collision pair names an invalid link");
+    if (a > b) std::swap(a, b);
+  }
+
+  for (int l = 0; l < nLinks; ++l) {
+    int first = static_cast<int>(shapes_.size());
+    const auto& link = d_.links[static_cast<std::size_t>(l)];
+    for (std::size_t s = 0; s < link.shapes.size(); ++s)
+      shapes_.push_back(RobotShapeRef{l, static_cast<int>(s)});
+    linkShapes_.emplace_back(first, static_cast<int>(shapes_.size()));
+  }
+  for (int a = 0; a < nLinks; ++a) {
+    if (d_.links[static_cast<std::size_t>(a)].shapes.empty()) continue;
+    for (int b = a + 1; b < nLinks; ++b) {
+      if (d_.links[static_cast<std::size_t>(b)].shapes.empty() || adjacent(a, b)) continue;
+      auto pair = std::make_pair(a, b);
+      if (std::find(d_.allowedCollisions.begin(), d_.allowedCollisions.end(), pair) !=
+          d_.allowedCollisions.end())
+        continue;
+      selfPairs_.push_back(pair);
+    }
+  }
+}
+
+std::optional<int> Robot::findLink(std::string_view name) const {
+  for (int i = 0; i < linkCount(); ++i)
+    if (d_.links[static_cast<std::size_t>(i)].name == name) return i;
+  return std::nullopt;
+}
+
+std::optional<int> Robot::findJoint(std::string_view name) const {
+  for (std::size_t i = 0; i < d_.joints.size(); ++i)
+    if (d_.joints[i].name == name) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+std::optional<int> Robot::findFrame(std::string_view name) const {
+  for (std::size_t i = 0; i < d_.frames.size(); ++i)
+    if (d_.frames[i].name == name) return static_cast<int>(i);
+  return std::nullopt;
+}
+
+bool Robot::adjacent(int a, int b) const {
+  const Joint& ja = d_.joints[static_cast<std::size_t>(parentJoint(a))];
+  const Joint& jb = d_.joints[static_cast<std::size_t>(parentJoint(b))];
+  return ja.parent == b || jb.parent == a;
+}
+
+bool Robot::withinLimits(std::span<const double> q, double tolerance) const {
+  if (q.size() != variables_.size()) return false;
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    if (!std::isfinite(q[i])) return false;
+    if (variables_[i].kind == VariableKind::kWrappingAngle) continue;
+    if (q[i] < variables_[i].lower - tolerance || q[i] > variables_[i].upper + tolerance)
+      return false;
+  }
+  return true;
+}
+
+std::vector<double> Robot::neutralConfiguration() const {
+  std::vector<double> q(variables_.size(), 0.0);
+  for (std::size_t i = 0; i < q.size(); ++i)
+    q[i] = std::clamp(0.0, variables_[i].lower, variables_[i].upper);
+  return q;
+}
+
+void Robot::forwardKinematics(std::span<const double> q,
+                              std::span<Eigen::Isometry3d> linkPoses) const {
+  if (q.size() != variables_.size())
+    throw std::invalid_argument("robot '" + d_.name + "': configuration has " +
+                                std::to_string(q.size()) + " values, expected " +
+                                std::to_string(variables_.size()));
+  if (linkPoses.size() != d_.links.size())
+    throw std::invalid_argument("robot '" + d_.name + "': link pose buffer has the wrong size");
+  for (int j : jointOrder_) {
+    const Joint& joint = d_.joints[static_cast<std::size_t>(j)];
+    const double* v = q.data() + firstVariable_[static_cast<std::size_t>(j)];
+    Eigen::Isometry3d& out = linkPoses[static_cast<std::size_t>(joint.child)];
+    if (joint.parent < 0)
+      out = joint.origin * jointMotion(joint, v);
+    else
+      out = linkPoses[static_cast<std::size_t>(joint.parent)] * joint.origin *
+            jointMotion(joint, v);
+  }
+}
+
+std::vector<Eigen::Isometry3d> Robot::linkPoses(std::span<const double> q) const {
+  std::vector<Eigen::Isometry3d> poses(d_.links.size(), Eigen::Isometry3d::Identity());
+  forwardKinematics(q, poses);
+  return poses;
+}
+
+Eigen::Isometry3d Robot::framePose(int frame, std::span<const Eigen::Isometry3d> linkPoses) const {
+  const AttachmentFrame& f = this->frame(frame);
+  return linkPoses[static_cast<std::size_t>(f.link)] * f.pose;
+}
+
+Eigen::Isometry3d Robot::framePose(int frame, std::span<const double> q) const {
+  return framePose(frame, linkPoses(q));
+}
+
+const Shape& Robot::shape(int flatIndex) const {
+  const RobotShapeRef& ref = shapes_.at(static_cast<std::size_t>(flatIndex));
+  return d_.links[static_cast<std::size_t>(ref.link)].shapes[static_cast<std::size_t>(ref.shape)];
+}
+
+std::vector<double> Robot::configurationForBasePose(const Eigen::Isometry3d& pose,
+                                                    double tolerance) const {
+  const Joint& base = d_.joints[static_cast<std::size_t>(baseJoint_)];
+  if (base.type != JointType::kPlanar && base.type != JointType::kFree)
+    fail(d_.name, "its base joint is neither planar nor free");
+  if (variableCount() != jointVariableCount(base.type))
+    fail(d_.name, "has joints other than its base joint with values");
+  Eigen::Isometry3d m = base.origin.inverse() * pose;
+  if (base.type == JointType::kFree) {
+    Eigen::Vector3d rpy = rpyFromRotation(m.linear());
+    const Eigen::Vector3d& t = m.translation();
+    return {t.x(), t.y(), t.z(), rpy.x(), rpy.y(), rpy.z()};
+  }
+  if (std::abs(m.translation().z()) > tolerance || std::abs(m.linear()(2, 2) - 1.0) > tolerance)
+    fail(d_.name, "the pose leaves the plane of its planar base joint");
+  return {m.translation().x(), m.translation().y(), std::atan2(m.linear()(1, 0), m.linear()(0, 0))};
+}
+
+}  // namespace asymov::geometry

@@ -1,0 +1,175 @@
+#pragma once
+// A robot: rigid links joined by joints into a tree hanging from the world, with named
+// attachment frames (a fork, a gripper) where grasped objects are held. A movable object is a
+// robot nobody drives: one link on a free or planar base joint, `controlled() == false`.
+//
+// Configuration layout: the values of the joints in declaration order, each joint taking
+//   fixed      0 values
+//   prismatic  1 value: displacement along `axis` (m)
+//   revolute   1 value: rotation about `axis` (rad)
+//   planar     3 values: x, y (m), yaw (rad) in the plane of its parent frame
+//   free       6 values: x, y, z (m), roll, pitch, yaw (rad) (R = Rz(yaw) Ry(pitch) Rx(roll))
+// A joint places its child link at  parentPose * origin * motion(values).
+//
+// Robots are immutable once built; forward kinematics writes into caller-provided storage so
+// that hot loops do not allocate.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "geometry/shape.hpp"
+
+namespace asymov::geometry {
+
+// A rigid link (or a static body): shapes in its own frame.
+struct Body {
+  std::string name;
+  std::vector<Shape> shapes;
+};
+
+enum class JointType : std::uint8_t { kFixed, kPlanar, kFree, kPrismatic, kRevolute };
+
+// "fixed", "planar", "free", "prismatic", "revolute".
+const char* jointTypeName(JointType type);
+// Number of configuration values of a joint of this type (0, 3, 6, 1, 1).
+int jointVariableCount(JointType type);
+
+// How a configuration value behaves, for samplers, distances and interpolation.
+enum class VariableKind : std::uint8_t {
+  kLinear,        // a length, bounded by [lower, upper]
+  kAngle,         // an angle bounded by [lower, upper] (revolute with limits, free pitch)
+  kWrappingAngle  // an angle on the circle: lower = -pi, upper = pi, pi and -pi are the same
+};
+
+struct Variable {
+  std::string name;  // "<joint>.x", "<joint>.yaw", or "<joint>" for one-value joints
+  VariableKind kind = VariableKind::kLinear;
+  double lower = 0.0;
+  double upper = 0.0;
+};
+
+struct Joint {
+  std::string name;
+  JointType type = JointType::kFixed;
+  int parent = -1;  // link index, -1 for the world
+  int child = 0;    // link index
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // joint frame in the parent frame
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit; prismatic and revolute
+  // Limits, one (lower, upper) pair per value. Planar: x, y (yaw always wraps). Free: x, y, z
+  // (roll and yaw wrap, pitch is in [-pi/2, pi/2]). Revolute: empty means continuous.
+  std::vector<std::pair<double, double>> limits;
+};
+
+// A named frame on a link where a grasped object is held (frame -> object = the grasp).
+// `touchLinks` are links that a held object may touch besides `link` itself.
+struct AttachmentFrame {
+  std::string name;
+  int link = 0;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  std::vector<int> touchLinks;
+};
+
+struct RobotDescription {
+  std::string name;
+  bool controlled = true;
+  std::vector<Body> links;
+  std::vector<Joint> joints;
+  std::vector<AttachmentFrame> frames;
+  std::vector<std::pair<int, int>> allowedCollisions;  // link pairs excluded from self-collision
+};
+
+// A shape of a robot in the flat list of all its shapes (links in order, shapes in order).
+struct RobotShapeRef {
+  int link = 0;
+  int shape = 0;
+};
+
+class Robot {
+ public:
+  // Validates (one world joint, every other link the child of exactly one joint, no cycle,
+  // indices in range, unit axes, lower <= upper, valid shapes, unique names) and throws
+  // std::invalid_argument with a message saying what is wrong.
+  explicit Robot(RobotDescription description);
+
+  const std::string& name() const { return d_.name; }
+  bool controlled() const { return d_.controlled; }
+  bool isObject() const { return !d_.controlled; }
+
+  int linkCount() const { return static_cast<int>(d_.links.size()); }
+  const Body& link(int index) const { return d_.links.at(static_cast<std::size_t>(index)); }
+  std::span<const Body> links() const { return d_.links; }
+  std::optional<int> findLink(std::string_view name) const;
+
+  std::span<const Joint> joints() const { return d_.joints; }
+  std::optional<int> findJoint(std::string_view name) const;
+  // Index of the first configuration value of joint `joint`.
+  int firstVariable(int joint) const { return firstVariable_.at(static_cast<std::size_t>(joint)); }
+  // The joint whose child is `link`.
+  int parentJoint(int link) const { return parentJoint_.at(static_cast<std::size_t>(link)); }
+  // Index of the world joint (parent == -1).
+  int baseJoint() const { return baseJoint_; }
+
+  int variableCount() const { return static_cast<int>(variables_.size()); }
+  std::span<const Variable> variables() const { return variables_; }
+  // True when q has the right size and every bounded value is within its limits (+ tolerance).
+  bool withinLimits(std::span<const double> q, double tolerance = 1e-9) const;
+  // A configuration of zeros clamped into the limits.
+  std::vector<double> neutralConfiguration() const;
+
+  std::span<const AttachmentFrame> frames() const { return d_.frames; }
+  const AttachmentFrame& frame(int index) const {
+    return d_.frames.at(static_cast<std::size_t>(index));
+  }
+  std::optional<int> findFrame(std::string_view name) const;
+
+  // World poses of all links for configuration q (q.size() == variableCount(),
+  // linkPoses.size() == linkCount()). Does not allocate.
+  void forwardKinematics(std::span<const double> q, std::span<Eigen::Isometry3d> linkPoses) const;
+  std::vector<Eigen::Isometry3d> linkPoses(std::span<const double> q) const;
+  // World pose of attachment frame `frame` given the link poses from forwardKinematics.
+  Eigen::Isometry3d framePose(int frame, std::span<const Eigen::Isometry3d> linkPoses) const;
+  Eigen::Isometry3d framePose(int frame, std::span<const double> q) const;
+
+  // All shapes of all links, flattened (the collision layer's numbering).
+  std::span<const RobotShapeRef> shapes() const { return shapes_; }
+  const Shape& shape(int flatIndex) const;
+  // Flat shape indices [first, last) of link `link`.
+  std::pair<int, int> linkShapeRange(int link) const {
+    return linkShapes_.at(static_cast<std::size_t>(link));
+  }
+  // Link pairs (a < b) tested for self-collision: both have shapes, neither is the parent of the
+  // other through a joint, and the pair is not in allowedCollisions.
+  std::span<const std::pair<int, int>> selfCollisionPairs() const { return selfPairs_; }
+  bool adjacent(int linkA, int linkB) const;
+
+  // For a robot whose base joint is planar or free and which is the only joint with values
+  // (a movable object): the configuration that puts the base link at `pose`. Throws
+  // std::invalid_argument for other robots, or when a planar base cannot reach the pose
+  // (the pose leaves the plane of the joint).
+  std::vector<double> configurationForBasePose(const Eigen::Isometry3d& pose,
+                                               double tolerance = 1e-6) const;
+
+  const RobotDescription& description() const { return d_; }
+
+ private:
+  RobotDescription d_;
+  std::vector<Variable> variables_;
+  std::vector<int> firstVariable_;
+  std::vector<int> parentJoint_;
+  std::vector<int> jointOrder_;  // joints sorted so that parents come before children
+  std::vector<RobotShapeRef> shapes_;
+  std::vector<std::pair<int, int>> linkShapes_;
+  std::vector<std::pair<int, int>> selfPairs_;
+  int baseJoint_ = -1;
+};
+
+// The motion of one joint for its values (pointer to variableCount(type) doubles).
+Eigen::Isometry3d jointMotion(const Joint& joint, const double* values);
+
+}  // namespace asymov::geometry

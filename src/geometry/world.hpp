@@ -1,0 +1,135 @@
+#pragma once
+// The world model: workspace bounds, static bodies, support surfaces, robots and movable
+// objects (robots nobody drives) with their initial configurations, grasp sets and placements.
+//
+// A World is immutable once built and meant to be shared (std::shared_ptr<const World>) by
+// every planner and thread; queries that need scratch state live in CollisionChecker
+// (collision.hpp). All poses are in the world frame unless said otherwise; z is up.
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "core/strong_id.hpp"
+#include "geometry/robot.hpp"
+#include "geometry/shape.hpp"
+
+namespace asymov::geometry {
+
+// Robots and objects share one numbering (an object is a robot with no controlled DOFs).
+using RobotId = StrongId<struct RobotTag>;
+// Static bodies.
+using BodyId = StrongId<struct BodyTag>;
+
+struct StaticBody {
+  std::string name;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  std::vector<Shape> shapes;
+  bool collides = true;  // false: drawn and usable as a support surface, never collides (a floor)
+};
+
+// A rectangle objects can rest on. Its frame's origin is the rectangle's centre and its z axis
+// the upward normal; `size` is the full extent along the frame's x and y.
+struct SupportSurface {
+  std::string name;  // "<body>/<surface>"
+  BodyId body;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();
+};
+
+// One way to hold an object: the object's pose in an attachment frame.
+struct Grasp {
+  std::string name;
+  std::string frame;  // attachment frame name
+  RobotId robot;      // only this robot; invalid(): any robot with a frame of that name
+  Eigen::Isometry3d frameToObject = Eigen::Isometry3d::Identity();
+};
+
+// One stable way to rest an object: on any of `surfaces`, the object's pose in the surface frame
+// is  Translation(u, v, 0) * Rz(yaw) * offset  for a shift (u, v) within the rectangle and any
+// yaw (see restingPose).
+struct Placement {
+  std::vector<int> surfaces;  // indices into World::surfaces()
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
+};
+
+Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& placement, double u,
+                              double v, double yaw);
+
+// Where every robot and object is: one configuration per RobotId; an empty vector means the
+// robot or object is absent (not checked).
+struct WorldState {
+  std::vector<std::vector<double>> configurations;
+};
+
+struct RobotEntry {
+  Robot robot;
+  std::vector<double> initial;  // initial configuration
+  std::vector<Grasp> grasps;    // objects only
+  std::vector<Placement> placements;
+};
+
+struct WorldDescription {
+  std::string name;
+  std::string source;  // the file it came from, for messages
+  Eigen::AlignedBox3d workspace;
+  std::vector<StaticBody> statics;
+  std::vector<SupportSurface> surfaces;
+  std::vector<RobotEntry> robots;  // robots and objects, in any order
+};
+
+namespace detail {
+struct CollisionGeometryCache;  // FCL geometries, built once per world (collision.cpp)
+}
+
+class World {
+ public:
+  // Validates (unique names across static bodies, robots and objects; initial configurations
+  // of the right size within limits; grasps and placements that refer to existing things; a
+  // non-empty workspace) and throws std::invalid_argument when something is wrong.
+  explicit World(WorldDescription description);
+
+  const std::string& name() const { return d_.name; }
+  const std::string& source() const { return d_.source; }
+  const Eigen::AlignedBox3d& workspace() const { return d_.workspace; }
+
+  std::span<const StaticBody> staticBodies() const { return d_.statics; }
+  const StaticBody& staticBody(BodyId id) const { return d_.statics.at(id.index()); }
+  std::optional<BodyId> findStatic(std::string_view name) const;
+
+  std::span<const SupportSurface> surfaces() const { return d_.surfaces; }
+  std::optional<int> findSurface(std::string_view name) const;
+
+  // Robots and objects together.
+  int robotCount() const { return static_cast<int>(d_.robots.size()); }
+  const Robot& robot(RobotId id) const { return entry(id).robot; }
+  std::optional<RobotId> findRobot(std::string_view name) const;
+  // Ids of the controlled robots, and of the objects, in file order.
+  const std::vector<RobotId>& robotIds() const { return robotIds_; }
+  const std::vector<RobotId>& objectIds() const { return objectIds_; }
+
+  const std::vector<double>& initialConfiguration(RobotId id) const { return entry(id).initial; }
+  std::span<const Grasp> grasps(RobotId object) const { return entry(object).grasps; }
+  std::span<const Placement> placements(RobotId object) const { return entry(object).placements; }
+  // The attachment frame of `robot` that grasp `grasp` of `object` uses, if the robot can use it.
+  std::optional<int> graspFrame(RobotId robot, RobotId object, int grasp) const;
+
+  // Every robot and object at its initial configuration.
+  WorldState initialState() const;
+
+  const detail::CollisionGeometryCache& collisionGeometry() const { return *geometry_; }
+
+ private:
+  const RobotEntry& entry(RobotId id) const { return d_.robots.at(id.index()); }
+
+  WorldDescription d_;
+  std::vector<RobotId> robotIds_;
+  std::vector<RobotId> objectIds_;
+  std::shared_ptr<const detail::CollisionGeometryCache> geometry_;
+};
+
+}  // namespace asymov::geometry

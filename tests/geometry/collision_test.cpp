@@ -1,0 +1,335 @@
+#include "geometry/collision.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "geometry/pose.hpp"
+#include "test_worlds.hpp"
+
+namespace asymov::geometry {
+namespace {
+
+using testing::box;
+using testing::cylinder;
+using testing::entry;
+using testing::planarRobot;
+using testing::sphere;
+using testing::staticBody;
+constexpr double kPi = std::numbers::pi;
+
+std::shared_ptr<const World> worldWith(std::vector<StaticBody> statics, std::vector<RobotEntry> robots) {
+  WorldDescription d = testing::emptyWorld();
+  d.statics = std::move(statics);
+  d.robots = std::move(robots);
+  return std::make_shared<const World>(std::move(d));
+}
+
+std::vector<double> at(double x, double y, double yaw = 0) { return {x, y, yaw}; }
+
+TEST(Collision, BoxAgainstBox) {
+  auto world = worldWith({staticBody("block", {box(1, 1, 1)})}, {entry(planarRobot("r", {box(1, 1, 1)}))});
+  CollisionChecker checker(world);
+  ComposedRobot r(RobotId(0));
+  EXPECT_FALSE(checker.collidesWithStatic(r, at(1.5, 0)));
+  EXPECT_NEAR(checker.distanceToStatic(r, at(1.5, 0)), 0.5, 1e-6);
+  EXPECT_TRUE(checker.collidesWithStatic(r, at(0.9, 0)));
+  EXPECT_EQ(checker.distanceToStatic(r, at(0.9, 0)), 0.0);
+  // Turned by 45 degrees the robot reaches sqrt(2)/2 from its centre.
+  EXPECT_TRUE(checker.collidesWithStatic(r, at(1.2, 0, kPi / 4)));
+  EXPECT_FALSE(checker.collidesWithStatic(r, at(1.25, 0, kPi / 4)));
+  EXPECT_NEAR(checker.distanceToStatic(r, at(1.25, 0, kPi / 4)), 1.25 - std::sqrt(0.5) - 0.5, 1e-6);
+  // Diagonal gap: corner to corner.
+  EXPECT_NEAR(checker.distanceToStatic(r, at(1.3, 1.4)), std::hypot(0.3, 0.4), 1e-6);
+}
+
+TEST(Collision, SphereAndCylinderAgainstBox) {
+  auto world = worldWith({staticBody("block", {box(1, 1, 1)})},
+                         {entry(planarRobot("ball", {sphere(0.3)})),
+                          entry(planarRobot("can", {cylinder(0.25, 1.0)}))});
+  CollisionChecker checker(world);
+  ComposedRobot ball(RobotId(0));
+  ComposedRobot can(RobotId(1));
+  EXPECT_NEAR(checker.distanceToStatic(ball, at(1.0, 0)), 0.2, 1e-6);
+  EXPECT_FALSE(checker.collidesWithStatic(ball, at(1.0, 0)));
+  EXPECT_TRUE(checker.collidesWithStatic(ball, at(0.75, 0)));
+  EXPECT_NEAR(checker.distanceToStatic(can, at(0, 1.0)), 0.25, 1e-4);
+  EXPECT_FALSE(checker.collidesWithStatic(can, at(0, 1.0)));
+  EXPECT_TRUE(checker.collidesWithStatic(can, at(0, 0.7)));
+  // Sphere near a box corner: distance to the corner point (0.5, 0.5) in the plane z = 0.
+  EXPECT_NEAR(checker.distanceToStatic(ball, at(1.1, 1.3)), std::hypot(0.6, 0.8) - 0.3, 1e-6);
+}
+
+TEST(Collision, SphereAgainstTetrahedronMesh) {
+  auto tetra = std::make_shared<TriangleMesh>();
+  tetra->vertices = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  tetra->triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  Shape mesh;
+  mesh.kind = Mesh{tetra};
+  auto world = worldWith({staticBody("tetra", {mesh})},
+                         {entry(planarRobot("ball", {sphere(0.1, Eigen::Vector3d(0, 0, 0.2))}))});
+  CollisionChecker checker(world);
+  ComposedRobot ball(RobotId(0));
+  // Centre (0.6, 0.6, 0.2): 0.4 / sqrt(3) from the face x + y + z = 1, its projection inside it.
+  EXPECT_FALSE(checker.collidesWithStatic(ball, at(0.6, 0.6)));
+  EXPECT_NEAR(checker.distanceToStatic(ball, at(0.6, 0.6)), 0.4 / std::sqrt(3.0) - 0.1, 1e-4);
+  // Centre on the slanted face.
+  EXPECT_TRUE(checker.collidesWithStatic(ball, at(0.4, 0.4)));
+  // Beside the face x = 0 (the plane of vertices 0, 2, 3).
+  EXPECT_FALSE(checker.collidesWithStatic(ball, at(-0.15, 0.2)));
+  EXPECT_TRUE(checker.collidesWithStatic(ball, at(-0.05, 0.2)));
+}
+
+TEST(Collision, ReportNamesEveryCollidingPair) {
+  auto world = worldWith({staticBody("wall", {box(1, 1, 1, {-1, 0, 0}, "left"), box(1, 1, 1, {1, 0, 0}, "right")}),
+                          staticBody("far", {box(1, 1, 1, {5, 5, 0})})},
+                         {entry(planarRobot("r", {box(1.5, 0.5, 0.5)}))});
+  CollisionChecker checker(world);
+  ComposedRobot r(RobotId(0));
+  CollisionReport report;
+  ASSERT_TRUE(checker.collidesWithStatic(r, at(0, 0), &report));
+  auto lines = report.describe(*world);
+  std::sort(lines.begin(), lines.end());
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_EQ(lines[0], "robot vs static: r/body -- wall:left");
+  EXPECT_EQ(lines[1], "robot vs static: r/body -- wall:right");
+  EXPECT_EQ(category(report.pairs[0]), PairCategory::kRobotStatic);
+  report.clear();
+  EXPECT_FALSE(checker.collidesWithStatic(r, at(0, 3), &report));
+  EXPECT_TRUE(report.empty());
+}
+
+TEST(Collision, StaticBodiesThatDoNotCollideAreIgnored) {
+  StaticBody floor = staticBody("floor", {box(10, 10, 0.1)});
+  floor.collides = false;
+  auto world = worldWith({floor}, {entry(planarRobot("r", {box(1, 1, 1)}))});
+  CollisionChecker checker(world);
+  EXPECT_FALSE(checker.collidesWithStatic(ComposedRobot(RobotId(0)), at(0, 0)));
+  EXPECT_TRUE(std::isinf(checker.distanceToStatic(ComposedRobot(RobotId(0)), at(0, 0))));
+}
+
+TEST(Collision, DistanceReportGivesClosestPartsAndPoints) {
+  auto world = worldWith({staticBody("block", {box(1, 1, 1)})}, {entry(planarRobot("r", {box(1, 1, 1)}))});
+  CollisionChecker checker(world);
+  DistanceReport closest;
+  double d = checker.distanceToStatic(ComposedRobot(RobotId(0)), at(1.5, 0), &closest);
+  EXPECT_NEAR(d, 0.5, 1e-6);
+  EXPECT_EQ(closest.a.kind, CollisionPart::Kind::kRobot);
+  EXPECT_EQ(closest.b.kind, CollisionPart::Kind::kStatic);
+  EXPECT_NEAR(closest.pointA.x(), 1.0, 1e-6);
+  EXPECT_NEAR(closest.pointB.x(), 0.5, 1e-6);
+}
+
+// A box robot with a "front" frame, a crate it can carry 1 m ahead of the frame, a shelf.
+struct CarryWorld {
+  std::shared_ptr<const World> world;
+  RobotId robot{0};
+  RobotId crate{1};
+  CarryWorld() {
+    RobotDescription r = planarRobot("carrier", {box(1, 1, 1)});
+    r.frames.push_back(AttachmentFrame{"front", 0, poseFromXyzRpy(0.5, 0, 0, 0, 0, 0), {}});
+    RobotDescription c = testing::freeObject("crate", {box(1, 1, 1)});
+    RobotEntry crateEntry = entry(c, {0, -5, 0, 0, 0, 0});
+    world = worldWith({staticBody("shelf", {box(1, 1, 1, {3, 0, 0})})}, {entry(r), crateEntry});
+  }
+  ComposedRobot carrying() const {
+    return ComposedRobot(robot).with(*world, "front", crate, poseFromXyzRpy(1.0, 0, 0, 0, 0, 0));
+  }
+};
+
+TEST(Collision, ComposedRobotCollidesThroughItsLoad) {
+  CarryWorld w;
+  CollisionChecker checker(w.world);
+  ComposedRobot alone(w.robot);
+  ComposedRobot loaded = w.carrying();
+  // At x = 0.8 the robot spans [0.3, 1.3], the crate [1.8, 2.8], the shelf [2.5, 3.5].
+  EXPECT_FALSE(checker.inCollision(alone, at(0.8, 0)));
+  CollisionReport report;
+  EXPECT_TRUE(checker.inCollision(loaded, at(0.8, 0), &report));
+  ASSERT_EQ(report.pairs.size(), 1u);
+  EXPECT_EQ(report.describe(*w.world)[0], "object vs static: crate -- shelf");
+  EXPECT_FALSE(checker.inCollision(loaded, at(0.0, 0)));
+  EXPECT_NEAR(checker.distanceToStatic(loaded, at(0.0, 0)), 0.5, 1e-6);
+  EXPECT_NEAR(checker.distanceToStatic(alone, at(0.0, 0)), 2.0, 1e-6);
+  // The load moves with the robot's yaw: turned by 90 degrees it is beside the shelf.
+  EXPECT_FALSE(checker.inCollision(loaded, at(0.8, 0, kPi / 2)));
+}
+
+TEST(Collision, ComposedRobotAgainstObstacles) {
+  CarryWorld w;
+  CollisionChecker checker(w.world);
+  ComposedRobot loaded = w.carrying();
+  ObstacleSet obstacles(*w.world);
+  // A crate carried by the robot cannot also be an obstacle.
+  obstacles.addObject(w.crate, poseFromXyzRpy(0, 0, 0, 0, 0, 0));
+  EXPECT_THROW(checker.inCollision(loaded, at(0, 0), obstacles), std::invalid_argument);
+  // The carrier at x = 0 with the crate ahead: as an obstacle for the crate alone.
+  ObstacleSet carrier(*w.world);
+  carrier.add(ComposedRobot(w.robot), at(-3, 0));
+  EXPECT_FALSE(checker.collidesWithObstacles(ComposedRobot(w.crate), std::vector<double>{0, 0, 0, 0, 0, 0}, carrier));
+  EXPECT_TRUE(checker.collidesWithObstacles(ComposedRobot(w.crate), std::vector<double>{-2.2, 0, 0, 0, 0, 0}, carrier));
+  EXPECT_NEAR(checker.distanceToObstacles(ComposedRobot(w.crate), std::vector<double>{0, 0, 0, 0, 0, 0}, carrier), 2.0, 1e-6);
+}
+
+TEST(Collision, ObstacleSetWithComposedRobotIncludesItsLoad) {
+  CarryWorld w;
+  RobotDescription other = planarRobot("other", {box(0.5, 0.5, 0.5)});
+  WorldDescription d = testing::emptyWorld();
+  for (int i = 0; i < w.world->robotCount(); ++i)
+    d.robots.push_back(RobotEntry{w.world->robot(RobotId(i)), w.world->initialConfiguration(RobotId(i)), {}, {}});
+  d.robots.push_back(entry(other));
+  auto world = std::make_shared<const World>(std::move(d));
+  CollisionChecker checker(world);
+  ObstacleSet set(*world);
+  set.add(ComposedRobot(RobotId(0)).with(*world, "front", RobotId(1), poseFromXyzRpy(1.0, 0, 0, 0, 0, 0)), at(0, 0));
+  EXPECT_EQ(set.members().size(), 2u);
+  EXPECT_TRUE(set.contains(RobotId(1)));
+  CollisionReport report;
+  // The crate is at x in [1, 2]: "other" at x = 1.5 hits it.
+  EXPECT_TRUE(checker.collidesWithObstacles(ComposedRobot(RobotId(2)), at(1.5, 0), set, &report));
+  ASSERT_EQ(report.pairs.size(), 1u);
+  EXPECT_EQ(report.describe(*world)[0], "robot vs object: other/body -- crate");
+  EXPECT_THROW(set.add(ComposedRobot(RobotId(1)), std::vector<double>{0, 0, 0, 0, 0, 0}), std::invalid_argument);
+  // Another world's set is refused.
+  ObstacleSet foreign(*w.world);
+  EXPECT_THROW(checker.collidesWithObstacles(ComposedRobot(RobotId(2)), at(0, 0), foreign), std::invalid_argument);
+}
+
+TEST(Collision, SelfCollisionExcludesAdjacentLinks) {
+  WorldDescription d = testing::emptyWorld();
+  d.robots.push_back(entry(testing::planarArm("arm", {1, 1, 1}, 0.2)));
+  auto world = std::make_shared<const World>(std::move(d));
+  CollisionChecker checker(world);
+  ComposedRobot arm(RobotId(0));
+  // Straight, and bent by 90 degrees at the elbow: adjacent links overlap at the joints only.
+  EXPECT_FALSE(checker.selfCollides(arm, std::vector<double>{0, 0, 0}));
+  EXPECT_FALSE(checker.selfCollides(arm, std::vector<double>{0, kPi / 2, 0}));
+  // The wrist folds link3 back down onto link1.
+  CollisionReport report;
+  EXPECT_TRUE(checker.selfCollides(arm, std::vector<double>{0, kPi / 2, kPi}, &report));
+  ASSERT_EQ(report.pairs.size(), 1u);
+  EXPECT_EQ(report.describe(*world)[0], "self-collision: arm/link1 -- arm/link3");
+  EXPECT_TRUE(checker.inCollision(arm, std::vector<double>{0, kPi / 2, kPi}));
+  EXPECT_FALSE(checker.collidesWithStatic(arm, std::vector<double>{0, kPi / 2, kPi}));
+}
+
+TEST(Collision, LoadAgainstItsHolder) {
+  WorldDescription d = testing::emptyWorld();
+  RobotDescription arm = testing::planarArm("arm", {1, 1}, 0.2);
+  d.robots.push_back(entry(arm));
+  arm.name = "arm-touching";
+  arm.frames[0].touchLinks = {1};
+  d.robots.push_back(entry(arm));
+  d.robots.push_back(entry(testing::freeObject("load", {box(0.4, 0.4, 0.4)}), {0, -5, 0, 0, 0, 0}));
+  auto world = std::make_shared<const World>(std::move(d));
+  CollisionChecker checker(world);
+  // Held 0.1 m back from the tip: overlaps link2, the link it is attached to.
+  auto held = ComposedRobot(RobotId(0)).with(*world, "tip", RobotId(2), poseFromXyzRpy(-0.1, 0, 0, 0, 0, 0));
+  EXPECT_FALSE(checker.selfCollides(held, std::vector<double>{0, 0}));
+  // Folded back by 170 degrees the load hangs over link1.
+  std::vector<double> folded{0, 17 * kPi / 18};
+  CollisionReport report;
+  EXPECT_TRUE(checker.selfCollides(held, folded, &report));
+  ASSERT_EQ(report.pairs.size(), 1u);
+  EXPECT_EQ(category(report.pairs[0]), PairCategory::kSelf);
+  EXPECT_EQ(report.describe(*world)[0], "self-collision: load -- arm/link1");
+  // The robot alone does not collide with itself there; with link1 as a touch link neither does the load.
+  EXPECT_FALSE(checker.selfCollides(ComposedRobot(RobotId(0)), folded));
+  auto touching = ComposedRobot(RobotId(1)).with(*world, "tip", RobotId(2), poseFromXyzRpy(-0.1, 0, 0, 0, 0, 0));
+  EXPECT_FALSE(checker.selfCollides(touching, folded));
+}
+
+TEST(Collision, TwoLoadsAgainstEachOther) {
+  WorldDescription d = testing::emptyWorld();
+  RobotDescription r = planarRobot("r", {box(0.2, 0.2, 0.2)});
+  r.frames = {AttachmentFrame{"a", 0, poseFromXyzRpy(1, 0, 0, 0, 0, 0), {}},
+              AttachmentFrame{"b", 0, poseFromXyzRpy(-1, 0, 0, 0, 0, 0), {}}};
+  d.robots.push_back(entry(r));
+  d.robots.push_back(entry(testing::freeObject("l1", {box(0.5, 0.5, 0.5)}), {0, -5, 0, 0, 0, 0}));
+  d.robots.push_back(entry(testing::freeObject("l2", {box(0.5, 0.5, 0.5)}), {0, 5, 0, 0, 0, 0}));
+  auto world = std::make_shared<const World>(std::move(d));
+  CollisionChecker checker(world);
+  auto one = ComposedRobot(RobotId(0)).with(*world, "a", RobotId(1), Eigen::Isometry3d::Identity());
+  auto apart = one.with(*world, "b", RobotId(2), Eigen::Isometry3d::Identity());
+  auto together = one.with(*world, "b", RobotId(2), poseFromXyzRpy(1.8, 0, 0, 0, 0, 0));
+  EXPECT_FALSE(checker.selfCollides(apart, at(0, 0)));
+  CollisionReport report;
+  EXPECT_TRUE(checker.selfCollides(together, at(0, 0), &report));
+  EXPECT_EQ(report.describe(*world)[0], "self-collision: l1 -- l2");
+}
+
+TEST(Collision, CheckCounterCounts) {
+  auto world = worldWith({staticBody("block", {box(1, 1, 1)})}, {entry(planarRobot("r", {box(1, 1, 1)}))});
+  CollisionChecker checker(world);
+  ComposedRobot r(RobotId(0));
+  EXPECT_EQ(checker.stats().checks, 0u);
+  for (int i = 0; i < 10; ++i) checker.collidesWithStatic(r, at(5, 5));
+  EXPECT_EQ(checker.stats().checks, 10u);
+  EXPECT_EQ(checker.stats().narrowphaseTests, 0u);  // far away: bounding boxes never overlap
+  checker.inCollision(r, at(0.9, 0));
+  EXPECT_EQ(checker.stats().checks, 11u);
+  EXPECT_EQ(checker.stats().narrowphaseTests, 1u);
+  checker.distanceToStatic(r, at(2, 0));
+  EXPECT_EQ(checker.stats().distanceQueries, 1u);
+  EXPECT_EQ(checker.stats().checks, 11u);
+  checker.resetStats();
+  EXPECT_EQ(checker.stats().checks, 0u);
+}
+
+TEST(Collision, CheckStateReportsEveryCategory) {
+  RobotDescription arm = testing::planarArm("arm", {1, 1, 1}, 0.2);
+  arm.joints[0].origin.translation() = Eigen::Vector3d(0, -6, 0);
+  auto world = worldWith({staticBody("wall", {box(1, 1, 1, {5, 0, 0})})},
+                         {entry(planarRobot("a", {box(1, 1, 1)}), at(4.6, 0)),
+                          entry(planarRobot("b", {box(1, 1, 1)}), at(0, 0)),
+                          entry(planarRobot("c", {box(1, 1, 1)}), at(0.5, 0.5)),
+                          entry(testing::freeObject("o1", {box(1, 1, 1)}), {-3, 0, 0, 0, 0, 0}),
+                          entry(testing::freeObject("o2", {box(1, 1, 1)}), {-2.5, 0, 0, 0, 0, 0}),
+                          entry(testing::freeObject("o3", {box(1, 1, 1)}), {5, 0.5, 0, 0, 0, 0}),
+                          entry(testing::freeObject("o4", {box(1, 1, 1)}), {0, 0.9, 0, 0, 0, 0}),
+                          entry(arm, {0, kPi / 2, kPi})});
+  CollisionChecker checker(world);
+  CollisionReport report = checker.checkState(world->initialState());
+  auto lines = report.describe(*world);
+  std::sort(lines.begin(), lines.end());
+  std::vector<std::string> expected{
+      "object vs object: o1 -- o2",
+      "object vs static: o3 -- wall",
+      "robot vs object: a/body -- o3",
+      "robot vs object: b/body -- o4",
+      "robot vs object: c/body -- o4",
+      "robot vs robot: b/body -- c/body",
+      "robot vs static: a/body -- wall",
+      "self-collision: arm/link1 -- arm/link3",
+  };
+  EXPECT_EQ(lines, expected);
+  // Absent things are not checked.
+  WorldState state = world->initialState();
+  for (auto& q : state.configurations) q.clear();
+  EXPECT_TRUE(checker.checkState(state).empty());
+  state.configurations.pop_back();
+  EXPECT_THROW(checker.checkState(state), std::invalid_argument);
+}
+
+TEST(Collision, MisuseThrows) {
+  auto world = worldWith({}, {entry(planarRobot("r", {box(1, 1, 1)}))});
+  CollisionChecker checker(world);
+  EXPECT_THROW(checker.collidesWithStatic(ComposedRobot(RobotId(3)), at(0, 0)), std::invalid_argument);
+  EXPECT_THROW(checker.collidesWithStatic(ComposedRobot(RobotId(0)), std::vector<double>{0, 0}), std::invalid_argument);
+  EXPECT_THROW(CollisionChecker(nullptr), std::invalid_argument);
+}
+
+TEST(Collision, CheckersShareAWorldAndMove) {
+  auto world = worldWith({staticBody("block", {box(1, 1, 1)})}, {entry(planarRobot("r", {box(1, 1, 1)}))});
+  CollisionChecker a(world);
+  CollisionChecker b(world);
+  EXPECT_TRUE(a.collidesWithStatic(ComposedRobot(RobotId(0)), at(0.5, 0)));
+  EXPECT_FALSE(b.collidesWithStatic(ComposedRobot(RobotId(0)), at(3, 0)));
+  CollisionChecker moved(std::move(a));
+  EXPECT_TRUE(moved.collidesWithStatic(ComposedRobot(RobotId(0)), at(0.5, 0)));
+  EXPECT_EQ(moved.stats().checks, 2u);
+}
+
+}  // namespace
+}  // namespace asymov::geometry

@@ -1,0 +1,218 @@
+#include "geometry/robot.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "core/rng.hpp"
+#include "geometry/pose.hpp"
+#include "test_worlds.hpp"
+
+namespace asymov::geometry {
+namespace {
+
+using testing::box;
+using testing::planarArm;
+constexpr double kPi = std::numbers::pi;
+
+TEST(Robot, TwoLinkArmMatchesClosedForm) {
+  const double l1 = 0.7;
+  const double l2 = 0.4;
+  Robot arm(planarArm("arm", {l1, l2}));
+  ASSERT_EQ(arm.variableCount(), 2);
+  Rng rng(7);
+  std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(arm.linkCount()));
+  for (int trial = 0; trial < 200; ++trial) {
+    double q1 = rng.uniform(-kPi, kPi);
+    double q2 = rng.uniform(-kPi, kPi);
+    std::vector<double> q{q1, q2};
+    arm.forwardKinematics(q, poses);
+    // Link 2 starts at the elbow, the tip is at the end of link 2.
+    Eigen::Vector3d elbow(l1 * std::cos(q1), l1 * std::sin(q1), 0);
+    Eigen::Vector3d tip = elbow + Eigen::Vector3d(l2 * std::cos(q1 + q2), l2 * std::sin(q1 + q2), 0);
+    EXPECT_TRUE(poses[2].translation().isApprox(elbow, 1e-12));
+    EXPECT_NEAR(std::atan2(poses[2].linear()(1, 0), poses[2].linear()(0, 0)), wrapAngle(q1 + q2), 1e-12);
+    EXPECT_TRUE(arm.framePose(0, poses).translation().isApprox(tip, 1e-12)) << trial;
+  }
+}
+
+TEST(Robot, VariablesFollowJointDeclarationOrder) {
+  RobotDescription d;
+  d.name = "r";
+  d.links = {Body{"base", {}}, Body{"lift", {}}, Body{"turn", {}}};
+  Joint base{"base", JointType::kPlanar, -1, 0, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(),
+             {{-1, 1}, {-2, 2}}};
+  // Declared before the prismatic joint it hangs from: declaration order still decides the layout.
+  Joint turn{"turn", JointType::kRevolute, 1, 2, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(),
+             {{-1, 1}}};
+  Joint lift{"lift", JointType::kPrismatic, 0, 1, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(),
+             {{0, 2}}};
+  d.joints = {base, turn, lift};
+  Robot r(d);
+  ASSERT_EQ(r.variableCount(), 5);
+  EXPECT_EQ(r.variables()[0].name, "base.x");
+  EXPECT_EQ(r.variables()[1].name, "base.y");
+  EXPECT_EQ(r.variables()[2].name, "base.yaw");
+  EXPECT_EQ(r.variables()[2].kind, VariableKind::kWrappingAngle);
+  EXPECT_EQ(r.variables()[3].name, "turn");
+  EXPECT_EQ(r.variables()[4].name, "lift");
+  EXPECT_EQ(r.firstVariable(1), 3);
+  EXPECT_EQ(r.firstVariable(2), 4);
+  EXPECT_EQ(r.variables()[1].lower, -2);
+  std::vector<double> q{0.5, -0.5, kPi / 2, kPi / 2, 1.5};
+  auto poses = r.linkPoses(q);
+  EXPECT_TRUE(poses[1].translation().isApprox(Eigen::Vector3d(0.5, -0.5, 1.5), 1e-12));
+  EXPECT_TRUE(poses[2].translation().isApprox(Eigen::Vector3d(0.5, -0.5, 1.5), 1e-12));
+  // Base yaw 90 degrees plus the turn's 90 degrees: x axis of the last link points along -x.
+  EXPECT_TRUE((poses[2].linear() * Eigen::Vector3d::UnitX()).isApprox(-Eigen::Vector3d::UnitX(), 1e-12));
+}
+
+TEST(Robot, FreeJointUsesXyzRollPitchYaw) {
+  RobotDescription d = testing::freeObject("o", {box(1, 1, 1)});
+  Robot r(d);
+  ASSERT_EQ(r.variableCount(), 6);
+  std::vector<double> q{1, 2, 3, 0.1, 0.2, 0.3};
+  auto pose = r.linkPoses(q)[0];
+  EXPECT_TRUE(pose.translation().isApprox(Eigen::Vector3d(1, 2, 3)));
+  Eigen::Matrix3d expected = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
+                              Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+                              Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+                                 .toRotationMatrix();
+  EXPECT_TRUE(pose.linear().isApprox(expected, 1e-12));
+  auto back = r.configurationForBasePose(pose);
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(back[static_cast<std::size_t>(i)], q[static_cast<std::size_t>(i)], 1e-12);
+}
+
+TEST(Robot, PlanarBasePoseRoundTripAndOutOfPlane) {
+  Robot r(testing::planarRobot("p", {box(1, 1, 1)}, false));
+  auto q = r.configurationForBasePose(planarPose(1.5, -2, 2.0));
+  ASSERT_EQ(q.size(), 3u);
+  EXPECT_NEAR(q[0], 1.5, 1e-12);
+  EXPECT_NEAR(q[1], -2, 1e-12);
+  EXPECT_NEAR(q[2], 2.0, 1e-12);
+  Eigen::Isometry3d lifted = planarPose(0, 0, 0);
+  lifted.translation().z() = 0.5;
+  EXPECT_THROW(r.configurationForBasePose(lifted), std::invalid_argument);
+}
+
+TEST(Robot, PrismaticJointMovesAlongItsAxisInTheParentFrame) {
+  RobotDescription d;
+  d.name = "lift";
+  d.links = {Body{"mast", {}}, Body{"fork", {}}};
+  Joint mount{"mount", JointType::kFixed, -1, 0, planarPose(1, 0, kPi / 2), Eigen::Vector3d::UnitZ(), {}};
+  Joint lift{"lift", JointType::kPrismatic, 0, 1, Eigen::Isometry3d::Identity(), Eigen::Vector3d(2, 0, 0), {{0, 1}}};
+  d.joints = {mount, lift};
+  Robot r(d);
+  EXPECT_TRUE(r.joints()[1].axis.isApprox(Eigen::Vector3d::UnitX()));  // normalised
+  auto poses = r.linkPoses(std::vector<double>{0.5});
+  // Mast turned by 90 degrees: its x axis is the world's y axis.
+  EXPECT_TRUE(poses[1].translation().isApprox(Eigen::Vector3d(1, 0.5, 0), 1e-12));
+}
+
+TEST(Robot, LimitsAndNeutralConfiguration) {
+  RobotDescription d;
+  d.name = "r";
+  d.links = {Body{"a", {}}};
+  d.joints = {Joint{"j", JointType::kPlanar, -1, 0, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(), {{1, 2}, {-1, 1}}}};
+  Robot r(d);
+  auto q = r.neutralConfiguration();
+  EXPECT_EQ(q, (std::vector<double>{1, 0, 0}));
+  EXPECT_TRUE(r.withinLimits(q));
+  EXPECT_TRUE(r.withinLimits(std::vector<double>{1.5, 0.5, 100.0}));  // yaw wraps: no limit
+  EXPECT_FALSE(r.withinLimits(std::vector<double>{2.5, 0, 0}));
+  EXPECT_FALSE(r.withinLimits(std::vector<double>{1.5, 0}));
+  EXPECT_FALSE(r.withinLimits(std::vector<double>{1.5, std::nan(""), 0}));
+  EXPECT_THROW(r.linkPoses(std::vector<double>{1, 2}), std::invalid_argument);
+}
+
+using Pairs = std::vector<std::pair<int, int>>;
+Pairs selfPairs(const Robot& r) { return Pairs(r.selfCollisionPairs().begin(), r.selfCollisionPairs().end()); }
+
+TEST(Robot, SelfCollisionPairsExcludeAdjacentAndAllowedLinks) {
+  RobotDescription d = planarArm("arm", {1, 1, 1, 1});  // base (no shape), link1..link4
+  Robot r(d);
+  Pairs expected{{1, 3}, {1, 4}, {2, 4}};
+  EXPECT_EQ(selfPairs(r), expected);
+  EXPECT_TRUE(r.adjacent(1, 2));
+  EXPECT_TRUE(r.adjacent(2, 1));
+  EXPECT_FALSE(r.adjacent(1, 3));
+  d.allowedCollisions = {{4, 1}};
+  Robot allowed(d);
+  expected = {{1, 3}, {2, 4}};
+  EXPECT_EQ(selfPairs(allowed), expected);
+}
+
+TEST(Robot, RejectsMalformedDescriptions) {
+  auto base = planarArm("arm", {1, 1});
+  {
+    auto d = base;
+    d.joints[2].child = 1;  // link1 child of two joints, link2 of none
+    EXPECT_THROW(Robot{d}, std::invalid_argument);
+  }
+  {
+    auto d = base;
+    d.joints[0].parent = 2;  // no world joint: base -> link1 -> link2 -> base cycle
+    try {
+      Robot r(d);
+      FAIL() << "expected an error";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("world"), std::string::npos) << e.what();
+    }
+  }
+  {
+    auto d = base;
+    d.joints[1].axis = Eigen::Vector3d::Zero();
+    EXPECT_THROW(Robot{d}, std::invalid_argument);
+  }
+  {
+    auto d = base;
+    d.joints[1].limits = {{1, -1}};
+    EXPECT_THROW(Robot{d}, std::invalid_argument);
+  }
+  {
+    auto d = base;
+    d.links[2].name = "link1";
+    EXPECT_THROW(Robot{d}, std::invalid_argument);
+  }
+  {
+    auto d = base;
+    d.links[1].shapes[0].kind = Box{Eigen::Vector3d(1, -1, 1)};
+    EXPECT_THROW(Robot{d}, std::invalid_argument);
+  }
+  {
+    auto d = base;
+    d.frames[0].link = 7;
+    EXPECT_THROW(Robot{d}, std::invalid_argument);
+  }
+  {
+    auto d = base;
+    d.joints[0].type = JointType::kPrismatic;  // needs limits
+    EXPECT_THROW(Robot{d}, std::invalid_argument);
+  }
+}
+
+TEST(Robot, TreeKinematicsWithTwoBranches) {
+  // A torso with two arms of one link each, turning in opposite directions.
+  RobotDescription d;
+  d.name = "tree";
+  d.links = {Body{"torso", {}}, Body{"left", {}}, Body{"right", {}}};
+  Eigen::Isometry3d leftOrigin = Eigen::Isometry3d::Identity();
+  leftOrigin.translation() = Eigen::Vector3d(0, 1, 0);
+  Eigen::Isometry3d rightOrigin = Eigen::Isometry3d::Identity();
+  rightOrigin.translation() = Eigen::Vector3d(0, -1, 0);
+  d.joints = {Joint{"mount", JointType::kFixed, -1, 0, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(), {}},
+              Joint{"l", JointType::kRevolute, 0, 1, leftOrigin, Eigen::Vector3d::UnitZ(), {}},
+              Joint{"r", JointType::kRevolute, 0, 2, rightOrigin, -Eigen::Vector3d::UnitZ(), {}}};
+  d.frames = {AttachmentFrame{"lhand", 1, poseFromXyzRpy(1, 0, 0, 0, 0, 0), {}},
+              AttachmentFrame{"rhand", 2, poseFromXyzRpy(1, 0, 0, 0, 0, 0), {}}};
+  Robot r(d);
+  std::vector<double> q{kPi / 2, kPi / 2};
+  auto poses = r.linkPoses(q);
+  EXPECT_TRUE(r.framePose(0, poses).translation().isApprox(Eigen::Vector3d(0, 2, 0), 1e-12));
+  EXPECT_TRUE(r.framePose(1, poses).translation().isApprox(Eigen::Vector3d(0, -2, 0), 1e-12));
+  EXPECT_FALSE(r.adjacent(1, 2));
+}
+
+}  // namespace
+}  // namespace asymov::geometry
