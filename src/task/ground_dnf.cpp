@@ -23,7 +23,30 @@ bool isSubset(const Conjunction& small, const Conjunction& large) {
   return std::includes(large.begin(), large.end(), small.begin(), small.end());
 }
 
+void collectFree(const Cond& c, std::vector<int>& bound, std::vector<int>& out) {
+  if (c.kind == Kind::kAtom || c.kind == Kind::kEquals) {
+    for (normal::Term t : c.atom.args) {
+      if (!normal::isVariable(t)) continue;
+      const int v = normal::variableOf(t);
+      if (std::find(bound.begin(), bound.end(), v) == bound.end()) out.push_back(v);
+    }
+    return;
+  }
+  const std::size_t mark = bound.size();
+  bound.insert(bound.end(), c.vars.begin(), c.vars.end());
+  for (const Cond& child : c.children) collectFree(child, bound, out);
+  bound.resize(mark);
+}
+
 }  // namespace
+
+std::vector<int> freeVariables(const Cond& c) {
+  std::vector<int> bound, out;
+  collectFree(c, bound, out);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
 
 std::int32_t ConditionGrounder::atomOf(const normal::Atom& a, const std::vector<std::int32_t>& env,
                                        bool intern) {
@@ -79,6 +102,19 @@ void ConditionGrounder::simplify(Dnf& d) {
 
 void ConditionGrounder::andInto(Dnf& acc, const Dnf& factor) {
   if (factor.size() == 1 && factor.front().empty()) return;
+  if (factor.size() == 1) {
+    // One conjunction: merged into every term in place.
+    const Conjunction& f = factor.front();
+    std::size_t w = 0;
+    for (std::size_t i = 0; i < acc.size(); ++i) {
+      if (!mergeConjunctions(acc[i], f, scratch_)) continue;
+      acc[w].swap(scratch_);
+      ++w;
+    }
+    acc.resize(w);
+    simplify(acc);
+    return;
+  }
   Dnf product;
   Conjunction merged;
   for (const Conjunction& a : acc)

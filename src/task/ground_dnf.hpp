@@ -23,6 +23,9 @@ using Dnf = std::vector<Conjunction>;
 // Thrown when a DNF would exceed the size limit.
 struct DnfTooLarge {};
 
+// The variables of `c` that no quantifier inside it binds, sorted.
+std::vector<int> freeVariables(const normal::Cond& c);
+
 class ConditionGrounder {
  public:
   ConditionGrounder(normal::Normalized& task, std::size_t limit = 20000)
@@ -32,6 +35,9 @@ class ConditionGrounder {
   // domain of each quantified variable (env is used as scratch for them).
   void ground(const normal::Cond& c, std::vector<std::int32_t>& env,
               const std::vector<int>& varDomain, Dnf& out);
+
+  // acc := acc and factor, in DNF.
+  void conjoin(Dnf& acc, const Dnf& factor) { andInto(acc, factor); }
 
   // The atom of `a` under env: interned when fluent, -1 when static (see staticValue).
   std::int32_t atomOf(const normal::Atom& a, const std::vector<std::int32_t>& env, bool intern);
@@ -50,6 +56,7 @@ class ConditionGrounder {
   std::vector<std::int32_t>* env_ = nullptr;
   const std::vector<int>* varDomain_ = nullptr;
   std::vector<std::int32_t> args_;
+  Conjunction scratch_;
 };
 
 }  // namespace asymov::task::grounding

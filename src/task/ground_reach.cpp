@@ -83,12 +83,15 @@ void Exploration::buildPlans() {
       staticPlans_.push_back(static_cast<int>(plans_.size()));
       plans_.push_back(buildPlan(static_cast<int>(s), -1));
     }
-    // The complex conjuncts as one condition, and whether bindings give unique candidates.
-    std::vector<Cond> parts = schema.complex;
-    Cond all;
-    all.kind = parts.empty() ? Cond::Kind::kTrue : Cond::Kind::kAnd;
-    all.children = std::move(parts);
-    complexOf_.push_back(std::move(all));
+    // The complex conjuncts, and whether bindings give unique candidates.
+    partIds_.push_back(static_cast<int>(complexOf_.empty() ? 0 : partIds_.back() + complexOf_.back().size()));
+    std::vector<ComplexPart> parts;
+    for (const Cond& c : schema.complex) {
+      ComplexPart part{&c, grounding::freeVariables(c), false};
+      part.cached = part.freeVars.size() < schema.parameters.size();
+      parts.push_back(std::move(part));
+    }
+    complexOf_.push_back(std::move(parts));
     const normal::Action& action = task_.actions[static_cast<std::size_t>(schema.action)];
     int schemasOfAction = 0;
     for (const normal::Schema& other : task_.schemas) schemasOfAction += other.action == schema.action;
@@ -302,7 +305,8 @@ void Exploration::ensureAtomArrays() {
   const auto n = static_cast<std::size_t>(task_.atoms.size());
   if (order_.size() < n) {
     order_.resize(n, -1);
-    watchHead_.resize(n, -1);
+    complementReached_.resize(n, 1);  // atoms interned after the init are false initially
+    watchHead_.resize(2 * n, -1);
   }
 }
 
@@ -313,6 +317,27 @@ void Exploration::reach(std::int32_t atom) {
   reached_.push_back(atom);
   const auto p = static_cast<std::size_t>(task_.atoms.key(atom));
   for (int idx : predicateIndexes_[p]) indexes_[static_cast<std::size_t>(idx)].add(atom, task_.atoms.values(atom));
+}
+
+void Exploration::reachComplement(std::int32_t atom) {
+  ensureAtomArrays();
+  if (complementReached_[static_cast<std::size_t>(atom)]) return;
+  complementReached_[static_cast<std::size_t>(atom)] = 1;
+  complementQueue_.push_back(atom);
+}
+
+void Exploration::wakeWatchers(Lit l) {
+  for (std::int32_t e = watchHead_[static_cast<std::size_t>(l)]; e >= 0;
+       e = watchEntries_[static_cast<std::size_t>(e)].second) {
+    Rule& rule = rules_[static_cast<std::size_t>(watchEntries_[static_cast<std::size_t>(e)].first)];
+    if (--rule.remaining == 0) {
+      const Rule done = rule;  // fire() may grow rules_
+      if (done.isCandidate)
+        fire(done.target);
+      else
+        reachLiteral(done.target);
+    }
+  }
 }
 
 void Exploration::run() {
@@ -356,23 +381,19 @@ void Exploration::run() {
   env_.assign(maxVars, 0);
   expandEnv_.assign(maxVars, 0);
 
+  ensureAtomArrays();
+  for (std::int32_t atom : task_.init) complementReached_[static_cast<std::size_t>(atom)] = 0;
   for (std::int32_t atom : task_.init) reach(atom);
   deltaOrder_ = std::numeric_limits<std::int32_t>::max();
   for (int p : staticPlans_) execute(plans_[static_cast<std::size_t>(p)], 0);
 
-  for (std::size_t pos = 0; pos < reached_.size(); ++pos) {
+  std::size_t pos = 0, complementPos = 0;
+  while (pos < reached_.size() || complementPos < complementQueue_.size()) {
+    while (complementPos < complementQueue_.size())
+      wakeWatchers(makeLit(complementQueue_[complementPos++], true));
+    if (pos == reached_.size()) continue;
     const std::int32_t atom = reached_[pos];
-    for (std::int32_t e = watchHead_[static_cast<std::size_t>(atom)]; e >= 0;
-         e = watchEntries_[static_cast<std::size_t>(e)].second) {
-      Rule& rule = rules_[static_cast<std::size_t>(watchEntries_[static_cast<std::size_t>(e)].first)];
-      if (--rule.remaining == 0) {
-        const Rule done = rule;  // fire() may grow rules_
-        if (done.isCandidate)
-          fire(done.target);
-        else
-          reach(done.target);
-      }
-    }
+    wakeWatchers(makeLit(atom, false));
     const auto p = static_cast<std::size_t>(task_.atoms.key(atom));
     for (const auto& [schema, literal] : triggers_[p]) {
       const Plan& plan = plans_[static_cast<std::size_t>(
@@ -380,6 +401,7 @@ void Exploration::run() {
       deltaOrder_ = static_cast<std::int32_t>(pos);
       if (unifyDelta(plan, atom)) execute(plan, 0);
     }
+    ++pos;
   }
 }
 
@@ -512,10 +534,28 @@ void Exploration::instantiate(int schemaIndex) {
   for (std::size_t i = 1; i < lits_.size(); ++i)
     if (litAtom(lits_[i]) == litAtom(lits_[i - 1])) return;  // p and not p
 
-  const Cond& complex = complexOf_[static_cast<std::size_t>(schemaIndex)];
-  if (complex.kind != Cond::Kind::kTrue) {
+  const std::vector<ComplexPart>& complex = complexOf_[static_cast<std::size_t>(schemaIndex)];
+  if (!complex.empty()) {
+    dnf_.assign(1, Conjunction{});
     try {
-      conditions_.ground(complex, env_, action.varDomain, dnf_);
+      for (std::size_t i = 0; i < complex.size() && !dnf_.empty(); ++i) {
+        const ComplexPart& part = complex[i];
+        if (!part.cached) {
+          conditions_.ground(*part.cond, env_, action.varDomain, partDnf_);
+          conditions_.conjoin(dnf_, partDnf_);
+          continue;
+        }
+        key_.clear();
+        for (int v : part.freeVars) key_.push_back(env_[static_cast<std::size_t>(v)]);
+        bool isNew = false;
+        const std::int32_t id = dnfCacheKeys_.intern(
+            partIds_[static_cast<std::size_t>(schemaIndex)] + static_cast<std::int32_t>(i), key_, &isNew);
+        if (isNew) {
+          dnfCache_.emplace_back();
+          conditions_.ground(*part.cond, env_, action.varDomain, dnfCache_.back());
+        }
+        conditions_.conjoin(dnf_, dnfCache_[static_cast<std::size_t>(id)]);
+      }
     } catch (const DnfTooLarge&) {
       throw InputError(action.where,
                        "the precondition of action '" + action.name +
@@ -536,7 +576,7 @@ void Exploration::instantiate(int schemaIndex) {
     instances_.push_back(inst);
   }
   const bool unique = uniqueCandidates_[static_cast<std::size_t>(schemaIndex)] != 0;
-  if (complex.kind == Cond::Kind::kTrue) {
+  if (complex.empty()) {
     addCandidate(instance, lits_, unique);
     return;
   }
@@ -564,23 +604,30 @@ void Exploration::addCandidate(std::int32_t instance, const std::vector<Lit>& li
   c.litCount = static_cast<std::uint32_t>(lits.size());
   litPool_.insert(litPool_.end(), lits.begin(), lits.end());
   candidates_.push_back(c);
+  await(lits.data(), lits.data() + lits.size(), id, true);
+}
+
+void Exploration::await(const Lit* begin, const Lit* end, std::int32_t target, bool isCandidate) {
   std::int32_t waiting = 0;
-  for (Lit l : lits)
-    if (!litNegated(l) && order_[static_cast<std::size_t>(litAtom(l))] < 0) ++waiting;
+  for (const Lit* l = begin; l != end; ++l)
+    if (!literalReached(*l)) ++waiting;
   if (waiting == 0) {
-    fire(id);
+    if (isCandidate)
+      fire(target);
+    else
+      reachLiteral(target);
     return;
   }
   const auto rule = static_cast<std::int32_t>(rules_.size());
-  rules_.push_back({waiting, id, true});
-  for (Lit l : lits)
-    if (!litNegated(l) && order_[static_cast<std::size_t>(litAtom(l))] < 0) watch(litAtom(l), rule);
+  rules_.push_back({waiting, target, isCandidate});
+  for (const Lit* l = begin; l != end; ++l)
+    if (!literalReached(*l)) watch(*l, rule);
 }
 
-void Exploration::watch(std::int32_t atom, std::int32_t rule) {
+void Exploration::watch(Lit l, std::int32_t rule) {
   const auto e = static_cast<std::int32_t>(watchEntries_.size());
-  watchEntries_.emplace_back(rule, watchHead_[static_cast<std::size_t>(atom)]);
-  watchHead_[static_cast<std::size_t>(atom)] = e;
+  watchEntries_.emplace_back(rule, watchHead_[static_cast<std::size_t>(l)]);
+  watchHead_[static_cast<std::size_t>(l)] = e;
 }
 
 void Exploration::fire(std::int32_t candidate) {
@@ -589,21 +636,19 @@ void Exploration::fire(std::int32_t candidate) {
   if (instances_[static_cast<std::size_t>(instance)].expanded) return;
   expand(instance);
   const Instance& inst = instances_[static_cast<std::size_t>(instance)];
-  for (std::uint32_t i = inst.effectBegin; i < inst.effectBegin + inst.effectCount; ++i) {
+  const std::uint32_t begin = inst.effectBegin, end = inst.effectBegin + inst.effectCount;
+  for (std::uint32_t i = begin; i < end; ++i) {
     const GroundEffect e = effects_[i];
-    if (!e.isAdd) continue;
-    std::int32_t waiting = 0;
-    for (std::uint32_t c = e.condBegin; c < e.condBegin + e.condCount; ++c)
-      if (!litNegated(condPool_[c]) && order_[static_cast<std::size_t>(litAtom(condPool_[c]))] < 0) ++waiting;
-    if (waiting == 0) {
-      reach(e.atom);
-      continue;
+    if (!e.isAdd) {
+      if (complementReached_[static_cast<std::size_t>(e.atom)]) continue;
+      // A delete overridden by an unconditional add of the same atom changes nothing.
+      bool overridden = false;
+      for (std::uint32_t j = begin; j < end && !overridden; ++j)
+        overridden = effects_[j].isAdd && effects_[j].atom == e.atom && effects_[j].condCount == 0;
+      if (overridden) continue;
     }
-    const auto rule = static_cast<std::int32_t>(rules_.size());
-    rules_.push_back({waiting, e.atom, false});
-    for (std::uint32_t c = e.condBegin; c < e.condBegin + e.condCount; ++c)
-      if (!litNegated(condPool_[c]) && order_[static_cast<std::size_t>(litAtom(condPool_[c]))] < 0)
-        watch(litAtom(condPool_[c]), rule);
+    const Lit* cond = condPool_.data() + e.condBegin;
+    await(cond, cond + e.condCount, makeLit(e.atom, !e.isAdd), false);
   }
 }
 

@@ -53,6 +53,11 @@ class Exploration {
   bool reached(std::int32_t atom) const {
     return static_cast<std::size_t>(atom) < order_.size() && order_[static_cast<std::size_t>(atom)] >= 0;
   }
+  // Whether the atom can be false: it is not in the init, or some reachable effect deletes it.
+  bool complementReached(std::int32_t atom) const {
+    return static_cast<std::size_t>(atom) >= complementReached_.size() ||
+           complementReached_[static_cast<std::size_t>(atom)] != 0;
+  }
   int numReached() const { return static_cast<int>(reached_.size()); }
 
   const std::vector<Instance>& instances() const { return instances_; }
@@ -68,19 +73,29 @@ class Exploration {
   struct Plan;
   struct Rule {
     std::int32_t remaining;
-    std::int32_t target;  // candidate or atom
+    std::int32_t target;  // candidate, or the literal to reach
     bool isCandidate;
   };
 
   void buildPlans();
   Plan buildPlan(int schema, int delta);
   void reach(std::int32_t atom);
+  void reachComplement(std::int32_t atom);
+  void reachLiteral(Lit l) { litNegated(l) ? reachComplement(litAtom(l)) : reach(litAtom(l)); }
+  bool literalReached(Lit l) const {
+    return litNegated(l) ? complementReached_[static_cast<std::size_t>(litAtom(l))] != 0
+                         : order_[static_cast<std::size_t>(litAtom(l))] >= 0;
+  }
+  void wakeWatchers(Lit l);
+  // A rule firing `target` (a candidate, or a literal to reach) once every literal of
+  // [begin, end) is reached; fires at once when they already are.
+  void await(const Lit* begin, const Lit* end, std::int32_t target, bool isCandidate);
   void ensureAtomArrays();
   void execute(const Plan& plan, std::size_t step);
   bool unifyDelta(const Plan& plan, std::int32_t atom);
   void instantiate(int schema);
   void addCandidate(std::int32_t instance, const std::vector<Lit>& lits, bool unique);
-  void watch(std::int32_t atom, std::int32_t rule);
+  void watch(Lit l, std::int32_t rule);
   void fire(std::int32_t candidate);
   void expand(std::int32_t instance);
   void expandGroup(const normal::Action& action, const normal::EffectGroup& group,
@@ -101,7 +116,17 @@ class Exploration {
   std::vector<std::vector<int>> predicateIndexes_;          // per predicate: fluent indexes to fill
   std::vector<std::int64_t> predicateSize_;                 // init atoms per predicate
   std::vector<std::vector<std::int64_t>> distinctValues_;   // per predicate and position
-  std::vector<normal::Cond> complexOf_;                     // per schema: and of its complex part
+  // A complex conjunct of a schema. Its DNF depends only on its free variables; when those are
+  // fewer than the schema's parameters, it is cached per their values.
+  struct ComplexPart {
+    const normal::Cond* cond;
+    std::vector<int> freeVars;
+    bool cached;
+  };
+  std::vector<std::vector<ComplexPart>> complexOf_;         // per schema
+  TupleTable dnfCacheKeys_;                                 // (part id, free values) -> cache
+  std::vector<Dnf> dnfCache_;
+  std::vector<int> partIds_;                                // per schema: id of its first part
   std::vector<std::uint8_t> uniqueCandidates_;              // per schema
   std::vector<std::int32_t> env_;        // the binding of the join in progress
   std::vector<std::int32_t> expandEnv_;  // effects and costs (expanded from inside a join)
@@ -111,7 +136,9 @@ class Exploration {
   // Reachability.
   std::vector<std::int32_t> order_;      // per atom: position in reached_, -1 when unreached
   std::vector<std::int32_t> reached_;
-  std::vector<std::int32_t> watchHead_;  // per atom
+  std::vector<std::uint8_t> complementReached_;  // per atom
+  std::vector<std::int32_t> complementQueue_;    // atoms whose complement was reached, in order
+  std::vector<std::int32_t> watchHead_;  // per literal
   std::vector<std::pair<std::int32_t, std::int32_t>> watchEntries_;  // (rule, next)
   std::vector<Rule> rules_;
 
@@ -124,7 +151,7 @@ class Exploration {
   std::vector<GroundEffect> effects_;
   std::vector<Lit> condPool_;
   std::vector<Lit> lits_;
-  Dnf dnf_;
+  Dnf dnf_, partDnf_;
 };
 
 }  // namespace asymov::task::grounding

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <numeric>
 #include <string>
-#include <unordered_map>
 
 #include "task/ground_dnf.hpp"
 #include "task/ground_reach.hpp"
@@ -186,7 +185,6 @@ class TaskBuilder {
   TaskBuilder(normal::Normalized& n, const grounding::Exploration& ex) : n_(n), ex_(ex) {}
 
   GroundingResult build() {
-    collectOperators();
     groundGoal();
     numAtoms_ = static_cast<std::size_t>(n_.atoms.size());
     needsComplement_.resize(numAtoms_, 0);
@@ -201,37 +199,85 @@ class TaskBuilder {
   bool reached(std::int32_t atom) const { return ex_.reached(atom); }
 
   // ---- step 1: literal-level operators from the fired candidates
-  void collectOperators() {
-    const auto& candidates = ex_.candidates();
+
+  // The operator of a fired candidate over literals (complements not yet introduced), into s_.
+  // False when it changes nothing.
+  bool literalOperator(const grounding::Candidate& c) {
     const auto& litPool = ex_.litPool();
     const auto& effects = ex_.effects();
     const auto& condPool = ex_.condPool();
-    auto atomComplement = [](Lit f) { return f ^ 1; };
-    for (const grounding::Candidate& c : candidates) {
-      if (!c.fired) continue;
-      const grounding::Instance& inst = ex_.instances()[static_cast<std::size_t>(c.instance)];
-      s_.clear();
-      for (std::uint32_t i = c.litBegin; i < c.litBegin + c.litCount; ++i) {
-        const Lit l = litPool[i];
-        if (litNegated(l) && !reached(litAtom(l))) continue;  // never true: its negation holds
-        s_.pre.push_back(l);
+    const grounding::Instance& inst = ex_.instances()[static_cast<std::size_t>(c.instance)];
+    s_.clear();
+    for (std::uint32_t i = c.litBegin; i < c.litBegin + c.litCount; ++i) {
+      const Lit l = litPool[i];
+      if (litNegated(l) && !reached(litAtom(l))) continue;  // never true: its negation holds
+      s_.pre.push_back(l);
+    }
+    for (std::uint32_t k = inst.effectBegin; k < inst.effectBegin + inst.effectCount; ++k) {
+      const grounding::GroundEffect& e = effects[k];
+      if (!e.isAdd && !reached(e.atom)) continue;
+      bool possible = true;
+      for (std::uint32_t i = e.condBegin; i < e.condBegin + e.condCount && possible; ++i) {
+        const Lit l = condPool[i];
+        possible = litNegated(l) ? ex_.complementReached(litAtom(l)) : reached(litAtom(l));
       }
-      for (std::uint32_t k = inst.effectBegin; k < inst.effectBegin + inst.effectCount; ++k) {
-        const grounding::GroundEffect& e = effects[k];
-        if (!e.isAdd && !reached(e.atom)) continue;
-        bool possible = true;
-        for (std::uint32_t i = e.condBegin; i < e.condBegin + e.condCount; ++i)
-          if (!litNegated(condPool[i]) && !reached(litAtom(condPool[i]))) possible = false;
-        if (!possible) continue;
-        EffectScratch& out = s_.addEffect(makeLit(e.atom, false), e.isAdd);
-        for (std::uint32_t i = e.condBegin; i < e.condBegin + e.condCount; ++i) {
-          const Lit l = condPool[i];
-          if (litNegated(l) && !reached(litAtom(l))) continue;
-          out.cond.push_back(l);
+      if (!possible) continue;
+      EffectScratch& out = s_.addEffect(makeLit(e.atom, false), e.isAdd);
+      for (std::uint32_t i = e.condBegin; i < e.condBegin + e.condCount; ++i) {
+        const Lit l = condPool[i];
+        if (litNegated(l) && !reached(litAtom(l))) continue;
+        out.cond.push_back(l);
+      }
+    }
+    return simplifyOperator(s_, [](Lit f) { return f ^ 1; });
+  }
+
+  // ---- step 3: which atoms need a complement fact
+  void markNegatedAtoms() {
+    auto mark = [&](Lit l) {
+      if (litNegated(l)) needsComplement_[static_cast<std::size_t>(litAtom(l))] = 1;
+    };
+    const auto& candidates = ex_.candidates();
+    for (std::size_t c = 0; c < candidates.size(); ++c) {
+      if (!candidates[c].fired || !literalOperator(candidates[c])) continue;
+      for (Lit l : s_.pre) mark(l);
+      bool conflict = false;
+      for (std::size_t i = 0; i < s_.count; ++i) {
+        const EffectScratch& e = s_.effects[i];
+        if (e.dead) continue;
+        for (Lit l : e.cond) mark(l);
+        if (!e.add)
+          for (std::size_t j = 0; j < s_.count && !conflict; ++j)
+            conflict = !s_.effects[j].dead && s_.effects[j].add && s_.effects[j].fact == e.fact;
+      }
+      if (conflict) conflicts_.push_back(static_cast<std::uint32_t>(c));
+    }
+    for (const Conjunction& conj : goal_)
+      for (Lit l : conj) mark(l);
+  }
+
+  // Deleting p (condition D) while also adding it (conditions C1..Ck) in one operator makes
+  // "(not p)" true under D and not C1 and ... and not Ck: the atoms of the Ci need complements too.
+  void closeComplements() {
+    bool changed = !conflicts_.empty();
+    while (changed) {
+      changed = false;
+      for (std::uint32_t c : conflicts_) {
+        literalOperator(ex_.candidates()[c]);
+        for (std::size_t k = 0; k < s_.count; ++k) {
+          const EffectScratch& d = s_.effects[k];
+          if (d.dead || d.add || !needsComplement_[static_cast<std::size_t>(litAtom(d.fact))]) continue;
+          for (std::size_t j = 0; j < s_.count; ++j) {
+            const EffectScratch& a = s_.effects[j];
+            if (a.dead || !a.add || a.fact != d.fact) continue;
+            for (Lit l : a.cond)
+              if (!litNegated(l) && !needsComplement_[static_cast<std::size_t>(litAtom(l))]) {
+                needsComplement_[static_cast<std::size_t>(litAtom(l))] = 1;
+                changed = true;
+              }
+          }
         }
       }
-      if (!simplifyOperator(s_, atomComplement)) continue;
-      literalOps_.push(s_, c.instance, inst.cost);
     }
   }
 
@@ -282,52 +328,6 @@ class TaskBuilder {
     }
   }
 
-  // ---- step 3: which atoms need a complement fact
-  void markNegatedAtoms() {
-    auto mark = [&](Lit l) {
-      if (litNegated(l)) needsComplement_[static_cast<std::size_t>(litAtom(l))] = 1;
-    };
-    for (Lit l : literalOps_.pool) mark(l);  // preconditions and conditions
-    for (const Conjunction& conj : goal_)
-      for (Lit l : conj) mark(l);
-  }
-
-  // Deleting p (condition D) while also adding it (conditions C1..Ck) in one operator makes
-  // "(not p)" true under D and not C1 and ... and not Ck: the atoms of the Ci need complements too.
-  void closeComplements() {
-    std::vector<std::pair<std::uint32_t, std::int32_t>> conflicts;  // (operator, atom)
-    for (std::size_t o = 0; o < literalOps_.ops.size(); ++o) {
-      const OpStore::Op& op = literalOps_.ops[o];
-      for (std::uint32_t k = op.effBegin; k < op.effBegin + op.effCount; ++k) {
-        if (literalOps_.effs[k].add) continue;
-        for (std::uint32_t j = op.effBegin; j < op.effBegin + op.effCount; ++j)
-          if (literalOps_.effs[j].add && literalOps_.effs[j].fact == literalOps_.effs[k].fact) {
-            conflicts.emplace_back(static_cast<std::uint32_t>(o), litAtom(literalOps_.effs[k].fact));
-            break;
-          }
-      }
-    }
-    bool changed = true;
-    while (changed) {
-      changed = false;
-      for (const auto& [o, atom] : conflicts) {
-        if (!needsComplement_[static_cast<std::size_t>(atom)]) continue;
-        const OpStore::Op& op = literalOps_.ops[o];
-        for (std::uint32_t j = op.effBegin; j < op.effBegin + op.effCount; ++j) {
-          const OpStore::Eff& e = literalOps_.effs[j];
-          if (!e.add || litAtom(e.fact) != atom) continue;
-          for (std::uint32_t i = e.condBegin; i < e.condBegin + e.condCount; ++i) {
-            const Lit c = literalOps_.pool[i];
-            if (!litNegated(c) && !needsComplement_[static_cast<std::size_t>(litAtom(c))]) {
-              needsComplement_[static_cast<std::size_t>(litAtom(c))] = 1;
-              changed = true;
-            }
-          }
-        }
-      }
-    }
-  }
-
   bool factExists(Lit f) const {
     const auto a = static_cast<std::size_t>(litAtom(f));
     return litNegated(f) ? needsComplement_[a] != 0 : ex_.reached(litAtom(f));
@@ -339,12 +339,19 @@ class TaskBuilder {
     OpScratch t;
     std::vector<Conjunction> product, next;
     Conjunction merged;
-    for (std::size_t o = 0; o < literalOps_.ops.size(); ++o) {
-      literalOps_.load(o, s_);
+    const auto& candidates = ex_.candidates();
+    // Upper bounds (memory that is reserved but never touched costs nothing).
+    factOps_.ops.reserve(candidates.size());
+    factOps_.effs.reserve(2 * ex_.effects().size());
+    factOps_.pool.reserve(ex_.litPool().size() + 2 * ex_.condPool().size());
+    for (const grounding::Candidate& candidate : candidates) {
+      if (!candidate.fired || !literalOperator(candidate)) continue;
+      const grounding::Instance& inst = ex_.instances()[static_cast<std::size_t>(candidate.instance)];
       t.clear();
       t.pre = s_.pre;
       for (std::size_t i = 0; i < s_.count; ++i) {
         const EffectScratch& e = s_.effects[i];
+        if (e.dead) continue;
         const std::int32_t atom = litAtom(e.fact);
         const bool complemented = needsComplement_[static_cast<std::size_t>(atom)] != 0;
         t.addEffect(e.fact, e.add).cond = e.cond;
@@ -357,7 +364,7 @@ class TaskBuilder {
         product.assign(1, e.cond);
         for (std::size_t j = 0; j < s_.count && !product.empty(); ++j) {
           const EffectScratch& a = s_.effects[j];
-          if (!a.add || a.fact != e.fact) continue;
+          if (a.dead || !a.add || a.fact != e.fact) continue;
           next.clear();
           for (const Conjunction& conj : product)
             for (Lit c : a.cond) {
@@ -370,9 +377,7 @@ class TaskBuilder {
               if (!contradiction) next.push_back(merged);
             }
           if (next.size() > 4096)
-            throw InputError(n_.actions[static_cast<std::size_t>(
-                                 ex_.instances()[static_cast<std::size_t>(literalOps_.ops[o].instance)].action)]
-                                 .where,
+            throw InputError(n_.actions[static_cast<std::size_t>(inst.action)].where,
                              "conditional add and delete effects on the same atom are too many to "
                              "compile into complement facts",
                              /*unsupported=*/true);
@@ -381,8 +386,7 @@ class TaskBuilder {
         for (const Conjunction& conj : product) t.addEffect(e.fact ^ 1, true).cond = conj;
       }
       if (!simplifyOperator(t, factComplement)) continue;
-      const OpStore::Op& op = literalOps_.ops[o];
-      factOps_.push(t, op.instance, op.cost);
+      factOps_.push(t, candidate.instance, inst.cost);
     }
     // Internal operators reaching a disjunctive goal.
     if (goal_.size() > 1) {
@@ -531,12 +535,11 @@ class TaskBuilder {
     // Operators: drop what is unreachable or constant, simplify again, remove duplicates.
     auto factComplement = [&](Lit f) { return keptFact(f ^ 1) ? (f ^ 1) : -1; };
     OpScratch t;
-    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> seen;
+    grounding::TupleTable seen;  // signatures of the operators already in the task
     std::vector<std::int32_t> signature;
-    std::vector<std::uint32_t> kept;  // indices into factOps_ of the operators in the task
     std::vector<FactId> pre;
     std::vector<Task::EffectSpec> effects;
-    std::vector<std::vector<std::int32_t>> signatures;
+    std::vector<std::size_t> live;
     for (std::size_t o = 0; o < factOps_.ops.size(); ++o) {
       if (!opReached_[o]) continue;
       factOps_.load(o, t);
@@ -556,7 +559,7 @@ class TaskBuilder {
       signature.clear();
       signature.push_back(op.instance);
       signature.insert(signature.end(), t.pre.begin(), t.pre.end());
-      std::vector<std::size_t> live;
+      live.clear();
       for (std::size_t i = 0; i < t.count; ++i)
         if (!t.effects[i].dead) live.push_back(i);
       std::sort(live.begin(), live.end(), [&](std::size_t a, std::size_t b) {
@@ -572,14 +575,9 @@ class TaskBuilder {
         signature.push_back(e.fact * 2 + (e.add ? 1 : 0));
         signature.insert(signature.end(), e.cond.begin(), e.cond.end());
       }
-      const std::uint64_t h = grounding::hashTuple(static_cast<std::int32_t>(signature.size()), signature);
-      auto& bucket = seen[h];
-      bool duplicate = false;
-      for (std::uint32_t other : bucket)
-        if (signatures[other] == signature) duplicate = true;
-      if (duplicate) continue;
-      bucket.push_back(static_cast<std::uint32_t>(signatures.size()));
-      signatures.push_back(signature);
+      bool isNew = false;
+      seen.intern(0, signature, &isNew);
+      if (!isNew) continue;
 
       pre.clear();
       for (Lit f : t.pre) pre.push_back(factId_[static_cast<std::size_t>(f)]);
@@ -718,7 +716,8 @@ class TaskBuilder {
   normal::Normalized& n_;
   const grounding::Exploration& ex_;
   OpScratch s_;
-  OpStore literalOps_, factOps_;
+  OpStore factOps_;
+  std::vector<std::uint32_t> conflicts_;  // candidates deleting and adding the same atom
   Dnf goal_;
   bool goalWasFalse_ = false;
   Lit goalFact_ = -1;

@@ -6,13 +6,20 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <deque>
+#include <fstream>
 #include <map>
 #include <set>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "ast_builder.hpp"
+#include "pddl/parser.hpp"
+#include "task/search.hpp"
+#include "task/validator.hpp"
 
 namespace asymov::task {
 namespace {
@@ -439,6 +446,34 @@ TEST(Grounder, NegationOfNeverTrueAtomIsDropped) {
   EXPECT_TRUE(preconditions(r.task, operatorsNamed(r.task, "(go)").front()).empty());
 }
 
+TEST(Grounder, NegativePreconditionsPruneInTheRelaxedExploration) {
+  // A robot on a line c0-c1-c2-c3 cannot enter the occupied cell c2, so nothing beyond it is
+  // reachable, although every (at c) is reachable when negative preconditions are ignored.
+  auto d = DomainBuilder("line").predicate("at", {"?c"}).predicate("occupied", {"?c"})
+               .predicate("adj", {"?a", "?b"})
+               .action("move", {"?from", "?to"},
+                       and_({atom("at", {"?from"}), atom("adj", {"?from", "?to"}), not_(atom("occupied", {"?to"}))}),
+                       all({add("at", {"?to"}), add("occupied", {"?to"}), del("at", {"?from"}), del("occupied", {"?from"})}))
+               .build();
+  auto p = ProblemBuilder("p").objects({"c0", "c1", "c2", "c3"})
+               .init("adj", {"c0", "c1"}).init("adj", {"c1", "c0"}).init("adj", {"c1", "c2"})
+               .init("adj", {"c2", "c1"}).init("adj", {"c2", "c3"}).init("adj", {"c3", "c2"})
+               .init("at", {"c0"}).init("occupied", {"c0"}).init("occupied", {"c2"})
+               .goal(atom("at", {"c1"})).build();
+  GroundingResult r = ground(d, p);
+  std::set<std::string> ops;
+  for (int o = 0; o < r.task.numOperators(); ++o) ops.insert(r.task.operatorName(OperatorId(o)));
+  EXPECT_EQ(ops, (std::set<std::string>{"(move c0 c1)", "(move c1 c0)"}));
+  EXPECT_FALSE(hasFact(r.task, "(at c3)"));
+  EXPECT_FALSE(hasFact(r.task, "(occupied c2)"));  // never changes: compiled away
+  const auto unreachable = ground(d, ProblemBuilder("q").objects({"c0", "c1", "c2", "c3"})
+                                         .init("adj", {"c0", "c1"}).init("adj", {"c1", "c2"})
+                                         .init("adj", {"c2", "c3"}).init("at", {"c0"})
+                                         .init("occupied", {"c0"}).init("occupied", {"c2"})
+                                         .goal(atom("at", {"c3"})).build());
+  EXPECT_FALSE(unreachable.goalReachable);
+}
+
 TEST(Grounder, ComplementStaysInStepWithConditionalAddAndDelete) {
   // (not p) must follow p even when one operator deletes p and adds it under a condition.
   auto d = DomainBuilder("d").predicate("p").predicate("c").predicate("g")
@@ -658,6 +693,99 @@ TEST(Grounder, MiconicLikeDomainKeepsComplementsConsistent) {
   EXPECT_TRUE(holds(s, t.goal()));
   for (OperatorId o : operatorsNamed(t, "(stop f1)"))
     EXPECT_TRUE(preconditions(t, o).count("(served p1)")) << "stop f1 without p1 served";
+}
+
+// ---- every bundled IPC instance
+
+const std::string kBenchmarks = std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/";
+
+std::vector<std::pair<std::string, std::string>> referenceInstances() {
+  std::ifstream in(kBenchmarks + "reference.tsv");
+  std::vector<std::pair<std::string, std::string>> out;
+  std::string line;
+  std::getline(in, line);  // header
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::string domain, problem;
+    if (std::getline(fields, domain, '\t') && std::getline(fields, problem, '\t'))
+      out.emplace_back(domain, problem);
+  }
+  return out;
+}
+
+// The plan of a search as steps for the lifted validator, which does not look at the Task.
+std::vector<PlanStep> planSteps(const Task& t, const std::vector<OperatorId>& plan) {
+  std::vector<PlanStep> steps;
+  for (OperatorId o : plan) {
+    if (t.isInternal(o)) continue;
+    PlanStep step;
+    step.action = t.schemaNames()[static_cast<std::size_t>(t.operatorSchema(o))];
+    for (std::int32_t a : t.operatorArguments(o)) step.arguments.push_back(t.objectNames()[static_cast<std::size_t>(a)]);
+    steps.push_back(std::move(step));
+  }
+  return steps;
+}
+
+TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
+  const auto instances = referenceInstances();
+  ASSERT_EQ(instances.size(), 21u);
+  std::vector<double> times;
+  std::printf("%-26s %7s %7s %7s %7s %9s\n", "domain", "facts", "compl", "ops", "atoms", "ground ms");
+  for (const auto& [name, problemFile] : instances) {
+    SCOPED_TRACE(name);
+    const pddl::Domain domain = pddl::parseDomainFile(kBenchmarks + name + "/domain.pddl");
+    const pddl::Problem problem = pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
+    GroundingResult r = ground(domain, problem);
+    // Best of a few runs, for a stable time.
+    double best = 1e9;
+    for (int i = 0; i < 5; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      GroundingResult again = ground(domain, problem);
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      best = std::min(best, ms);
+      ASSERT_EQ(again.task.numFacts(), r.task.numFacts());  // deterministic
+      ASSERT_EQ(again.task.numOperators(), r.task.numOperators());
+    }
+    times.push_back(best);
+    const Task& t = r.task;
+    int complements = 0;
+    for (int f = 0; f < t.numFacts(); ++f) complements += t.fact(FactId(f)).negated;
+    std::printf("%-26s %7d %7d %7d %7lld %9.2f\n", name.c_str(), t.numFacts(), complements,
+                t.numOperators(), static_cast<long long>(r.reachableAtoms), best);
+    EXPECT_TRUE(r.goalReachable);
+    EXPECT_GT(t.numFacts(), 0);
+    EXPECT_GT(t.numOperators(), 0);
+    EXPECT_FALSE(t.goal().empty());
+    EXPECT_EQ(r.groundedOperators, t.numOperators());
+    EXPECT_EQ(t.usesActionCosts(), problem.minimizeTotalCost);
+    EXPECT_LT(best, 100.0) << "grounding is too slow";
+    // Operators print only the original parameters; names are "(action args)" in lower case.
+    for (int o = 0; o < t.numOperators(); ++o) {
+      const OperatorId op(o);
+      if (t.isInternal(op)) continue;
+      const pddl::ActionDecl& action = domain.actions[static_cast<std::size_t>(t.operatorSchema(op))];
+      ASSERT_EQ(t.operatorArguments(op).size(), action.parameters.size());
+      ASSERT_EQ(t.operatorName(op).rfind("(" + action.name, 0), 0u);
+      ASSERT_GE(t.operatorCost(op), 0);
+    }
+    checkComplementsInvariant(t, 3000);
+    // Soundness end to end: a plan found on the task is valid for the lifted problem.
+    SearchConfig config;
+    config.costType = CostType::kUnit;
+    const SearchResult found = runSearch(t, config, StopCondition::timeLimit(20.0));
+    ASSERT_EQ(found.status, SearchStatus::kSolved) << found.reason;
+    const std::vector<PlanStep> steps = planSteps(t, found.plan);
+    const ValidationResult valid = validatePlan(domain, problem, steps);
+    EXPECT_TRUE(valid.valid) << valid.summary(steps);
+    Cost cost = 0;
+    for (OperatorId o : found.plan) cost += t.operatorCost(o);
+    if (valid.valid) {
+      EXPECT_EQ(valid.cost, cost) << "the task's costs differ from the problem's";
+    }
+  }
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("grounding: median %.2f ms, max %.2f ms\n", sorted[sorted.size() / 2], sorted.back());
 }
 
 }  // namespace
