@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <functional>
+#include <map>
 #include <stdexcept>
 
 namespace asymov::task {
@@ -25,6 +26,8 @@ RelaxationHeuristic::RelaxationHeuristic(const Task& task, CostType costType, Co
     : Heuristic(task, costType), combine_(combine) {
   const auto numFacts = static_cast<std::size_t>(task.numFacts());
   std::vector<std::int32_t> pre;
+  using UnaryKey = std::pair<std::int32_t, std::vector<std::int32_t>>;
+  std::map<UnaryKey, std::int32_t> seen;
   for (int o = 0; o < task.numOperators(); ++o) {
     const OperatorId op(o);
     const Cost cost = adjustedCost(task, op, costType);
@@ -38,6 +41,18 @@ RelaxationHeuristic::RelaxationHeuristic(const Task& task, CostType costType, Co
       pre.erase(std::unique(pre.begin(), pre.end()), pre.end());
       // An effect that needs its own fact never helps in the relaxation.
       if (std::binary_search(pre.begin(), pre.end(), e.fact.value())) continue;
+      // An exact duplicate of an earlier unary operator that is not cheaper can never become a
+      // best supporter (the earlier one triggers at the same time and wins ties): drop it.
+      auto [it, inserted] =
+          seen.try_emplace(UnaryKey{e.fact.value(), pre}, static_cast<std::int32_t>(unaryEffect_.size()));
+      if (!inserted) {
+        const auto previous = static_cast<std::size_t>(it->second);
+        if (unaryBaseCost_[previous] <= cost) continue;
+        // Cheaper: take over the earlier slot (same effect and preconditions).
+        unaryOperator_[previous] = o;
+        unaryBaseCost_[previous] = cost;
+        continue;
+      }
       const auto u = static_cast<std::int32_t>(unaryEffect_.size());
       unaryEffect_.push_back(e.fact.value());
       unaryOperator_.push_back(o);

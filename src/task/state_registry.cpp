@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cstring>
 #include <stdexcept>
 
 namespace asymov::task {
@@ -144,12 +143,13 @@ std::pair<StateId, bool> StateRegistry::successor(StateId s, OperatorId op) {
 }
 
 void StateRegistry::growTable() {
-  std::vector<std::uint32_t> bigger(table_.size() * 2, 0);
+  std::vector<std::uint64_t> bigger(table_.size() * 2, 0);
   const std::size_t mask = bigger.size() - 1;
-  for (std::size_t id = 0; id < hashes_.size(); ++id) {
-    std::size_t pos = hashes_[id] & mask;
+  for (std::uint64_t entry : table_) {
+    if (entry == 0) continue;
+    std::size_t pos = (entry >> 32) & mask;
     while (bigger[pos] != 0) pos = (pos + 1) & mask;
-    bigger[pos] = static_cast<std::uint32_t>(id + 1);
+    bigger[pos] = entry;
   }
   table_ = std::move(bigger);
   tableMask_ = mask;
@@ -157,30 +157,35 @@ void StateRegistry::growTable() {
 
 std::pair<StateId, bool> StateRegistry::insertScratch() {
   const auto hash = static_cast<std::uint32_t>(hashWords(scratch_.data(), numWords_));
-  const std::size_t bytes = static_cast<std::size_t>(numWords_) * sizeof(std::uint64_t);
+  const std::uint64_t* candidate = scratch_.data();
   std::size_t pos = hash & tableMask_;
   while (table_[pos] != 0) {
-    const std::size_t id = table_[pos] - 1;
-    if (hashes_[id] == hash && std::memcmp(slotOf(id), scratch_.data(), bytes) == 0)
-      return {StateId(static_cast<StateId::rep>(id)), false};
+    const std::uint64_t entry = table_[pos];
+    if ((entry >> 32) == hash) {
+      const std::size_t id = (entry & 0xffffffffu) - 1;
+      const std::uint64_t* stored = slotOf(id);
+      int w = 0;
+      while (w < numWords_ && stored[w] == candidate[w]) ++w;
+      if (w == numWords_) return {StateId(static_cast<StateId::rep>(id)), false};
+    }
     pos = (pos + 1) & tableMask_;
   }
-  const std::size_t id = hashes_.size();
-  if (id >= 0x7fffffffu) throw std::length_error("StateRegistry: too many states");
+  const std::size_t id = count_;
+  if (id >= 0x7ffffffeu) throw std::length_error("StateRegistry: too many states");
   if (id / statesPerSegment_ >= segments_.size())
     segments_.push_back(
         std::make_unique<std::uint64_t[]>(statesPerSegment_ * static_cast<std::size_t>(numWords_)));
-  std::memcpy(slotOf(id), scratch_.data(), bytes);
-  hashes_.push_back(hash);
-  table_[pos] = static_cast<std::uint32_t>(id + 1);
-  if (hashes_.size() * 2 > table_.size()) growTable();
+  std::copy(candidate, candidate + numWords_, slotOf(id));
+  ++count_;
+  table_[pos] = (std::uint64_t{hash} << 32) | static_cast<std::uint64_t>(id + 1);
+  if (count_ * 2 > table_.size()) growTable();
   return {StateId(static_cast<StateId::rep>(id)), true};
 }
 
 std::size_t StateRegistry::memoryBytes() const {
   return segments_.size() * statesPerSegment_ * static_cast<std::size_t>(numWords_) *
              sizeof(std::uint64_t) +
-         hashes_.capacity() * sizeof(std::uint32_t) + table_.capacity() * sizeof(std::uint32_t);
+         table_.capacity() * sizeof(std::uint64_t);
 }
 
 }  // namespace asymov::task

@@ -81,7 +81,7 @@ class StateRegistry {
   const Task& task() const { return task_; }
   int numWords() const { return numWords_; }
   // Number of registered states; ids are 0..size()-1 in order of registration.
-  std::size_t size() const { return hashes_.size(); }
+  std::size_t size() const { return count_; }
 
   // Registers the task's initial state (once) and returns its id.
   StateId initialState();
@@ -107,8 +107,10 @@ class StateRegistry {
   int numWords_;
   std::size_t statesPerSegment_;
   std::vector<std::unique_ptr<std::uint64_t[]>> segments_;
-  std::vector<std::uint32_t> hashes_;  // per state, for rehashing and quick comparison
-  std::vector<std::uint32_t> table_;   // open addressing: state id + 1, 0 = empty
+  std::size_t count_ = 0;
+  // Open addressing with linear probing; an entry is (hash << 32) | (state id + 1), 0 = empty,
+  // so that probing compares hashes without touching the states.
+  std::vector<std::uint64_t> table_;
   std::size_t tableMask_ = 0;
   std::vector<std::uint64_t> scratch_;
   std::vector<std::uint64_t> goalMask_;
