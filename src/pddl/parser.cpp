@@ -5,7 +5,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -68,7 +67,7 @@ bool isReservedWord(std::string_view s) {
   static const std::unordered_set<std::string_view> kReserved = {
       "and",      "or",       "not",        "imply",      "exists",    "forall",
       "when",     "either",   "preference", "increase",   "decrease",  "assign",
-      "scale-up", "scale-down", "minimize", "maximize"};
+      "scale-up", "scale-down"};
   return kReserved.count(s) > 0;
 }
 
@@ -453,9 +452,10 @@ class ParserBase {
     if (head.kind != Kind::kWord)
       fail(head, "expected a predicate name after '(', found " + describe(head));
     const std::string name(head.text);
-    if (name == "=") fail(head, "expected a predicate name after '(', found '='");
+    if (name == "=" || isReservedWord(name))
+      fail(head, "expected an atom such as (p ?x) here, found '(" + name + " ...)'");
     const PredicateDecl* decl = symbols_.predicate(name);
-    if (!decl) fail(head, "unknown predicate '" + name + "'");
+    if (!decl) fail(head, "unknown predicate " + quote(name));
     Atom atom;
     atom.predicate = name;
     atom.where = where(head);
@@ -472,7 +472,7 @@ class ParserBase {
     if (name == "+" || name == "-" || name == "*" || name == "/")
       unsupported(head, "arithmetic expressions ('" + name + "') in " + context);
     const FunctionDecl* decl = symbols_.function(name);
-    if (!decl) fail(head, "unknown function '" + name + "'");
+    if (!decl) fail(head, "unknown function " + quote(name));
     Atom f;
     f.predicate = name;
     f.where = where(head);

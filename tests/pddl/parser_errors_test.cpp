@@ -299,6 +299,8 @@ TEST(PddlParserErrors, MalformedConditionsAndEffects) {
             "d.pddl:8:10: error: 'or' can appear in conditions only, not in an effect");
   EXPECT_EQ(actionError("(clear ?r)", "(not (= ?r ?r))"),
             "d.pddl:8:15: error: an effect cannot change an equality");
+  EXPECT_EQ(actionError("(clear ?r)", "(not (not (clear ?r)))"),
+            "d.pddl:8:15: error: expected an atom such as (p ?x) here, found '(not ...)'");
   EXPECT_EQ(actionError("(when (clear ?r) (clear ?r))", "(clear ?r)"),
             "d.pddl:7:16: error: 'when' is an effect and cannot appear in a condition");
   EXPECT_EQ(actionError("(clear ?r)", "(clear ?r) :cost 3"),

@@ -94,7 +94,9 @@ TEST(PddlParserRobustness, TruncatedAndClosedDomainsNeverCrash) {
     SCOPED_TRACE(name);
     const std::string text = readText(kDir + name + "/domain.pddl");
     int parsed = 0, errors = 0;
-    for (std::size_t cut = 0; cut < text.size(); cut += 3) {
+    constexpr std::size_t kCuts = 600;  // spread over the file; keeps the sanitizer run short
+    for (std::size_t i = 0; i < kCuts; ++i) {
+      const std::size_t cut = i * text.size() / kCuts;
       const Outcome o = tryDomain(truncateAndClose(text, cut));
       ASSERT_NE(o, Outcome::kOther) << "cut at " << cut;
       parsed += o == Outcome::kParsed;
@@ -178,8 +180,20 @@ TEST(PddlParserRobustness, NestingJustUnderTheLimitParses) {
   for (int i = 0; i < nots; ++i) text += "(not ";
   text += "(p)";
   text += std::string(nots, ')');
-  text += " :effect (p)))";
+  text += " :effect ";
+  for (int i = 0; i < nots; ++i) text += "(and ";
+  text += "(p)";
+  text += std::string(nots, ')');
+  text += "))";
   Domain d = parseDomain(text, "deep.pddl");
+  const Effect* e = &d.actions[0].effect;
+  int effectDepth = 0;
+  while (e->kind == Effect::Kind::kAnd) {
+    e = &e->children[0];
+    ++effectDepth;
+  }
+  EXPECT_EQ(effectDepth, nots);
+  EXPECT_EQ(e->atom.predicate, "p");
   const Condition* c = &d.actions[0].precondition;
   int depth = 0;
   while (c->kind == Condition::Kind::kNot) {
