@@ -1,0 +1,8 @@
+# File formats: the YAML world loader (every error with file:line) and triangle mesh readers.
+find_package(yaml-cpp REQUIRED)
+
+add_library(asymov_io
+  mesh_reader.cpp
+  world_loader.cpp
+  yaml_reader.cpp)
+target_link_libraries(asymov_io PUBLIC asymov_geometry yaml-cpp)

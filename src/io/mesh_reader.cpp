@@ -1,0 +1,240 @@
+#include "io/mesh_reader.hpp"
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace asymov::io {
+
+namespace {
+
+using geometry::TriangleMesh;
+
+[[noreturn]] void fail(const std::string& file, int line, const std::string& message) {
+  throw InputError(SourceLocation{file, line, 0}, message);
+}
+
+std::string readAll(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) fail(path.string(), 0, "mesh file not found");
+  if (std::filesystem::is_directory(path, ec)) fail(path.string(), 0, "is a directory, not a mesh file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail(path.string(), 0, "cannot open the mesh file");
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+// Merges identical vertices as they are added.
+class MeshBuilder {
+ public:
+  explicit MeshBuilder(std::string source) { mesh_.source = std::move(source); }
+  std::int32_t vertex(const Eigen::Vector3d& v) {
+    std::array<std::uint64_t, 3> key{std::bit_cast<std::uint64_t>(v.x() + 0.0),
+                                     std::bit_cast<std::uint64_t>(v.y() + 0.0),
+                                     std::bit_cast<std::uint64_t>(v.z() + 0.0)};
+    auto [it, inserted] = index_.try_emplace(key, static_cast<std::int32_t>(mesh_.vertices.size()));
+    if (inserted) mesh_.vertices.push_back(v);
+    return it->second;
+  }
+  void triangle(std::int32_t a, std::int32_t b, std::int32_t c) {
+    if (a == b || b == c || a == c) return;  // degenerate: no area
+    mesh_.triangles.push_back({a, b, c});
+  }
+  TriangleMesh finish(const std::string& file) {
+    if (mesh_.triangles.empty()) fail(file, 0, "the mesh has no triangles");
+    return std::move(mesh_);
+  }
+
+ private:
+  TriangleMesh mesh_;
+  std::map<std::array<std::uint64_t, 3>, std::int32_t> index_;
+};
+
+// Splits a line into whitespace-separated words.
+std::vector<std::string_view> words(std::string_view line) {
+  std::vector<std::string_view> out;
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    std::size_t start = i;
+    while (i < line.size() && !std::isspace(static_cast<unsigned char>(line[i]))) ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+  return out;
+}
+
+bool parseDouble(std::string_view text, double& out) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return !text.empty() && ec == std::errc() && end == text.data() + text.size() && std::isfinite(out);
+}
+
+bool parseInt(std::string_view text, long& out) {
+  if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+  auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return !text.empty() && ec == std::errc() && end == text.data() + text.size();
+}
+
+// Calls fn(lineNumber, words) for each non-empty line.
+template <class Fn>
+void forEachLine(std::string_view text, Fn&& fn) {
+  int lineNumber = 0;
+  std::size_t pos = 0;
+  while (pos <= text.size()) {
+    std::size_t end = text.find('\n', pos);
+    if (end == std::string_view::npos) end = text.size();
+    ++lineNumber;
+    auto w = words(text.substr(pos, end - pos));
+    if (!w.empty()) fn(lineNumber, w);
+    pos = end + 1;
+  }
+}
+
+TriangleMesh parseAsciiStl(std::string_view text, const std::string& name) {
+  MeshBuilder builder(name);
+  std::vector<std::int32_t> loop;
+  enum class State { kOutside, kSolid, kFacet, kLoop } state = State::kOutside;
+  forEachLine(text, [&](int line, const std::vector<std::string_view>& w) {
+    const std::string_view key = w[0];
+    auto expect = [&](State s, const char* what) {
+      if (state != s) fail(name, line, std::string("unexpected '") + std::string(key) + "' (" + what + ")");
+    };
+    if (key == "solid") {
+      expect(State::kOutside, "a solid is already open");
+      state = State::kSolid;
+    } else if (key == "facet") {
+      expect(State::kSolid, "facet outside a solid or inside another facet");
+      state = State::kFacet;
+    } else if (key == "outer") {
+      expect(State::kFacet, "'outer loop' outside a facet");
+      if (w.size() < 2 || w[1] != "loop") fail(name, line, "expected 'outer loop'");
+      loop.clear();
+      state = State::kLoop;
+    } else if (key == "vertex") {
+      expect(State::kLoop, "vertex outside 'outer loop'");
+      Eigen::Vector3d v;
+      if (w.size() != 4 || !parseDouble(w[1], v.x()) || !parseDouble(w[2], v.y()) ||
+          !parseDouble(w[3], v.z()))
+        fail(name, line, "expected three numbers after 'vertex'");
+      loop.push_back(builder.vertex(v));
+    } else if (key == "endloop") {
+      expect(State::kLoop, "endloop without 'outer loop'");
+      if (loop.size() != 3)
+        fail(name, line, "a facet needs 3 vertices, this one has " + std::to_string(loop.size()));
+      builder.triangle(loop[0], loop[1], loop[2]);
+      state = State::kFacet;
+    } else if (key == "endfacet") {
+      expect(State::kFacet, "endfacet without facet");
+      state = State::kSolid;
+    } else if (key == "endsolid") {
+      expect(State::kSolid, "endsolid without solid, or inside a facet");
+      state = State::kOutside;
+    } else {
+      fail(name, line, "unknown keyword '" + std::string(key) + "' in ascii STL");
+    }
+  });
+  if (state != State::kOutside) fail(name, 0, "the ascii STL file ends inside a solid (missing 'endsolid')");
+  return builder.finish(name);
+}
+
+std::uint32_t readU32(const unsigned char* p) {
+  return static_cast<std::uint32_t>(p[0]) | (static_cast<std::uint32_t>(p[1]) << 8) |
+         (static_cast<std::uint32_t>(p[2]) << 16) | (static_cast<std::uint32_t>(p[3]) << 24);
+}
+
+TriangleMesh parseBinaryStl(std::string_view bytes, const std::string& name) {
+  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
+  const std::uint64_t count = readU32(data + 80);
+  if (bytes.size() != 84 + 50 * count)
+    fail(name, 0, "binary STL: the file has " + std::to_string(bytes.size()) + " bytes but its " +
+                      std::to_string(count) + " triangles need " + std::to_string(84 + 50 * count));
+  MeshBuilder builder(name);
+  for (std::uint64_t t = 0; t < count; ++t) {
+    const unsigned char* facet = data + 84 + 50 * t + 12;  // skip the normal
+    std::int32_t idx[3];
+    for (int k = 0; k < 3; ++k) {
+      Eigen::Vector3d v;
+      for (int c = 0; c < 3; ++c) v[c] = std::bit_cast<float>(readU32(facet + 12 * k + 4 * c));
+      if (!v.allFinite())
+        fail(name, 0, "binary STL: triangle " + std::to_string(t) + " has a non-finite vertex");
+      idx[k] = builder.vertex(v);
+    }
+    builder.triangle(idx[0], idx[1], idx[2]);
+  }
+  return builder.finish(name);
+}
+
+}  // namespace
+
+TriangleMesh parseStl(std::string_view bytes, const std::string& name) {
+  if (bytes.size() >= 84) {
+    std::uint64_t count = readU32(reinterpret_cast<const unsigned char*>(bytes.data()) + 80);
+    if (bytes.size() == 84 + 50 * count) return parseBinaryStl(bytes, name);
+  }
+  std::size_t first = 0;
+  while (first < bytes.size() && std::isspace(static_cast<unsigned char>(bytes[first]))) ++first;
+  // Some binary files start their header with "solid" too; text has no NUL bytes.
+  const bool text = bytes.find('\0') == std::string_view::npos;
+  if (bytes.substr(first, 5) == "solid" && (text || bytes.size() < 84)) return parseAsciiStl(bytes, name);
+  if (bytes.size() >= 84) return parseBinaryStl(bytes, name);  // reports the size mismatch
+  fail(name, 0, "not an STL file (too short for binary STL and does not start with 'solid')");
+}
+
+TriangleMesh parseObj(std::string_view text, const std::string& name) {
+  MeshBuilder builder(name);
+  std::vector<std::int32_t> remap;  // OBJ vertex number - 1 -> merged index
+  forEachLine(text, [&](int line, const std::vector<std::string_view>& w) {
+    const std::string_view key = w[0];
+    if (key.front() == '#') return;
+    if (key == "v") {
+      Eigen::Vector3d v;
+      if (w.size() < 4 || w.size() > 5 || !parseDouble(w[1], v.x()) || !parseDouble(w[2], v.y()) ||
+          !parseDouble(w[3], v.z()))
+        fail(name, line, "expected three numbers after 'v'");
+      remap.push_back(builder.vertex(v));
+    } else if (key == "f") {
+      if (w.size() < 4) fail(name, line, "a face needs at least 3 vertices");
+      std::vector<std::int32_t> face;
+      for (std::size_t i = 1; i < w.size(); ++i) {
+        std::string_view ref = w[i].substr(0, w[i].find('/'));
+        long n = 0;
+        if (!parseInt(ref, n) || n == 0)
+          fail(name, line, "bad vertex reference '" + std::string(w[i]) + "'");
+        long count = static_cast<long>(remap.size());
+        long index = n > 0 ? n - 1 : count + n;  // negative: relative to the last vertex
+        if (index < 0 || index >= count)
+          fail(name, line, "vertex " + std::to_string(n) + " is not defined (" +
+                               std::to_string(count) + " vertices so far)");
+        face.push_back(remap[static_cast<std::size_t>(index)]);
+      }
+      for (std::size_t i = 2; i < face.size(); ++i) builder.triangle(face[0], face[i - 1], face[i]);
+    }
+    // vt, vn, vp, g, o, s, l, usemtl, mtllib and others do not change the collision shape.
+  });
+  return builder.finish(name);
+}
+
+TriangleMesh readStl(const std::filesystem::path& file) { return parseStl(readAll(file), file.string()); }
+TriangleMesh readObj(const std::filesystem::path& file) { return parseObj(readAll(file), file.string()); }
+
+TriangleMesh readMesh(const std::filesystem::path& file) {
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".stl") return readStl(file);
+  if (ext == ".obj") return readObj(file);
+  fail(file.string(), 0, "unknown mesh format '" + ext + "' (use .stl or .obj)");
+}
+
+}  // namespace asymov::io
