@@ -49,7 +49,8 @@ std::string_view toString(SearchStatus status);
 
 struct SearchStatistics {
   std::uint64_t expanded = 0;   // states whose successors were generated
-  std::uint64_t evaluated = 0;  // heuristic evaluations
+  std::uint64_t evaluated = 0;  // heuristic evaluations (a state evaluated again for its
+                                // preferred operators when expanded counts again)
   std::uint64_t generated = 0;  // successor states produced (duplicates included)
   std::uint64_t reopened = 0;   // closed states reopened by a cheaper path
   std::uint64_t deadEnds = 0;   // states pruned for an infinite estimate

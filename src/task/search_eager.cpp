@@ -82,7 +82,10 @@ class EagerSearch final : public SearchEngine {
     const StateView state = registry_.lookup(s);
     applicable_.clear();
     generator_.applicableOperators(state, applicable_);
-    if (options_.usePreferred) heuristic_.evaluate(state, preferred_);
+    if (options_.usePreferred) {
+      ++stats_.evaluated;  // again, for its preferred operators
+      heuristic_.evaluate(state, preferred_);
+    }
     for (OperatorId op : applicable_) {
       const auto [succ, isNew] = registry_.successor(s, op);
       ++stats_.generated;
