@@ -695,6 +695,84 @@ TEST(Grounder, MiconicLikeDomainKeepsComplementsConsistent) {
     EXPECT_TRUE(preconditions(t, o).count("(served p1)")) << "stop f1 without p1 served";
 }
 
+// ---- the semi-naive join against a naive fixpoint
+
+// Random graphs: "extend" joins two fluent edges (a self-join) with a static relation, "loop"
+// needs a repeated variable, "anchor" a constant. Nothing is ever deleted, so the facts of the
+// task are exactly the reachable atoms that are not initially true, and an operator is kept
+// exactly when its add effect is one of them and not its own precondition.
+TEST(Grounder, JoinsMatchANaiveFixpointOnRandomGraphs) {
+  auto d = DomainBuilder("graphs").constant("n0")
+               .predicate("edge", {"?x", "?y"}).predicate("ok", {"?x", "?y"}).predicate("mark", {"?x"})
+               .action("extend", {"?x", "?y", "?z"},
+                       and_({atom("edge", {"?x", "?y"}), atom("edge", {"?y", "?z"}), atom("ok", {"?x", "?z"})}),
+                       add("edge", {"?x", "?z"}))
+               .action("loop", {"?x"}, atom("edge", {"?x", "?x"}), add("mark", {"?x"}))
+               .action("anchor", {"?x"}, and_({atom("edge", {"?x", "n0"}), not_(eq("?x", "n0"))}),
+                       add("mark", {"?x"}))
+               .build();
+  std::uint64_t seed = 12345;
+  auto next = [&] {
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<int>((seed >> 33) % 1000);
+  };
+  std::size_t derivedTotal = 0;
+  for (int round = 0; round < 20; ++round) {
+    const int n = 3 + round % 5;
+    std::vector<std::string> nodes;
+    for (int i = 0; i < n; ++i) nodes.push_back("n" + std::to_string(i));
+    ProblemBuilder pb("g" + std::to_string(round));
+    for (int i = 1; i < n; ++i) pb.object(nodes[static_cast<std::size_t>(i)]);
+    std::set<std::pair<int, int>> edges, ok;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        if (next() < 250) edges.insert({i, j});
+        if (next() < 600) ok.insert({i, j});
+      }
+    for (auto [i, j] : edges) pb.init("edge", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
+    for (auto [i, j] : ok) pb.init("ok", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
+    GroundingResult r = ground(d, pb.goal(and_({})).build());
+
+    // Naive fixpoint.
+    std::set<std::pair<int, int>> reachedEdges = edges;
+    std::set<int> marks;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (int x = 0; x < n; ++x)
+        for (int y = 0; y < n; ++y)
+          for (int z = 0; z < n; ++z)
+            if (reachedEdges.count({x, y}) && reachedEdges.count({y, z}) && ok.count({x, z}))
+              changed |= reachedEdges.insert({x, z}).second;
+      for (int x = 0; x < n; ++x)
+        if (reachedEdges.count({x, x}) || (x != 0 && reachedEdges.count({x, 0})))
+          changed |= marks.insert(x).second;
+    }
+    auto name = [&](int i) { return nodes[static_cast<std::size_t>(i)]; };
+    std::set<std::string> expectedFacts, expectedOps;
+    for (auto [x, z] : reachedEdges)
+      if (!edges.count({x, z})) expectedFacts.insert("(edge " + name(x) + " " + name(z) + ")");
+    for (int x : marks) expectedFacts.insert("(mark " + name(x) + ")");
+    for (int x = 0; x < n; ++x)
+      for (int y = 0; y < n; ++y)
+        for (int z = 0; z < n; ++z)
+          if (reachedEdges.count({x, y}) && reachedEdges.count({y, z}) && ok.count({x, z}) &&
+              !edges.count({x, z}) && y != x && y != z)
+            expectedOps.insert("(extend " + name(x) + " " + name(y) + " " + name(z) + ")");
+    for (int x = 0; x < n; ++x) {
+      if (reachedEdges.count({x, x})) expectedOps.insert("(loop " + name(x) + ")");
+      if (x != 0 && reachedEdges.count({x, 0})) expectedOps.insert("(anchor " + name(x) + ")");
+    }
+    std::set<std::string> facts, ops;
+    for (int f = 0; f < r.task.numFacts(); ++f) facts.insert(r.task.factName(FactId(f)));
+    for (int o = 0; o < r.task.numOperators(); ++o) ops.insert(r.task.operatorName(OperatorId(o)));
+    EXPECT_EQ(facts, expectedFacts) << "round " << round;
+    EXPECT_EQ(ops, expectedOps) << "round " << round;
+    EXPECT_EQ(r.task.numOperators(), static_cast<int>(expectedOps.size())) << "duplicates";
+    derivedTotal += expectedFacts.size();
+  }
+  EXPECT_GT(derivedTotal, 40u);  // the rounds do derive something
+}
+
 // ---- every bundled IPC instance
 
 const std::string kBenchmarks = std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/";
@@ -758,7 +836,9 @@ TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
     EXPECT_FALSE(t.goal().empty());
     EXPECT_EQ(r.groundedOperators, t.numOperators());
     EXPECT_EQ(t.usesActionCosts(), problem.minimizeTotalCost);
-    EXPECT_LT(best, 100.0) << "grounding is too slow";
+#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
+    EXPECT_LT(best, 100.0) << "grounding is too slow";  // about 1 ms on each of these
+#endif
     // Operators print only the original parameters; names are "(action args)" in lower case.
     for (int o = 0; o < t.numOperators(); ++o) {
       const OperatorId op(o);
@@ -786,6 +866,45 @@ TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());
   std::printf("grounding: median %.2f ms, max %.2f ms\n", sorted[sorted.size() / 2], sorted.back());
+}
+
+// Every transition of the grounded task from the first explored states is applicable in the
+// lifted semantics (the validator does not look at the Task), and the task's goal test agrees
+// with the lifted goal: checks quantifiers, disjunctions, conditional effects and complements.
+TEST(GrounderBenchmarks, ExploredTransitionsAreValidInTheLiftedSemantics) {
+  for (const auto& [name, problemFile] : referenceInstances()) {
+    SCOPED_TRACE(name);
+    const pddl::Domain domain = pddl::parseDomainFile(kBenchmarks + name + "/domain.pddl");
+    const pddl::Problem problem = pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
+    const Task t = ground(domain, problem).task;
+    std::map<State, std::vector<OperatorId>> pathTo;
+    std::deque<State> queue{initialState(t)};
+    pathTo[queue.front()] = {};
+    int checkedStates = 0, checkedTransitions = 0;
+    while (!queue.empty() && checkedStates < 150) {
+      const State s = queue.front();
+      queue.pop_front();
+      ++checkedStates;
+      const std::vector<OperatorId> path = pathTo[s];
+      const ValidationResult here = validatePlan(domain, problem, planSteps(t, path));
+      ASSERT_EQ(here.failedStep, 0) << here.summary(planSteps(t, path));
+      EXPECT_EQ(here.valid, holds(s, t.goal())) << "goal test disagrees";
+      for (int o = 0; o < t.numOperators() && checkedTransitions < 4000; ++o) {
+        if (!holds(s, t.preconditions(OperatorId(o)))) continue;
+        std::vector<OperatorId> longer = path;
+        longer.push_back(OperatorId(o));
+        const State next = apply(t, s, OperatorId(o));
+        if (!t.isInternal(OperatorId(o))) {
+          ++checkedTransitions;
+          const std::vector<PlanStep> steps = planSteps(t, longer);
+          const ValidationResult v = validatePlan(domain, problem, steps);
+          ASSERT_EQ(v.failedStep, 0) << v.summary(steps);
+        }
+        if (pathTo.emplace(next, longer).second) queue.push_back(next);
+      }
+    }
+    EXPECT_GT(checkedTransitions, 0);
+  }
 }
 
 }  // namespace
