@@ -38,9 +38,8 @@ TokenList::TokenList(std::string_view text, std::string file)
     } else if (c == '(') {
       Token t{Token::Kind::kOpen, std::string_view(text_).substr(i, 1), line, column(i), 0};
       if (static_cast<int>(open.size()) >= kMaxNesting)
-        throw InputError({file_, t.line, t.column},
-                         "expressions nested too deeply (more than " +
-                             std::to_string(kMaxNesting) + " levels)");
+        throw InputError({file_, t.line, t.column}, "expressions nested too deeply (more than " +
+                                                        std::to_string(kMaxNesting) + " levels)");
       open.push_back(tokens_.size());
       tokens_.push_back(t);
       ++i;
@@ -64,8 +63,7 @@ TokenList::TokenList(std::string_view text, std::string file)
   }
   if (!open.empty()) {
     const Token& t = tokens_[open.back()];
-    throw InputError({file_, t.line, t.column},
-                     "unbalanced parentheses: this '(' is never closed");
+    throw InputError({file_, t.line, t.column}, "unbalanced parentheses: this '(' is never closed");
   }
   tokens_.push_back({Token::Kind::kEnd, std::string_view(), line, column(n), 0});
 }

@@ -24,9 +24,7 @@ using Kind = Token::Kind;
 // Small text helpers
 
 bool isLetter(char c) { return c >= 'a' && c <= 'z'; }
-bool isNameChar(char c) {
-  return isLetter(c) || (c >= '0' && c <= '9') || c == '-' || c == '_';
-}
+bool isNameChar(char c) { return isLetter(c) || (c >= '0' && c <= '9') || c == '-' || c == '_'; }
 
 // A PDDL name: a letter, then letters, digits, '-' and '_' (the text is already lower-case).
 bool isValidName(std::string_view s) {
@@ -65,19 +63,23 @@ std::string describeTypes(const std::vector<std::string>& types) {
 // Words that the grammar gives a meaning to; a predicate with such a name could not be used.
 bool isReservedWord(std::string_view s) {
   static const std::unordered_set<std::string_view> kReserved = {
-      "and",      "or",       "not",        "imply",      "exists",    "forall",
-      "when",     "either",   "preference", "increase",   "decrease",  "assign",
-      "scale-up", "scale-down"};
+      "and",    "or",         "not",      "imply",    "exists", "forall",   "when",
+      "either", "preference", "increase", "decrease", "assign", "scale-up", "scale-down"};
   return kReserved.count(s) > 0;
 }
 
 // Requirements we support, and what each one implies.
 const std::vector<std::string>& impliedRequirements(std::string_view r) {
   static const std::vector<std::string> kNone;
-  static const std::vector<std::string> kAdl = {
-      "strips",       "typing", "negative-preconditions", "disjunctive-preconditions",
-      "equality",     "quantified-preconditions", "existential-preconditions",
-      "universal-preconditions", "conditional-effects"};
+  static const std::vector<std::string> kAdl = {"strips",
+                                                "typing",
+                                                "negative-preconditions",
+                                                "disjunctive-preconditions",
+                                                "equality",
+                                                "quantified-preconditions",
+                                                "existential-preconditions",
+                                                "universal-preconditions",
+                                                "conditional-effects"};
   static const std::vector<std::string> kQuantified = {"existential-preconditions",
                                                        "universal-preconditions"};
   if (r == "adl") return kAdl;
@@ -86,31 +88,44 @@ const std::vector<std::string>& impliedRequirements(std::string_view r) {
 }
 
 bool isSupportedRequirement(std::string_view r) {
-  static const std::unordered_set<std::string_view> kSupported = {
-      "strips",
-      "typing",
-      "negative-preconditions",
-      "disjunctive-preconditions",
-      "equality",
-      "existential-preconditions",
-      "universal-preconditions",
-      "quantified-preconditions",
-      "conditional-effects",
-      "adl",
-      "action-costs"};
+  static const std::unordered_set<std::string_view> kSupported = {"strips",
+                                                                  "typing",
+                                                                  "negative-preconditions",
+                                                                  "disjunctive-preconditions",
+                                                                  "equality",
+                                                                  "existential-preconditions",
+                                                                  "universal-preconditions",
+                                                                  "quantified-preconditions",
+                                                                  "conditional-effects",
+                                                                  "adl",
+                                                                  "action-costs"};
   return kSupported.count(r) > 0;
 }
 
 bool isKnownUnsupportedRequirement(std::string_view r) {
-  static const std::unordered_set<std::string_view> kUnsupported = {
-      "durative-actions",       "duration-inequalities", "continuous-effects",
-      "fluents",                "numeric-fluents",       "object-fluents",
-      "derived-predicates",     "preferences",           "constraints",
-      "timed-initial-literals", "time",                  "domain-axioms",
-      "expression-evaluation",  "safety-constraints",    "open-world",
-      "true-negation",          "ucpop",                 "non-deterministic",
-      "probabilistic-effects",  "rewards",               "multi-agent",
-      "factored-privacy",       "unfactored-privacy"};
+  static const std::unordered_set<std::string_view> kUnsupported = {"durative-actions",
+                                                                    "duration-inequalities",
+                                                                    "continuous-effects",
+                                                                    "fluents",
+                                                                    "numeric-fluents",
+                                                                    "object-fluents",
+                                                                    "derived-predicates",
+                                                                    "preferences",
+                                                                    "constraints",
+                                                                    "timed-initial-literals",
+                                                                    "time",
+                                                                    "domain-axioms",
+                                                                    "expression-evaluation",
+                                                                    "safety-constraints",
+                                                                    "open-world",
+                                                                    "true-negation",
+                                                                    "ucpop",
+                                                                    "non-deterministic",
+                                                                    "probabilistic-effects",
+                                                                    "rewards",
+                                                                    "multi-agent",
+                                                                    "factored-privacy",
+                                                                    "unfactored-privacy"};
   return kUnsupported.count(r) > 0;
 }
 
@@ -150,7 +165,9 @@ class Symbols {
   }
   bool isType(const std::string& name) const { return name == "object" || types_.count(name); }
 
-  void addPredicate(const std::string& name, std::size_t index) { predicates_.emplace(name, index); }
+  void addPredicate(const std::string& name, std::size_t index) {
+    predicates_.emplace(name, index);
+  }
   const PredicateDecl* predicate(const std::string& name) const {
     auto it = predicates_.find(name);
     return it == predicates_.end() ? nullptr : &domain_.predicates[it->second];
@@ -232,8 +249,10 @@ class ParserBase {
   // From a '(' to the token after its ')'.
   void skipGroup() {
     const Token& t = peek();
-    if (t.kind == Kind::kOpen) pos_ = t.match + 1;
-    else next();
+    if (t.kind == Kind::kOpen)
+      pos_ = t.match + 1;
+    else
+      next();
   }
 
   SourceLocation where(const Token& t) const { return tokens_.where(t); }
@@ -247,10 +266,14 @@ class ParserBase {
 
   static std::string describe(const Token& t) {
     switch (t.kind) {
-      case Kind::kOpen: return "'('";
-      case Kind::kClose: return "')'";
-      case Kind::kEnd: return "the end of the file";
-      case Kind::kWord: break;
+      case Kind::kOpen:
+        return "'('";
+      case Kind::kClose:
+        return "')'";
+      case Kind::kEnd:
+        return "the end of the file";
+      case Kind::kWord:
+        break;
     }
     return quote(t.text);
   }
@@ -287,10 +310,8 @@ class ParserBase {
                   " (a name starts with a letter and has only letters, digits, '-' and '_')");
   }
   void checkVariable(const Token& t) const {
-    if (!isVariableText(t.text))
-      fail(t, "expected a variable such as '?x', found " + describe(t));
-    if (!isValidName(t.text.substr(1)))
-      fail(t, quote(t.text) + " is not a valid variable name");
+    if (!isVariableText(t.text)) fail(t, "expected a variable such as '?x', found " + describe(t));
+    if (!isValidName(t.text.substr(1))) fail(t, quote(t.text) + " is not a valid variable name");
   }
 
   double parseNumber(const Token& t) const {
@@ -365,10 +386,11 @@ class ParserBase {
         groupStart = out.size();
         continue;
       }
-      if (t.kind != Kind::kWord)
-        fail(t, "expected " + itemWhat + " or ')', found " + describe(t));
-      if (variables) checkVariable(t);
-      else checkName(t, itemWhat);
+      if (t.kind != Kind::kWord) fail(t, "expected " + itemWhat + " or ')', found " + describe(t));
+      if (variables)
+        checkVariable(t);
+      else
+        checkName(t, itemWhat);
       auto [it, fresh] = firstLine.emplace(t.text, t.line);
       if (!fresh && !allowRepeats)
         fail(t, "'" + std::string(t.text) + "' is declared twice in the same list (first at line " +
@@ -533,7 +555,8 @@ class ParserBase {
       c.atom.predicate = "=";
       c.atom.where = where(head);
       while (!atClose()) {
-        if (peek().kind == Kind::kOpen) unsupported(peek(), "numeric conditions ('=' on function terms)");
+        if (peek().kind == Kind::kOpen)
+          unsupported(peek(), "numeric conditions ('=' on function terms)");
         c.atom.arguments.push_back(parseTerm("'='"));
       }
       next();
@@ -586,8 +609,9 @@ class DomainParser : public ParserBase {
     expectWord("define", "after '('");
     expectOpen("to start '(domain <name>)' after 'define'");
     if (peekWord("problem"))
-      fail(peek(), "expected 'domain' after '(define (', found 'problem': this is a problem "
-                   "file, not a domain");
+      fail(peek(),
+           "expected 'domain' after '(define (', found 'problem': this is a problem "
+           "file, not a domain");
     expectWord("domain", "after '(define ('");
     out_.name = std::string(expectName("domain name").text);
     expectClose("after the domain name");
@@ -742,7 +766,8 @@ class DomainParser : public ParserBase {
         if (it == index.end()) continue;  // "object"
         if (colour[it->second] == 1) {
           const TypeDecl& t = out_.types[it->second];
-          throw InputError(t.where, "type '" + t.name + "' is its own ancestor (the type hierarchy has a cycle)");
+          throw InputError(t.where, "type '" + t.name +
+                                        "' is its own ancestor (the type hierarchy has a cycle)");
         }
         if (colour[it->second] == 0) {
           colour[it->second] = 1;
@@ -771,7 +796,8 @@ class DomainParser : public ParserBase {
       expectOpen("to start a predicate declaration such as (at ?x ?y)");
       const Token& name = expectName("predicate name");
       const std::string n(name.text);
-      if (isReservedWord(n)) fail(name, "'" + n + "' is a reserved word and cannot name a predicate");
+      if (isReservedWord(n))
+        fail(name, "'" + n + "' is a reserved word and cannot name a predicate");
       if (const PredicateDecl* first = symbols_.predicate(n))
         fail(name, "predicate '" + n + "' is declared twice (first at line " +
                        std::to_string(first->where.line) + ")");
@@ -795,7 +821,8 @@ class DomainParser : public ParserBase {
         if (type.kind == Kind::kWord && type.text == "number") continue;
         if (type.kind == Kind::kWord)
           unsupported(type, "object fluents (functions of type '" + std::string(type.text) + "')");
-        if (type.kind == Kind::kOpen) unsupported(type, "object fluents (functions of an 'either' type)");
+        if (type.kind == Kind::kOpen)
+          unsupported(type, "object fluents (functions of an 'either' type)");
         fail(type, "expected the function type 'number' after '-', found " + describe(type));
       }
       expectOpen("to start a function declaration such as (total-cost)");
@@ -837,16 +864,21 @@ class DomainParser : public ParserBase {
         fail(key, "expected ':parameters', ':precondition' or ':effect' in action '" + n +
                       "', found " + describe(key));
       std::size_t* slot = nullptr;
-      if (key.text == ":parameters") slot = &parameters;
-      else if (key.text == ":precondition") slot = &precondition;
-      else if (key.text == ":effect") slot = &effect;
-      else if (key.text == ":duration") unsupported(key, "durative actions (':duration')");
+      if (key.text == ":parameters")
+        slot = &parameters;
+      else if (key.text == ":precondition")
+        slot = &precondition;
+      else if (key.text == ":effect")
+        slot = &effect;
+      else if (key.text == ":duration")
+        unsupported(key, "durative actions (':duration')");
       else
         fail(key, "unexpected " + quote(key.text) + " in action '" + n +
                       "' (expected ':parameters', ':precondition' or ':effect')");
       if (*slot) fail(key, "action '" + n + "' has a second '" + std::string(key.text) + "'");
       if (peek().kind != Kind::kOpen)
-        fail(peek(), "expected '(' after '" + std::string(key.text) + "', found " + describe(peek()));
+        fail(peek(),
+             "expected '(' after '" + std::string(key.text) + "', found " + describe(peek()));
       *slot = pos_;
       skipGroup();
     }
@@ -886,7 +918,8 @@ class DomainParser : public ParserBase {
     e.where = where(open);
     const Token& head = peek();
     if (head.kind != Kind::kWord)
-      fail(head, "expected a predicate name or an effect keyword after '(', found " + describe(head));
+      fail(head,
+           "expected a predicate name or an effect keyword after '(', found " + describe(head));
     const std::string h(head.text);
     if (h == "and") {
       next();
@@ -919,7 +952,8 @@ class DomainParser : public ParserBase {
       e.kind = Effect::Kind::kIncrease;
       parseIncrease(e);
     } else if (h == "decrease" || h == "assign" || h == "scale-up" || h == "scale-down") {
-      unsupported(head, "numeric effects ('" + h + "'); only (increase (total-cost) ...) is supported");
+      unsupported(head,
+                  "numeric effects ('" + h + "'); only (increase (total-cost) ...) is supported");
     } else if (h == "=") {
       fail(head, "an effect cannot change an equality");
     } else if (h == "or" || h == "exists" || h == "imply") {
@@ -950,8 +984,7 @@ class DomainParser : public ParserBase {
     e.amount.where = where(amount);
     if (amount.kind == Kind::kOpen) {
       next();
-      if (peekWord("total-cost"))
-        unsupported(peek(), "(total-cost) as the amount of an increase");
+      if (peekWord("total-cost")) unsupported(peek(), "(total-cost) as the amount of an increase");
       e.amount.kind = NumericExpression::Kind::kFunction;
       e.amount.function = parseFunctionTermBody("the amount of 'increase'");
     } else if (amount.kind == Kind::kWord) {
@@ -990,8 +1023,9 @@ class ProblemParser : public ParserBase {
     expectWord("define", "after '('");
     expectOpen("to start '(problem <name>)' after 'define'");
     if (peekWord("domain"))
-      fail(peek(), "expected 'problem' after '(define (', found 'domain': this is a domain "
-                   "file, not a problem");
+      fail(peek(),
+           "expected 'problem' after '(define (', found 'domain': this is a domain "
+           "file, not a problem");
     expectWord("problem", "after '(define ('");
     out_.name = std::string(expectName("problem name").text);
     expectClose("after the problem name");
@@ -1086,7 +1120,8 @@ class ProblemParser : public ParserBase {
       if (const std::vector<std::string>* existing = symbols_.objectTypes(o.name)) {
         // Repeating a domain constant with the same type is harmless and common.
         if (*existing == o.types) continue;
-        throw InputError(o.where, "object '" + o.name + "' is already a constant of the domain with type " +
+        throw InputError(o.where, "object '" + o.name +
+                                      "' is already a constant of the domain with type " +
                                       describeTypes(*existing));
       }
       symbols_.addObject(o.name, o.types);
@@ -1124,14 +1159,16 @@ class ProblemParser : public ParserBase {
   Atom parseGroundAtom() {
     const Token& head = peek();
     if (head.kind == Kind::kWord && isReservedWord(head.text))
-      fail(head, "expected a ground atom in the initial state, found '" + std::string(head.text) + "'");
+      fail(head,
+           "expected a ground atom in the initial state, found '" + std::string(head.text) + "'");
     return parseAtomBody();  // no variable is in scope, so any ?x is reported as unbound
   }
 
   void parseFunctionValue(const Token& eq, std::unordered_map<std::string, int>& valueLines) {
     const Token& open = peek();
     if (open.kind != Kind::kOpen)
-      fail(open, "expected a function term such as (total-cost) after '=', found " + describe(open));
+      fail(open,
+           "expected a function term such as (total-cost) after '=', found " + describe(open));
     next();
     FunctionValue v;
     v.where = where(eq);
@@ -1139,7 +1176,8 @@ class ProblemParser : public ParserBase {
     const Token& value = next();
     v.value = parseNumber(value);
     if (v.value < 0)
-      fail(value, "the value of a cost function must not be negative, got " + std::string(value.text));
+      fail(value,
+           "the value of a cost function must not be negative, got " + std::string(value.text));
     expectClose("after the value in (= (" + v.function.predicate + " ...) <number>)");
     std::string key = v.function.predicate;
     for (const auto& a : v.function.arguments) key += " " + a.name;

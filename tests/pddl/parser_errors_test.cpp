@@ -49,7 +49,8 @@ std::string actionError(const std::string& precondition, const std::string& effe
 (:predicates (at ?b - ball ?r - room) (clear ?r - room))
 (:functions (total-cost) (dist ?a ?b - room))
 (:action a :parameters (?b - ball ?r - room)
-:precondition )" + precondition + R"(
+:precondition )" + precondition +
+                     R"(
 :effect )" + effect + "))");
 }
 
@@ -118,7 +119,8 @@ TEST(PddlParserErrors, UndeclaredType) {
             "d.pddl:2:24: error: unknown type 'b'");
   EXPECT_EQ(domainError("(define (domain d) (:types a) (:constants c - (either a z)))"),
             "d.pddl:1:57: error: unknown type 'z'");
-  EXPECT_EQ(problemError("(define (problem p) (:domain d)\n  (:objects r1 - rooms) (:init) (:goal (and)))"),
+  EXPECT_EQ(problemError(
+                "(define (problem p) (:domain d)\n  (:objects r1 - rooms) (:init) (:goal (and)))"),
             "p.pddl:2:18: error: unknown type 'rooms'");
   EXPECT_EQ(actionError("(forall (?x - hall) (at ?b ?x))", "(clear ?r)"),
             "d.pddl:7:29: error: unknown type 'hall'");
@@ -242,7 +244,8 @@ TEST(PddlParserErrors, MissingFile) {
     parseDomainFile(ASYMOV_SOURCE_DIR);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.what(), std::string(ASYMOV_SOURCE_DIR) + ": error: cannot open file: it is a directory");
+    EXPECT_EQ(e.what(),
+              std::string(ASYMOV_SOURCE_DIR) + ": error: cannot open file: it is a directory");
   }
 }
 
@@ -253,7 +256,8 @@ TEST(PddlParserErrors, WrongKindOfFileOrStructure) {
   EXPECT_EQ(problemError(kDomain),
             "p.pddl:1:10: error: expected 'problem' after '(define (', found 'domain': this is a "
             "domain file, not a problem");
-  EXPECT_EQ(domainError("(domain d)"), "d.pddl:1:2: error: expected 'define' after '(', found 'domain'");
+  EXPECT_EQ(domainError("(domain d)"),
+            "d.pddl:1:2: error: expected 'define' after '(', found 'domain'");
   EXPECT_EQ(domainError("define"),
             "d.pddl:1:1: error: expected '(' to start '(define (domain ...) ...)', found 'define'");
   EXPECT_EQ(domainError("(define (domain d)) (define (domain e))"),
@@ -276,9 +280,10 @@ TEST(PddlParserErrors, WrongKindOfFileOrStructure) {
             "p.pddl:1:46: error: the problem has no (:init ...) section");
   EXPECT_EQ(problemError("(define (problem p) (:init) (:goal (and)))"),
             "p.pddl:1:42: error: the problem has no (:domain <name>) section");
-  EXPECT_EQ(problemError("(define (problem p) (:domain d) (:init) (:goal (and) (and)))"),
-            "p.pddl:1:54: error: expected ')' after the goal condition (':goal' takes exactly one), "
-            "found '('");
+  EXPECT_EQ(
+      problemError("(define (problem p) (:domain d) (:init) (:goal (and) (and)))"),
+      "p.pddl:1:54: error: expected ')' after the goal condition (':goal' takes exactly one), "
+      "found '('");
 }
 
 TEST(PddlParserErrors, MalformedConditionsAndEffects) {
@@ -405,12 +410,14 @@ TEST(PddlParserErrors, UnsupportedFeatures) {
 TEST(PddlParserErrors, MetricNeedsTotalCost) {
   Domain d = parseDomain("(define (domain e) (:predicates (p)))", "e.pddl");
   try {
-    parseProblem("(define (problem p) (:domain e) (:init) (:goal (p)) (:metric minimize (total-cost)))",
-                 "p.pddl", d);
+    parseProblem(
+        "(define (problem p) (:domain e) (:init) (:goal (p)) (:metric minimize (total-cost)))",
+        "p.pddl", d);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(),
-                 "p.pddl:1:72: error: unknown function 'total-cost' (the domain does not declare it)");
+    EXPECT_STREQ(
+        e.what(),
+        "p.pddl:1:72: error: unknown function 'total-cost' (the domain does not declare it)");
   }
 }
 

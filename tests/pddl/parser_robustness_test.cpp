@@ -79,10 +79,14 @@ std::string truncateAndClose(const std::string& text, std::size_t cut) {
   int depth = 0;
   bool comment = false;
   for (char c : out) {
-    if (c == '\n') comment = false;
-    else if (c == ';') comment = true;
-    else if (!comment && c == '(') ++depth;
-    else if (!comment && c == ')') --depth;
+    if (c == '\n')
+      comment = false;
+    else if (c == ';')
+      comment = true;
+    else if (!comment && c == '(')
+      ++depth;
+    else if (!comment && c == ')')
+      --depth;
   }
   out += "\n";
   for (int i = 0; i < depth; ++i) out += ')';
@@ -130,10 +134,18 @@ TEST(PddlParserRobustness, CorruptedFilesNeverCrash) {
       for (int e = 0; e < edits; ++e) {
         const std::size_t at = rng() % mutated.size();
         switch (rng() % 4) {
-          case 0: mutated[at] = alphabet[rng() % alphabet.size()]; break;
-          case 1: mutated.erase(at, 1 + rng() % 8); break;
-          case 2: mutated.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
-          default: mutated[at] = static_cast<char>(rng() % 256); break;
+          case 0:
+            mutated[at] = alphabet[rng() % alphabet.size()];
+            break;
+          case 1:
+            mutated.erase(at, 1 + rng() % 8);
+            break;
+          case 2:
+            mutated.insert(at, 1, alphabet[rng() % alphabet.size()]);
+            break;
+          default:
+            mutated[at] = static_cast<char>(rng() % 256);
+            break;
         }
         if (mutated.empty()) mutated.push_back('(');
       }
@@ -145,6 +157,7 @@ TEST(PddlParserRobustness, CorruptedFilesNeverCrash) {
 TEST(PddlParserRobustness, RandomBytesAndTokenSoupNeverCrash) {
   std::mt19937 rng(777);
   Domain d = parseDomainFile(kDir + "woodworking-opt08-strips/domain.pddl");
+  // clang-format off
   const std::vector<std::string> words = {
       "(", ")", "(", ")", "define", "domain", "problem", ":requirements", ":typing", ":adl",
       ":action-costs", ":types", "-", "either", "object", ":constants", ":predicates",
@@ -152,6 +165,7 @@ TEST(PddlParserRobustness, RandomBytesAndTokenSoupNeverCrash) {
       "not", "imply", "exists", "forall", "when", "=", "increase", "total-cost", "?x", "?y", "p",
       "q", "woodworking", ":domain", ":objects", ":init", ":goal", ":metric", "minimize", "3",
       "-1", "at", "start", "board", "part", "(either", ";", "\n"};
+  // clang-format on
   for (int round = 0; round < 10000; ++round) {
     std::string text;
     const int length = static_cast<int>(rng() % 200);

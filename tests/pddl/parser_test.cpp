@@ -66,13 +66,13 @@ TEST(PddlParser, UntypedStripsDomain) {
 TEST(PddlParser, NodesKeepTheirSourceLocation) {
   Domain d = parseDomain(kGripper, "g.pddl");
   EXPECT_EQ(d.where.str(), "g.pddl:2:1");
-  EXPECT_EQ(d.predicates[0].where.str(), "g.pddl:3:17");     // "room"
-  EXPECT_EQ(d.actions[0].where.str(), "g.pddl:4:12");        // "move"
+  EXPECT_EQ(d.predicates[0].where.str(), "g.pddl:3:17");             // "room"
+  EXPECT_EQ(d.actions[0].where.str(), "g.pddl:4:12");                // "move"
   EXPECT_EQ(d.actions[0].parameters[1].where.str(), "g.pddl:5:24");  // "?to"
   const Condition& c = d.actions[0].precondition.children[1];
-  EXPECT_EQ(c.where.str(), "g.pddl:6:37");                   // '(' of (room ?to)
-  EXPECT_EQ(c.atom.where.str(), "g.pddl:6:38");              // "room"
-  EXPECT_EQ(c.atom.arguments[0].where.str(), "g.pddl:6:43");  // "?to"
+  EXPECT_EQ(c.where.str(), "g.pddl:6:37");                                // '(' of (room ?to)
+  EXPECT_EQ(c.atom.where.str(), "g.pddl:6:38");                           // "room"
+  EXPECT_EQ(c.atom.arguments[0].where.str(), "g.pddl:6:43");              // "?to"
   EXPECT_EQ(d.actions[0].effect.children[1].where.str(), "g.pddl:7:33");  // '(' of (not ...)
 }
 
@@ -94,9 +94,10 @@ TEST(PddlParser, NamesAreLowerCased) {
   const ActionDecl* stack = d.findAction("stack");
   ASSERT_NE(stack, nullptr);
   EXPECT_EQ(argNames(stack->precondition.children[0].atom), (std::vector<std::string>{"?a", "?b"}));
-  Problem p = parseProblem("(define (PROBLEM P1) (:DOMAIN MYDOMAIN) (:OBJECTS A B - BLOCK) "
-                           "(:INIT (ON A B)) (:GOAL (On B A)))",
-                           "c-p.pddl", d);
+  Problem p = parseProblem(
+      "(define (PROBLEM P1) (:DOMAIN MYDOMAIN) (:OBJECTS A B - BLOCK) "
+      "(:INIT (ON A B)) (:GOAL (On B A)))",
+      "c-p.pddl", d);
   EXPECT_EQ(p.name, "p1");
   EXPECT_EQ(p.domainName, "mydomain");
   EXPECT_EQ(argNames(p.init[0]), (std::vector<std::string>{"a", "b"}));
@@ -192,8 +193,7 @@ TEST(PddlParser, EitherTypes) {
       (:action a :parameters (?c - (either crate storearea))
         :precondition (in ?c depot) :effect (not (in ?c depot)))))",
                          "e.pddl");
-  EXPECT_EQ(d.predicates[0].parameters[0].types,
-            (std::vector<std::string>{"storearea", "crate"}));
+  EXPECT_EQ(d.predicates[0].parameters[0].types, (std::vector<std::string>{"storearea", "crate"}));
   EXPECT_TRUE(d.predicates[1].parameters[0].types.empty());  // either with object: anything
   EXPECT_EQ(d.actions[0].parameters[0].types, (std::vector<std::string>{"crate", "storearea"}));
   Problem p = parseProblem(R"((define (problem ep) (:domain e)
@@ -358,10 +358,10 @@ TEST(PddlParser, ConditionalAndUniversalEffects) {
 
 TEST(PddlParser, AdlAndQuantifiedPreconditionsImplyTheirParts) {
   Domain adl = parseDomain("(define (domain a) (:requirements :adl))", "a.pddl");
-  for (const char* r : {"adl", "strips", "typing", "negative-preconditions",
-                        "disjunctive-preconditions", "equality", "quantified-preconditions",
-                        "existential-preconditions", "universal-preconditions",
-                        "conditional-effects"})
+  for (const char* r :
+       {"adl", "strips", "typing", "negative-preconditions", "disjunctive-preconditions",
+        "equality", "quantified-preconditions", "existential-preconditions",
+        "universal-preconditions", "conditional-effects"})
     EXPECT_TRUE(adl.hasRequirement(r)) << r;
   EXPECT_FALSE(adl.hasRequirement("action-costs"));
   EXPECT_EQ(adl.requirements.front(), "adl");  // the declared ones first
@@ -438,8 +438,8 @@ TEST(PddlParser, ActionCostsInTheProblem) {
   EXPECT_EQ(p.initValues[1].where.str(), "cp.pddl:3:43");  // the '=' of the second value
 
   Problem noMetric = parseProblem(
-      "(define (problem n) (:domain costs) (:objects x - place) (:init) (:goal (at x)))",
-      "n.pddl", d);
+      "(define (problem n) (:domain costs) (:objects x - place) (:init) (:goal (at x)))", "n.pddl",
+      d);
   EXPECT_FALSE(noMetric.minimizeTotalCost);
 }
 
