@@ -198,7 +198,7 @@ class TaskBuilder {
  private:
   bool reached(std::int32_t atom) const { return ex_.reached(atom); }
 
-  // ---- step 1: literal-level operators from the fired candidates
+  // ---- operators over literals, from the fired candidates
 
   // The operator of a fired candidate over literals (complements not yet introduced), into s_.
   // False when it changes nothing.
@@ -232,7 +232,7 @@ class TaskBuilder {
     return simplifyOperator(s_, [](Lit f) { return f ^ 1; });
   }
 
-  // ---- step 3: which atoms need a complement fact
+  // ---- which atoms need a complement fact
   void markNegatedAtoms() {
     auto mark = [&](Lit l) {
       if (litNegated(l)) needsComplement_[static_cast<std::size_t>(litAtom(l))] = 1;
@@ -281,7 +281,7 @@ class TaskBuilder {
     }
   }
 
-  // ---- step 2: the goal as a DNF over literals
+  // ---- the goal as a DNF over literals
   void groundGoal() {
     std::vector<std::int32_t> env(n_.goalVarDomain.size(), 0);
     grounding::ConditionGrounder grounder(n_);
@@ -333,7 +333,7 @@ class TaskBuilder {
     return litNegated(f) ? needsComplement_[a] != 0 : ex_.reached(litAtom(f));
   }
 
-  // ---- step 4: operators over facts, complements kept in step with their atoms
+  // ---- operators over facts, complements kept in step with their atoms
   void translateOperators() {
     auto factComplement = [&](Lit f) { return factExists(f ^ 1) ? (f ^ 1) : -1; };
     OpScratch t;
@@ -400,7 +400,7 @@ class TaskBuilder {
     }
   }
 
-  // ---- step 5: relaxed reachability over facts (complements included)
+  // ---- relaxed reachability over facts (complements included)
   void propagate() {
     const std::size_t numFacts = 2 * numAtoms_ + 2;  // + the internal goal fact and its unused pair
     factReached_.assign(numFacts, 0);
@@ -505,7 +505,7 @@ class TaskBuilder {
     return litNegated(f) ? "(not " + atomName(litAtom(f)) + ")" : atomName(litAtom(f));
   }
 
-  // ---- step 6: the Task
+  // ---- the Task
   GroundingResult assemble() {
     GroundingResult result;
     Task& task = result.task;
