@@ -51,9 +51,12 @@ Loaded load(const Instance& i) {
   return {std::move(d), std::move(p), std::move(g)};
 }
 
-SearchResult solveAndCheck(const Loaded& l, const SearchConfig& c, double seconds) {
+// Searches are deterministic, so they are bounded by expansions (machine-independent), with a
+// generous wall-clock safety net for slow sanitizer builds.
+SearchResult solveAndCheck(const Loaded& l, const SearchConfig& c, std::uint64_t expansions) {
   const Task& task = l.grounding.task;
-  SearchResult r = runSearch(task, c, StopCondition::timeLimit(seconds));
+  SearchResult r =
+      runSearch(task, c, StopCondition::stepLimit(expansions) | StopCondition::timeLimit(240));
   EXPECT_EQ(r.status, SearchStatus::kSolved) << describe(c) << ": " << r.reason;
   if (r.status != SearchStatus::kSolved) return r;
   PlanCheck onTask = checkPlan(task, r.plan);
@@ -72,32 +75,32 @@ class BenchmarkSearch : public ::testing::TestWithParam<Instance> {};
 TEST_P(BenchmarkSearch, DefaultConfigurationSolvesAndValidates) {
   const Loaded l = load(GetParam());
   ASSERT_TRUE(l.grounding.goalReachable);
-  solveAndCheck(l, SearchConfig{}, 20);
+  solveAndCheck(l, SearchConfig{}, 100000);
 }
 
 TEST_P(BenchmarkSearch, OtherGreedyConfigurationsSolveAndValidate) {
   const Loaded l = load(GetParam());
   SearchConfig eager;
   eager.search = "eager-gbfs";
-  solveAndCheck(l, eager, 20);
+  solveAndCheck(l, eager, 200000);
   // Enforced hill-climbing crosses plateaus of 60-80 thousand states on termes and barman
   // (2.5 s and 3.2 s in a release build, far longer under sanitizers): not run there.
   if (GetParam().domain != "termes-opt18-strips" && GetParam().domain != "barman-opt11-strips") {
     SearchConfig ehc;
     ehc.search = "ehc";
-    solveAndCheck(l, ehc, 20);
+    solveAndCheck(l, ehc, 200000);
   }
   SearchConfig normal;
   normal.costType = CostType::kNormal;
-  solveAndCheck(l, normal, 20);
+  solveAndCheck(l, normal, 200000);
   SearchConfig add;
   add.heuristic = "add";
-  solveAndCheck(l, add, 20);
+  solveAndCheck(l, add, 200000);
   SearchConfig wastar;
   wastar.search = "wastar";
   wastar.weight = 5;  // lower weights need minutes on childsnack's symmetric plateaus
   wastar.costType = CostType::kNormal;
-  solveAndCheck(l, wastar, 20);
+  solveAndCheck(l, wastar, 200000);
 }
 
 std::string instanceName(const ::testing::TestParamInfo<Instance>& info) {
@@ -126,7 +129,7 @@ TEST(BenchmarkSearchOptimal, AStarWithHmaxFindsTheReferenceOptimum) {
     c.search = "astar";
     c.heuristic = "max";
     c.costType = CostType::kNormal;
-    SearchResult r = solveAndCheck(l, c, 60);
+    SearchResult r = solveAndCheck(l, c, 1000000);
     EXPECT_EQ(r.cost, i.optimal);
     ++checked;
   }
