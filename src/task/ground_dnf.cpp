@@ -52,7 +52,8 @@ std::int32_t ConditionGrounder::atomOf(const normal::Atom& a, const std::vector<
                                        bool intern) {
   args_.clear();
   for (normal::Term t : a.args)
-    args_.push_back(normal::isVariable(t) ? env[static_cast<std::size_t>(normal::variableOf(t))] : t);
+    args_.push_back(normal::isVariable(t) ? env[static_cast<std::size_t>(normal::variableOf(t))]
+                                          : t);
   if (task_.isStatic[static_cast<std::size_t>(a.predicate)]) return -1;
   return intern ? task_.atoms.intern(a.predicate, args_) : task_.atoms.find(a.predicate, args_);
 }

@@ -24,24 +24,24 @@ struct ArgAction {
 
 struct Step {
   enum Kind : std::uint8_t {
-    kMatch,           // join a literal through an index
-    kLookup,          // a literal whose arguments are all bound: one table look-up
-    kEnumerate,       // a parameter no positive literal binds: every object of its domain
-    kAssign,          // a parameter equal to a bound term
+    kMatch,      // join a literal through an index
+    kLookup,     // a literal whose arguments are all bound: one table look-up
+    kEnumerate,  // a parameter no positive literal binds: every object of its domain
+    kAssign,     // a parameter equal to a bound term
     kCheckEqual,
     kCheckDistinct,
     kCheckNotStatic,  // a negative static literal
   };
   Kind kind = kMatch;
-  std::int32_t literal = -1;       // index into the schema's positive (or negative) literals
-  std::int32_t index = -1;         // kMatch: index into indexes_
-  std::uint8_t orderLimit = 0;     // fluent literals: 0 none, 1 order < delta, 2 order <= delta
+  std::int32_t literal = -1;    // index into the schema's positive (or negative) literals
+  std::int32_t index = -1;      // kMatch: index into indexes_
+  std::uint8_t orderLimit = 0;  // fluent literals: 0 none, 1 order < delta, 2 order <= delta
   bool fluent = false;
   std::vector<ArgAction> args;
   std::vector<std::int32_t> keyPositions;
   std::vector<std::pair<std::int32_t, std::int32_t>> typeChecks;  // (variable, domain)
-  std::int32_t var = -1, domain = -1;  // kEnumerate, kAssign
-  Term a = 0, b = 0;                   // checks, kAssign (source in b)
+  std::int32_t var = -1, domain = -1;                             // kEnumerate, kAssign
+  Term a = 0, b = 0;                                              // checks, kAssign (source in b)
 };
 
 }  // namespace
@@ -84,7 +84,8 @@ void Exploration::buildPlans() {
       plans_.push_back(buildPlan(static_cast<int>(s), -1));
     }
     // The complex conjuncts, and whether bindings give unique candidates.
-    partIds_.push_back(static_cast<int>(complexOf_.empty() ? 0 : partIds_.back() + complexOf_.back().size()));
+    partIds_.push_back(
+        static_cast<int>(complexOf_.empty() ? 0 : partIds_.back() + complexOf_.back().size()));
     std::vector<ComplexPart> parts;
     for (const Cond& c : schema.complex) {
       ComplexPart part{&c, grounding::freeVariables(c), false};
@@ -94,7 +95,8 @@ void Exploration::buildPlans() {
     complexOf_.push_back(std::move(parts));
     const normal::Action& action = task_.actions[static_cast<std::size_t>(schema.action)];
     int schemasOfAction = 0;
-    for (const normal::Schema& other : task_.schemas) schemasOfAction += other.action == schema.action;
+    for (const normal::Schema& other : task_.schemas)
+      schemasOfAction += other.action == schema.action;
     uniqueCandidates_.push_back(schema.complex.empty() && schemasOfAction == 1 &&
                                 static_cast<int>(schema.parameters.size()) == action.numParameters);
   }
@@ -108,10 +110,13 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
   plan.delta = delta;
   std::vector<std::uint8_t> bound(action.varDomain.size(), 0);
   auto needsTypeCheck = [&](int var) {
-    return !task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])].all;
+    return !task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])]
+                .all;
   };
   auto domainOf = [&](int var) { return action.varDomain[static_cast<std::size_t>(var)]; };
-  auto isBound = [&](Term t) { return !isVariable(t) || bound[static_cast<std::size_t>(variableOf(t))]; };
+  auto isBound = [&](Term t) {
+    return !isVariable(t) || bound[static_cast<std::size_t>(variableOf(t))];
+  };
 
   // Unification of a literal's arguments with an atom: what to do per position.
   auto argActions = [&](const normal::Atom& a, std::vector<ArgAction>& out,
@@ -156,8 +161,8 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
     }
   }
 
-  std::vector<std::uint8_t> equalDone(schema.equal.size(), 0), distinctDone(schema.distinct.size(), 0),
-      negativeDone(schema.negative.size(), 0);
+  std::vector<std::uint8_t> equalDone(schema.equal.size(), 0),
+      distinctDone(schema.distinct.size(), 0), negativeDone(schema.negative.size(), 0);
   auto flushChecks = [&] {
     bool progress = true;
     while (progress) {
@@ -244,8 +249,10 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
           allBound = false;
       }
       double score = estimate(a);
-      if (allBound) score -= 1e18;
-      else if (!anyBound && !a.args.empty()) score += 1e12;
+      if (allBound)
+        score -= 1e18;
+      else if (!anyBound && !a.args.empty())
+        score += 1e12;
       if (score < bestScore) {
         bestScore = score;
         best = r;
@@ -316,7 +323,8 @@ void Exploration::reach(std::int32_t atom) {
   order_[static_cast<std::size_t>(atom)] = static_cast<std::int32_t>(reached_.size());
   reached_.push_back(atom);
   const auto p = static_cast<std::size_t>(task_.atoms.key(atom));
-  for (int idx : predicateIndexes_[p]) indexes_[static_cast<std::size_t>(idx)].add(atom, task_.atoms.values(atom));
+  for (int idx : predicateIndexes_[p])
+    indexes_[static_cast<std::size_t>(idx)].add(atom, task_.atoms.values(atom));
 }
 
 void Exploration::reachComplement(std::int32_t atom) {
@@ -373,7 +381,8 @@ void Exploration::run() {
     for (int idx : predicateIndexOwners_[p]) {
       JoinIndex& index = indexes_[static_cast<std::size_t>(idx)];
       for (std::int32_t atom = 0; atom < task_.atoms.size(); ++atom)
-        if (task_.atoms.key(atom) == static_cast<std::int32_t>(p)) index.add(atom, task_.atoms.values(atom));
+        if (task_.atoms.key(atom) == static_cast<std::int32_t>(p))
+          index.add(atom, task_.atoms.values(atom));
     }
   }
   std::size_t maxVars = 0;
@@ -396,8 +405,8 @@ void Exploration::run() {
     wakeWatchers(makeLit(atom, false));
     const auto p = static_cast<std::size_t>(task_.atoms.key(atom));
     for (const auto& [schema, literal] : triggers_[p]) {
-      const Plan& plan = plans_[static_cast<std::size_t>(
-          deltaPlan_[static_cast<std::size_t>(schemaPlanBase_[static_cast<std::size_t>(schema)] + literal)])];
+      const Plan& plan = plans_[static_cast<std::size_t>(deltaPlan_[static_cast<std::size_t>(
+          schemaPlanBase_[static_cast<std::size_t>(schema)] + literal)])];
       deltaOrder_ = static_cast<std::int32_t>(pos);
       if (unifyDelta(plan, atom)) execute(plan, 0);
     }
@@ -422,7 +431,8 @@ bool Exploration::unifyDelta(const Plan& plan, std::int32_t atom) {
     }
   }
   for (const auto& [var, domain] : plan.deltaTypeChecks)
-    if (!task_.domains[static_cast<std::size_t>(domain)].member[static_cast<std::size_t>(env_[static_cast<std::size_t>(var)])])
+    if (!task_.domains[static_cast<std::size_t>(domain)]
+             .member[static_cast<std::size_t>(env_[static_cast<std::size_t>(var)])])
       return false;
   return true;
 }
@@ -433,14 +443,17 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
     return;
   }
   const Step& s = plan.steps[stepIndex];
-  auto value = [&](Term t) { return isVariable(t) ? env_[static_cast<std::size_t>(variableOf(t))] : t; };
+  auto value = [&](Term t) {
+    return isVariable(t) ? env_[static_cast<std::size_t>(variableOf(t))] : t;
+  };
   switch (s.kind) {
     case Step::kMatch: {
       const JoinIndex& index = indexes_[static_cast<std::size_t>(s.index)];
       key_.clear();
       for (std::int32_t pos : s.keyPositions) {
         const ArgAction& x = s.args[static_cast<std::size_t>(pos)];
-        key_.push_back(x.kind == ArgAction::kConst ? x.value : env_[static_cast<std::size_t>(x.value)]);
+        key_.push_back(x.kind == ArgAction::kConst ? x.value
+                                                   : env_[static_cast<std::size_t>(x.value)]);
       }
       for (std::int32_t e = index.first(key_); e >= 0; e = index.next(e)) {
         const std::int32_t atom = index.atom(e);
@@ -459,7 +472,8 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
         }
         if (!ok) continue;
         for (const auto& [var, domain] : s.typeChecks)
-          if (!task_.domains[static_cast<std::size_t>(domain)].member[static_cast<std::size_t>(env_[static_cast<std::size_t>(var)])]) {
+          if (!task_.domains[static_cast<std::size_t>(domain)]
+                   .member[static_cast<std::size_t>(env_[static_cast<std::size_t>(var)])]) {
             ok = false;
             break;
           }
@@ -470,8 +484,10 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
     case Step::kLookup: {
       key_.clear();
       for (const ArgAction& x : s.args)
-        key_.push_back(x.kind == ArgAction::kConst ? x.value : env_[static_cast<std::size_t>(x.value)]);
-      const normal::Atom& a = task_.schemas[static_cast<std::size_t>(plan.schema)].positive[static_cast<std::size_t>(s.literal)];
+        key_.push_back(x.kind == ArgAction::kConst ? x.value
+                                                   : env_[static_cast<std::size_t>(x.value)]);
+      const normal::Atom& a = task_.schemas[static_cast<std::size_t>(plan.schema)]
+                                  .positive[static_cast<std::size_t>(s.literal)];
       const std::int32_t atom = task_.atoms.find(a.predicate, key_);
       if (atom < 0) return;
       if (s.fluent) {
@@ -492,7 +508,9 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
       return;
     case Step::kAssign: {
       const std::int32_t o = value(s.b);
-      if (s.domain >= 0 && !task_.domains[static_cast<std::size_t>(s.domain)].member[static_cast<std::size_t>(o)]) return;
+      if (s.domain >= 0 &&
+          !task_.domains[static_cast<std::size_t>(s.domain)].member[static_cast<std::size_t>(o)])
+        return;
       env_[static_cast<std::size_t>(s.var)] = o;
       execute(plan, stepIndex + 1);
       return;
@@ -506,8 +524,10 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
     case Step::kCheckNotStatic: {
       key_.clear();
       for (const ArgAction& x : s.args)
-        key_.push_back(x.kind == ArgAction::kConst ? x.value : env_[static_cast<std::size_t>(x.value)]);
-      const normal::Atom& a = task_.schemas[static_cast<std::size_t>(plan.schema)].negative[static_cast<std::size_t>(s.literal)];
+        key_.push_back(x.kind == ArgAction::kConst ? x.value
+                                                   : env_[static_cast<std::size_t>(x.value)]);
+      const normal::Atom& a = task_.schemas[static_cast<std::size_t>(plan.schema)]
+                                  .negative[static_cast<std::size_t>(s.literal)];
       if (!task_.staticTrue(a.predicate, key_)) execute(plan, stepIndex + 1);
       return;
     }
@@ -549,7 +569,8 @@ void Exploration::instantiate(int schemaIndex) {
         for (int v : part.freeVars) key_.push_back(env_[static_cast<std::size_t>(v)]);
         bool isNew = false;
         const std::int32_t id = dnfCacheKeys_.intern(
-            partIds_[static_cast<std::size_t>(schemaIndex)] + static_cast<std::int32_t>(i), key_, &isNew);
+            partIds_[static_cast<std::size_t>(schemaIndex)] + static_cast<std::int32_t>(i), key_,
+            &isNew);
         if (isNew) {
           dnfCache_.emplace_back();
           conditions_.ground(*part.cond, env_, action.varDomain, dnfCache_.back());
@@ -569,7 +590,8 @@ void Exploration::instantiate(int schemaIndex) {
   bool isNew = false;
   const std::int32_t instance = instanceTable_.intern(
       schema.action,
-      std::span<const std::int32_t>(env_.data(), static_cast<std::size_t>(action.numParameters)), &isNew);
+      std::span<const std::int32_t>(env_.data(), static_cast<std::size_t>(action.numParameters)),
+      &isNew);
   if (isNew) {
     Instance inst;
     inst.action = schema.action;
@@ -583,7 +605,8 @@ void Exploration::instantiate(int schemaIndex) {
   std::vector<Lit> merged;
   for (const Conjunction& conj : dnf_) {
     merged.clear();
-    std::set_union(lits_.begin(), lits_.end(), conj.begin(), conj.end(), std::back_inserter(merged));
+    std::set_union(lits_.begin(), lits_.end(), conj.begin(), conj.end(),
+                   std::back_inserter(merged));
     bool contradiction = false;
     for (std::size_t i = 1; i < merged.size(); ++i)
       if (litAtom(merged[i]) == litAtom(merged[i - 1])) contradiction = true;
@@ -654,7 +677,8 @@ void Exploration::fire(std::int32_t candidate) {
 
 void Exploration::expand(std::int32_t instance) {
   const normal::Action& action =
-      task_.actions[static_cast<std::size_t>(instances_[static_cast<std::size_t>(instance)].action)];
+      task_
+          .actions[static_cast<std::size_t>(instances_[static_cast<std::size_t>(instance)].action)];
   const auto args = instanceTable_.values(instance);
   std::copy(args.begin(), args.end(), expandEnv_.begin());
   const auto begin = static_cast<std::uint32_t>(effects_.size());
@@ -680,7 +704,9 @@ void Exploration::expandGroup(const normal::Action& action, const normal::Effect
                               std::size_t varIndex) {
   if (varIndex < group.vars.size()) {
     const int var = group.vars[varIndex];
-    for (std::int32_t o : task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])].objects) {
+    for (std::int32_t o :
+         task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])]
+             .objects) {
       expandEnv_[static_cast<std::size_t>(var)] = o;
       expandGroup(action, group, varIndex + 1);
     }
@@ -713,20 +739,22 @@ std::int64_t Exploration::instanceCost(const normal::Action& action) {
       continue;
     }
     costKey_.clear();
-    for (Term t : term.args) costKey_.push_back(isVariable(t) ? expandEnv_[static_cast<std::size_t>(variableOf(t))] : t);
+    for (Term t : term.args)
+      costKey_.push_back(isVariable(t) ? expandEnv_[static_cast<std::size_t>(variableOf(t))] : t);
     const std::int32_t id = task_.functionKeys.find(term.function, costKey_);
     if (id < 0) {
       std::string name = "(" + task_.functions[static_cast<std::size_t>(term.function)];
       for (std::int32_t o : costKey_) name += " " + task_.objects[static_cast<std::size_t>(o)];
       name += ")";
-      throw InputError(task_.problemWhere, "the init of problem '" + task_.problemName +
-                                               "' gives no value for " + name +
-                                               ", needed by the cost of action '" + action.name + "'");
+      throw InputError(task_.problemWhere,
+                       "the init of problem '" + task_.problemName + "' gives no value for " +
+                           name + ", needed by the cost of action '" + action.name + "'");
     }
     const double v = task_.functionValues[static_cast<std::size_t>(id)];
     if (!(v >= 0.0) || std::floor(v) != v || v > 1e15)
-      throw InputError(task_.functionValueWhere[static_cast<std::size_t>(id)],
-                       "action costs must be non-negative integers (found " + std::to_string(v) + ")");
+      throw InputError(
+          task_.functionValueWhere[static_cast<std::size_t>(id)],
+          "action costs must be non-negative integers (found " + std::to_string(v) + ")");
     cost += static_cast<std::int64_t>(v);
   }
   return cost;

@@ -51,7 +51,8 @@ class Exploration {
   void run();
 
   bool reached(std::int32_t atom) const {
-    return static_cast<std::size_t>(atom) < order_.size() && order_[static_cast<std::size_t>(atom)] >= 0;
+    return static_cast<std::size_t>(atom) < order_.size() &&
+           order_[static_cast<std::size_t>(atom)] >= 0;
   }
   // Whether the atom can be false: it is not in the init, or some reachable effect deletes it.
   bool complementReached(std::int32_t atom) const {
@@ -106,16 +107,16 @@ class Exploration {
   ConditionGrounder conditions_;
 
   // Join machinery.
-  std::vector<Plan> plans_;                                  // see buildPlans
+  std::vector<Plan> plans_;                                 // see buildPlans
   std::vector<std::vector<std::pair<int, int>>> triggers_;  // per predicate: (schema, literal)
   std::vector<int> deltaPlan_;                              // per (schema, literal) flattened
   std::vector<int> schemaPlanBase_;
-  std::vector<int> staticPlans_;                            // plans run once, no fluent literal
+  std::vector<int> staticPlans_;  // plans run once, no fluent literal
   std::vector<JoinIndex> indexes_;
-  std::vector<std::vector<int>> predicateIndexOwners_;      // per predicate: its indexes
-  std::vector<std::vector<int>> predicateIndexes_;          // per predicate: fluent indexes to fill
-  std::vector<std::int64_t> predicateSize_;                 // init atoms per predicate
-  std::vector<std::vector<std::int64_t>> distinctValues_;   // per predicate and position
+  std::vector<std::vector<int>> predicateIndexOwners_;     // per predicate: its indexes
+  std::vector<std::vector<int>> predicateIndexes_;         // per predicate: fluent indexes to fill
+  std::vector<std::int64_t> predicateSize_;                // init atoms per predicate
+  std::vector<std::vector<std::int64_t>> distinctValues_;  // per predicate and position
   // A complex conjunct of a schema. Its DNF depends only on its free variables; when those are
   // fewer than the schema's parameters, it is cached per their values.
   struct ComplexPart {
@@ -123,22 +124,22 @@ class Exploration {
     std::vector<int> freeVars;
     bool cached;
   };
-  std::vector<std::vector<ComplexPart>> complexOf_;         // per schema
-  TupleTable dnfCacheKeys_;                                 // (part id, free values) -> cache
+  std::vector<std::vector<ComplexPart>> complexOf_;  // per schema
+  TupleTable dnfCacheKeys_;                          // (part id, free values) -> cache
   std::vector<Dnf> dnfCache_;
-  std::vector<int> partIds_;                                // per schema: id of its first part
-  std::vector<std::uint8_t> uniqueCandidates_;              // per schema
-  std::vector<std::int32_t> env_;        // the binding of the join in progress
-  std::vector<std::int32_t> expandEnv_;  // effects and costs (expanded from inside a join)
+  std::vector<int> partIds_;                    // per schema: id of its first part
+  std::vector<std::uint8_t> uniqueCandidates_;  // per schema
+  std::vector<std::int32_t> env_;               // the binding of the join in progress
+  std::vector<std::int32_t> expandEnv_;         // effects and costs (expanded from inside a join)
   std::vector<std::int32_t> key_, costKey_;
   std::int32_t deltaOrder_ = 0;
 
   // Reachability.
-  std::vector<std::int32_t> order_;      // per atom: position in reached_, -1 when unreached
+  std::vector<std::int32_t> order_;  // per atom: position in reached_, -1 when unreached
   std::vector<std::int32_t> reached_;
   std::vector<std::uint8_t> complementReached_;  // per atom
   std::vector<std::int32_t> complementQueue_;    // atoms whose complement was reached, in order
-  std::vector<std::int32_t> watchHead_;  // per literal
+  std::vector<std::int32_t> watchHead_;          // per literal
   std::vector<std::pair<std::int32_t, std::int32_t>> watchEntries_;  // (rule, next)
   std::vector<Rule> rules_;
 

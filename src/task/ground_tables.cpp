@@ -18,7 +18,8 @@ constexpr std::uint64_t mix(std::uint64_t h) {
 std::uint64_t hashTuple(std::int32_t key, std::span<const std::int32_t> values) {
   std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint32_t>(key);
   h = mix(h + values.size());
-  for (std::int32_t v : values) h = mix(h ^ (static_cast<std::uint32_t>(v) + 0x632be59bd9b4e019ULL));
+  for (std::int32_t v : values)
+    h = mix(h ^ (static_cast<std::uint32_t>(v) + 0x632be59bd9b4e019ULL));
   return h;
 }
 
@@ -26,7 +27,8 @@ std::uint64_t hashTuple(std::int32_t key, std::span<const std::int32_t> values) 
 
 TupleTable::TupleTable() : slots_(64, -1) {}
 
-bool TupleTable::equal(const Entry& e, std::int32_t key, std::span<const std::int32_t> values) const {
+bool TupleTable::equal(const Entry& e, std::int32_t key,
+                       std::span<const std::int32_t> values) const {
   if (e.key != key || e.length != values.size()) return false;
   return std::equal(values.begin(), values.end(), pool_.begin() + e.begin);
 }
@@ -42,7 +44,8 @@ std::int32_t TupleTable::find(std::int32_t key, std::span<const std::int32_t> va
   }
 }
 
-std::int32_t TupleTable::intern(std::int32_t key, std::span<const std::int32_t> values, bool* isNew) {
+std::int32_t TupleTable::intern(std::int32_t key, std::span<const std::int32_t> values,
+                                bool* isNew) {
   const std::uint64_t h = hashTuple(key, values);
   std::size_t mask = slots_.size() - 1;
   std::size_t s = h & mask;

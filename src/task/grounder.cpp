@@ -64,8 +64,12 @@ struct OpStore {
   std::vector<Lit> pool;
 
   void push(const OpScratch& s, std::int32_t instance, std::int64_t cost) {
-    Op op{instance, cost, static_cast<std::uint32_t>(pool.size()), static_cast<std::uint32_t>(s.pre.size()),
-          static_cast<std::uint32_t>(effs.size()), 0};
+    Op op{instance,
+          cost,
+          static_cast<std::uint32_t>(pool.size()),
+          static_cast<std::uint32_t>(s.pre.size()),
+          static_cast<std::uint32_t>(effs.size()),
+          0};
     pool.insert(pool.end(), s.pre.begin(), s.pre.end());
     for (std::size_t i = 0; i < s.count; ++i) {
       const EffectScratch& e = s.effects[i];
@@ -83,7 +87,8 @@ struct OpStore {
     s.pre.assign(pool.begin() + op.preBegin, pool.begin() + op.preBegin + op.preCount);
     for (std::uint32_t k = op.effBegin; k < op.effBegin + op.effCount; ++k) {
       EffectScratch& e = s.addEffect(effs[k].fact, effs[k].add);
-      e.cond.assign(pool.begin() + effs[k].condBegin, pool.begin() + effs[k].condBegin + effs[k].condCount);
+      e.cond.assign(pool.begin() + effs[k].condBegin,
+                    pool.begin() + effs[k].condBegin + effs[k].condCount);
     }
   }
 };
@@ -266,7 +271,8 @@ class TaskBuilder {
         literalOperator(ex_.candidates()[c]);
         for (std::size_t k = 0; k < s_.count; ++k) {
           const EffectScratch& d = s_.effects[k];
-          if (d.dead || d.add || !needsComplement_[static_cast<std::size_t>(litAtom(d.fact))]) continue;
+          if (d.dead || d.add || !needsComplement_[static_cast<std::size_t>(litAtom(d.fact))])
+            continue;
           for (std::size_t j = 0; j < s_.count; ++j) {
             const EffectScratch& a = s_.effects[j];
             if (a.dead || !a.add || a.fact != d.fact) continue;
@@ -289,7 +295,8 @@ class TaskBuilder {
     try {
       grounder.ground(n_.goal, env, n_.goalVarDomain, dnf);
     } catch (const grounding::DnfTooLarge&) {
-      throw InputError(n_.problemWhere, "the goal is too large to expand into disjunctive normal form",
+      throw InputError(n_.problemWhere,
+                       "the goal is too large to expand into disjunctive normal form",
                        /*unsupported=*/true);
     }
     for (Conjunction& conj : dnf) {
@@ -346,7 +353,8 @@ class TaskBuilder {
     factOps_.pool.reserve(ex_.litPool().size() + 2 * ex_.condPool().size());
     for (const grounding::Candidate& candidate : candidates) {
       if (!candidate.fired || !literalOperator(candidate)) continue;
-      const grounding::Instance& inst = ex_.instances()[static_cast<std::size_t>(candidate.instance)];
+      const grounding::Instance& inst =
+          ex_.instances()[static_cast<std::size_t>(candidate.instance)];
       t.clear();
       t.pre = s_.pre;
       for (std::size_t i = 0; i < s_.count; ++i) {
@@ -428,7 +436,8 @@ class TaskBuilder {
         const OpStore::Op& op = factOps_.ops[o];
         opWaiting[o] = static_cast<std::int32_t>(op.preCount);
         for (std::uint32_t i = op.preBegin; i < op.preBegin + op.preCount; ++i)
-          preRows[preFill[static_cast<std::size_t>(factOps_.pool[i])]++] = static_cast<std::uint32_t>(o);
+          preRows[preFill[static_cast<std::size_t>(factOps_.pool[i])]++] =
+              static_cast<std::uint32_t>(o);
         for (std::uint32_t k = op.effBegin; k < op.effBegin + op.effCount; ++k) {
           const OpStore::Eff& e = factOps_.effs[k];
           effectWaiting_[k] = static_cast<std::int32_t>(e.condCount);
@@ -446,7 +455,8 @@ class TaskBuilder {
     };
     std::vector<std::uint32_t> effectOwner(factOps_.effs.size());
     for (std::size_t o = 0; o < factOps_.ops.size(); ++o)
-      for (std::uint32_t k = factOps_.ops[o].effBegin; k < factOps_.ops[o].effBegin + factOps_.ops[o].effCount; ++k)
+      for (std::uint32_t k = factOps_.ops[o].effBegin;
+           k < factOps_.ops[o].effBegin + factOps_.ops[o].effCount; ++k)
         effectOwner[k] = static_cast<std::uint32_t>(o);
     auto fireOp = [&](std::size_t o) {
       opReached_[o] = 1;
@@ -547,8 +557,8 @@ class TaskBuilder {
       const OpStore::Op& op = factOps_.ops[o];
       for (std::size_t i = 0; i < t.count; ++i) {
         EffectScratch& e = t.effects[i];
-        if (effectWaiting_[op.effBegin + i] > 0 || !factReached_[static_cast<std::size_t>(e.fact)] ||
-            constantTrue(e.fact)) {
+        if (effectWaiting_[op.effBegin + i] > 0 ||
+            !factReached_[static_cast<std::size_t>(e.fact)] || constantTrue(e.fact)) {
           e.dead = true;
           continue;
         }
@@ -617,7 +627,8 @@ class TaskBuilder {
     std::vector<FactId> goal;
     bool reachable = true;
     auto goalFactId = [&](Lit f) {
-      if (!factId_[static_cast<std::size_t>(f)].valid()) addFact(f);  // unreachable: kept for honesty
+      if (!factId_[static_cast<std::size_t>(f)].valid())
+        addFact(f);  // unreachable: kept for honesty
       return factId_[static_cast<std::size_t>(f)];
     };
     if (goal_.size() > 1) {
@@ -666,7 +677,8 @@ class TaskBuilder {
         case normal::Cond::Kind::kAtom: {
           args.clear();
           for (normal::Term t : c.atom.args)
-            args.push_back(normal::isVariable(t) ? env[static_cast<std::size_t>(normal::variableOf(t))] : t);
+            args.push_back(
+                normal::isVariable(t) ? env[static_cast<std::size_t>(normal::variableOf(t))] : t);
           bool unreachable = false;
           if (n_.isStatic[static_cast<std::size_t>(c.atom.predicate)]) {
             unreachable = n_.staticTrue(c.atom.predicate, args) == c.negated;
@@ -694,7 +706,9 @@ class TaskBuilder {
               return;
             }
             const int v = c.vars[i];
-            for (std::int32_t o : n_.domains[static_cast<std::size_t>(n_.goalVarDomain[static_cast<std::size_t>(v)])].objects) {
+            for (std::int32_t o :
+                 n_.domains[static_cast<std::size_t>(n_.goalVarDomain[static_cast<std::size_t>(v)])]
+                     .objects) {
               env[static_cast<std::size_t>(v)] = o;
               inner(inner, i + 1);
             }
@@ -708,8 +722,9 @@ class TaskBuilder {
       }
     };
     visit(visit, n_.goalUnfolded);
-    if (names.empty()) names.push_back(goalWasFalse_ ? "(the goal is false in every state)"
-                                                     : "(no combination of the goal's conditions)");
+    if (names.empty())
+      names.push_back(goalWasFalse_ ? "(the goal is false in every state)"
+                                    : "(no combination of the goal's conditions)");
     return names;
   }
 

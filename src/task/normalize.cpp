@@ -399,7 +399,8 @@ class Normalizer {
         return junction(isAnd ? Kind::kAnd : Kind::kOr, std::move(children));
       }
       case PKind::kImply: {
-        if (c.children.size() != 2) throw InputError(c.where, "'imply' needs exactly two arguments");
+        if (c.children.size() != 2)
+          throw InputError(c.where, "'imply' needs exactly two arguments");
         std::vector<Cond> children;
         // a -> b  ==  (not a) or b;  not (a -> b)  ==  a and (not b)
         children.push_back(convert(c.children[0], !negate));
@@ -415,7 +416,8 @@ class Normalizer {
         Cond body = convert(c.children.front(), negate);
         scope_.resize(scopeSize);
         const bool isExists = (c.kind == PKind::kExists) != negate;
-        return quantifier(isExists ? Kind::kExists : Kind::kForall, std::move(vars), std::move(body));
+        return quantifier(isExists ? Kind::kExists : Kind::kForall, std::move(vars),
+                          std::move(body));
       }
     }
     return Cond::constant(true);
@@ -458,8 +460,8 @@ class Normalizer {
         if (!e.condition) throw InputError(e.where, "'when' without a condition");
         EffectGroup inner;
         inner.vars = action.effects[group].vars;
-        inner.condition = junction(Kind::kAnd, {action.effects[group].condition,
-                                                convert(*e.condition, false)});
+        inner.condition =
+            junction(Kind::kAnd, {action.effects[group].condition, convert(*e.condition, false)});
         if (inner.condition.kind == Kind::kFalse) return;
         action.effects.push_back(std::move(inner));
         const std::size_t innerIndex = action.effects.size() - 1;
@@ -482,7 +484,8 @@ class Normalizer {
           if (it == functionIndex_.end())
             throw InputError(term.where, "unknown function '" + e.amount.function.predicate + "'");
           term.function = it->second;
-          for (const pddl::Term& t : e.amount.function.arguments) term.args.push_back(this->term(t));
+          for (const pddl::Term& t : e.amount.function.arguments)
+            term.args.push_back(this->term(t));
         }
         action.cost.push_back(std::move(term));
         return;

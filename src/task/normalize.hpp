@@ -82,7 +82,7 @@ struct Schema {
   std::vector<Atom> positive;   // static and fluent
   std::vector<Atom> negative;   // static and fluent
   std::vector<std::pair<Term, Term>> equal, distinct;
-  std::vector<Cond> complex;    // expanded per ground instance
+  std::vector<Cond> complex;  // expanded per ground instance
 };
 
 struct TypeDomain {

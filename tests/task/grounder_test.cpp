@@ -49,7 +49,9 @@ std::set<std::string> names(const Task& t, std::span<const FactId> facts) {
   return out;
 }
 
-std::set<std::string> preconditions(const Task& t, OperatorId o) { return names(t, t.preconditions(o)); }
+std::set<std::string> preconditions(const Task& t, OperatorId o) {
+  return names(t, t.preconditions(o));
+}
 
 // "+(p a)" or "-(p a) if (q a) (r b)"
 std::set<std::string> effects(const Task& t, OperatorId o) {
@@ -151,7 +153,8 @@ int checkComplementsInvariant(const Task& t, int limit) {
 
 DomainBuilder rooms() {
   return DomainBuilder("rooms")
-      .type("room").type("ball")
+      .type("room")
+      .type("ball")
       .predicate("connected", {"?a - room", "?b - room"})
       .predicate("at-robby", {"?r - room"})
       .predicate("at", {"?b - ball", "?r - room"})
@@ -171,8 +174,12 @@ DomainBuilder rooms() {
 ProblemBuilder roomsProblem() {
   return ProblemBuilder("rooms1")
       .objects({"ra - room", "rb - room", "rc - room", "b1 - ball", "b2 - ball"})
-      .init("connected", {"ra", "rb"}).init("connected", {"rb", "ra"})
-      .init("at-robby", {"ra"}).init("free").init("at", {"b1", "ra"}).init("at", {"b2", "ra"});
+      .init("connected", {"ra", "rb"})
+      .init("connected", {"rb", "ra"})
+      .init("at-robby", {"ra"})
+      .init("free")
+      .init("at", {"b1", "ra"})
+      .init("at", {"b2", "ra"});
 }
 
 TEST(Grounder, StripsTaskWithStaticFactsCompiledAway) {
@@ -201,7 +208,8 @@ TEST(Grounder, StripsTaskWithStaticFactsCompiledAway) {
   EXPECT_FALSE(t.usesActionCosts());
   EXPECT_EQ(t.schemaNames()[static_cast<std::size_t>(t.operatorSchema(move))], "move");
   std::vector<std::string> args;
-  for (std::int32_t o : t.operatorArguments(move)) args.push_back(t.objectNames()[static_cast<std::size_t>(o)]);
+  for (std::int32_t o : t.operatorArguments(move))
+    args.push_back(t.objectNames()[static_cast<std::size_t>(o)]);
   EXPECT_EQ(args, (std::vector<std::string>{"ra", "rb"}));
   // Fact information.
   const Task::FactInfo& info = t.fact(FactId(factIndex(t, "(at b2 rb)")));
@@ -209,7 +217,8 @@ TEST(Grounder, StripsTaskWithStaticFactsCompiledAway) {
   ASSERT_EQ(info.arguments.size(), 2u);
   EXPECT_EQ(t.objectNames()[static_cast<std::size_t>(info.arguments[0])], "b2");
   EXPECT_FALSE(info.negated);
-  EXPECT_EQ(initNames(t), (std::set<std::string>{"(at-robby ra)", "(free)", "(at b1 ra)", "(at b2 ra)"}));
+  EXPECT_EQ(initNames(t),
+            (std::set<std::string>{"(at-robby ra)", "(free)", "(at b1 ra)", "(at b2 ra)"}));
   EXPECT_EQ(goalNames(t), (std::set<std::string>{"(at b1 rb)", "(at b2 rb)"}));
   State s = run(t, {"(pick b1 ra)", "(move ra rb)", "(drop b1 rb)", "(move rb ra)", "(pick b2 ra)",
                     "(move ra rb)", "(drop b2 rb)"});
@@ -251,7 +260,9 @@ TEST(Grounder, UnreachableOperatorsArePruned) {
 }
 
 TEST(Grounder, OperatorsWithoutEffectDropped) {
-  auto d = DomainBuilder("d").predicate("p", {"?x"}).predicate("q", {"?x"})
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
                .action("noop", {"?x"}, atom("p", {"?x"}), add("p", {"?x"}))
                .action("keep", {"?x"}, atom("p", {"?x"}), all({del("p", {"?x"}), add("p", {"?x"})}))
                .action("go", {"?x"}, atom("p", {"?x"}), add("q", {"?x"}))
@@ -267,35 +278,50 @@ TEST(Grounder, OperatorsWithoutEffectDropped) {
 }
 
 TEST(Grounder, UniversalPreconditionExpandedOverTypedObjects) {
-  auto d = DomainBuilder("d").type("ball").type("heavy - ball").type("room")
-               .predicate("at", {"?b - ball", "?r - room"}).predicate("done", {"?r - room"})
+  auto d = DomainBuilder("d")
+               .type("ball")
+               .type("heavy - ball")
+               .type("room")
+               .predicate("at", {"?b - ball", "?r - room"})
+               .predicate("done", {"?r - room"})
                .predicate("reset")
                .action("finish", {"?r - room"}, forall({"?b - ball"}, atom("at", {"?b", "?r"})),
                        add("done", {"?r"}))
                .action("spread", {"?b - ball", "?r - room"}, atom("reset"), add("at", {"?b", "?r"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"b1 - ball", "b2 - heavy", "r1 - room", "x"})
-               .init("reset").goal(atom("done", {"r1"})).build();
+  auto p = ProblemBuilder("p")
+               .objects({"b1 - ball", "b2 - heavy", "r1 - room", "x"})
+               .init("reset")
+               .goal(atom("done", {"r1"}))
+               .build();
   GroundingResult r = ground(d, p);
   const auto ops = operatorsNamed(r.task, "(finish r1)");
   ASSERT_EQ(ops.size(), 1u);
-  EXPECT_EQ(preconditions(r.task, ops.front()), (std::set<std::string>{"(at b1 r1)", "(at b2 r1)"}));
+  EXPECT_EQ(preconditions(r.task, ops.front()),
+            (std::set<std::string>{"(at b1 r1)", "(at b2 r1)"}));
 }
 
 TEST(Grounder, UniversalImplicationDecidedByStaticFacts) {
   // As in the assembly domain: every resource the whole requires must be committed.
-  auto d = DomainBuilder("d").type("res").type("part")
-               .predicate("requires", {"?w - part", "?r - res"})
-               .predicate("committed", {"?r - res", "?w - part"})
-               .predicate("built", {"?w - part"})
-               .action("commit", {"?r - res", "?w - part"}, and_({}), add("committed", {"?r", "?w"}))
-               .action("build", {"?w - part"},
-                       forall({"?r - res"}, imply(atom("requires", {"?w", "?r"}), atom("committed", {"?r", "?w"}))),
-                       add("built", {"?w"}))
+  auto d =
+      DomainBuilder("d")
+          .type("res")
+          .type("part")
+          .predicate("requires", {"?w - part", "?r - res"})
+          .predicate("committed", {"?r - res", "?w - part"})
+          .predicate("built", {"?w - part"})
+          .action("commit", {"?r - res", "?w - part"}, and_({}), add("committed", {"?r", "?w"}))
+          .action("build", {"?w - part"},
+                  forall({"?r - res"},
+                         imply(atom("requires", {"?w", "?r"}), atom("committed", {"?r", "?w"}))),
+                  add("built", {"?w"}))
+          .build();
+  auto p = ProblemBuilder("p")
+               .objects({"r1 - res", "r2 - res", "r3 - res", "w - part", "v - part"})
+               .init("requires", {"w", "r1"})
+               .init("requires", {"w", "r3"})
+               .goal(and_({atom("built", {"w"}), atom("built", {"v"})}))
                .build();
-  auto p = ProblemBuilder("p").objects({"r1 - res", "r2 - res", "r3 - res", "w - part", "v - part"})
-               .init("requires", {"w", "r1"}).init("requires", {"w", "r3"})
-               .goal(and_({atom("built", {"w"}), atom("built", {"v"})})).build();
   GroundingResult r = ground(d, p);
   EXPECT_EQ(preconditions(r.task, operatorsNamed(r.task, "(build w)").front()),
             (std::set<std::string>{"(committed r1 w)", "(committed r3 w)"}));
@@ -303,17 +329,26 @@ TEST(Grounder, UniversalImplicationDecidedByStaticFacts) {
 }
 
 TEST(Grounder, ExistentialPreconditionBecomesHiddenParameter) {
-  auto d = DomainBuilder("d").type("key").type("door")
-               .predicate("has", {"?k - key"}).predicate("fits", {"?k - key", "?d - door"})
-               .predicate("open", {"?d - door"})
-               .action("unlock", {"?d - door"},
-                       exists({"?k - key"}, and_({atom("has", {"?k"}), atom("fits", {"?k", "?d"})})),
-                       add("open", {"?d"}))
+  auto d =
+      DomainBuilder("d")
+          .type("key")
+          .type("door")
+          .predicate("has", {"?k - key"})
+          .predicate("fits", {"?k - key", "?d - door"})
+          .predicate("open", {"?d - door"})
+          .action("unlock", {"?d - door"},
+                  exists({"?k - key"}, and_({atom("has", {"?k"}), atom("fits", {"?k", "?d"})})),
+                  add("open", {"?d"}))
+          .build();
+  auto p = ProblemBuilder("p")
+               .objects({"k1 - key", "k2 - key", "k3 - key", "d1 - door", "d2 - door"})
+               .init("has", {"k1"})
+               .init("has", {"k2"})
+               .init("fits", {"k1", "d1"})
+               .init("fits", {"k2", "d1"})
+               .init("fits", {"k3", "d2"})
+               .goal(atom("open", {"d1"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"k1 - key", "k2 - key", "k3 - key", "d1 - door", "d2 - door"})
-               .init("has", {"k1"}).init("has", {"k2"})
-               .init("fits", {"k1", "d1"}).init("fits", {"k2", "d1"}).init("fits", {"k3", "d2"})
-               .goal(atom("open", {"d1"})).build();
   GroundingResult r = ground(d, p);
   EXPECT_TRUE(r.goalReachable);
   // (has k) is constant here (never deleted), so both witnesses give the same operator.
@@ -324,18 +359,26 @@ TEST(Grounder, ExistentialPreconditionBecomesHiddenParameter) {
 }
 
 TEST(Grounder, ExistentialWitnessesGiveOperatorsOfTheSameName) {
-  auto d = DomainBuilder("d").type("key").type("door")
-               .predicate("has", {"?k - key"}).predicate("fits", {"?k - key", "?d - door"})
-               .predicate("open", {"?d - door"})
-               .action("unlock", {"?d - door"},
-                       exists({"?k - key"}, and_({atom("has", {"?k"}), atom("fits", {"?k", "?d"})})),
-                       all({add("open", {"?d"})}))
-               .action("lose", {"?k - key"}, atom("has", {"?k"}), del("has", {"?k"}))
+  auto d =
+      DomainBuilder("d")
+          .type("key")
+          .type("door")
+          .predicate("has", {"?k - key"})
+          .predicate("fits", {"?k - key", "?d - door"})
+          .predicate("open", {"?d - door"})
+          .action("unlock", {"?d - door"},
+                  exists({"?k - key"}, and_({atom("has", {"?k"}), atom("fits", {"?k", "?d"})})),
+                  all({add("open", {"?d"})}))
+          .action("lose", {"?k - key"}, atom("has", {"?k"}), del("has", {"?k"}))
+          .build();
+  auto p = ProblemBuilder("p")
+               .objects({"k1 - key", "k2 - key", "d1 - door"})
+               .init("has", {"k1"})
+               .init("has", {"k2"})
+               .init("fits", {"k1", "d1"})
+               .init("fits", {"k2", "d1"})
+               .goal(atom("open", {"d1"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"k1 - key", "k2 - key", "d1 - door"})
-               .init("has", {"k1"}).init("has", {"k2"})
-               .init("fits", {"k1", "d1"}).init("fits", {"k2", "d1"})
-               .goal(atom("open", {"d1"})).build();
   GroundingResult r = ground(d, p);
   const auto ops = operatorsNamed(r.task, "(unlock d1)");
   ASSERT_EQ(ops.size(), 2u);
@@ -348,14 +391,25 @@ TEST(Grounder, ExistentialWitnessesGiveOperatorsOfTheSameName) {
 }
 
 TEST(Grounder, DisjunctivePreconditionSplitsAndIdenticalSplitsMerge) {
-  auto d = DomainBuilder("d").predicate("p", {"?x"}).predicate("q", {"?x"}).predicate("r", {"?x"})
-               .predicate("s", {"?x"}).predicate("u", {"?x"})
-               .action("either", {"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})}), add("r", {"?x"}))
-               .action("twice", {"?x"}, or_({atom("p", {"?x"}), atom("p", {"?x"})}), add("s", {"?x"}))
-               .action("use", {"?x"}, atom("r", {"?x"}), all({del("p", {"?x"}), del("q", {"?x"}), add("u", {"?x"})}))
+  auto d =
+      DomainBuilder("d")
+          .predicate("p", {"?x"})
+          .predicate("q", {"?x"})
+          .predicate("r", {"?x"})
+          .predicate("s", {"?x"})
+          .predicate("u", {"?x"})
+          .action("either", {"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})}), add("r", {"?x"}))
+          .action("twice", {"?x"}, or_({atom("p", {"?x"}), atom("p", {"?x"})}), add("s", {"?x"}))
+          .action("use", {"?x"}, atom("r", {"?x"}),
+                  all({del("p", {"?x"}), del("q", {"?x"}), add("u", {"?x"})}))
+          .build();
+  auto p = ProblemBuilder("p")
+               .objects({"a", "b"})
+               .init("p", {"a"})
+               .init("q", {"a"})
+               .init("q", {"b"})
+               .goal(atom("r", {"b"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"a", "b"}).init("p", {"a"}).init("q", {"a"}).init("q", {"b"})
-               .goal(atom("r", {"b"})).build();
   GroundingResult r = ground(d, p);
   const auto ea = operatorsNamed(r.task, "(either a)");
   ASSERT_EQ(ea.size(), 2u);
@@ -367,9 +421,14 @@ TEST(Grounder, DisjunctivePreconditionSplitsAndIdenticalSplitsMerge) {
 }
 
 TEST(Grounder, DisjunctionUnderUniversalQuantifierExpandedPerInstance) {
-  auto d = DomainBuilder("d").type("t").predicate("p", {"?x"}).predicate("q", {"?x"}).predicate("g")
+  auto d = DomainBuilder("d")
+               .type("t")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
+               .predicate("g")
                .predicate("mark", {"?x"})
-               .action("check", {}, forall({"?x - t"}, or_({atom("p", {"?x"}), atom("q", {"?x"})})), add("g"))
+               .action("check", {}, forall({"?x - t"}, or_({atom("p", {"?x"}), atom("q", {"?x"})})),
+                       add("g"))
                .action("setp", {"?x - t"}, and_({}), add("p", {"?x"}))
                .action("setq", {"?x - t"}, and_({}), add("q", {"?x"}))
                .build();
@@ -380,24 +439,35 @@ TEST(Grounder, DisjunctionUnderUniversalQuantifierExpandedPerInstance) {
 }
 
 TEST(Grounder, ConditionalEffectsWithQuantifierAndDisjunctiveCondition) {
-  auto d = DomainBuilder("d").type("t").predicate("p", {"?x"}).predicate("q", {"?x"}).predicate("r", {"?x"})
-               .predicate("s").predicate("go")
+  auto d = DomainBuilder("d")
+               .type("t")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
+               .predicate("r", {"?x"})
+               .predicate("s")
+               .predicate("go")
                .action("act", {}, atom("go"),
                        all({forallEffect({"?y - t"}, when(atom("p", {"?y"}), add("q", {"?y"}))),
                             when(or_({atom("p", {"a"}), atom("r", {"a"})}), add("s"))}))
                .action("mk", {"?x - t"}, atom("go"), all({add("p", {"?x"}), add("r", {"?x"})}))
                .action("stop", {}, atom("s"), del("go"))
                .build();
-  auto p = ProblemBuilder("p").objects({"a - t", "b - t"}).init("go").goal(atom("q", {"b"})).build();
+  auto p =
+      ProblemBuilder("p").objects({"a - t", "b - t"}).init("go").goal(atom("q", {"b"})).build();
   GroundingResult r = ground(d, p);
   const auto ops = operatorsNamed(r.task, "(act)");
   ASSERT_EQ(ops.size(), 1u);
   EXPECT_EQ(effects(r.task, ops.front()),
-            (std::set<std::string>{"+(q a) if (p a)", "+(q b) if (p b)", "+(s) if (p a)", "+(s) if (r a)"}));
+            (std::set<std::string>{"+(q a) if (p a)", "+(q b) if (p b)", "+(s) if (p a)",
+                                   "+(s) if (r a)"}));
 }
 
 TEST(Grounder, ConditionalEffectWithUnreachableConditionDropped) {
-  auto d = DomainBuilder("d").predicate("p").predicate("q").predicate("never").predicate("x")
+  auto d = DomainBuilder("d")
+               .predicate("p")
+               .predicate("q")
+               .predicate("never")
+               .predicate("x")
                .action("act", {}, atom("p"), all({add("q"), when(atom("never"), add("x"))}))
                .build();
   auto p = ProblemBuilder("p").init("p").goal(atom("q")).build();
@@ -409,12 +479,16 @@ TEST(Grounder, ConditionalEffectWithUnreachableConditionDropped) {
 }
 
 TEST(Grounder, NegativePreconditionsBecomeComplementFacts) {
-  auto d = DomainBuilder("d").predicate("on", {"?x"})
+  auto d = DomainBuilder("d")
+               .predicate("on", {"?x"})
                .action("set", {"?x"}, not_(atom("on", {"?x"})), add("on", {"?x"}))
                .action("unset", {"?x"}, atom("on", {"?x"}), del("on", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"a", "b"}).init("on", {"a"})
-               .goal(and_({atom("on", {"b"}), not_(atom("on", {"a"}))})).build();
+  auto p = ProblemBuilder("p")
+               .objects({"a", "b"})
+               .init("on", {"a"})
+               .goal(and_({atom("on", {"b"}), not_(atom("on", {"a"}))}))
+               .build();
   GroundingResult r = ground(d, p);
   const Task& t = r.task;
   EXPECT_EQ(t.numFacts(), 4);
@@ -435,7 +509,10 @@ TEST(Grounder, NegativePreconditionsBecomeComplementFacts) {
 }
 
 TEST(Grounder, NegationOfNeverTrueAtomIsDropped) {
-  auto d = DomainBuilder("d").predicate("broken").predicate("p").predicate("q")
+  auto d = DomainBuilder("d")
+               .predicate("broken")
+               .predicate("p")
+               .predicate("q")
                .action("fix", {}, atom("q"), add("broken"))
                .action("go", {}, not_(atom("broken")), add("p"))
                .build();
@@ -449,36 +526,57 @@ TEST(Grounder, NegationOfNeverTrueAtomIsDropped) {
 TEST(Grounder, NegativePreconditionsPruneInTheRelaxedExploration) {
   // A robot on a line c0-c1-c2-c3 cannot enter the occupied cell c2, so nothing beyond it is
   // reachable, although every (at c) is reachable when negative preconditions are ignored.
-  auto d = DomainBuilder("line").predicate("at", {"?c"}).predicate("occupied", {"?c"})
+  auto d = DomainBuilder("line")
+               .predicate("at", {"?c"})
+               .predicate("occupied", {"?c"})
                .predicate("adj", {"?a", "?b"})
                .action("move", {"?from", "?to"},
-                       and_({atom("at", {"?from"}), atom("adj", {"?from", "?to"}), not_(atom("occupied", {"?to"}))}),
-                       all({add("at", {"?to"}), add("occupied", {"?to"}), del("at", {"?from"}), del("occupied", {"?from"})}))
+                       and_({atom("at", {"?from"}), atom("adj", {"?from", "?to"}),
+                             not_(atom("occupied", {"?to"}))}),
+                       all({add("at", {"?to"}), add("occupied", {"?to"}), del("at", {"?from"}),
+                            del("occupied", {"?from"})}))
                .build();
-  auto p = ProblemBuilder("p").objects({"c0", "c1", "c2", "c3"})
-               .init("adj", {"c0", "c1"}).init("adj", {"c1", "c0"}).init("adj", {"c1", "c2"})
-               .init("adj", {"c2", "c1"}).init("adj", {"c2", "c3"}).init("adj", {"c3", "c2"})
-               .init("at", {"c0"}).init("occupied", {"c0"}).init("occupied", {"c2"})
-               .goal(atom("at", {"c1"})).build();
+  auto p = ProblemBuilder("p")
+               .objects({"c0", "c1", "c2", "c3"})
+               .init("adj", {"c0", "c1"})
+               .init("adj", {"c1", "c0"})
+               .init("adj", {"c1", "c2"})
+               .init("adj", {"c2", "c1"})
+               .init("adj", {"c2", "c3"})
+               .init("adj", {"c3", "c2"})
+               .init("at", {"c0"})
+               .init("occupied", {"c0"})
+               .init("occupied", {"c2"})
+               .goal(atom("at", {"c1"}))
+               .build();
   GroundingResult r = ground(d, p);
   std::set<std::string> ops;
   for (int o = 0; o < r.task.numOperators(); ++o) ops.insert(r.task.operatorName(OperatorId(o)));
   EXPECT_EQ(ops, (std::set<std::string>{"(move c0 c1)", "(move c1 c0)"}));
   EXPECT_FALSE(hasFact(r.task, "(at c3)"));
   EXPECT_FALSE(hasFact(r.task, "(occupied c2)"));  // never changes: compiled away
-  const auto unreachable = ground(d, ProblemBuilder("q").objects({"c0", "c1", "c2", "c3"})
-                                         .init("adj", {"c0", "c1"}).init("adj", {"c1", "c2"})
-                                         .init("adj", {"c2", "c3"}).init("at", {"c0"})
-                                         .init("occupied", {"c0"}).init("occupied", {"c2"})
-                                         .goal(atom("at", {"c3"})).build());
+  const auto unreachable = ground(d, ProblemBuilder("q")
+                                         .objects({"c0", "c1", "c2", "c3"})
+                                         .init("adj", {"c0", "c1"})
+                                         .init("adj", {"c1", "c2"})
+                                         .init("adj", {"c2", "c3"})
+                                         .init("at", {"c0"})
+                                         .init("occupied", {"c0"})
+                                         .init("occupied", {"c2"})
+                                         .goal(atom("at", {"c3"}))
+                                         .build());
   EXPECT_FALSE(unreachable.goalReachable);
 }
 
 TEST(Grounder, ComplementStaysInStepWithConditionalAddAndDelete) {
   // (not p) must follow p even when one operator deletes p and adds it under a condition.
-  auto d = DomainBuilder("d").predicate("p").predicate("c").predicate("g")
+  auto d = DomainBuilder("d")
+               .predicate("p")
+               .predicate("c")
+               .predicate("g")
                .action("toggle", {}, and_({}), all({del("p"), when(atom("c"), add("p"))}))
-               .action("flip", {}, and_({}), all({when(atom("c"), del("c")), when(not_(atom("c")), add("c"))}))
+               .action("flip", {}, and_({}),
+                       all({when(atom("c"), del("c")), when(not_(atom("c")), add("c"))}))
                .action("win", {}, not_(atom("p")), add("g"))
                .build();
   auto p = ProblemBuilder("p").init("p").init("c").goal(atom("g")).build();
@@ -493,12 +591,18 @@ TEST(Grounder, ComplementStaysInStepWithConditionalAddAndDelete) {
 }
 
 TEST(Grounder, EqualityDecidedAtGrounding) {
-  auto d = DomainBuilder("d").predicate("at", {"?x"})
+  auto d = DomainBuilder("d")
+               .predicate("at", {"?x"})
                .action("move", {"?x", "?y"}, and_({atom("at", {"?x"}), not_(eq("?x", "?y"))}),
                        all({add("at", {"?y"}), del("at", {"?x"})}))
-               .action("stay", {"?x", "?y"}, and_({atom("at", {"?x"}), eq("?x", "?y")}), del("at", {"?y"}))
+               .action("stay", {"?x", "?y"}, and_({atom("at", {"?x"}), eq("?x", "?y")}),
+                       del("at", {"?y"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"a", "b", "c"}).init("at", {"a"}).goal(atom("at", {"c"})).build();
+  auto p = ProblemBuilder("p")
+               .objects({"a", "b", "c"})
+               .init("at", {"a"})
+               .goal(atom("at", {"c"}))
+               .build();
   GroundingResult r = ground(d, p);
   EXPECT_EQ(operatorsNamed(r.task, "(move a a)").size(), 0u);
   EXPECT_EQ(operatorsNamed(r.task, "(move a b)").size(), 1u);
@@ -509,10 +613,16 @@ TEST(Grounder, EqualityDecidedAtGrounding) {
 }
 
 TEST(Grounder, NegativeStaticLiteralDecidedAtGrounding) {
-  auto d = DomainBuilder("d").predicate("blocked", {"?x"}).predicate("visited", {"?x"})
+  auto d = DomainBuilder("d")
+               .predicate("blocked", {"?x"})
+               .predicate("visited", {"?x"})
                .action("visit", {"?x"}, not_(atom("blocked", {"?x"})), add("visited", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"a", "b", "c"}).init("blocked", {"b"}).goal(atom("visited", {"a"})).build();
+  auto p = ProblemBuilder("p")
+               .objects({"a", "b", "c"})
+               .init("blocked", {"b"})
+               .goal(atom("visited", {"a"}))
+               .build();
   GroundingResult r = ground(d, p);
   EXPECT_EQ(r.task.numOperators(), 2);
   EXPECT_TRUE(operatorsNamed(r.task, "(visit b)").empty());
@@ -520,12 +630,16 @@ TEST(Grounder, NegativeStaticLiteralDecidedAtGrounding) {
 }
 
 TEST(Grounder, DisjunctiveGoalUsesInternalOperators) {
-  auto d = DomainBuilder("d").predicate("p", {"?x"}).predicate("q", {"?x"})
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
                .action("mkp", {"?x"}, and_({}), add("p", {"?x"}))
                .action("mkq", {"?x"}, and_({}), add("q", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"a", "b"})
-               .goal(or_({atom("p", {"a"}), and_({atom("q", {"a"}), atom("q", {"b"})})})).build();
+  auto p = ProblemBuilder("p")
+               .objects({"a", "b"})
+               .goal(or_({atom("p", {"a"}), and_({atom("q", {"a"}), atom("q", {"b"})})}))
+               .build();
   GroundingResult r = ground(d, p);
   const Task& t = r.task;
   EXPECT_TRUE(r.goalReachable);
@@ -552,10 +666,13 @@ TEST(Grounder, DisjunctiveGoalUsesInternalOperators) {
 }
 
 TEST(Grounder, DisjunctiveGoalWithOnlyOnePossibleDisjunctIsPlain) {
-  auto d = DomainBuilder("d").predicate("p", {"?x"}).predicate("q", {"?x"})
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
                .action("mkp", {"?x"}, and_({}), add("p", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"a"}).goal(or_({atom("p", {"a"}), atom("q", {"a"})})).build();
+  auto p =
+      ProblemBuilder("p").objects({"a"}).goal(or_({atom("p", {"a"}), atom("q", {"a"})})).build();
   GroundingResult r = ground(d, p);
   EXPECT_TRUE(r.goalReachable);
   EXPECT_EQ(goalNames(r.task), (std::set<std::string>{"(p a)"}));
@@ -563,22 +680,30 @@ TEST(Grounder, DisjunctiveGoalWithOnlyOnePossibleDisjunctIsPlain) {
 }
 
 TEST(Grounder, UniversalGoalExpandsToConjunction) {
-  auto d = DomainBuilder("d").type("t").predicate("served", {"?x - t"})
+  auto d = DomainBuilder("d")
+               .type("t")
+               .predicate("served", {"?x - t"})
                .action("serve", {"?x - t"}, and_({}), add("served", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"a - t", "b - t", "c"})
-               .goal(forall({"?x - t"}, atom("served", {"?x"}))).build();
+  auto p = ProblemBuilder("p")
+               .objects({"a - t", "b - t", "c"})
+               .goal(forall({"?x - t"}, atom("served", {"?x"})))
+               .build();
   GroundingResult r = ground(d, p);
   EXPECT_TRUE(r.goalReachable);
   EXPECT_EQ(goalNames(r.task), (std::set<std::string>{"(served a)", "(served b)"}));
 }
 
 TEST(Grounder, UnreachableDisjunctiveGoalListsEveryDisjunct) {
-  auto d = DomainBuilder("d").predicate("p", {"?x"}).predicate("q", {"?x"})
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
                .action("mkp", {"?x"}, atom("q", {"?x"}), add("p", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p").objects({"a", "b"})
-               .goal(or_({atom("p", {"a"}), atom("q", {"b"})})).build();
+  auto p = ProblemBuilder("p")
+               .objects({"a", "b"})
+               .goal(or_({atom("p", {"a"}), atom("q", {"b"})}))
+               .build();
   GroundingResult r = ground(d, p);
   EXPECT_FALSE(r.goalReachable);
   EXPECT_EQ(std::set<std::string>(r.unreachableGoals.begin(), r.unreachableGoals.end()),
@@ -586,17 +711,28 @@ TEST(Grounder, UnreachableDisjunctiveGoalListsEveryDisjunct) {
 }
 
 DomainBuilder costDomain() {
-  return DomainBuilder("d").predicate("at", {"?x"}).function("total-cost").function("dist", {"?x", "?y"})
+  return DomainBuilder("d")
+      .predicate("at", {"?x"})
+      .function("total-cost")
+      .function("dist", {"?x", "?y"})
       .action("go", {"?x", "?y"}, atom("at", {"?x"}),
-              all({add("at", {"?y"}), del("at", {"?x"}), increaseBy("dist", {"?x", "?y"}), increase(1)}));
+              all({add("at", {"?y"}), del("at", {"?x"}), increaseBy("dist", {"?x", "?y"}),
+                   increase(1)}));
 }
 
 TEST(Grounder, CostsFromNumbersAndFunctionValues) {
   auto d = costDomain().build();
-  auto p = ProblemBuilder("p").objects({"a", "b"}).init("at", {"a"})
-               .value("total-cost", {}, 0).value("dist", {"a", "b"}, 5).value("dist", {"b", "a"}, 0)
-               .value("dist", {"a", "a"}, 2).value("dist", {"b", "b"}, 2)
-               .goal(atom("at", {"b"})).minimizeCost().build();
+  auto p = ProblemBuilder("p")
+               .objects({"a", "b"})
+               .init("at", {"a"})
+               .value("total-cost", {}, 0)
+               .value("dist", {"a", "b"}, 5)
+               .value("dist", {"b", "a"}, 0)
+               .value("dist", {"a", "a"}, 2)
+               .value("dist", {"b", "b"}, 2)
+               .goal(atom("at", {"b"}))
+               .minimizeCost()
+               .build();
   GroundingResult r = ground(d, p);
   EXPECT_TRUE(r.task.usesActionCosts());
   EXPECT_EQ(r.task.operatorCost(operatorsNamed(r.task, "(go a b)").front()), 6);
@@ -605,7 +741,8 @@ TEST(Grounder, CostsFromNumbersAndFunctionValues) {
 
 TEST(Grounder, WithoutMetricEveryOperatorCostsOne) {
   auto d = costDomain().build();
-  auto p = ProblemBuilder("p").objects({"a", "b"}).init("at", {"a"}).goal(atom("at", {"b"})).build();
+  auto p =
+      ProblemBuilder("p").objects({"a", "b"}).init("at", {"a"}).goal(atom("at", {"b"})).build();
   GroundingResult r = ground(d, p);  // no function values needed either
   EXPECT_FALSE(r.task.usesActionCosts());
   for (int o = 0; o < r.task.numOperators(); ++o) EXPECT_EQ(r.task.operatorCost(OperatorId(o)), 1);
@@ -613,8 +750,13 @@ TEST(Grounder, WithoutMetricEveryOperatorCostsOne) {
 
 TEST(Grounder, MissingOrBadFunctionValueIsAnInputError) {
   auto d = costDomain().build();
-  auto missing = ProblemBuilder("p").objects({"a", "b"}).init("at", {"a"})
-                     .value("dist", {"a", "b"}, 5).goal(atom("at", {"b"})).minimizeCost().build();
+  auto missing = ProblemBuilder("p")
+                     .objects({"a", "b"})
+                     .init("at", {"a"})
+                     .value("dist", {"a", "b"}, 5)
+                     .goal(atom("at", {"b"}))
+                     .minimizeCost()
+                     .build();
   try {
     ground(d, missing);
     FAIL() << "expected an InputError";
@@ -623,21 +765,39 @@ TEST(Grounder, MissingOrBadFunctionValueIsAnInputError) {
     EXPECT_EQ(e.where().file, "p.pddl");
     EXPECT_NE(e.message().find("(dist "), std::string::npos) << e.message();
   }
-  auto negative = ProblemBuilder("p").objects({"a"}).init("at", {"a"})
-                      .value("dist", {"a", "a"}, -3).goal(atom("at", {"a"})).minimizeCost().build();
-  auto d2 = DomainBuilder("d").predicate("at", {"?x"}).predicate("moved").function("total-cost")
+  auto negative = ProblemBuilder("p")
+                      .objects({"a"})
+                      .init("at", {"a"})
+                      .value("dist", {"a", "a"}, -3)
+                      .goal(atom("at", {"a"}))
+                      .minimizeCost()
+                      .build();
+  auto d2 = DomainBuilder("d")
+                .predicate("at", {"?x"})
+                .predicate("moved")
+                .function("total-cost")
                 .function("dist", {"?x", "?y"})
-                .action("go", {"?x"}, atom("at", {"?x"}), all({add("moved"), increaseBy("dist", {"?x", "?x"})}))
+                .action("go", {"?x"}, atom("at", {"?x"}),
+                        all({add("moved"), increaseBy("dist", {"?x", "?x"})}))
                 .build();
   EXPECT_THROW(ground(d2, negative), InputError);
-  auto fractional = ProblemBuilder("p").objects({"a"}).init("at", {"a"})
-                        .value("dist", {"a", "a"}, 0.5).goal(atom("at", {"a"})).minimizeCost().build();
+  auto fractional = ProblemBuilder("p")
+                        .objects({"a"})
+                        .init("at", {"a"})
+                        .value("dist", {"a", "a"}, 0.5)
+                        .goal(atom("at", {"a"}))
+                        .minimizeCost()
+                        .build();
   EXPECT_THROW(ground(d2, fractional), InputError);
 }
 
 TEST(Grounder, TooLargeDisjunctiveNormalFormIsUnsupported) {
-  auto d = DomainBuilder("d").predicate("p", {"?x"}).predicate("q", {"?x"}).predicate("g")
-               .action("check", {}, forall({"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})})), add("g"))
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
+               .predicate("g")
+               .action("check", {}, forall({"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})})),
+                       add("g"))
                .action("mk", {"?x"}, and_({}), all({add("p", {"?x"}), add("q", {"?x"})}))
                .build();
   auto pb = ProblemBuilder("p");
@@ -653,43 +813,61 @@ TEST(Grounder, TooLargeDisjunctiveNormalFormIsUnsupported) {
 
 TEST(Grounder, MiconicLikeDomainKeepsComplementsConsistent) {
   // Conditional effects, negative conditions, universal and existential preconditions together.
-  auto d = DomainBuilder("lift").type("passenger").type("floor")
-               .predicate("origin", {"?p - passenger", "?f - floor"})
-               .predicate("destin", {"?p - passenger", "?f - floor"})
-               .predicate("vip", {"?p - passenger"})
-               .predicate("boarded", {"?p - passenger"}).predicate("served", {"?p - passenger"})
-               .predicate("lift-at", {"?f - floor"}).predicate("above", {"?a - floor", "?b - floor"})
-               .action("stop", {"?f - floor"},
-                       and_({atom("lift-at", {"?f"}),
-                             or_({forall({"?p - passenger"}, imply(atom("vip", {"?p"}), atom("served", {"?p"}))),
-                                  exists({"?p - passenger"}, and_({atom("vip", {"?p"}),
-                                                                   or_({atom("origin", {"?p", "?f"}),
-                                                                        atom("destin", {"?p", "?f"})})}))})}),
-                       all({forallEffect({"?p - passenger"},
-                                         when(and_({atom("boarded", {"?p"}), atom("destin", {"?p", "?f"})}),
-                                              all({del("boarded", {"?p"}), add("served", {"?p"})}))),
-                            forallEffect({"?p - passenger"},
-                                         when(and_({atom("origin", {"?p", "?f"}), not_(atom("served", {"?p"}))}),
-                                              add("boarded", {"?p"})))}))
-               .action("up", {"?a - floor", "?b - floor"}, and_({atom("lift-at", {"?a"}), atom("above", {"?a", "?b"})}),
-                       all({add("lift-at", {"?b"}), del("lift-at", {"?a"})}))
-               .action("down", {"?a - floor", "?b - floor"}, and_({atom("lift-at", {"?a"}), atom("above", {"?b", "?a"})}),
-                       all({add("lift-at", {"?b"}), del("lift-at", {"?a"})}))
-               .build();
-  auto p = ProblemBuilder("p").objects({"p0 - passenger", "p1 - passenger", "f0 - floor", "f1 - floor", "f2 - floor"})
-               .init("above", {"f0", "f1"}).init("above", {"f0", "f2"}).init("above", {"f1", "f2"})
-               .init("origin", {"p0", "f1"}).init("destin", {"p0", "f2"})
-               .init("origin", {"p1", "f2"}).init("destin", {"p1", "f0"}).init("vip", {"p1"})
-               .init("lift-at", {"f0"})
-               .goal(forall({"?p - passenger"}, atom("served", {"?p"}))).build();
+  auto d =
+      DomainBuilder("lift")
+          .type("passenger")
+          .type("floor")
+          .predicate("origin", {"?p - passenger", "?f - floor"})
+          .predicate("destin", {"?p - passenger", "?f - floor"})
+          .predicate("vip", {"?p - passenger"})
+          .predicate("boarded", {"?p - passenger"})
+          .predicate("served", {"?p - passenger"})
+          .predicate("lift-at", {"?f - floor"})
+          .predicate("above", {"?a - floor", "?b - floor"})
+          .action(
+              "stop", {"?f - floor"},
+              and_(
+                  {atom("lift-at", {"?f"}),
+                   or_({forall({"?p - passenger"},
+                               imply(atom("vip", {"?p"}), atom("served", {"?p"}))),
+                        exists({"?p - passenger"}, and_({atom("vip", {"?p"}),
+                                                         or_({atom("origin", {"?p", "?f"}),
+                                                              atom("destin", {"?p", "?f"})})}))})}),
+              all({forallEffect({"?p - passenger"},
+                                when(and_({atom("boarded", {"?p"}), atom("destin", {"?p", "?f"})}),
+                                     all({del("boarded", {"?p"}), add("served", {"?p"})}))),
+                   forallEffect({"?p - passenger"}, when(and_({atom("origin", {"?p", "?f"}),
+                                                               not_(atom("served", {"?p"}))}),
+                                                         add("boarded", {"?p"})))}))
+          .action("up", {"?a - floor", "?b - floor"},
+                  and_({atom("lift-at", {"?a"}), atom("above", {"?a", "?b"})}),
+                  all({add("lift-at", {"?b"}), del("lift-at", {"?a"})}))
+          .action("down", {"?a - floor", "?b - floor"},
+                  and_({atom("lift-at", {"?a"}), atom("above", {"?b", "?a"})}),
+                  all({add("lift-at", {"?b"}), del("lift-at", {"?a"})}))
+          .build();
+  auto p =
+      ProblemBuilder("p")
+          .objects({"p0 - passenger", "p1 - passenger", "f0 - floor", "f1 - floor", "f2 - floor"})
+          .init("above", {"f0", "f1"})
+          .init("above", {"f0", "f2"})
+          .init("above", {"f1", "f2"})
+          .init("origin", {"p0", "f1"})
+          .init("destin", {"p0", "f2"})
+          .init("origin", {"p1", "f2"})
+          .init("destin", {"p1", "f0"})
+          .init("vip", {"p1"})
+          .init("lift-at", {"f0"})
+          .goal(forall({"?p - passenger"}, atom("served", {"?p"})))
+          .build();
   GroundingResult r = ground(d, p);
   const Task& t = r.task;
   EXPECT_TRUE(r.goalReachable);
   EXPECT_TRUE(hasFact(t, "(not (served p0))"));
   EXPECT_GT(checkComplementsInvariant(t, 5000), 10);
   // p1 is a vip: stopping at f1 is only allowed once p1 is served.
-  State s = run(t, {"(up f0 f2)", "(stop f2)", "(down f2 f0)", "(stop f0)", "(up f0 f1)", "(stop f1)",
-                    "(up f1 f2)", "(stop f2)"});
+  State s = run(t, {"(up f0 f2)", "(stop f2)", "(down f2 f0)", "(stop f0)", "(up f0 f1)",
+                    "(stop f1)", "(up f1 f2)", "(stop f2)"});
   EXPECT_TRUE(holds(s, t.goal()));
   for (OperatorId o : operatorsNamed(t, "(stop f1)"))
     EXPECT_TRUE(preconditions(t, o).count("(served p1)")) << "stop f1 without p1 served";
@@ -702,10 +880,14 @@ TEST(Grounder, MiconicLikeDomainKeepsComplementsConsistent) {
 // task are exactly the reachable atoms that are not initially true, and an operator is kept
 // exactly when its add effect is one of them and not its own precondition.
 TEST(Grounder, JoinsMatchANaiveFixpointOnRandomGraphs) {
-  auto d = DomainBuilder("graphs").constant("n0")
-               .predicate("edge", {"?x", "?y"}).predicate("ok", {"?x", "?y"}).predicate("mark", {"?x"})
+  auto d = DomainBuilder("graphs")
+               .constant("n0")
+               .predicate("edge", {"?x", "?y"})
+               .predicate("ok", {"?x", "?y"})
+               .predicate("mark", {"?x"})
                .action("extend", {"?x", "?y", "?z"},
-                       and_({atom("edge", {"?x", "?y"}), atom("edge", {"?y", "?z"}), atom("ok", {"?x", "?z"})}),
+                       and_({atom("edge", {"?x", "?y"}), atom("edge", {"?y", "?z"}),
+                             atom("ok", {"?x", "?z"})}),
                        add("edge", {"?x", "?z"}))
                .action("loop", {"?x"}, atom("edge", {"?x", "?x"}), add("mark", {"?x"}))
                .action("anchor", {"?x"}, and_({atom("edge", {"?x", "n0"}), not_(eq("?x", "n0"))}),
@@ -729,8 +911,10 @@ TEST(Grounder, JoinsMatchANaiveFixpointOnRandomGraphs) {
         if (next() < 250) edges.insert({i, j});
         if (next() < 600) ok.insert({i, j});
       }
-    for (auto [i, j] : edges) pb.init("edge", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
-    for (auto [i, j] : ok) pb.init("ok", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
+    for (auto [i, j] : edges)
+      pb.init("edge", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
+    for (auto [i, j] : ok)
+      pb.init("ok", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
     GroundingResult r = ground(d, pb.goal(and_({})).build());
 
     // Naive fixpoint.
@@ -798,7 +982,8 @@ std::vector<PlanStep> planSteps(const Task& t, const std::vector<OperatorId>& pl
     if (t.isInternal(o)) continue;
     PlanStep step;
     step.action = t.schemaNames()[static_cast<std::size_t>(t.operatorSchema(o))];
-    for (std::int32_t a : t.operatorArguments(o)) step.arguments.push_back(t.objectNames()[static_cast<std::size_t>(a)]);
+    for (std::int32_t a : t.operatorArguments(o))
+      step.arguments.push_back(t.objectNames()[static_cast<std::size_t>(a)]);
     steps.push_back(std::move(step));
   }
   return steps;
@@ -808,18 +993,22 @@ TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
   const auto instances = referenceInstances();
   ASSERT_EQ(instances.size(), 21u);
   std::vector<double> times;
-  std::printf("%-26s %7s %7s %7s %7s %9s\n", "domain", "facts", "compl", "ops", "atoms", "ground ms");
+  std::printf("%-26s %7s %7s %7s %7s %9s\n", "domain", "facts", "compl", "ops", "atoms",
+              "ground ms");
   for (const auto& [name, problemFile] : instances) {
     SCOPED_TRACE(name);
     const pddl::Domain domain = pddl::parseDomainFile(kBenchmarks + name + "/domain.pddl");
-    const pddl::Problem problem = pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
+    const pddl::Problem problem =
+        pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
     GroundingResult r = ground(domain, problem);
     // Best of a few runs, for a stable time.
     double best = 1e9;
     for (int i = 0; i < 5; ++i) {
       const auto start = std::chrono::steady_clock::now();
       GroundingResult again = ground(domain, problem);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
       best = std::min(best, ms);
       ASSERT_EQ(again.task.numFacts(), r.task.numFacts());  // deterministic
       ASSERT_EQ(again.task.numOperators(), r.task.numOperators());
@@ -843,7 +1032,8 @@ TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
     for (int o = 0; o < t.numOperators(); ++o) {
       const OperatorId op(o);
       if (t.isInternal(op)) continue;
-      const pddl::ActionDecl& action = domain.actions[static_cast<std::size_t>(t.operatorSchema(op))];
+      const pddl::ActionDecl& action =
+          domain.actions[static_cast<std::size_t>(t.operatorSchema(op))];
       ASSERT_EQ(t.operatorArguments(op).size(), action.parameters.size());
       ASSERT_EQ(t.operatorName(op).rfind("(" + action.name, 0), 0u);
       ASSERT_GE(t.operatorCost(op), 0);
@@ -875,7 +1065,8 @@ TEST(GrounderBenchmarks, ExploredTransitionsAreValidInTheLiftedSemantics) {
   for (const auto& [name, problemFile] : referenceInstances()) {
     SCOPED_TRACE(name);
     const pddl::Domain domain = pddl::parseDomainFile(kBenchmarks + name + "/domain.pddl");
-    const pddl::Problem problem = pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
+    const pddl::Problem problem =
+        pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
     const Task t = ground(domain, problem).task;
     std::map<State, std::vector<OperatorId>> pathTo;
     std::deque<State> queue{initialState(t)};

@@ -20,8 +20,12 @@ std::vector<std::string> domainObjects(const Normalized& n, int domain) {
 }
 
 TEST(Normalize, ObjectsAreConstantsThenProblemObjectsWithoutDuplicates) {
-  auto d = DomainBuilder("d").type("t").constant("c - t").predicate("p", {"?x - t"})
-               .action("a", {"?x - t"}, atom("p", {"?x"}), del("p", {"?x"})).build();
+  auto d = DomainBuilder("d")
+               .type("t")
+               .constant("c - t")
+               .predicate("p", {"?x - t"})
+               .action("a", {"?x - t"}, atom("p", {"?x"}), del("p", {"?x"}))
+               .build();
   auto p = ProblemBuilder("p").objects({"o1 - t", "c - t", "o2 - t"}).build();
   Normalized n = normalize(d, p);
   EXPECT_EQ(n.objects, (std::vector<std::string>{"c", "o1", "o2"}));
@@ -29,7 +33,10 @@ TEST(Normalize, ObjectsAreConstantsThenProblemObjectsWithoutDuplicates) {
 
 TEST(Normalize, TypeHierarchyAndEitherGiveDomains) {
   auto d = DomainBuilder("d")
-               .type("vehicle").type("truck - vehicle").type("car - vehicle").type("place")
+               .type("vehicle")
+               .type("truck - vehicle")
+               .type("car - vehicle")
+               .type("place")
                .predicate("at", {"?v - vehicle", "?p - place"})
                .action("a", {"?v - vehicle", "?w - (either truck place)", "?c - car", "?o"},
                        and_({}), add("at", {"?v", "?w"}))
@@ -46,8 +53,11 @@ TEST(Normalize, TypeHierarchyAndEitherGiveDomains) {
 }
 
 TEST(Normalize, StaticPredicatesAreThoseNoActionChanges) {
-  auto d = DomainBuilder("d").predicate("s", {"?x"}).predicate("f", {"?x"})
-               .action("a", {"?x"}, atom("s", {"?x"}), add("f", {"?x"})).build();
+  auto d = DomainBuilder("d")
+               .predicate("s", {"?x"})
+               .predicate("f", {"?x"})
+               .action("a", {"?x"}, atom("s", {"?x"}), add("f", {"?x"}))
+               .build();
   auto p = ProblemBuilder("p").objects({"o"}).init("s", {"o"}).init("f", {"o"}).build();
   Normalized n = normalize(d, p);
   EXPECT_TRUE(n.isStatic[0]);
@@ -58,8 +68,11 @@ TEST(Normalize, StaticPredicatesAreThoseNoActionChanges) {
 
 TEST(Normalize, NegationNormalFormPushesNotThroughImplyAndQuantifiers) {
   // not (forall ?y (imply (p ?x ?y) (q ?y)))  ==  exists ?y (p ?x ?y and not q ?y)
-  auto d = DomainBuilder("d").predicate("p", {"?x", "?y"}).predicate("q", {"?y"})
-               .action("a", {"?x"}, not_(forall({"?y"}, imply(atom("p", {"?x", "?y"}), atom("q", {"?y"})))),
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x", "?y"})
+               .predicate("q", {"?y"})
+               .action("a", {"?x"},
+                       not_(forall({"?y"}, imply(atom("p", {"?x", "?y"}), atom("q", {"?y"})))),
                        all({add("p", {"?x", "?x"}), add("q", {"?x"})}))
                .build();
   auto p = ProblemBuilder("p").objects({"o"}).build();
@@ -76,7 +89,9 @@ TEST(Normalize, NegationNormalFormPushesNotThroughImplyAndQuantifiers) {
 }
 
 TEST(Normalize, GroundStaticAtomsAndEqualitiesAreDecided) {
-  auto d = DomainBuilder("d").predicate("s", {"?x"}).predicate("f", {"?x"})
+  auto d = DomainBuilder("d")
+               .predicate("s", {"?x"})
+               .predicate("f", {"?x"})
                .action("yes", {"?x"}, and_({atom("s", {"a"}), not_(eq("a", "b")), eq("?x", "?x")}),
                        add("f", {"?x"}))
                .action("no", {"?x"}, or_({atom("s", {"b"}), eq("a", "b")}), add("f", {"?x"}))
@@ -93,13 +108,18 @@ TEST(Normalize, GroundStaticAtomsAndEqualitiesAreDecided) {
 }
 
 TEST(Normalize, DisjunctionIsSplitOnlyWhereAJoinNeedsIt) {
-  auto d = DomainBuilder("d").predicate("p", {"?x"}).predicate("q", {"?x"}).predicate("r", {"?x"})
-               // ?x bound by (r ?x): the disjunction stays a complex conjunct.
-               .action("bound", {"?x"}, and_({atom("r", {"?x"}), or_({atom("p", {"?x"}), atom("q", {"?x"})})}),
-                       del("r", {"?x"}))
-               // ?x bound only inside the disjunction: one schema per disjunct.
-               .action("unbound", {"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})}), add("r", {"?x"}))
-               .build();
+  auto d =
+      DomainBuilder("d")
+          .predicate("p", {"?x"})
+          .predicate("q", {"?x"})
+          .predicate("r", {"?x"})
+          // ?x bound by (r ?x): the disjunction stays a complex conjunct.
+          .action("bound", {"?x"},
+                  and_({atom("r", {"?x"}), or_({atom("p", {"?x"}), atom("q", {"?x"})})}),
+                  del("r", {"?x"}))
+          // ?x bound only inside the disjunction: one schema per disjunct.
+          .action("unbound", {"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})}), add("r", {"?x"}))
+          .build();
   auto p = ProblemBuilder("p").objects({"o"}).build();
   Normalized n = normalize(d, p);
   int bound = 0, unbound = 0;
@@ -120,10 +140,14 @@ TEST(Normalize, DisjunctionIsSplitOnlyWhereAJoinNeedsIt) {
 }
 
 TEST(Normalize, ExistentialInsideADisjunctBecomesThatSchemasParameter) {
-  auto d = DomainBuilder("d").predicate("p", {"?x", "?y"}).predicate("q", {"?x"}).predicate("r", {"?x"})
-               .action("a", {"?x"}, or_({exists({"?y"}, atom("p", {"?x", "?y"})), atom("q", {"?x"})}),
-                       add("r", {"?x"}))
-               .build();
+  auto d =
+      DomainBuilder("d")
+          .predicate("p", {"?x", "?y"})
+          .predicate("q", {"?x"})
+          .predicate("r", {"?x"})
+          .action("a", {"?x"}, or_({exists({"?y"}, atom("p", {"?x", "?y"})), atom("q", {"?x"})}),
+                  add("r", {"?x"}))
+          .build();
   auto p = ProblemBuilder("p").objects({"o"}).build();
   Normalized n = normalize(d, p);
   ASSERT_EQ(n.schemas.size(), 2u);
@@ -131,9 +155,13 @@ TEST(Normalize, ExistentialInsideADisjunctBecomesThatSchemasParameter) {
 }
 
 TEST(Normalize, QuantifierOverEmptyTypeIsDecided) {
-  auto d = DomainBuilder("d").type("ghost").predicate("p", {"?x"}).predicate("f")
-               .action("a", {}, and_({forall({"?g - ghost"}, atom("p", {"?g"})),
-                                      not_(exists({"?g - ghost"}, atom("p", {"?g"})))}),
+  auto d = DomainBuilder("d")
+               .type("ghost")
+               .predicate("p", {"?x"})
+               .predicate("f")
+               .action("a", {},
+                       and_({forall({"?g - ghost"}, atom("p", {"?g"})),
+                             not_(exists({"?g - ghost"}, atom("p", {"?g"})))}),
                        add("f"))
                .action("b", {}, exists({"?g - ghost"}, atom("p", {"?g"})), add("f"))
                .build();
@@ -145,12 +173,17 @@ TEST(Normalize, QuantifierOverEmptyTypeIsDecided) {
 }
 
 TEST(Normalize, EffectsAreFlattenedIntoGroups) {
-  auto d = DomainBuilder("d").type("t").predicate("p", {"?x"}).predicate("q", {"?x"})
-               .action("a", {"?x - t"}, and_({}),
-                       all({add("p", {"?x"}),
-                            forallEffect({"?y - t"}, when(atom("p", {"?y"}), all({del("p", {"?y"}), add("q", {"?y"})}))),
-                            when(and_({}), del("q", {"?x"}))}))
-               .build();
+  auto d =
+      DomainBuilder("d")
+          .type("t")
+          .predicate("p", {"?x"})
+          .predicate("q", {"?x"})
+          .action("a", {"?x - t"}, and_({}),
+                  all({add("p", {"?x"}),
+                       forallEffect({"?y - t"}, when(atom("p", {"?y"}),
+                                                     all({del("p", {"?y"}), add("q", {"?y"})}))),
+                       when(and_({}), del("q", {"?x"}))}))
+          .build();
   auto p = ProblemBuilder("p").objects({"o - t"}).build();
   Normalized n = normalize(d, p);
   const Action& a = n.actions.at(0);
@@ -170,7 +203,10 @@ TEST(Normalize, CostTermsAndTheirErrors) {
   };
   auto p = ProblemBuilder("p").objects({"o"}).minimizeCost().build();
   {
-    auto d = base().action("a", {"?x"}, and_({}), all({add("f"), increase(3), increaseBy("c", {"?x"})})).build();
+    auto d =
+        base()
+            .action("a", {"?x"}, and_({}), all({add("f"), increase(3), increaseBy("c", {"?x"})}))
+            .build();
     Normalized n = normalize(d, p);
     ASSERT_EQ(n.actions[0].cost.size(), 2u);
     EXPECT_EQ(n.actions[0].cost[0].number, 3);
@@ -185,7 +221,8 @@ TEST(Normalize, CostTermsAndTheirErrors) {
     EXPECT_THROW(normalize(d, p), InputError);
   }
   {
-    auto d = base().action("a", {"?x"}, and_({}), when(atom("f"), all({add("f"), increase(1)}))).build();
+    auto d =
+        base().action("a", {"?x"}, and_({}), when(atom("f"), all({add("f"), increase(1)}))).build();
     try {
       normalize(d, p);
       FAIL() << "expected an unsupported-feature error";
