@@ -81,6 +81,16 @@ const std::vector<SearchConfig>& allConfigs() {
     for (const char* s : {"lazy-gbfs", "eager-gbfs", "ehc", "wastar", "astar"})
       for (const char* h : {"ff", "add", "max", "goalcount"})
         for (CostType type : {CostType::kUnit, CostType::kNormal}) out.push_back(config(s, h, type));
+    // The non-default preferred-operator settings.
+    for (const char* s : {"lazy-gbfs", "eager-gbfs", "ehc", "wastar"})
+      for (const char* h : {"ff", "add"}) {
+        SearchConfig c = config(s, h);
+        c.preferred = std::string(s) == "wastar";
+        out.push_back(c);
+      }
+    SearchConfig noFallback = config("ehc", "ff", CostType::kNormal);
+    noFallback.ehcFallback = false;
+    out.push_back(noFallback);
     return out;
   }();
   return configs;
@@ -318,7 +328,7 @@ TEST(Search, DeterministicOnRebuiltTasks) {
 
 TEST(Search, RandomTasksAgreeWithBruteForce) {
   std::mt19937 rng(2024);
-  int solvable = 0, unsolvableCount = 0;
+  int solvable = 0, unsolvableCount = 0, ehcFailures = 0;
   for (int round = 0; round < 400; ++round) {
     Task t = randomTask(rng);
     const Cost optUnit = bruteOptimal(t, CostType::kUnit);
@@ -329,7 +339,13 @@ TEST(Search, RandomTasksAgreeWithBruteForce) {
       SearchResult r = runSearch(t, c, StopCondition::never());
       const Cost opt = c.costType == CostType::kUnit ? optUnit : optNormal;
       if (opt == kInfiniteCost) {
+        // EHC without fallback proves nothing once it has left the initial state.
+        if (c.search == "ehc" && !c.ehcFallback && r.status == SearchStatus::kFailed) continue;
         ASSERT_EQ(r.status, SearchStatus::kUnsolvable) << "round " << round << " " << describe(c);
+        continue;
+      }
+      if (c.search == "ehc" && !c.ehcFallback && r.status == SearchStatus::kFailed) {
+        ++ehcFailures;
         continue;
       }
       ASSERT_EQ(r.status, SearchStatus::kSolved) << "round " << round << " " << describe(c) << " " << r.reason;
@@ -348,6 +364,7 @@ TEST(Search, RandomTasksAgreeWithBruteForce) {
   }
   EXPECT_GT(solvable, 100);
   EXPECT_GT(unsolvableCount, 30);
+  EXPECT_LT(ehcFailures, solvable / 4);
 }
 
 // A heuristic given by a table over the one-hot location facts.
