@@ -7,7 +7,7 @@ function(asymov_add_test name)
   target_compile_definitions(${name} PRIVATE
     ASYMOV_SOURCE_DIR="${ASYMOV_SOURCE_DIR}"
     ASYMOV_BINARY="$<TARGET_FILE:asymov>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 foreach(layer core pddl task geometry motion io hybrid post cli e2e)

@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "cli/commands.hpp"
+#include "core/error.hpp"
 #include "pddl/parser.hpp"
 #include "task/validator.hpp"
 

@@ -18,9 +18,14 @@ StopCondition StopCondition::timeLimit(double seconds) {
   StopCondition c;
   auto p = std::make_shared<Part>();
   p->kind = Part::Kind::kTime;
-  p->deadline = std::chrono::steady_clock::now() +
-                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                    std::chrono::duration<double>(seconds < 0 ? 0 : seconds));
+  // Limits beyond ~30 years (or infinity, or NaN) mean "no limit"; the cast would overflow.
+  if (!(seconds < 1e9)) {
+    p->deadline = std::chrono::steady_clock::time_point::max();
+  } else {
+    p->deadline = std::chrono::steady_clock::now() +
+                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                      std::chrono::duration<double>(seconds < 0 ? 0 : seconds));
+  }
   p->reason = "time limit";
   c.parts_.push_back(std::move(p));
   return c;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <thread>
 
 namespace asymov {
@@ -27,6 +28,13 @@ TEST(StopCondition, TimeLimitFires) {
   for (int i = 0; i < 64 && !stopped; ++i) stopped = c();
   EXPECT_TRUE(stopped);
   EXPECT_EQ(c.reason(), "time limit");
+}
+
+TEST(StopCondition, InfiniteTimeLimitNeverFires) {
+  auto c = StopCondition::timeLimit(std::numeric_limits<double>::infinity());
+  for (int i = 0; i < 100; ++i) EXPECT_FALSE(c(i));
+  auto d = StopCondition::timeLimit(1e300);
+  for (int i = 0; i < 100; ++i) EXPECT_FALSE(d(i));
 }
 
 TEST(StopCondition, ComposedStopsOnEitherAndNamesTheReason) {
