@@ -6,6 +6,19 @@
 // existential preconditions turned into extra parameters, negative literals compiled into
 // complement facts), find the relaxed-reachable atoms and operators by a fixpoint over the
 // normalised schemas, compile static facts away, and number what is left.
+//
+// What the resulting task looks like (see normalize.hpp, ground_reach.hpp for the how):
+//   - a complement fact "(not p)" exists only for atoms p that some precondition, effect
+//     condition or goal uses negatively and that can become true; every effect on p keeps it in
+//     step, and its initial value is the opposite of p's;
+//   - facts that are true initially and that no reachable effect deletes are compiled away like
+//     static ones, and so are preconditions on them; operators whose effects change nothing are
+//     dropped, and identical operators (same name, preconditions and effects) kept once;
+//   - a disjunctive goal becomes one internal fact reached by internal zero-cost operators (schema
+//     -1), one per disjunct; a goal that is a single conjunction (also after expanding universal
+//     quantifiers) stays a plain set of facts;
+//   - when the goal is unreachable, the task's goal still names the unreachable atoms (facts no
+//     operator reaches), so that a search on it fails too.
 #include <cstdint>
 #include <string>
 #include <vector>
