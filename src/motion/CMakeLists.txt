@@ -22,6 +22,7 @@ if(NOT TARGET asymov::ompl)
 endif()
 
 set(motion_sources
+  certify.cpp
   config_space.cpp
   graph_search.cpp
   ik.cpp
@@ -41,3 +42,9 @@ add_library(asymov_motion ${motion_sources})
 target_link_libraries(asymov_motion
   PUBLIC asymov_core Eigen3::Eigen
   PRIVATE asymov::ompl fmt::fmt)
+
+# The glue to the geometry layer (robot spaces and checkers, obstacles, grasp∩placement).
+if(TARGET asymov_geometry)
+  target_sources(asymov_motion PRIVATE grasp_sampler.cpp robot_adapter.cpp)
+  target_link_libraries(asymov_motion PUBLIC asymov_geometry)
+endif()

@@ -73,6 +73,7 @@ class PoseTargetSampler final : public Sampler {
                     IkOptions options = {}, int restarts = 3, std::string name = "pose-target");
   bool sample(Rng& rng, Config& out) override;
   std::string name() const override { return name_; }
+  bool constrained() const override { return true; }
 
  private:
   const ConfigurationSpace* space_;

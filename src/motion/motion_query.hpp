@@ -7,8 +7,10 @@
 #include <string>
 
 #include "core/stop_condition.hpp"
+#include "motion/certify.hpp"
 #include "motion/graph_search.hpp"
 #include "motion/k_prm.hpp"
+#include "motion/visibility_prm.hpp"
 #include "motion/motion_validator.hpp"
 #include "motion/roadmap.hpp"
 #include "motion/roadmap_grower.hpp"
@@ -26,11 +28,17 @@ struct QueryOptions {
   SamplerKind sampler = SamplerKind::kBridgeTest;
   // Bridge test: spread of the second point (metric units) and share of plain uniform samples.
   double bridgeSigma = 0.3;
-  double bridgeUniformFraction = 0.5;
-  GrowerOptions growerOptions;   // its seed is replaced by one derived from `seed`
+  double bridgeUniformFraction = 0.2;
+  GrowerOptions growerOptions;   // its seed is replaced by one derived from `seed`, its
+                                 // certifier by `certifier` when that is set
   KNearestOptions knn;
+  VisibilityOptions visibility;
   bool shortcut = true;
-  ShortcutOptions shortcutOptions;
+  ShortcutOptions shortcutOptions;  // its certifier is replaced by `certifier`
+  // When set, the answer is a certified path (certify.hpp): the grower adds certified edges
+  // only, edges the roadmap already had are certified before a path uses them (growth goes on
+  // until a certified path exists or `stop` fires), and shortcuts are certified. Not owned.
+  SegmentCertifier* certifier = nullptr;
 };
 
 struct QueryResult {
@@ -41,15 +49,18 @@ struct QueryResult {
   double pathLength = 0.0;
   GrowthStats growth;            // everything the grower did, addConfiguration included
   ShortcutStats shortcut;
+  std::size_t uncertifiedEdges = 0;  // earlier roadmap edges found not certifiable
   std::size_t nodes = 0;
   std::size_t edges = 0;
   std::size_t components = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;          // everything
+  double pathSeconds = 0.0;      // until the roadmap path was found (before shortcutting)
   std::string failure;           // when not solved: why
 };
 
 // `stop` bounds the roadmap growth (e.g. StopCondition::timeLimit(5)); growth also stops as soon
-// as start and goal are connected. The roadmap may already hold nodes (re-used).
+// as start and goal are connected (by a certified path, with a certifier). The roadmap may
+// already hold nodes (re-used).
 QueryResult solveQuery(Roadmap& roadmap, MotionValidator& validator, const Config& from,
                        const Config& to, const StopCondition& stop, const QueryOptions& options = {});
 

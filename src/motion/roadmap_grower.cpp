@@ -23,6 +23,8 @@ GrowthStats& GrowthStats::operator+=(const GrowthStats& o) {
   edgesAdded += o.edgesAdded;
   connectionAttempts += o.connectionAttempts;
   stateChecks += o.stateChecks;
+  uncertified += o.uncertified;
+  clearanceQueries += o.clearanceQueries;
   seconds += o.seconds;
   if (!o.stopReason.empty()) stopReason = o.stopReason;
   return *this;
@@ -46,10 +48,11 @@ RoadmapGrower::RoadmapGrower(Roadmap& roadmap, MotionValidator& validator,
 GrowthStats RoadmapGrower::step() {
   GrowthStats s;
   const Timer timer;
-  const std::uint64_t checksBefore = validator_->stateChecks();
+  const std::uint64_t checksBefore = validator_->stateChecks(), queriesBefore = certifierQueries();
   ++s.steps;
   doStep(s);
   s.stateChecks = validator_->stateChecks() - checksBefore;
+  s.clearanceQueries = certifierQueries() - queriesBefore;
   s.seconds = timer.seconds();
   total_ += s;
   return s;
@@ -58,13 +61,14 @@ GrowthStats RoadmapGrower::step() {
 GrowthStats RoadmapGrower::grow(const StopCondition& stop) {
   GrowthStats s;
   const Timer timer;
-  const std::uint64_t checksBefore = validator_->stateChecks();
+  const std::uint64_t checksBefore = validator_->stateChecks(), queriesBefore = certifierQueries();
   while (!stop(s.steps)) {
     ++s.steps;
     doStep(s);
   }
   s.stopReason = stop.reason();
   s.stateChecks = validator_->stateChecks() - checksBefore;
+  s.clearanceQueries = certifierQueries() - queriesBefore;
   s.seconds = timer.seconds();
   total_ += s;
   return s;
@@ -83,10 +87,17 @@ bool RoadmapGrower::tryConnect(NodeId a, NodeId b, GrowthStats& stats) {
   const Config& qa = roadmap_->config(a);
   const Config& qb = roadmap_->config(b);
   if (!validator_->checkMotion(qa, qb)) return false;
+  if (!certified(qa, qb, stats)) return false;
   const std::size_t before = roadmap_->edgeCount();
   roadmap_->addEdge(a, b, roadmap_->space().distance(qa, qb));
   stats.edgesAdded += roadmap_->edgeCount() - before;
   return true;
+}
+
+bool RoadmapGrower::certified(const Config& a, const Config& b, GrowthStats& stats) {
+  if (!options_.certifier || options_.certifier->certify(a, b)) return true;
+  ++stats.uncertified;
+  return false;
 }
 
 NodeId RoadmapGrower::addNode(const Config& q, NodeRole role, GrowthStats& stats) {
@@ -100,7 +111,7 @@ AddResult RoadmapGrower::addConfiguration(const Config& q, std::span<const Label
   AddResult result;
   GrowthStats s;
   const Timer timer;
-  const std::uint64_t checksBefore = validator_->stateChecks();
+  const std::uint64_t checksBefore = validator_->stateChecks(), queriesBefore = certifierQueries();
   const ConfigurationSpace& space = roadmap_->space();
   try {
     space.checkConfig(q, "configuration");
@@ -130,6 +141,7 @@ AddResult RoadmapGrower::addConfiguration(const Config& q, std::span<const Label
     }
   }
   s.stateChecks = validator_->stateChecks() - checksBefore;
+  s.clearanceQueries = certifierQueries() - queriesBefore;
   s.seconds = timer.seconds();
   total_ += s;
   return result;

@@ -15,6 +15,7 @@
 
 #include "core/rng.hpp"
 #include "core/stop_condition.hpp"
+#include "motion/certify.hpp"
 #include "motion/motion_validator.hpp"
 #include "motion/roadmap.hpp"
 #include "motion/sampler.hpp"
@@ -28,6 +29,8 @@ struct GrowthStats {
   std::uint64_t edgesAdded = 0;
   std::uint64_t connectionAttempts = 0;  // local paths checked
   std::uint64_t stateChecks = 0;         // configurations checked through the validator
+  std::uint64_t uncertified = 0;         // valid local paths dropped because not certified
+  std::uint64_t clearanceQueries = 0;    // clearance (distance) queries of the certifier
   double seconds = 0.0;
   std::string stopReason;                // of the last grow() call
 
@@ -47,6 +50,9 @@ struct GrowerOptions {
   // Labels given to every node this grower creates (not to addConfiguration nodes, which get
   // the labels passed to that call).
   std::vector<LabelId> labels;
+  // When set, an edge is added only when its local path is also certified free (certify.hpp):
+  // every path of the roadmap is then certified. Not owned.
+  SegmentCertifier* certifier = nullptr;
 };
 
 struct AddResult {
@@ -92,9 +98,12 @@ class RoadmapGrower {
 
   // Draws a candidate and checks it; true when `out` is a free configuration.
   bool drawFreeSample(Config& out, GrowthStats& stats);
-  // Checks the local path a-b and adds the edge when it is valid.
+  // Checks the local path a-b and adds the edge when it is valid (and certified).
   bool tryConnect(NodeId a, NodeId b, GrowthStats& stats);
+  // The certification step alone, for a local path already checked valid.
+  bool certified(const Config& a, const Config& b, GrowthStats& stats);
   NodeId addNode(const Config& q, NodeRole role, GrowthStats& stats);
+  std::uint64_t certifierQueries() const { return options_.certifier ? options_.certifier->queries() : 0; }
 
  private:
   Roadmap* roadmap_;

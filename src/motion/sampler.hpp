@@ -22,6 +22,9 @@ class Sampler {
   // Writes a candidate into `out` (resized as needed). False when no candidate was found.
   virtual bool sample(Rng& rng, Config& out) = 0;
   virtual std::string name() const = 0;
+  // True when the samples lie on a constraint (grasp∩placement): growers then never draw
+  // configurations of their own (no expansion around nodes).
+  virtual bool constrained() const { return false; }
 };
 
 // Uniform over the space's bounds.

@@ -61,6 +61,7 @@ Path shortcutPath(const Path& path, MotionValidator& validator, Rng& rng,
     // Keep only real gains; also guards against rounding making the path longer.
     if (!(direct < (t2 - t1) - 1e-9 * std::max(1.0, total))) continue;
     if (!validator.isValid(c1) || !validator.isValid(c2) || !validator.checkMotion(c1, c2)) continue;
+    if (options.certifier && !options.certifier->certify(c1, c2)) continue;
     std::vector<Config> next(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(i1) + 1);
     if (space.distance(next.back(), c1) > 0.0) next.push_back(c1);
     if (space.distance(next.back(), c2) > 0.0) next.push_back(c2);
@@ -79,7 +80,8 @@ Path shortcutPath(const Path& path, MotionValidator& validator, Rng& rng,
     for (std::size_t i = 1; i + 1 < w.size();) {
       const double via = space.distance(w[i - 1], w[i]) + space.distance(w[i], w[i + 1]);
       const double direct = space.distance(w[i - 1], w[i + 1]);
-      if (direct < via && validator.checkMotion(w[i - 1], w[i + 1])) {
+      if (direct < via && validator.checkMotion(w[i - 1], w[i + 1]) &&
+          (!options.certifier || options.certifier->certify(w[i - 1], w[i + 1]))) {
         w.erase(w.begin() + static_cast<std::ptrdiff_t>(i));
         ++local.accepted;
       } else {

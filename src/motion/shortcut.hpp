@@ -3,11 +3,13 @@
 // waypoints), kept when the straight segment is valid and strictly shorter, then one greedy
 // pass that drops every waypoint its neighbours can skip. The result is never longer than the
 // input, starts and ends at the same configurations, and every new segment is checked by the
-// validator at its resolution. All random choices come from the Rng given.
+// validator at its resolution (and by the certifier when one is given). All random choices
+// come from the Rng given.
 #include <cstdint>
 
 #include "core/rng.hpp"
 #include "core/stop_condition.hpp"
+#include "motion/certify.hpp"
 #include "motion/motion_validator.hpp"
 #include "motion/path.hpp"
 
@@ -16,6 +18,9 @@ namespace asymov::motion {
 struct ShortcutOptions {
   std::size_t attempts = 200;         // random shortcut attempts
   bool dropWaypoints = true;          // the final greedy pass
+  // When set, a new segment must also be certified free (certify.hpp), so that a path that was
+  // certified stays certified. Not owned.
+  SegmentCertifier* certifier = nullptr;
 };
 
 struct ShortcutStats {

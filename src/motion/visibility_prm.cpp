@@ -1,12 +1,40 @@
 #include "motion/visibility_prm.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace asymov::motion {
 
 VisibilityPrm::VisibilityPrm(Roadmap& roadmap, MotionValidator& validator,
-                             std::unique_ptr<Sampler> sampler, GrowerOptions options)
-    : RoadmapGrower(roadmap, validator, std::move(sampler), std::move(options)) {}
+                             std::unique_ptr<Sampler> sampler, GrowerOptions options,
+                             VisibilityOptions visibility)
+    : RoadmapGrower(roadmap, validator, std::move(sampler), std::move(options)), visibility_(visibility) {
+  if (!(visibility_.expandFraction >= 0.0 && visibility_.expandFraction <= 1.0))
+    throw std::invalid_argument("visibility PRM: expandFraction must be in [0, 1]");
+  if (!(visibility_.expandSigma > 0.0))
+    throw std::invalid_argument("visibility PRM: expandSigma must be positive");
+}
+
+bool VisibilityPrm::drawExpansion(Config& out, GrowthStats& stats) {
+  const Roadmap& map = roadmap();
+  guardComponents_.clear();
+  for (NodeId g : guards_) {
+    const ComponentId c = map.componentOf(g);
+    if (std::find(guardComponents_.begin(), guardComponents_.end(), c) == guardComponents_.end())
+      guardComponents_.push_back(c);
+  }
+  if (guardComponents_.empty()) return drawFreeSample(out, stats);
+  // Components in order of first guard: deterministic.
+  const ComponentId c = guardComponents_[rng().below(guardComponents_.size())];
+  componentGuards_.clear();
+  for (NodeId g : guards_)
+    if (map.componentOf(g) == c) componentGuards_.push_back(g);
+  const NodeId around = componentGuards_[rng().below(componentGuards_.size())];
+  map.space().sampleGaussian(rng(), map.config(around), visibility_.expandSigma, out);
+  if (!validator().isValid(out)) return false;
+  ++stats.samplesFree;
+  return true;
+}
 
 void VisibilityPrm::refreshGuards() {
   const Roadmap& map = roadmap();
@@ -18,8 +46,10 @@ void VisibilityPrm::refreshGuards() {
 }
 
 void VisibilityPrm::doStep(GrowthStats& stats) {
-  if (!drawFreeSample(sample_, stats)) return;
   refreshGuards();
+  const bool expand = visibility_.expandFraction > 0.0 && !sampler().constrained() &&
+                      rng().bernoulli(visibility_.expandFraction);
+  if (!(expand ? drawExpansion(sample_, stats) : drawFreeSample(sample_, stats))) return;
   Roadmap& map = roadmap();
   const ConfigurationSpace& space = map.space();
   const double maxDist = options().maxConnectionDistance;
@@ -52,6 +82,14 @@ void VisibilityPrm::doStep(GrowthStats& stats) {
   if (visible_.size() == 1) {
     ++rejected_;
     return;
+  }
+  // With a certifier, a guard is joined only through a certified local path.
+  if (options().certifier) {
+    std::erase_if(visible_, [&](const auto& v) { return !certified(sample_, map.config(v.second), stats); });
+    if (visible_.size() < 2) {
+      ++rejected_;
+      return;
+    }
   }
   const NodeId connector = addNode(sample_, NodeRole::kConnector, stats);
   for (const auto& [comp, guard] : visible_) {

@@ -3,7 +3,9 @@
 // guard (a new component); one that sees guards of two or more components becomes a connector
 // joined to one visible guard of each (merging them); one that sees a single component is
 // dropped. The roadmap stays small, and the rate of dropped samples estimates how much of the
-// free space is already covered. Nodes added by addConfiguration count as guards.
+// free space is already covered. Nodes added by addConfiguration count as guards. Optionally
+// a share of the samples is drawn around the guards of each component (VisibilityOptions),
+// which finds the way out of a narrow passage once a guard has been placed in it.
 #include <string>
 #include <vector>
 
@@ -11,10 +13,20 @@
 
 namespace asymov::motion {
 
+struct VisibilityOptions {
+  // Share of the steps that sample around a guard instead of asking the sampler: a random
+  // component with guards is picked (uniformly, so small components such as a lone guard in a
+  // narrow passage get as much attention as big ones), then one of its guards, and a
+  // configuration drawn around it (normal, standard deviation expandSigma in metric units).
+  // Never with a constrained sampler (Sampler::constrained()).
+  double expandFraction = 0.2;
+  double expandSigma = 0.3;
+};
+
 class VisibilityPrm final : public RoadmapGrower {
  public:
   VisibilityPrm(Roadmap& roadmap, MotionValidator& validator, std::unique_ptr<Sampler> sampler = nullptr,
-                GrowerOptions options = {});
+                GrowerOptions options = {}, VisibilityOptions visibility = {});
 
   std::string name() const override { return "visibility-prm"; }
 
@@ -30,6 +42,7 @@ class VisibilityPrm final : public RoadmapGrower {
   // Picks up guards and specific nodes added to the roadmap since the last call (by this or
   // any other grower).
   void refreshGuards();
+  bool drawExpansion(Config& out, GrowthStats& stats);
 
   std::vector<NodeId> guards_;
   std::size_t scannedNodes_ = 0;
@@ -41,6 +54,9 @@ class VisibilityPrm final : public RoadmapGrower {
   };
   std::vector<Candidate> candidates_;
   std::vector<std::pair<ComponentId, NodeId>> visible_;
+  VisibilityOptions visibility_;
+  std::vector<ComponentId> guardComponents_;
+  std::vector<NodeId> componentGuards_;
 };
 
 }  // namespace asymov::motion

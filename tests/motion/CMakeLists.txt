@@ -1,6 +1,21 @@
-# One test executable per *_test.cpp; disc_world.hpp holds the shared analytic test scenes.
+# One test executable per *_test.cpp; disc_world.hpp and rover_world.hpp hold the shared test
+# scenes. The tests of the geometry glue (robot_adapter, grasp_sampler) are built once the
+# geometry layer exists; grasp_sampler_test loads the bundled example worlds through io.
 file(GLOB motion_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+set(geometry_tests robot_adapter_test grasp_sampler_test)
 foreach(src ${motion_tests})
   get_filename_component(name ${src} NAME_WE)
+  if(name IN_LIST geometry_tests)
+    if(NOT TARGET asymov_geometry)
+      continue()
+    endif()
+    if(name STREQUAL grasp_sampler_test)
+      if(NOT TARGET asymov_io)
+        continue()
+      endif()
+      asymov_add_test(motion_${name} SOURCES ${src} LIBS asymov_motion asymov_io)
+      continue()
+    endif()
+  endif()
   asymov_add_test(motion_${name} SOURCES ${src} LIBS asymov_motion)
 endforeach()

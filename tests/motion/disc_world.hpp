@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "motion/certify.hpp"
 #include "motion/config_space.hpp"
 #include "motion/path.hpp"
 #include "motion/roadmap_grower.hpp"
@@ -29,6 +30,19 @@ struct DiscWorld {
   std::shared_ptr<const ConfigurationSpace> space() const {
     return std::make_shared<const ConfigurationSpace>(std::vector<JointSpec>{
         JointSpec::real("x", radius, width - radius), JointSpec::real("y", radius, height - radius)});
+  }
+
+  // Distance from the disc's boundary to the nearest box or wall (negative inside).
+  double clearance(double x, double y) const {
+    double d = std::min({x - radius, width - radius - x, y - radius, height - radius - y});
+    for (const Box& b : boxes) {
+      const double dx = std::max({b.xmin - x, 0.0, x - b.xmax});
+      const double dy = std::max({b.ymin - y, 0.0, y - b.ymax});
+      const double outside = std::hypot(dx, dy);
+      const double inside = -std::min({x - b.xmin, b.xmax - x, y - b.ymin, b.ymax - y});
+      d = std::min(d, (outside > 0.0 ? outside : inside) - radius);
+    }
+    return d;
   }
 
   // Exact test, with `padding` added to the radius.
@@ -59,6 +73,16 @@ class DiscChecker final : public ValidityChecker {
  private:
   const DiscWorld* world_;
   double padding_;
+};
+
+// The disc's clearance, for the segment certifier (a translating disc: displacement bound 1).
+class DiscClearance final : public ClearanceFunction {
+ public:
+  explicit DiscClearance(const DiscWorld& world) : world_(&world) {}
+  double clearance(const Config& q) override { return world_->clearance(q[0], q[1]); }
+
+ private:
+  const DiscWorld* world_;
 };
 
 // Independent re-check: every segment cut into steps of at most `step` (plain 2D linear

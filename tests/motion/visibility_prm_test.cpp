@@ -208,3 +208,23 @@ TEST(MotionVisibilityPrm, AddConfigurationRejectsCollisionsAndConnectsToEveryCom
 
 }  // namespace
 }  // namespace asymov::motion
+
+namespace asymov::motion {
+namespace {
+
+TEST(MotionVisibilityPrm, ExpansionOptionsAreChecked) {
+  const test::DiscWorld world = test::clutteredWorld();
+  auto space = world.space();
+  Roadmap map(space);
+  test::DiscChecker checker(world, kPadding);
+  MotionValidator validator(*space, checker, kResolution);
+  EXPECT_THROW(VisibilityPrm(map, validator, nullptr, {}, VisibilityOptions{1.5, 0.3}), std::invalid_argument);
+  EXPECT_THROW(VisibilityPrm(map, validator, nullptr, {}, VisibilityOptions{0.2, 0.0}), std::invalid_argument);
+  // Without expansion, the pure algorithm: the same invariants, a different roadmap.
+  VisibilityPrm pure(map, validator, nullptr, test::growerOptions(5), VisibilityOptions{0.0, 0.3});
+  pure.grow(StopCondition::stepLimit(500));
+  EXPECT_GT(map.nodeCount(), 1u);
+}
+
+}  // namespace
+}  // namespace asymov::motion

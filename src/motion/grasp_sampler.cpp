@@ -1,0 +1,180 @@
+#include "motion/grasp_sampler.hpp"
+
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace asymov::motion {
+
+namespace geo = asymov::geometry;
+
+namespace {
+
+std::span<const double> values(const Config& q) { return {q.data(), static_cast<std::size_t>(q.size())}; }
+
+// The single prismatic joint of a planar-base robot, or -1.
+int liftJoint(const geo::Robot& robot) {
+  if (robot.baseJoint() < 0 || robot.variableCount() != 4) return -1;
+  if (robot.joints()[static_cast<std::size_t>(robot.baseJoint())].type != geo::JointType::kPlanar) return -1;
+  int lift = -1;
+  for (std::size_t j = 0; j < robot.joints().size(); ++j) {
+    const geo::Joint& joint = robot.joints()[j];
+    if (static_cast<int>(j) == robot.baseJoint() || joint.type == geo::JointType::kFixed) continue;
+    if (joint.type != geo::JointType::kPrismatic || lift >= 0) return -1;
+    lift = static_cast<int>(j);
+  }
+  return lift;
+}
+
+// Pose of `frame` for base (0, 0, 0) and the given lift value, in the base link frame.
+Eigen::Isometry3d frameInBase(const geo::Robot& robot, int frame, int liftIndex, double lift,
+                              const Eigen::Isometry3d& baseOrigin) {
+  std::vector<double> q(4, 0.0);
+  q[static_cast<std::size_t>(liftIndex)] = lift;
+  return baseOrigin.inverse() * robot.framePose(frame, q);
+}
+
+}  // namespace
+
+FrameKinematics::FrameKinematics(const geo::Robot& robot, int frame) : robot_(&robot), frame_(frame) {
+  robot.frame(frame);  // checks the index
+  poses_.resize(static_cast<std::size_t>(robot.linkCount()));
+}
+
+Pose FrameKinematics::forward(const Config& q) const {
+  robot_->forwardKinematics(values(q), poses_);
+  return robot_->framePose(frame_, poses_);
+}
+
+bool PlanarLiftIk::applicable(const geo::Robot& robot, int frame) {
+  const int lift = liftJoint(robot);
+  if (lift < 0 || frame < 0 || frame >= static_cast<int>(robot.frames().size())) return false;
+  const int liftIndex = robot.firstVariable(lift);
+  const Eigen::Isometry3d origin = robot.joints()[static_cast<std::size_t>(robot.baseJoint())].origin;
+  const Eigen::Isometry3d c0 = frameInBase(robot, frame, liftIndex, 0.0, origin);
+  const Eigen::Isometry3d c1 = frameInBase(robot, frame, liftIndex, 1.0, origin);
+  const Eigen::Vector3d d = c1.translation() - c0.translation();
+  return d.head<2>().norm() < 1e-9 && std::abs(d.z()) > 1e-9 && c0.linear().isApprox(c1.linear(), 1e-12);
+}
+
+PlanarLiftIk::PlanarLiftIk(const geo::Robot& robot, int frame) : robot_(&robot), frame_(frame) {
+  if (!applicable(robot, frame))
+    throw std::invalid_argument(fmt::format(
+        "robot '{}': closed-form IK needs a planar base and one vertical prismatic lift", robot.name()));
+  xIndex_ = robot.firstVariable(robot.baseJoint());
+  liftIndex_ = robot.firstVariable(liftJoint(robot));
+  baseOrigin_ = robot.joints()[static_cast<std::size_t>(robot.baseJoint())].origin;
+  frameAtZero_ = frameInBase(robot, frame, liftIndex_, 0.0, baseOrigin_);
+  liftDirection_ = frameInBase(robot, frame, liftIndex_, 1.0, baseOrigin_).translation() -
+                   frameAtZero_.translation();
+}
+
+std::optional<Config> PlanarLiftIk::solve(const Pose& target, double tolerance) const {
+  // target = origin * planar(x, y, yaw) * C(lift), C(lift) = C(0) shifted by lift * direction.
+  const Eigen::Isometry3d t = baseOrigin_.inverse() * target;
+  const Eigen::Matrix3d yawRotation = t.linear() * frameAtZero_.linear().transpose();
+  if (std::abs(yawRotation(2, 2) - 1.0) > tolerance || std::abs(yawRotation(0, 2)) > tolerance ||
+      std::abs(yawRotation(1, 2)) > tolerance)
+    return std::nullopt;  // the target is tilted with respect to what the lift can reach
+  const double yaw = std::atan2(yawRotation(1, 0), yawRotation(0, 0));
+  const double lift = (t.translation().z() - frameAtZero_.translation().z()) / liftDirection_.z();
+  const Eigen::Vector3d inBase = frameAtZero_.translation() + lift * liftDirection_;
+  const Eigen::Vector3d rotated = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * inBase;
+  Config q(4);
+  q[xIndex_] = t.translation().x() - rotated.x();
+  q[xIndex_ + 1] = t.translation().y() - rotated.y();
+  q[xIndex_ + 2] = yaw;
+  q[liftIndex_] = lift;
+  if (!robot_->withinLimits(values(q))) return std::nullopt;
+  // Guards the derivation: the frame must land on the target.
+  const Eigen::Isometry3d reached = robot_->framePose(frame_, values(q));
+  if ((reached.translation() - target.translation()).norm() > 1e3 * tolerance + 1e-9 ||
+      !reached.linear().isApprox(target.linear(), 1e3 * tolerance + 1e-9))
+    return std::nullopt;
+  return q;
+}
+
+GraspPlacementSampler::GraspPlacementSampler(std::shared_ptr<const geo::World> world, geo::RobotId robot,
+                                             geo::RobotId object, std::shared_ptr<const ConfigurationSpace> space,
+                                             GraspPlacementOptions options)
+    : world_(std::move(world)), robot_(robot), object_(object), space_(std::move(space)), options_(std::move(options)) {
+  const geo::Robot& r = world_->robot(robot);
+  const geo::Robot& o = world_->robot(object);
+  if (space_->dimension() != r.variableCount())
+    throw std::invalid_argument(fmt::format("grasp∩placement sampler: the space does not fit robot '{}'", r.name()));
+  auto allowed = [](const std::vector<int>& only, int i) {
+    return only.empty() || std::find(only.begin(), only.end(), i) != only.end();
+  };
+  const auto placements = world_->placements(object);
+  for (std::size_t p = 0; p < placements.size(); ++p)
+    for (int s : placements[p].surfaces)
+      if (allowed(options_.surfaces, s)) choices_.push_back({static_cast<int>(p), s});
+  if (choices_.empty())
+    throw std::invalid_argument(fmt::format("grasp∩placement sampler: object '{}' has no placement on the allowed surfaces", o.name()));
+  const auto grasps = world_->grasps(object);
+  for (std::size_t g = 0; g < grasps.size(); ++g) {
+    if (!allowed(options_.grasps, static_cast<int>(g))) continue;
+    const std::optional<int> frame = world_->graspFrame(robot, object, static_cast<int>(g));
+    if (!frame) continue;
+    GraspSolver solver;
+    solver.grasp = static_cast<int>(g);
+    solver.frame = *frame;
+    if (PlanarLiftIk::applicable(r, *frame))
+      solver.closed = std::make_unique<PlanarLiftIk>(r, *frame);
+    else
+      solver.model = std::make_unique<FrameKinematics>(r, *frame);
+    grasps_.push_back(std::move(solver));
+  }
+  if (grasps_.empty())
+    throw std::invalid_argument(fmt::format("grasp∩placement sampler: robot '{}' can use no grasp of '{}'", r.name(), o.name()));
+}
+
+std::string GraspPlacementSampler::name() const {
+  return fmt::format("grasp∩placement {} {}", world_->robot(robot_).name(), world_->robot(object_).name());
+}
+
+bool GraspPlacementSampler::closedForm() const {
+  return std::all_of(grasps_.begin(), grasps_.end(), [](const GraspSolver& g) { return g.closed != nullptr; });
+}
+
+std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& rng) {
+  const Choice& choice = choices_[rng.below(choices_.size())];
+  const geo::SupportSurface& surface = world_->surfaces()[static_cast<std::size_t>(choice.surface)];
+  const geo::Placement& placement = world_->placements(object_)[static_cast<std::size_t>(choice.placement)];
+  const double u = rng.uniform(-surface.size.x() / 2, surface.size.x() / 2);
+  const double v = rng.uniform(-surface.size.y() / 2, surface.size.y() / 2);
+  const double yaw = rng.uniform(-std::numbers::pi, std::numbers::pi);
+  GraspPlacementSample s;
+  s.objectPose = geo::restingPose(surface, placement, u, v, yaw);
+  s.placement = choice.placement;
+  s.surface = choice.surface;
+  const GraspSolver& solver = grasps_[rng.below(grasps_.size())];
+  s.grasp = solver.grasp;
+  const geo::Grasp& grasp = world_->grasps(object_)[static_cast<std::size_t>(solver.grasp)];
+  const Pose target = s.objectPose * grasp.frameToObject.inverse();
+  if (solver.closed) {
+    std::optional<Config> q = solver.closed->solve(target);
+    if (!q) return std::nullopt;
+    s.config = std::move(*q);
+  } else {
+    IkResult r = solveIkWithRestarts(*solver.model, *space_, target, space_->sample(rng), rng,
+                                     options_.ikRestarts, options_.ik);
+    if (!r.converged) return std::nullopt;
+    s.config = std::move(r.q);
+  }
+  if (!space_->satisfiesBounds(s.config)) return std::nullopt;
+  last_ = s;
+  return s;
+}
+
+bool GraspPlacementSampler::sample(Rng& rng, Config& out) {
+  std::optional<GraspPlacementSample> s = sampleDetailed(rng);
+  if (!s) return false;
+  out = s->config;
+  return true;
+}
+
+}  // namespace asymov::motion

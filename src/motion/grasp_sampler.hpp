@@ -1,0 +1,110 @@
+#pragma once
+// Sampling the grasp∩placement set of (robot, object) (aSyMov §2.2): configurations where the
+// robot holds the object with one of its grasps while the object rests in one of its stable
+// placements. A sample draws a placement (a support surface of the object's placement list, a
+// point (u, v) of its rectangle, a yaw), a grasp the robot can use, and solves for the robot
+// configuration that puts the grasp's attachment frame where the object's pose requires:
+//   - in closed form for a planar base with a vertical lift (a forklift: x, y, yaw, lift),
+//   - by damped least squares (ik.hpp) for any other chain (an arm).
+// The sampler does not check collisions: growers and callers check the candidate with the
+// checker they need (the robot alone, or the robot holding the object).
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "geometry/world.hpp"
+#include "motion/config_space.hpp"
+#include "motion/ik.hpp"
+#include "motion/sampler.hpp"
+
+namespace asymov::motion {
+
+// The pose of a robot's attachment frame, as a KinematicModel for the DLS solver.
+class FrameKinematics final : public KinematicModel {
+ public:
+  FrameKinematics(const geometry::Robot& robot, int frame);
+  Pose forward(const Config& q) const override;
+
+ private:
+  const geometry::Robot* robot_;
+  int frame_;
+  mutable std::vector<Eigen::Isometry3d> poses_;
+};
+
+// Closed-form IK of a planar base (x, y, yaw) carrying a prismatic lift whose axis is vertical:
+// the configuration putting attachment frame `frame` at `target`, or nullopt when the target's
+// orientation is not reachable (it must differ from the frame's by a rotation about the
+// vertical), a value leaves its limits, or the robot does not have that structure.
+class PlanarLiftIk {
+ public:
+  // Throws std::invalid_argument unless the robot is a planar base joint plus one prismatic
+  // joint with a vertical axis (other joints fixed). applicable() tells without throwing.
+  PlanarLiftIk(const geometry::Robot& robot, int frame);
+  static bool applicable(const geometry::Robot& robot, int frame);
+  std::optional<Config> solve(const Pose& target, double tolerance = 1e-6) const;
+
+ private:
+  const geometry::Robot* robot_;
+  int frame_;
+  int xIndex_ = 0, liftIndex_ = 0;  // x, y, yaw at xIndex_ .. +2
+  Eigen::Isometry3d baseOrigin_;    // the planar joint's frame in the world
+  Eigen::Isometry3d frameAtZero_;   // the attachment frame in the base link frame, lift 0
+  Eigen::Vector3d liftDirection_;   // d(frame origin)/d(lift), in the base link frame (vertical)
+};
+
+struct GraspPlacementSample {
+  Config config;
+  int grasp = 0;      // index into World::grasps(object)
+  int placement = 0;  // index into World::placements(object)
+  int surface = 0;    // index into World::surfaces()
+  Pose objectPose = Pose::Identity();
+};
+
+struct GraspPlacementOptions {
+  // Restrict to these surfaces / grasps (indices as above); empty means all.
+  std::vector<int> surfaces;
+  std::vector<int> grasps;
+  IkOptions ik;
+  int ikRestarts = 3;  // DLS only
+};
+
+class GraspPlacementSampler final : public Sampler {
+ public:
+  // `space` is the robot's (robotSpace). Throws std::invalid_argument when the object has no
+  // placement on the allowed surfaces or no grasp this robot can use.
+  GraspPlacementSampler(std::shared_ptr<const geometry::World> world, geometry::RobotId robot,
+                        geometry::RobotId object, std::shared_ptr<const ConfigurationSpace> space,
+                        GraspPlacementOptions options = {});
+
+  bool sample(Rng& rng, Config& out) override;
+  std::string name() const override;
+  bool constrained() const override { return true; }
+  // A sample with what it was made of (the object's pose for that configuration, ...).
+  std::optional<GraspPlacementSample> sampleDetailed(Rng& rng);
+  // The last successful sample of either call.
+  const GraspPlacementSample& last() const { return last_; }
+  // True when the closed-form planar-lift solver is used for every grasp.
+  bool closedForm() const;
+
+ private:
+  struct Choice {
+    int placement;
+    int surface;
+  };
+  struct GraspSolver {
+    int grasp;
+    int frame;
+    std::unique_ptr<PlanarLiftIk> closed;
+    std::unique_ptr<FrameKinematics> model;
+  };
+  std::shared_ptr<const geometry::World> world_;
+  geometry::RobotId robot_;
+  geometry::RobotId object_;
+  std::shared_ptr<const ConfigurationSpace> space_;
+  GraspPlacementOptions options_;
+  std::vector<Choice> choices_;
+  std::vector<GraspSolver> grasps_;
+  GraspPlacementSample last_;
+};
+
+}  // namespace asymov::motion

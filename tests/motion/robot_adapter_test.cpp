@@ -1,0 +1,149 @@
+#include "motion/robot_adapter.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+#include "geometry/pose.hpp"
+#include "motion/lazy_validation.hpp"
+#include "motion/motion_query.hpp"
+#include "rover_world.hpp"
+
+namespace asymov::motion {
+namespace {
+
+Config se2(double x, double y, double yaw) {
+  Config q(3);
+  q << x, y, yaw;
+  return q;
+}
+
+struct Rover {
+  std::shared_ptr<const geometry::World> world = test::roverWorld();
+  geometry::ComposedRobot robot{*world->findRobot("rover")};
+  geometry::RobotId crate = *world->findRobot("crate");
+};
+
+TEST(MotionRobotSpace, FollowsTheRobotsVariables) {
+  Rover r;
+  auto space = robotSpace(*r.world, r.robot);
+  ASSERT_EQ(space->dimension(), 3);
+  EXPECT_EQ(space->coordinateName(0), "base.x");
+  EXPECT_EQ(space->coordinateName(2), "base.yaw");
+  EXPECT_TRUE(space->isAngle(2));
+  EXPECT_FALSE(space->isAngle(0));
+  EXPECT_DOUBLE_EQ(space->coordinateBounds(1).upper, 6.0);
+  // The yaw weight is the chassis' half diagonal: no point moves more than the metric says.
+  EXPECT_NEAR(space->coordinateWeight(2), std::hypot(0.3, 0.2), 1e-9);
+  RobotSpaceOptions fixed;
+  fixed.angleWeight = 0.5;
+  EXPECT_DOUBLE_EQ(robotSpace(*r.world, r.robot, fixed)->coordinateWeight(2), 0.5);
+  // An object with a free base: six values, roll/pitch/yaw weighted by its size.
+  auto crateSpace = robotSpace(*r.world, geometry::ComposedRobot(r.crate));
+  EXPECT_EQ(crateSpace->dimension(), 6);
+  EXPECT_GT(crateSpace->coordinateWeight(5), 0.3);
+}
+
+TEST(MotionRobotSpace, LoadsWidenTheAngleWeight) {
+  Rover r;
+  const auto alone = automaticAngleWeights(*r.world, r.robot);
+  EXPECT_NEAR(alone[2], std::hypot(0.3, 0.2), 1e-9);
+  EXPECT_DOUBLE_EQ(alone[0], 0.0);
+  // Carrying the crate with its centre 0.55 m ahead of the chassis centre (frame at x = 0.3,
+  // crate origin 0.25 further): its far corners are at (0.8, +-0.25).
+  Eigen::Isometry3d hold = Eigen::Isometry3d::Identity();
+  hold.translation() = Eigen::Vector3d(0.25, 0, -0.3);
+  const geometry::ComposedRobot carrying = r.robot.with(*r.world, "front", r.crate, hold);
+  const auto loaded = automaticAngleWeights(*r.world, carrying);
+  EXPECT_NEAR(loaded[2], std::hypot(0.8, 0.25), 1e-9);
+  EXPECT_NEAR(robotSpace(*r.world, carrying)->coordinateWeight(2), std::hypot(0.8, 0.25), 1e-9);
+}
+
+TEST(MotionRobotChecker, StaticWorldAndClearance) {
+  Rover r;
+  RobotChecker checker(r.world, r.robot);
+  EXPECT_TRUE(checker.isValid(se2(2, 3, 0)));
+  EXPECT_FALSE(checker.isValid(se2(5, 1, 0)));  // in the middle wall
+  const auto why = checker.explain(se2(5, 1, 0));
+  ASSERT_FALSE(why.empty());
+  EXPECT_NE(why.front().find("middle-wall"), std::string::npos) << why.front();
+  // 0.05 m from the wall (front face at x = 4.9): free, but not with 0.1 m clearance.
+  RobotChecker careful(r.world, r.robot, 0.1);
+  EXPECT_TRUE(checker.isValid(se2(4.55, 1, 0)));
+  EXPECT_FALSE(careful.isValid(se2(4.55, 1, 0)));
+  EXPECT_TRUE(careful.isValid(se2(4.3, 1, 0)));
+  EXPECT_FALSE(careful.explain(se2(4.55, 1, 0)).empty());
+  // Obstacles: the crate placed in front of the rover.
+  geometry::ObstacleSet set(*r.world);
+  set.addObject(r.crate, geometry::planarPose(3, 3, 0));
+  checker.setObstacles(&set);
+  EXPECT_FALSE(checker.isValid(se2(3, 3, 0)));
+  EXPECT_TRUE(checker.isValid(se2(2, 1, 0)));
+  checker.setObstacles(nullptr);
+  EXPECT_TRUE(checker.isValid(se2(3, 3, 0)));
+}
+
+TEST(MotionRobotChecker, VisibilityPrmDrivesTheRoverThroughTheDoor) {
+  Rover r;
+  auto space = robotSpace(*r.world, r.robot);
+  RobotChecker checker(r.world, r.robot);
+  MotionValidator validator(*space, checker, 0.02);
+  Roadmap map(space);
+  QueryOptions options;
+  options.seed = 4;
+  const QueryResult result =
+      solveQuery(map, validator, se2(1, 1, 0), se2(9, 5, 1.5), StopCondition::timeLimit(10), options);
+  ASSERT_TRUE(result.solved) << result.failure;
+  // Re-check the final path at a five times finer resolution with a fresh checker.
+  RobotChecker recheck(r.world, r.robot);
+  const Path fine = result.path.densified(*space, 0.004);
+  for (const Config& q : fine.waypoints()) ASSERT_TRUE(recheck.isValid(q)) << space->format(q);
+  // It goes through the door.
+  bool door = false;
+  for (const Config& q : fine.waypoints()) door |= std::abs(q[0] - 5) < 0.05 && std::abs(q[1] - 3) < 0.5;
+  EXPECT_TRUE(door);
+}
+
+TEST(MotionObstacleKey, SameThingSamePlaceSameKey) {
+  Rover r;
+  const auto a = obstacleKey(r.crate, geometry::planarPose(3, 3, 0));
+  EXPECT_EQ(a, obstacleKey(r.crate, geometry::planarPose(3, 3, 0)));
+  EXPECT_NE(a, obstacleKey(r.crate, geometry::planarPose(3, 3.001, 0)));
+  const std::array<double, 3> q{1, 2, 0}, q2{1, 2, 0.1};
+  EXPECT_EQ(obstacleKey(r.robot, q), obstacleKey(r.robot, q));
+  EXPECT_NE(obstacleKey(r.robot, q), obstacleKey(r.robot, q2));
+}
+
+TEST(MotionBodyObstacle, LazyValidationAgainstACrateAndAnotherRobotPose) {
+  Rover r;
+  auto space = robotSpace(*r.world, r.robot);
+  RobotChecker checker(r.world, r.robot);
+  Roadmap map(space);
+  // Two ways from (2, 1) to (2, 5): straight up at x = 2, or round by x = 4.
+  const NodeId a = map.addNode(se2(2, 1, 1.57)), b = map.addNode(se2(2, 5, 1.57));
+  const NodeId c = map.addNode(se2(4, 1, 1.57)), d = map.addNode(se2(4, 5, 1.57));
+  map.addEdge(a, b);
+  map.addEdge(a, c);
+  map.addEdge(c, d);
+  map.addEdge(d, b);
+  BodyObstacle crate(checker.collisionChecker(), r.robot, r.crate, geometry::planarPose(2, 3, 0));
+  // The crate again, as a thing (a composed robot of its own) at a configuration, elsewhere.
+  const std::array<double, 6> elsewhere{8, 5, 0, 0, 0, 0};
+  BodyObstacle far(checker.collisionChecker(), r.robot, geometry::ComposedRobot(r.crate), elsewhere);
+  EXPECT_NE(crate.name().find("crate"), std::string::npos);
+  EXPECT_NE(far.name().find("crate at (8, 5"), std::string::npos) << far.name();
+  const std::array obstacles{crate.obstacle(), far.obstacle()};
+  LazyValidator lazy(map, 0.02);
+  const std::array from{a}, to{b};
+  LazyPathResult result = lazy.findPath(from, to, obstacles);
+  ASSERT_TRUE(result.path);
+  EXPECT_EQ(result.path->nodes, (std::vector<NodeId>{a, c, d, b}));
+  ASSERT_EQ(result.blockages.size(), 1u);
+  EXPECT_EQ(result.blockages[0].obstacle, 0u);
+  const std::uint64_t checks = lazy.stats().stateChecks;
+  EXPECT_TRUE(lazy.findPath(from, to, obstacles).path);
+  EXPECT_EQ(lazy.stats().stateChecks, checks);
+}
+
+}  // namespace
+}  // namespace asymov::motion
