@@ -33,7 +33,7 @@ PipelineResult runPipeline(const std::string& domainPath, const std::string& pro
     std::string atoms;
     for (const auto& g : grounding.unreachableGoals) atoms += (atoms.empty() ? "" : ", ") + g;
     out.reason = "the goal is unreachable even in the delete relaxation" +
-                 (atoms.empty() ? std::string() : " (" + atoms + ")");
+                 (atoms.empty() ? std::string() : ": " + atoms);
     out.peakRssBytes = peakResidentBytes();
     return out;
   }
