@@ -28,7 +28,7 @@ struct CertifierOptions {
   double displacementBound = 1.5;
   // Configurations closer than this to an obstacle are not certified (also stops the
   // recursion near contact).
-  double minClearance = 1e-3;
+  double minClearance = 1e-4;
   // Clearance queries allowed per segment before giving up (the segment is then uncertified).
   std::uint64_t maxQueriesPerSegment = 20000;
 };
