@@ -305,8 +305,12 @@ class ParserBase {
     return t;
   }
   void checkName(const Token& t, const std::string& what) const {
+    // `what` may come with an article ("an object name"), as in "expected an object name".
+    std::string_view noun = what;
+    for (std::string_view article : {"a ", "an "})
+      if (noun.substr(0, article.size()) == article) noun.remove_prefix(article.size());
     if (!isValidName(t.text))
-      fail(t, quote(t.text) + " is not a valid " + what +
+      fail(t, quote(t.text) + " is not a valid " + std::string(noun) +
                   " (a name starts with a letter and has only letters, digits, '-' and '_')");
   }
   void checkVariable(const Token& t) const {

@@ -317,6 +317,12 @@ TEST(PddlParserErrors, MalformedConditionsAndEffects) {
             "d.pddl:1:34: error: 'and' is a reserved word and cannot name a predicate");
 }
 
+TEST(PddlParserErrors, InvalidObjectNameReadsAsEnglish) {
+  EXPECT_EQ(problemError("(define (problem p) (:domain d) (:objects r+b - room) (:init) (:goal (and)))"),
+            "p.pddl:1:43: error: 'r+b' is not a valid object name (a name starts with a letter and "
+            "has only letters, digits, '-' and '_')");
+}
+
 TEST(PddlParserErrors, InvalidNamesAndNumbers) {
   EXPECT_EQ(domainError("(define (domain 3d))"),
             "d.pddl:1:17: error: '3d' is not a valid domain name (a name starts with a letter and "

@@ -1,0 +1,5 @@
+file(GLOB hybrid_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${hybrid_tests})
+  get_filename_component(name ${src} NAME_WE)
+  asymov_add_test(hybrid_${name} SOURCES ${src} LIBS asymov_hybrid)
+endforeach()
