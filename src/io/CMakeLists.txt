@@ -2,7 +2,10 @@
 find_package(yaml-cpp REQUIRED)
 
 add_library(asymov_io
+  generate.cpp
+  links.cpp
+  links_loader.cpp
   mesh_reader.cpp
   world_loader.cpp
   yaml_reader.cpp)
-target_link_libraries(asymov_io PUBLIC asymov_geometry yaml-cpp)
+target_link_libraries(asymov_io PUBLIC asymov_geometry asymov_pddl yaml-cpp)

@@ -1,0 +1,322 @@
+#include "io/generate.hpp"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/error.hpp"
+#include "io/links_loader.hpp"
+#include "io/world_loader.hpp"
+#include "io/yaml_reader.hpp"
+#include "pddl/parser.hpp"
+
+namespace asymov::io {
+
+namespace {
+
+using yaml::Document;
+using yaml::Map;
+
+struct MetaObject {
+  std::string name;
+  bool movable = true;
+  std::string goal;  // the `at` of its goal position in YAML flow style; empty: no goal
+  std::vector<std::pair<std::string, std::string>> placements;  // extra (name, at)
+};
+
+struct MetaRobot {
+  std::string name;
+  std::string goal;  // `at` of its goal position, empty: none
+};
+
+std::string flow(const YAML::Node& node) {
+  YAML::Emitter out;
+  out.SetSeqFormat(YAML::Flow);
+  out.SetMapFormat(YAML::Flow);
+  out << node;
+  return out.c_str();
+}
+
+bool pddlName(const std::string& s) {
+  if (s.empty() || !std::isalpha(static_cast<unsigned char>(s[0]))) return false;
+  for (char c : s)
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
+          c == '-' || c == '_'))
+      return false;
+  return true;
+}
+
+std::filesystem::path relativeTo(const std::filesystem::path& file, const std::filesystem::path& dir) {
+  auto abs = std::filesystem::absolute(file).lexically_normal();
+  auto base = std::filesystem::absolute(dir.empty() ? std::filesystem::path(".") : dir).lexically_normal();
+  return abs.lexically_relative(base);
+}
+
+}  // namespace
+
+std::string basicDomainText() {
+  return R"PDDL(; The domain of aSyMov's "basic" problems (geometry-only goals), written by asymov generate.
+; Only the fixed predicates of the paper (section 3) and the fluent `on`: the hybrid planner
+; derives from the `on` facts an action deletes and adds whether it is a motion in one roadmap
+; (goto), a composition (pick) or a decomposition (place).
+(define (domain asymov-basic)
+  (:requirements :strips :typing)
+  (:types robot position road-type pos-type - object
+          obj - robot)
+  (:constants transit transfer grasp-placement placement - road-type
+              init goal - pos-type)
+  (:predicates
+    (compose ?r - robot ?o - obj ?c - robot)
+    (belongs-to ?p - position ?r - robot ?t - road-type)
+    (is-specific-pos ?p - position ?t - pos-type)
+    (path ?p1 ?p2 - position)
+    (connection ?p1 ?p2 - position)
+    (on ?r - robot ?p - position))
+
+  ; A motion of ?r within one of its roadmaps.
+  (:action goto
+    :parameters (?r - robot ?from ?to - position ?t - road-type)
+    :precondition (and (on ?r ?from) (belongs-to ?to ?r ?t) (path ?from ?to))
+    :effect (and (not (on ?r ?from)) (on ?r ?to)))
+
+  ; Composition: ?r, at a grasp-placement position, takes ?o where it rests; the composed
+  ; robot ?c is then at a position ?pc of its transfer roadmap (the same configuration).
+  (:action pick
+    :parameters (?r - robot ?o - obj ?c - robot ?pr ?po ?pc - position)
+    :precondition (and (compose ?r ?o ?c) (on ?r ?pr) (on ?o ?po)
+                       (belongs-to ?pc ?c transfer)
+                       (connection ?pr ?pc) (connection ?po ?pc))
+    :effect (and (not (on ?r ?pr)) (not (on ?o ?po)) (on ?c ?pc)))
+
+  ; Decomposition: the inverse of pick, from a grasp-placement position of ?c (a transfer
+  ; configuration where the load rests), so that a goto of ?c lies between a pick and a place.
+  (:action place
+    :parameters (?r - robot ?o - obj ?c - robot ?pc ?pr ?po - position)
+    :precondition (and (compose ?r ?o ?c) (on ?c ?pc)
+                       (belongs-to ?pr ?r grasp-placement) (belongs-to ?po ?o placement)
+                       (connection ?pc ?pr) (connection ?pc ?po))
+    :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po)))
+)
+)PDDL";
+}
+
+GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile) {
+  Document doc = Document::fromFile(metaFile);
+  const auto dir = metaFile.parent_path();
+  Map top(doc, doc.root(), "meta file",
+          {"asymov_meta", "name", "world", "domain", "problem", "links", "robots", "objects"});
+  YAML::Node version = top.require("asymov_meta");
+  if (doc.number(version, "asymov_meta") != 1.0)
+    throw InputError(doc.at(version), "meta format version " + version.Scalar() + " (this asymov reads 1)", true);
+  std::string name = doc.string(top.require("name"), "problem name");
+  if (!pddlName(name)) doc.fail(top.get("name"), "problem name '" + name + "' is not a lower-case PDDL name");
+  auto file = [&](const char* key) {
+    std::filesystem::path p = doc.string(top.require(key), std::string(key) + " file");
+    return p.is_relative() ? dir / p : p;
+  };
+  GeneratedProblem out;
+  std::filesystem::path worldFile = file("world");
+  out.domainFile = file("domain");
+  out.problemFile = file("problem");
+  out.linksFile = file("links");
+  {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(worldFile, ec))
+      doc.fail(top.get("world"), "world file not found: " + worldFile.string());
+  }
+  auto world = loadWorld(worldFile);
+
+  auto checkWorldName = [&](const YAML::Node& n, const std::string& s, bool object) {
+    if (!pddlName(s)) doc.fail(n, "'" + s + "' is not a lower-case PDDL name");
+    auto id = world->findRobot(s);
+    if (!id || world->robot(*id).isObject() != object)
+      doc.fail(n, std::string("the world ") + world->source() + " has no " + (object ? "object" : "robot") +
+                      " named '" + s + "'");
+  };
+  std::set<std::string> seen;
+  std::vector<MetaRobot> robots;
+  for (const auto& n : doc.sequence(top.require("robots"), "robots")) {
+    MetaRobot r;
+    YAML::Node nameNode = n;
+    if (n.IsMap()) {
+      Map m(doc, n, "robot", {"name", "goal"});
+      nameNode = m.require("name");
+      if (m.has("goal")) r.goal = flow(m.get("goal"));
+    }
+    r.name = doc.string(nameNode, "robot name");
+    checkWorldName(nameNode, r.name, false);
+    if (!seen.insert(r.name).second) doc.fail(nameNode, "duplicate '" + r.name + "'");
+    robots.push_back(std::move(r));
+  }
+  std::vector<MetaObject> objects;
+  for (const auto& n : doc.sequence(top.get("objects"), "objects", true)) {
+    Map m(doc, n, "object", {"name", "goal", "movable", "placements"});
+    MetaObject o;
+    o.name = doc.string(m.require("name"), "object name");
+    checkWorldName(m.get("name"), o.name, true);
+    if (!seen.insert(o.name).second) doc.fail(m.get("name"), "duplicate '" + o.name + "'");
+    if (m.has("movable")) o.movable = doc.boolean(m.get("movable"), "movable");
+    if (m.has("goal")) o.goal = flow(m.get("goal"));
+    for (const auto& pn : doc.sequence(m.get("placements"), "placements", true)) {
+      Map pm(doc, pn, "placement", {"name", "at"});
+      std::string pname = doc.string(pm.require("name"), "placement name");
+      if (!pddlName(pname)) doc.fail(pm.get("name"), "'" + pname + "' is not a lower-case PDDL name");
+      o.placements.emplace_back(pname, flow(pm.require("at")));
+    }
+    if (!o.movable && !o.placements.empty())
+      doc.fail(m.get("placements"), "a fixed object (movable: false) has no other placement");
+    objects.push_back(std::move(o));
+  }
+  bool anyGoal = false;
+  for (const auto& r : robots) anyGoal |= !r.goal.empty();
+  for (const auto& o : objects) anyGoal |= !o.goal.empty();
+  if (!anyGoal) doc.fail(doc.root(), "no goal: give an object a goal or a robot a goal configuration");
+
+  // Positions and facts.
+  struct Position {
+    std::string name, entity, road, at;
+  };
+  std::vector<Position> positions;
+  std::vector<std::string> compositions;  // "(compose r o c)"
+  struct Comp {
+    std::string name, robot, object;
+  };
+  std::vector<Comp> comps;
+  std::vector<std::pair<std::string, std::string>> paths, connections;
+  std::vector<std::string> initial, goals, specific;
+  auto both = [](auto& list, const std::string& a, const std::string& b) {
+    list.emplace_back(a, b);
+    list.emplace_back(b, a);
+  };
+  for (const auto& r : robots) {
+    std::vector<std::string> own{r.name + "-start"};
+    positions.push_back({r.name + "-start", r.name, "transit", "initial"});
+    specific.push_back("(is-specific-pos " + r.name + "-start init)");
+    initial.push_back("(on " + r.name + " " + r.name + "-start)");
+    if (!r.goal.empty()) {
+      positions.push_back({r.name + "-goal", r.name, "transit", r.goal});
+      specific.push_back("(is-specific-pos " + r.name + "-goal goal)");
+      goals.push_back("(on " + r.name + " " + r.name + "-goal)");
+      own.push_back(r.name + "-goal");
+    }
+    for (const auto& o : objects) {
+      if (!o.movable) continue;
+      std::string c = r.name + "-with-" + o.name;
+      comps.push_back({c, r.name, o.name});
+      positions.push_back({r.name + "-at-" + o.name, r.name, "grasp-placement",
+                           "{grasp-placement: " + o.name + "}"});
+      own.push_back(r.name + "-at-" + o.name);
+      positions.push_back({c + "-put", c, "grasp-placement", "{grasp-placement: " + o.name + "}"});
+      positions.push_back({c + "-carry", c, "transfer", "any"});
+      both(paths, c + "-put", c + "-carry");
+      // pick: robot and object -> carry; place: put -> robot and object.
+      connections.emplace_back(r.name + "-at-" + o.name, c + "-carry");
+      connections.emplace_back(c + "-put", r.name + "-at-" + o.name);
+    }
+    for (std::size_t i = 0; i < own.size(); ++i)
+      for (std::size_t j = i + 1; j < own.size(); ++j) both(paths, own[i], own[j]);
+  }
+  for (const auto& o : objects) {
+    std::vector<std::string> own{o.name + "-start"};
+    positions.push_back({o.name + "-start", o.name, "placement", "initial"});
+    specific.push_back("(is-specific-pos " + o.name + "-start init)");
+    initial.push_back("(on " + o.name + " " + o.name + "-start)");
+    if (!o.goal.empty()) {
+      positions.push_back({o.name + "-goal", o.name, "placement", o.goal});
+      specific.push_back("(is-specific-pos " + o.name + "-goal goal)");
+      goals.push_back("(on " + o.name + " " + o.name + "-goal)");
+      own.push_back(o.name + "-goal");
+    }
+    if (o.movable) {
+      positions.push_back({o.name + "-aside", o.name, "placement", "any"});
+      own.push_back(o.name + "-aside");
+    }
+    for (const auto& [pname, at] : o.placements) {
+      positions.push_back({pname, o.name, "placement", at});
+      own.push_back(pname);
+    }
+    for (const auto& c : comps)
+      if (c.object == o.name)
+        for (const auto& p : own) {
+          connections.emplace_back(p, c.name + "-carry");
+          connections.emplace_back(c.name + "-put", p);
+        }
+  }
+  {
+    std::set<std::string> names(seen);
+    for (const auto& c : comps)
+      if (!names.insert(c.name).second) doc.fail(doc.root(), "generated name '" + c.name + "' is taken");
+    for (const auto& p : positions)
+      if (!names.insert(p.name).second) doc.fail(doc.root(), "generated name '" + p.name + "' is taken");
+  }
+
+  // The problem.
+  std::ostringstream pr;
+  pr << "; Generated by asymov generate from " << metaFile.filename().string()
+     << "; links in " << out.linksFile.filename().string() << ".\n";
+  pr << "(define (problem " << name << ")\n  (:domain asymov-basic)\n  (:objects\n   ";
+  for (const auto& r : robots) pr << " " << r.name;
+  for (const auto& c : comps) pr << " " << c.name;
+  pr << " - robot\n   ";
+  for (const auto& o : objects) pr << " " << o.name;
+  pr << " - obj\n";
+  for (const auto& p : positions) pr << "    " << p.name << " - position\n";
+  pr << "  )\n  (:init\n";
+  for (const auto& c : comps) pr << "    (compose " << c.robot << " " << c.object << " " << c.name << ")\n";
+  for (const auto& p : positions)
+    pr << "    (belongs-to " << p.name << " " << p.entity << " " << p.road << ")\n";
+  for (const auto& s : specific) pr << "    " << s << "\n";
+  for (const auto& [a, b] : paths) pr << "    (path " << a << " " << b << ")\n";
+  for (const auto& [a, b] : connections) pr << "    (connection " << a << " " << b << ")\n";
+  for (const auto& s : initial) pr << "    " << s << "\n";
+  pr << "  )\n  (:goal (and";
+  for (const auto& g : goals) pr << "\n    " << g;
+  pr << ")))\n";
+  out.problem = pr.str();
+  out.domain = basicDomainText();
+
+  // The links.
+  auto linksDir = out.linksFile.parent_path();
+  std::ostringstream lk;
+  lk << "# Generated by asymov generate from " << metaFile.filename().string()
+     << " (format: docs/links-format.md).\n";
+  lk << "asymov_links: 1\n";
+  lk << "world: " << relativeTo(worldFile, linksDir).string() << "\n";
+  lk << "domain: " << relativeTo(out.domainFile, linksDir).string() << "\n";
+  lk << "problem: " << relativeTo(out.problemFile, linksDir).string() << "\n";
+  if (!comps.empty()) {
+    lk << "compositions:\n";
+    for (const auto& c : comps)
+      lk << "  - {name: " << c.name << ", robot: " << c.robot << ", object: " << c.object << "}\n";
+  }
+  lk << "positions:\n";
+  for (const auto& p : positions)
+    lk << "  - {name: " << p.name << ", entity: " << p.entity << ", road: " << p.road
+       << ", at: " << p.at << "}\n";
+  out.links = lk.str();
+
+  // Check the result as the planner will read it.
+  auto domain = pddl::parseDomain(out.domain, out.domainFile.string());
+  auto problem = pddl::parseProblem(out.problem, out.problemFile.string(), domain);
+  Links links = loadLinksFromString(out.links, out.linksFile.string(), linksDir);
+  validateLinks(links, world, domain, problem);
+  return out;
+}
+
+void writeGeneratedProblem(const GeneratedProblem& generated) {
+  auto write = [](const std::filesystem::path& file, const std::string& text) {
+    if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
+    std::ofstream out(file, std::ios::binary);
+    if (!out) throw InputError(SourceLocation{file.string()}, "cannot write the file");
+    out << text;
+    if (!out) throw InputError(SourceLocation{file.string()}, "cannot write the file");
+  };
+  write(generated.domainFile, generated.domain);
+  write(generated.problemFile, generated.problem);
+  write(generated.linksFile, generated.links);
+}
+
+}  // namespace asymov::io

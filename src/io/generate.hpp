@@ -1,0 +1,28 @@
+#pragma once
+// Generation of "basic" hybrid problems (geometry-only goals, aSyMov §3) from a short
+// meta-description (format in docs/links-format.md, "Generating basic problems"): the PDDL
+// domain (goto / pick / place over the fixed predicates), the problem (positions, compositions,
+// paths, connections, initial and goal `on` facts) and the links file that ties them to the
+// world. The output is checked with validateLinks before it is returned; every problem of the
+// meta file throws InputError with its file:line:col.
+#include <filesystem>
+#include <string>
+
+namespace asymov::io {
+
+struct GeneratedProblem {
+  // File contents, and where the meta file says to write them (resolved against its folder).
+  std::string domain, problem, links;
+  std::filesystem::path domainFile, problemFile, linksFile;
+};
+
+// The domain every generated problem uses.
+std::string basicDomainText();
+
+// Reads the meta file and the world it names, builds the three files and validates them.
+GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile);
+
+// Writes the three files (overwriting).
+void writeGeneratedProblem(const GeneratedProblem& generated);
+
+}  // namespace asymov::io
