@@ -1,0 +1,134 @@
+#include "io/generate.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "io/links_loader.hpp"
+#include "temp_dir.hpp"
+
+namespace asymov::io {
+namespace {
+
+using asymov::testing::TempDir;
+
+std::string example(const std::string& name) {
+  return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name;
+}
+
+std::string readText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream out;
+  out << in.rdbuf();
+  return out.str();
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  auto pos = text.find(from);
+  EXPECT_NE(pos, std::string::npos) << "not found: " << from;
+  if (pos != std::string::npos) text.replace(pos, from.size(), to);
+  return text;
+}
+
+// The bundled basic problems are exactly what their meta files generate.
+TEST(Generate, BundledBasicProblemsAreUpToDate) {
+  for (const char* name : {"problem1", "problem1-window-closed", "problem1-big-box-fixed",
+                           "problem1-unreachable"}) {
+    SCOPED_TRACE(name);
+    GeneratedProblem g = generateBasicProblem(example(std::string(name) + "-meta.yaml"));
+    EXPECT_EQ(g.domain, readText(example("domain.pddl")));
+    EXPECT_EQ(g.problem, readText(example(std::string(name) + ".pddl")));
+    EXPECT_EQ(g.links, readText(example(std::string(name) + ".links.yaml")));
+  }
+}
+
+std::string meta(const std::string& worldPath) {
+  return "asymov_meta: 1\nname: copy\nworld: " + worldPath +
+         "\ndomain: out/domain.pddl\nproblem: out/problem.pddl\nlinks: out/problem.links.yaml\n"
+         "robots: [forklift-1, forklift-2]\nobjects:\n"
+         "  - name: flat-box\n    goal: {region: {min: [-4.6, -3.0], max: [-3.4, -2.0]}, on: floor}\n"
+         "  - name: big-box\n";
+}
+
+TEST(Generate, WrittenFilesLoadAndPlan) {
+  TempDir dir;
+  auto file = dir.write("meta.yaml", meta(example("world.yaml")));
+  GeneratedProblem g = generateBasicProblem(file);
+  writeGeneratedProblem(g);
+  LinkedProblem p = loadLinkedProblem(dir.path() / "out/problem.links.yaml");
+  EXPECT_NE(p.links.findPosition("flat-box-goal"), nullptr);
+  EXPECT_EQ(p.links.compositions.size(), 4u);
+  std::string command = std::string(ASYMOV_BINARY) + " plan " + (dir.path() / "out/domain.pddl").string() +
+                        " " + (dir.path() / "out/problem.pddl").string() + " > " +
+                        (dir.path() / "plan.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0) << readText(dir.path() / "plan.txt");
+  std::string plan = readText(dir.path() / "plan.txt");
+  EXPECT_NE(plan.find("(place "), std::string::npos) << plan;
+  EXPECT_NE(plan.find("flat-box-goal"), std::string::npos) << plan;
+}
+
+TEST(Generate, GoalConfigurationOfARobot) {
+  TempDir dir;
+  std::string text = meta(example("world.yaml"));
+  text = replaced(text, "robots: [forklift-1, forklift-2]\n",
+               "robots:\n  - forklift-1\n  - {name: forklift-2, goal: {configuration: {base: [5, -1, 0], lift: 0}}}\n");
+  GeneratedProblem g = generateBasicProblem(dir.write("meta.yaml", text));
+  EXPECT_NE(g.problem.find("(on forklift-2 forklift-2-goal)"), std::string::npos);
+  EXPECT_NE(g.links.find("{name: forklift-2-goal, entity: forklift-2, road: transit, at: {configuration:"),
+            std::string::npos)
+      << g.links;
+}
+
+void expectError(const std::string& text, const std::string& marker, const std::string& message) {
+  TempDir dir;
+  auto file = dir.write("meta.yaml", text);
+  try {
+    generateBasicProblem(file);
+    ADD_FAILURE() << "no error; expected " << message;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    if (!marker.empty()) {
+      auto pos = text.find(marker);
+      ASSERT_NE(pos, std::string::npos);
+      int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(pos), '\n'));
+      EXPECT_EQ(e.where().line, line) << e.what();
+    }
+  }
+}
+
+TEST(Generate, UnknownRobot) {
+  std::string text = meta(example("world.yaml"));
+  text = replaced(text, "forklift-2]", "forklift-3]");
+  expectError(text, "robots:", "no robot named 'forklift-3'");
+}
+
+TEST(Generate, ObjectIsNotARobot) {
+  std::string text = meta(example("world.yaml"));
+  text = replaced(text, "forklift-2]", "big-box]");
+  expectError(text, "robots:", "no robot named 'big-box'");
+}
+
+TEST(Generate, GoalInCollisionIsReportedOnTheGeneratedLinks) {
+  std::string text = meta(example("world.yaml"));
+  text = replaced(text, "{region: {min: [-4.6, -3.0], max: [-3.4, -2.0]}, on: floor}",
+                  "{pose: {xyz: [-6.6, 0.6, 0]}}");
+  expectError(text, "", "the pose is in collision");
+}
+
+TEST(Generate, NoGoal) {
+  std::string text = meta(example("world.yaml"));
+  text = replaced(text, "    goal: {region: {min: [-4.6, -3.0], max: [-3.4, -2.0]}, on: floor}\n", "");
+  expectError(text, "", "no goal");
+}
+
+TEST(Generate, UnknownKey) {
+  std::string text = meta(example("world.yaml")) + "extra: 1\n";
+  expectError(text, "extra:", "extra");
+}
+
+}  // namespace
+}  // namespace asymov::io
