@@ -9,3 +9,6 @@ add_library(asymov_io
   world_loader.cpp
   yaml_reader.cpp)
 target_link_libraries(asymov_io PUBLIC asymov_geometry asymov_pddl yaml-cpp)
+
+# The HTML viewer: the page template bundled with npm, and html_export.cpp (viewer/CMakeLists.txt).
+add_subdirectory(${ASYMOV_SOURCE_DIR}/viewer ${CMAKE_BINARY_DIR}/viewer)
