@@ -87,11 +87,11 @@ void ObstacleSet::add(const ComposedRobot& robot, std::span<const double> q) {
     if (contains(a.object))
       throw std::invalid_argument("ObstacleSet::add: '" + world_->robot(a.object).name() + "' is already in the set");
   const Robot& r = world_->robot(id);
-  std::vector<Eigen::Isometry3d> poses(static_cast<std::size_t>(r.linkCount()));
-  r.forwardKinematics(q, poses);
-  addPosedRobot(id, poses);
+  scratch_.resize(static_cast<std::size_t>(r.linkCount()));
+  r.forwardKinematics(q, scratch_);
+  addPosedRobot(id, scratch_);
   for (std::size_t k = 0; k < robot.attachments().size(); ++k) {
-    Eigen::Isometry3d pose = robot.loadPose(*world_, k, poses);
+    Eigen::Isometry3d pose = robot.loadPose(*world_, k, scratch_);
     addPosedRobot(robot.attachments()[k].object, std::span<const Eigen::Isometry3d>(&pose, 1));
   }
 }

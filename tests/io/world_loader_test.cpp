@@ -96,6 +96,27 @@ TEST(WorldLoader, LoadsTheMinimalWorld) {
   EXPECT_EQ(world->source(), "min.yaml");
 }
 
+// The complete example of docs/world-format.md loads and has no collision in its initial state.
+TEST(WorldLoader, DocumentationExample) {
+  const std::string doc = readText(std::string(ASYMOV_SOURCE_DIR) + "/docs/world-format.md");
+  auto section = doc.find("## A complete example");
+  ASSERT_NE(section, std::string::npos);
+  auto begin = doc.find("```yaml\n", section);
+  ASSERT_NE(begin, std::string::npos);
+  begin += 8;
+  auto end = doc.find("```", begin);
+  auto world = loadWorldFromString(doc.substr(begin, end - begin), "world-format.md");
+  EXPECT_EQ(world->name(), "small-warehouse");
+  EXPECT_EQ(world->robotIds().size(), 2u);
+  CollisionChecker checker(world);
+  auto report = checker.checkState(world->initialState());
+  EXPECT_TRUE(report.empty()) << (report.empty() ? "" : report.describe(*world)[0]);
+  RobotId flat = *world->findRobot("flat-box");
+  auto pose = world->robot(flat).linkPoses(world->initialConfiguration(flat))[0];
+  EXPECT_TRUE(pose.translation().isApprox(Eigen::Vector3d(5.5, 0, 0.751), 1e-12));
+  EXPECT_EQ(world->placements(flat).size(), 2u);
+}
+
 TEST(WorldLoader, ForkliftExampleKinematics) {
   auto world = loadWorld(examplePath("forklift-room.yaml"));
   auto id = world->findRobot("forklift-1");
@@ -139,6 +160,9 @@ TEST(WorldLoader, ForkliftExampleIsCollisionFreeAndCarriesTheBox) {
   // Further back the load clears the wall.
   std::vector<double> back{-2.5, -1.75, 0, 0.9};
   EXPECT_FALSE(checker.inCollision(loaded, back));
+  // The forklift fits through the passage, not into the wall beside it.
+  EXPECT_FALSE(checker.inCollision(alone, std::vector<double>{0, 2.25, 0, 0}));
+  EXPECT_TRUE(checker.inCollision(alone, std::vector<double>{0, 1.25, 0, 0}));
   // Without the load, the forks pass the window; the chassis does not.
   EXPECT_TRUE(checker.inCollision(alone, std::vector<double>{-0.5, -1.75, 0, 0.9}));
 }
