@@ -1,8 +1,8 @@
 // asymov view WORLD -o FILE [--replay REPLAY.json]: write a self-contained HTML page (three.js
 // inlined, works offline) that shows the world and, with --replay, replays timed motions.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 
+#include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
 
@@ -31,7 +31,8 @@ void addViewCommand(CLI::App& app, int& exitCode) {
       "Exit codes: 0 written, 3 input error.");
   cmd->add_option("world", opts->world, "world file (YAML, docs/world-format.md)")->required();
   cmd->add_option("-o,--output", opts->output, "the HTML file to write")->required();
-  cmd->add_option("--replay", opts->replay, "motions to replay (asymov_replay JSON, docs/viewer.md)");
+  cmd->add_option("--replay", opts->replay,
+                  "motions to replay (asymov_replay JSON, docs/viewer.md)");
   cmd->add_option("--title", opts->title, "title of the page (default: the world's name)");
   cmd->callback([opts, &exitCode] {
     auto world = io::loadWorld(opts->world);

@@ -4,12 +4,11 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
-
-#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 
@@ -103,7 +102,8 @@ class SceneWriter {
       json indices = json::array();
       for (const auto& t : mesh.triangles)
         for (int i : t) indices.push_back(i);
-      meshes_.push_back({{"source", mesh.source}, {"positions", std::move(positions)},
+      meshes_.push_back({{"source", mesh.source},
+                         {"positions", std::move(positions)},
                          {"indices", std::move(indices)}});
     }
     return it->second;
@@ -146,7 +146,8 @@ void checkConfiguration(const World& world, RobotId id, const std::vector<double
 }
 
 // Line and column of byte `offset` of `text`, counting from 1.
-SourceLocation locationOf(const std::string& fileName, const std::string& text, std::size_t offset) {
+SourceLocation locationOf(const std::string& fileName, const std::string& text,
+                          std::size_t offset) {
   SourceLocation where{fileName, 1, 1};
   for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
     if (text[i] == '\n') {
@@ -169,13 +170,15 @@ class ReplayReader {
     if (!root.contains("asymov_replay")) fail("the replay file needs \"asymov_replay\": 1");
     const json& version = root["asymov_replay"];
     if (!version.is_number_integer() || version.get<int>() != kReplayVersion)
-      throw InputError({file_}, "asymov_replay version " + version.dump() + "; this asymov reads " +
-                                    std::to_string(kReplayVersion),
+      throw InputError({file_},
+                       "asymov_replay version " + version.dump() + "; this asymov reads " +
+                           std::to_string(kReplayVersion),
                        true);
     ViewContent content;
     if (root.contains("title")) content.title = string(root["title"], "title");
     Replay replay;
-    for (const json& t : array(root, "tracks", "the replay file")) replay.tracks.push_back(track(t));
+    for (const json& t : array(root, "tracks", "the replay file"))
+      replay.tracks.push_back(track(t));
     for (const json& s : array(root, "steps", "the replay file")) replay.steps.push_back(step(s));
     if (!replay.tracks.empty() || !replay.steps.empty()) content.replay = std::move(replay);
     for (const json& r : array(root, "roadmaps", "the replay file"))
@@ -191,7 +194,8 @@ class ReplayReader {
  private:
   [[noreturn]] void fail(const std::string& message) const { throw InputError({file_}, message); }
 
-  void object(const json& j, const std::string& what, std::initializer_list<const char*> keys) const {
+  void object(const json& j, const std::string& what,
+              std::initializer_list<const char*> keys) const {
     if (!j.is_object()) fail(what + " must be a JSON object");
     for (const auto& [key, value] : j.items()) {
       if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
@@ -229,7 +233,8 @@ class ReplayReader {
   RobotId robot(const json& j, const std::string& what) const {
     std::string name = string(j, what);
     auto id = world_.findRobot(name);
-    if (!id) fail(what + ": no robot or object named '" + name + "' in world '" + world_.name() + "'");
+    if (!id)
+      fail(what + ": no robot or object named '" + name + "' in world '" + world_.name() + "'");
     return *id;
   }
 
@@ -373,13 +378,15 @@ std::string viewSceneJson(const World& world, const ViewContent& content) {
       const auto& robot = world.robot(t.robot);
       json poses = json::array();
       for (const auto& q : t.configurations) poses.push_back(linkPosesJson(robot, q));
-      tracks.push_back({{"robot", t.robot.index()}, {"times", t.times}, {"poses", std::move(poses)}});
+      tracks.push_back(
+          {{"robot", t.robot.index()}, {"times", t.times}, {"poses", std::move(poses)}});
     }
     json steps = json::array();
     for (const auto& s : replay.steps) {
       json who = json::array();
       for (RobotId r : s.robots) who.push_back(r.index());
-      steps.push_back({{"label", s.label}, {"robots", std::move(who)}, {"start", s.start}, {"end", s.end}});
+      steps.push_back(
+          {{"label", s.label}, {"robots", std::move(who)}, {"start", s.start}, {"end", s.end}});
     }
     scene["replay"] = {{"duration", replayDuration(replay)},
                        {"tracks", std::move(tracks)},
@@ -441,7 +448,8 @@ std::string viewHtml(const World& world, const ViewContent& content) {
   return html;
 }
 
-void writeViewHtml(const std::filesystem::path& file, const World& world, const ViewContent& content) {
+void writeViewHtml(const std::filesystem::path& file, const World& world,
+                   const ViewContent& content) {
   std::string html = viewHtml(world, content);
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError({file.string()}, "cannot open the file for writing");
@@ -458,7 +466,8 @@ ViewContent parseReplay(const std::string& text, const std::string& fileName, co
     std::string message = e.what();
     // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." -> the part after
     // the location, since we print our own.
-    if (auto colon = message.find(": "); colon != std::string::npos) message = message.substr(colon + 2);
+    if (auto colon = message.find(": "); colon != std::string::npos)
+      message = message.substr(colon + 2);
     throw InputError(locationOf(fileName, text, e.byte > 0 ? e.byte - 1 : 0), message);
   }
   return ReplayReader(fileName, world).read(root);

@@ -26,7 +26,7 @@ struct ReplayTrack {
 
 // One step of a plan, shown in the step list while start <= t < end.
 struct ReplayStep {
-  std::string label;                     // e.g. "(goto forklift-1 room-a door)"
+  std::string label;                      // e.g. "(goto forklift-1 room-a door)"
   std::vector<geometry::RobotId> robots;  // who does it
   double start = 0.0;
   double end = 0.0;

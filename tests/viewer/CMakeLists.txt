@@ -27,3 +27,5 @@ foreach(scenario world replay big)
     # One Chromium at a time: the machine has two cores.
     RESOURCE_LOCK chromium)
 endforeach()
+# Frame times are measured: nothing else runs meanwhile.
+set_tests_properties(viewer.browser.big PROPERTIES RUN_SERIAL ON)

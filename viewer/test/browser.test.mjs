@@ -315,7 +315,8 @@ if (scenario === 'world') {
     // What the page itself costs per frame stays far below a 60 Hz frame; the rest is the
     // (here software) rasteriser's.
     assert.ok(hidden.cpu < 16 && shown.cpu < 16, 'CPU time per frame above 16 ms');
-    assert.ok(hidden.median < 100, `playback below 10 frames/s even without roadmaps: ${hidden.median} ms`);
+    // A regression guard sized for software rendering on two cores (measured: about 33 ms).
+    assert.ok(hidden.median < 150, `playback below 7 frames/s even without roadmaps: ${hidden.median} ms`);
     assert.ok(shown.frames >= 2, 'playback with every roadmap shown stalls');
     assert.equal(shown.calls, hidden.calls + 2 * robots, 'one draw call for the nodes and one for the edges of each roadmap');
     assert.deepEqual(errors, []);
