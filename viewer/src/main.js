@@ -49,24 +49,22 @@ function start() {
   sun.position.set(-0.4, -0.7, 1.0);
   scene.add(sun);
 
-  const ws = data.world.workspace;
-  const min = new THREE.Vector3(...ws.min);
-  const max = new THREE.Vector3(...ws.max);
-  const centre = min.clone().add(max).multiplyScalar(0.5);
-  centre.z = min.z;
-  const extent = max.clone().sub(min).length();
+  const world = buildWorld(data);
+  scene.add(world.root);
 
+  // Frame what is drawn (the workspace when nothing is), seen from the south-west and above.
+  const ws = data.world.workspace;
+  const bounds = new THREE.Box3().setFromObject(world.root);
+  if (bounds.isEmpty()) bounds.set(new THREE.Vector3(...ws.min), new THREE.Vector3(...ws.max));
+  const centre = bounds.getCenter(new THREE.Vector3());
+  const extent = Math.max(bounds.getSize(new THREE.Vector3()).length(), 1e-3);
   const camera = new THREE.PerspectiveCamera(45, 1, extent / 1000, extent * 20);
   camera.up.set(0, 0, 1);
-  // Fit the workspace's bounding sphere, seen from the south-west and above.
   const distance = (0.8 * extent / 2) / Math.sin((camera.fov * Math.PI) / 360);
   camera.position.copy(centre).add(new THREE.Vector3(-0.3, -0.75, 1.0).normalize().multiplyScalar(distance));
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.target.copy(centre);
   controls.update();
-
-  const world = buildWorld(data);
-  scene.add(world.root);
 
   // Roadmaps and paths, each behind a toggle.
   const toggles = document.getElementById('toggles');

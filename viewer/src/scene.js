@@ -10,7 +10,8 @@ function material([r, g, b, a]) {
   const key = `${r},${g},${b},${a}`;
   let m = materialCache.get(key);
   if (!m) {
-    m = new THREE.MeshLambertMaterial({ color: new THREE.Color(r, g, b) });
+    // Double-sided: triangle meshes from files do not always agree on their winding.
+    m = new THREE.MeshLambertMaterial({ color: new THREE.Color(r, g, b), side: THREE.DoubleSide });
     if (a < 1) {
       m.transparent = true;
       m.opacity = a;

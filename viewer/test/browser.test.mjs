@@ -134,6 +134,33 @@ if (scenario === 'world') {
     await page.waitForFunction(() => document.getElementById('tooltip').hidden, null, { timeout: 5000 });
     assert.deepEqual(errors, []);
   });
+  check('every shape kind is drawn, a translucent colour too', async (context) => {
+    const stl = ['solid tetra',
+      ...[[[0, 0, 0], [1, 0, 0], [0, 1, 0]], [[0, 0, 0], [0, 0, 1], [1, 0, 0]], [[0, 0, 0], [0, 1, 0], [0, 0, 1]], [[1, 0, 0], [0, 0, 1], [0, 1, 0]]]
+        .map((t) => ` facet normal 0 0 0\n  outer loop\n${t.map((v) => `   vertex ${v.join(' ')}`).join('\n')}\n  endloop\n endfacet`),
+      'endsolid tetra', ''].join('\n');
+    fs.writeFileSync(path.join(work, 'tetra.stl'), stl);
+    fs.writeFileSync(path.join(work, 'shapes.yaml'), `asymov_world: 1
+name: shapes
+workspace: {min: [-3, -3, 0], max: [3, 3, 2]}
+static:
+  - name: things
+    shapes:
+      - {name: a-box, box: {size: [0.5, 0.5, 0.5]}, pose: {xyz: [-1.5, 0, 0.25]}, color: "#cc3333"}
+      - {name: a-cylinder, cylinder: {radius: 0.25, length: 1}, pose: {xyz: [-0.5, 0, 0.5]}, color: [0.2, 0.6, 0.2]}
+      - {name: a-sphere, sphere: {radius: 0.3}, pose: {xyz: [0.5, 0, 0.3]}, color: [0.2, 0.3, 0.8, 0.5]}
+      - {name: a-mesh, mesh: {file: tetra.stl, scale: 0.6}, pose: {xyz: [1.3, 0, 0]}}
+`);
+    const file = view(path.join(work, 'shapes.yaml'), path.join(work, 'shapes.html'));
+    const { page, errors } = await openViewer(context, file);
+    const info = await page.evaluate(() => window.asymovViewer.render());
+    // Four shapes; three draws a translucent double-sided shape in two passes (back, front).
+    assert.equal(info.calls, 5);
+    assert.equal(await page.evaluate(() => window.asymovViewer.data.meshes[0].indices.length), 12);
+    const { png } = await canvasShot(page);
+    assert.ok(distinctColours(png) > 20, 'the canvas looks blank');
+    assert.deepEqual(errors, []);
+  });
 } else if (scenario === 'replay') {
   // The forklift drives 3 m along +x in 4 s, then lifts its forks by 0.8 m in 2 s.
   const replay = {
