@@ -120,6 +120,7 @@ function start() {
   const scratch = replay ? replay.tracks.map((t) => new Float64Array(t.poses[0].length)) : [];
   const stepItems = [];
   const actionCells = [];
+  let shownStep = -1;
 
   function setTime(t) {
     time = Math.min(Math.max(t, 0), duration);
@@ -130,8 +131,15 @@ function start() {
     });
     slider.value = String(time);
     timeLabel.textContent = `${formatTime(time)} / ${formatTime(duration)}`;
-    const active = new Set(activeSteps(replay.steps, time, duration));
+    const activeList = activeSteps(replay.steps, time, duration);
+    const active = new Set(activeList);
     stepItems.forEach((item, i) => item.classList.toggle('current', active.has(i)));
+    // Keep the first current step in sight in a long list.
+    const first = activeList.length ? activeList[0] : -1;
+    if (first !== shownStep) {
+      shownStep = first;
+      if (first >= 0) stepItems[first].scrollIntoView({ block: 'nearest' });
+    }
     const current = currentActionPerRobot(replay.steps, data.robots.length, time, duration);
     for (const { robot, cell } of actionCells) {
       cell.textContent = current[robot] >= 0 ? replay.steps[current[robot]].label : '—';
@@ -151,6 +159,12 @@ function start() {
     slider.step = String(Math.max(duration / 2000, 1e-4));
     slider.addEventListener('input', () => { setPlaying(false); setTime(Number(slider.value)); });
     playButton.addEventListener('click', () => setPlaying(!playing));
+    // Space plays and pauses, unless a control has the focus (it has its own use of the key).
+    document.addEventListener('keydown', (e) => {
+      if (e.code !== 'Space' || ['BUTTON', 'SELECT', 'INPUT'].includes(e.target.tagName)) return;
+      e.preventDefault();
+      setPlaying(!playing);
+    });
     speedSelect.addEventListener('change', () => { speed = Number(speedSelect.value); });
     replay.steps.forEach((step, i) => {
       const names = step.robots.map((r) => data.robots[r].name).join(', ');
@@ -241,8 +255,14 @@ function start() {
     data,
     duration,
     time: () => time,
-    setTime: (t) => { setPlaying(false); setTime(t); renderNow(); },
+    setTime: (t) => {
+      if (!replay) throw new Error('this page has no replay');
+      setPlaying(false);
+      setTime(t);
+      renderNow();
+    },
     play: () => setPlaying(true),
+    playing: () => playing,
     pause: () => setPlaying(false),
     setSpeed: (s) => { speed = s; speedSelect.value = String(s); },
     render: () => { renderNow(); return { ...renderer.info.render }; },

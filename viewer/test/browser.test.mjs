@@ -243,6 +243,10 @@ static:
 
   check('play runs the replay to its end', async (context) => {
     const { page, errors } = await openViewer(context, file);
+    await page.keyboard.press('Space');
+    assert.equal(await page.evaluate(() => window.asymovViewer.playing()), true, 'space does not start playback');
+    await page.keyboard.press('Space');
+    assert.equal(await page.evaluate(() => window.asymovViewer.playing()), false, 'space does not pause');
     await page.selectOption('#speed', '8');
     await page.click('#play');
     await page.waitForFunction(() => window.asymovViewer.time() >= 6, null, { timeout: 10000 });
