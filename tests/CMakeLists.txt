@@ -7,10 +7,12 @@ function(asymov_add_test name)
   target_compile_definitions(${name} PRIVATE
     ASYMOV_SOURCE_DIR="${ASYMOV_SOURCE_DIR}"
     ASYMOV_BINARY="$<TARGET_FILE:asymov>")
+  # Several tests run the program itself; build it first.
+  add_dependencies(${name} asymov)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(layer core pddl task geometry motion io hybrid post cli e2e)
+foreach(layer core pddl task geometry motion io hybrid post cli e2e viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()
