@@ -63,7 +63,8 @@ std::vector<NearestNeighborIndex::Hit> NearestNeighborIndex::nearestK(const Conf
     return hits;
   }
   std::vector<std::int32_t> found;
-  // Ask for one more so that a tie at the k-th distance is settled by index, not by the tree.
+  // Ask for one more so that a tie between the k-th and (k+1)-th distances is settled by index,
+  // not by the tree's layout.
   impl_->query = &q;
   impl_->gnat.nearestK(kQueryItem, k + 1, found);
   impl_->query = nullptr;

@@ -10,6 +10,8 @@
 //
 // Nodes carry labels: small integers, interned from names ("grasp∩placement box-1") with
 // label(); nodesWithLabel() is an index lookup.
+//
+// Not thread-safe (componentOf compresses paths): one thread per roadmap at a time.
 #include <cstdint>
 #include <functional>
 #include <memory>

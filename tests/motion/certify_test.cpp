@@ -114,8 +114,8 @@ TEST(MotionCertifier, QueryFromAConfigurationTooCloseToCertify) {
   SegmentCertifier certifier(*space, clearance, translating());
   QueryOptions options;
   options.certifier = &certifier;
-  // 0.5 mm from the box {2, 2, 3, 6}: free, but closer than the 1 mm minimum.
-  const QueryResult r = solveQuery(map, validator, xy(1.7495, 4), xy(9.5, 9.5), StopCondition::timeLimit(1), options);
+  // 0.05 mm from the box {2, 2, 3, 6}: free, but closer than the 0.1 mm minimum.
+  const QueryResult r = solveQuery(map, validator, xy(1.74995, 4), xy(9.5, 9.5), StopCondition::timeLimit(1), options);
   EXPECT_FALSE(r.solved);
   EXPECT_NE(r.failure.find("closer than"), std::string::npos) << r.failure;
 }
