@@ -278,6 +278,25 @@ class ParserBase {
     return quote(t.text);
   }
 
+  // "(define (<kind> <name>)" at the start of a file, where `other` is the other kind of file
+  // (domain/problem). Returns the name; `location` gets the place of the define.
+  std::string parseDefineHeader(const std::string& kind, const std::string& other,
+                                SourceLocation& location) {
+    if (peek().kind == Kind::kEnd)
+      fail(peek(), "unexpected end of file: expected '(define (" + kind + " ...) ...)'");
+    const Token& define = expectOpen("to start '(define (" + kind + " ...) ...)'");
+    location = where(define);
+    expectWord("define", "after '('");
+    expectOpen("to start '(" + kind + " <name>)' after 'define'");
+    if (peekWord(other))
+      fail(peek(), "expected '" + kind + "' after '(define (', found '" + other + "': this is a " +
+                       other + " file, not a " + kind);
+    expectWord(kind, "after '(define ('");
+    std::string name(expectName(kind + " name").text);
+    expectClose("after the " + kind + " name");
+    return name;
+  }
+
   const Token& expectOpen(const std::string& what) {
     const Token& t = next();
     if (t.kind != Kind::kOpen) fail(t, "expected '(' " + what + ", found " + describe(t));
@@ -606,19 +625,7 @@ class DomainParser : public ParserBase {
 
   void run() {
     out_.file = tokens_.file();
-    if (peek().kind == Kind::kEnd)
-      fail(peek(), "unexpected end of file: expected '(define (domain ...) ...)'");
-    const Token& define = expectOpen("to start '(define (domain ...) ...)'");
-    out_.where = where(define);
-    expectWord("define", "after '('");
-    expectOpen("to start '(domain <name>)' after 'define'");
-    if (peekWord("problem"))
-      fail(peek(),
-           "expected 'domain' after '(define (', found 'problem': this is a problem "
-           "file, not a domain");
-    expectWord("domain", "after '(define ('");
-    out_.name = std::string(expectName("domain name").text);
-    expectClose("after the domain name");
+    out_.name = parseDefineHeader("domain", "problem", out_.where);
 
     std::vector<Section> sections = collectSections();
     next();  // the define's ')'
@@ -1020,19 +1027,7 @@ class ProblemParser : public ParserBase {
 
   void run() {
     out_.file = tokens_.file();
-    if (peek().kind == Kind::kEnd)
-      fail(peek(), "unexpected end of file: expected '(define (problem ...) ...)'");
-    const Token& define = expectOpen("to start '(define (problem ...) ...)'");
-    out_.where = where(define);
-    expectWord("define", "after '('");
-    expectOpen("to start '(problem <name>)' after 'define'");
-    if (peekWord("domain"))
-      fail(peek(),
-           "expected 'problem' after '(define (', found 'domain': this is a domain "
-           "file, not a problem");
-    expectWord("problem", "after '(define ('");
-    out_.name = std::string(expectName("problem name").text);
-    expectClose("after the problem name");
+    out_.name = parseDefineHeader("problem", "domain", out_.where);
 
     std::vector<Section> sections = collectSections();
     const Token& close = next();
