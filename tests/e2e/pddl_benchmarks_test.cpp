@@ -27,6 +27,9 @@ struct Instance {
   std::string problemPath() const { return std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/" + domain + "/" + problem; }
 };
 
+// For GoogleTest's messages (otherwise it prints the struct's bytes).
+void PrintTo(const Instance& instance, std::ostream* os) { *os << instance.domain << "/" << instance.problem; }
+
 std::vector<Instance> readReference() {
   std::ifstream in(std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/reference.tsv");
   std::vector<Instance> out;
