@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "random_task.hpp"
+
 #include <map>
 #include <queue>
 #include <random>
@@ -151,33 +153,11 @@ Cost costOf(const Task& t, const std::vector<OperatorId>& plan, CostType type) {
 }
 
 Task randomTask(std::mt19937& rng) {
-  Task t;
   const int nf = 3 + static_cast<int>(rng() % 8);
-  for (int i = 0; i < nf; ++i) t.addFact(info("f" + std::to_string(i)));
-  auto fact = [&] { return FactId(static_cast<int>(rng() % static_cast<unsigned>(nf))); };
   const int no = 2 + static_cast<int>(rng() % 14);
-  for (int o = 0; o < no; ++o) {
-    std::vector<FactId> pre;
-    for (int k = static_cast<int>(rng() % 3); k > 0; --k) pre.push_back(fact());
-    std::vector<Task::EffectSpec> effects;
-    for (int k = 1 + static_cast<int>(rng() % 3); k > 0; --k) {
-      Task::EffectSpec e;
-      if (rng() % 4 == 0) e.conditions.push_back(fact());
-      e.fact = fact();
-      e.isAdd = rng() % 3 != 0;
-      effects.push_back(e);
-    }
-    t.addOperator("o" + std::to_string(o), static_cast<Cost>(rng() % 4), pre, effects,
-                  rng() % 8 == 0 ? -1 : 0);
-  }
-  std::vector<FactId> init, goal;
-  for (int i = 0; i < nf; ++i)
-    if (rng() % 3 == 0) init.emplace_back(i);
-  for (int k = 1 + static_cast<int>(rng() % 3); k > 0; --k) goal.push_back(fact());
-  t.setInitial(init);
-  t.setGoal(goal);
-  t.setUsesActionCosts(true);
-  return t;
+  return testing::randomTask(rng, nf, no,
+                             {.conditionalEffect = 4, .deleteEffect = 3, .internalOperator = 8,
+                              .initiallyTrue = 3});
 }
 
 // ---- tests
