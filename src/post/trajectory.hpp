@@ -1,0 +1,51 @@
+#pragma once
+// The timed trajectories post-processing makes from a hybrid::Solution (postprocess.hpp), as
+// the result writer and the viewer read them. Pure data.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "geometry/world.hpp"
+
+namespace asymov::post {
+
+// The motion of one robot or object: its configuration at increasing times (seconds; equal
+// times allowed). Robots: Robot::variables() layout; objects: the layout of their base joint
+// (Robot::configurationForBasePose). A carried object has keyframes dense enough that
+// interpolating its configuration linearly stays within the fine-check resolution of the truth.
+struct Track {
+  geometry::RobotId thing;
+  std::vector<double> times;
+  std::vector<std::vector<double>> configs;
+};
+
+// When a step of the solution runs.
+struct TimedStep {
+  std::size_t step = 0;  // index into Solution::steps
+  double start = 0.0;
+  double end = 0.0;
+};
+
+// The independent re-check of the final timed trajectories: every robot and object at every
+// sample time, against the static world, each other and themselves, with a collision checker
+// of its own (not the search's).
+struct FineCheck {
+  bool ok = false;
+  double timeStep = 0.0;           // seconds between samples
+  std::size_t samples = 0;         // time samples checked
+  std::size_t configurations = 0;  // robot configurations checked (samples x robots)
+  std::vector<std::string> collisions;  // "t=3.20 s: forklift-1/chassis -- big-box", at most 20
+};
+
+struct Trajectories {
+  std::vector<TimedStep> sequential;   // one per step, one after the other (before coordination)
+  std::vector<TimedStep> coordinated;  // one per step, after coordination
+  double makespanSequential = 0.0;
+  double makespanCoordinated = 0.0;
+  double pathLengthBefore = 0.0;  // sum of the motions' metric lengths before shortcutting
+  double pathLengthAfter = 0.0;   // and after
+  std::vector<Track> tracks;      // coordinated; one per robot and object that moves
+  FineCheck check;
+};
+
+}  // namespace asymov::post
