@@ -45,7 +45,14 @@ struct Trajectories {
   double pathLengthBefore = 0.0;  // sum of the motions' metric lengths before shortcutting
   double pathLengthAfter = 0.0;   // and after
   std::vector<Track> tracks;      // coordinated; one per robot and object that moves
+  // One per step: the path the motion follows (after shortcutting; Robot::variables() layout of
+  // the step's robot), empty for the other kinds.
+  std::vector<std::vector<std::vector<double>>> paths;
   FineCheck check;
+  // What did not go as designed, for the user: a step coordination could not fit anywhere
+  // collision-free on its fine grid (it then starts after everything before it, as in the
+  // sequential schedule).
+  std::vector<std::string> notes;
 };
 
 }  // namespace asymov::post

@@ -1,0 +1,84 @@
+#pragma once
+// Post-processing of a hybrid solution (paper §5: "extract, optimize and coordinate the
+// trajectories"): the plan's steps become timed trajectories of every robot and object.
+//
+//   1. extract each motion's path (plan order);
+//   2. shortcut it (motion::shortcutPath) against the static world and the other robots and
+//      objects where they are in that step's `before` snapshot; endpoints stay;
+//   3. the sequential schedule: steps one after another, a motion lasting length / speed;
+//   4. coordination: in plan order, each step starts as early as its robot, the objects it
+//      touches, the symbolic effects of the earlier steps (partial-order lifting of the
+//      total-order plan) and the timed trajectories already scheduled allow (collisions checked
+//      on a fine time grid, every moving thing at the same instant). Starting after everything
+//      scheduled before it has ended is always possible, so the coordinated makespan is never
+//      longer than the sequential one;
+//   5. tracks of every robot and object that moves;
+//   6. an independent fine re-check of the tracks (checkTrajectories).
+//
+// Timing conventions for a step [start, end): a composition's object is held from the
+// composition's start, a decomposition's object rests from the decomposition's end; an object
+// that a symbolic step removes (a door opened) is an obstacle until that step's end, one that
+// it brings back from that step's start. A robot waits at its last configuration. A resting
+// object is checked against a robot as that robot's load (the composed robot's self-collision
+// rules: the attachment link and touch links may touch it) while the robot stands exactly at a
+// grasp of it: forks under a pallet are in contact at the grasp configuration.
+//
+//   auto t = post::postprocess(world, solution);
+//   fmt::print("makespan {:.1f} s -> {:.1f} s, fine check {}\n", t.makespanSequential,
+//              t.makespanCoordinated, t.check.ok ? "ok" : t.check.collisions.front());
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "geometry/world.hpp"
+#include "hybrid/solution.hpp"
+#include "post/trajectory.hpp"
+
+namespace asymov::post {
+
+struct PostprocessOptions {
+  double speed = 0.5;             // metric units per second along a motion (robotSpace metric)
+  double graspDuration = 1.0;     // seconds for a composition / decomposition
+  double symbolicDuration = 1.0;  // seconds for a symbolic action (its robot stays still)
+  double resolution = 0.01;       // metric resolution of motion checks
+  bool shortcut = true;
+  bool coordinate = true;
+  std::uint64_t seed = 1;  // shortcut randomness (core/rng.hpp Rng)
+  // 0: chosen so that no robot point moves more than `resolution` between samples
+  // (motion::displacementBound); used by coordination, the fine check and object keyframes.
+  double fineTimeStep = 0.0;
+  std::size_t shortcutAttempts = 200;  // random shortcut attempts per motion
+  // Every new shortcut segment proven free by clearance (motion::SegmentCertifier), not only at
+  // its sampled points: a shortcut then never cuts a corner that the fine check would find.
+  bool certifyShortcuts = true;
+};
+
+// Throws std::invalid_argument when the solution does not fit the world (snapshot sizes, path
+// sizes, a motion without its robot, ...) or an option is out of range, saying which step.
+Trajectories postprocess(std::shared_ptr<const geometry::World> world,
+                         const hybrid::Solution& solution, const PostprocessOptions& options = {});
+
+// The independent fine re-check of `t`: at every multiple of `timeStep` up to the coordinated
+// makespan (and at the makespan), every robot at its track's configuration, with the loads it
+// holds at that time (t.coordinated and the solution's snapshots), against the static world,
+// itself, every other robot and every resting object present at that time. Its own
+// CollisionChecker; nothing of the coordination is reused but the timing conventions above.
+FineCheck checkTrajectories(std::shared_ptr<const geometry::World> world,
+                            const hybrid::Solution& solution, const Trajectories& t,
+                            double timeStep);
+
+// The tracks of a schedule (one TimedStep per step of `solution`; each robot's steps and each
+// object's steps in plan order and not overlapping): each motion follows its path in
+// `solution` at constant metric speed over [start, end]; carried objects get a keyframe at
+// least every `timeStep` seconds while they move. postprocess uses it with the shortcut paths;
+// tests use it to build deliberately broken schedules.
+std::vector<Track> makeTracks(const geometry::World& world, const hybrid::Solution& solution,
+                              const std::vector<TimedStep>& schedule, double timeStep);
+
+// The fine time step postprocess uses when options.fineTimeStep is 0: resolution divided by
+// speed times the largest displacement bound of the solution's movers.
+double automaticTimeStep(const geometry::World& world, const hybrid::Solution& solution,
+                         double speed, double resolution);
+
+}  // namespace asymov::post

@@ -1,0 +1,5 @@
+file(GLOB post_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(src ${post_tests})
+  get_filename_component(name ${src} NAME_WE)
+  asymov_add_test(post_${name} SOURCES ${src} LIBS asymov_post asymov_io)
+endforeach()

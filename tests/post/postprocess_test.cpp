@@ -1,0 +1,465 @@
+#include "post/postprocess.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "geometry/collision.hpp"
+#include "io/world_loader.hpp"
+#include "motion/robot_adapter.hpp"
+
+namespace asymov::post {
+namespace {
+
+namespace geo = asymov::geometry;
+using hybrid::ActionKind;
+using Q = std::vector<double>;
+using Facts = std::vector<std::uint32_t>;
+constexpr double kPi = std::numbers::pi;
+
+std::shared_ptr<const geo::World> testWorld() {
+  static auto world = io::loadWorld(std::string(ASYMOV_SOURCE_DIR) + "/tests/post/data/two-forklifts.yaml");
+  return world;
+}
+
+// Builds a hybrid::Solution step by step, keeping the snapshot of where everything is.
+class SolutionBuilder {
+ public:
+  explicit SolutionBuilder(std::shared_ptr<const geo::World> world) : world_(std::move(world)) {
+    for (geo::RobotId id : world_->robotIds())
+      now_.robots.push_back({geo::ComposedRobot(id), world_->initialConfiguration(id)});
+    for (geo::RobotId id : world_->objectIds()) {
+      hybrid::ObjectWhere w;
+      w.object = id;
+      w.pose = world_->robot(id).linkPoses(world_->initialConfiguration(id)).front();
+      now_.objects.push_back(w);
+    }
+  }
+
+  geo::RobotId id(const std::string& name) const { return *world_->findRobot(name); }
+  hybrid::Snapshot::RobotWhere& robot(const std::string& name) {
+    for (auto& r : now_.robots)
+      if (r.robot.robot() == id(name)) return r;
+    throw std::logic_error(name);
+  }
+  hybrid::ObjectWhere& object(const std::string& name) {
+    for (auto& o : now_.objects)
+      if (o.object == id(name)) return o;
+    throw std::logic_error(name);
+  }
+
+  // Before the first step: where a robot starts, whether an object is there.
+  SolutionBuilder& place(const std::string& name, Q q) {
+    robot(name).config = std::move(q);
+    return *this;
+  }
+  SolutionBuilder& present(const std::string& name, bool present) {
+    object(name).present = present;
+    return *this;
+  }
+
+  // A motion of `name` (with its loads) through `waypoints` (the first is added: where it is).
+  SolutionBuilder& motion(const std::string& name, std::vector<Q> waypoints, Facts pre = {}, Facts add = {},
+                          Facts del = {}) {
+    hybrid::SolutionStep s = step("(goto " + name + ")", ActionKind::kMotion, name, pre, add, del);
+    s.mover = robot(name).robot;
+    s.path.push_back(robot(name).config);
+    for (Q& q : waypoints) s.path.push_back(std::move(q));
+    robot(name).config = s.path.back();
+    solution_.steps.push_back(std::move(s));
+    return *this;
+  }
+  SolutionBuilder& compose(const std::string& name, const std::string& objectName, int grasp = 0, Facts pre = {},
+                           Facts add = {}, Facts del = {}) {
+    hybrid::SolutionStep s = step("(pick " + name + " " + objectName + ")", ActionKind::kComposition, name, pre, add, del);
+    s.object = id(objectName);
+    s.grasp = grasp;
+    s.objectPose = object(objectName).pose;
+    robot(name).robot = robot(name).robot.withGrasp(*world_, id(objectName), grasp);
+    object(objectName).held = true;
+    object(objectName).holder = id(name);
+    object(objectName).grasp = grasp;
+    solution_.steps.push_back(std::move(s));
+    return *this;
+  }
+  SolutionBuilder& decompose(const std::string& name, Facts pre = {}, Facts add = {}, Facts del = {}) {
+    const geo::ComposedRobot holder = robot(name).robot;
+    const geo::RobotId objectId = holder.attachments().front().object;
+    const std::string objectName = world_->robot(objectId).name();
+    hybrid::SolutionStep s = step("(place " + name + " " + objectName + ")", ActionKind::kDecomposition, name, pre, add, del);
+    s.object = objectId;
+    s.grasp = object(objectName).grasp;
+    const auto links = world_->robot(id(name)).linkPoses(robot(name).config);
+    s.objectPose = holder.loadPose(*world_, 0, links);
+    robot(name).robot = geo::ComposedRobot(id(name));
+    object(objectName).held = false;
+    object(objectName).holder = geo::RobotId();
+    object(objectName).pose = s.objectPose;
+    solution_.steps.push_back(std::move(s));
+    return *this;
+  }
+  // A symbolic action, by `name` ("" for none); `removes` / `restores` objects as obstacles.
+  SolutionBuilder& symbolic(const std::string& label, const std::string& name, Facts pre = {}, Facts add = {},
+                            Facts del = {}, const std::string& removes = "", const std::string& restores = "") {
+    hybrid::SolutionStep s = step(label, ActionKind::kSymbolic, name, pre, add, del);
+    if (!removes.empty()) object(removes).present = false;
+    if (!restores.empty()) object(restores).present = true;
+    solution_.steps.push_back(std::move(s));
+    return *this;
+  }
+
+  hybrid::Solution done() {
+    hybrid::Solution out = solution_;
+    out.final = now_;
+    return out;
+  }
+
+ private:
+  hybrid::SolutionStep step(const std::string& label, ActionKind kind, const std::string& name, Facts pre,
+                            Facts add, Facts del) {
+    hybrid::SolutionStep s;
+    s.label = label;
+    s.kind = kind;
+    if (!name.empty()) s.robot = id(name);
+    s.preconditions = std::move(pre);
+    s.adds = std::move(add);
+    s.deletes = std::move(del);
+    s.before = now_;
+    return s;
+  }
+
+  std::shared_ptr<const geo::World> world_;
+  hybrid::Snapshot now_;
+  hybrid::Solution solution_;
+};
+
+// What every result must satisfy.
+void expectSound(const Trajectories& t, std::size_t steps) {
+  ASSERT_EQ(t.sequential.size(), steps);
+  ASSERT_EQ(t.coordinated.size(), steps);
+  EXPECT_LE(t.makespanCoordinated, t.makespanSequential + 1e-9);
+  EXPECT_LE(t.pathLengthAfter, t.pathLengthBefore + 1e-9);
+  EXPECT_TRUE(t.check.ok) << (t.check.collisions.empty() ? "" : t.check.collisions.front());
+  EXPECT_GT(t.check.samples, 0u);
+  EXPECT_EQ(t.check.configurations, t.check.samples * 2);  // two robots
+  EXPECT_TRUE(t.notes.empty()) << t.notes.front();
+}
+
+const Track* trackOf(const Trajectories& t, geo::RobotId id) {
+  for (const Track& track : t.tracks)
+    if (track.thing == id) return &track;
+  return nullptr;
+}
+
+Q interpolate(const Track& track, double time) {
+  std::size_t b = 0;
+  while (b < track.times.size() && track.times[b] <= time) ++b;
+  if (b == 0) return track.configs.front();
+  if (b == track.times.size()) return track.configs.back();
+  const double f = (time - track.times[b - 1]) / (track.times[b] - track.times[b - 1]);
+  Q q(track.configs[b].size());
+  for (std::size_t k = 0; k < q.size(); ++k)
+    q[k] = track.configs[b - 1][k] + f * (track.configs[b][k] - track.configs[b - 1][k]);
+  return q;
+}
+
+bool overlap(const TimedStep& a, const TimedStep& b) { return a.start < b.end && b.start < a.end; }
+
+// forklift-1 and forklift-2 drive along parallel lines far apart, with unrelated facts.
+hybrid::Solution independentMotions() {
+  SolutionBuilder b(testWorld());
+  b.present("door", false);
+  b.motion("forklift-1", {{-2, -3, 0, 0}}, {0}, {1}, {0});
+  b.motion("forklift-2", {{2, 3, kPi, 0}}, {2}, {3}, {2});
+  return b.done();
+}
+
+TEST(PostProcess, IndependentMotionsOverlapInTime) {
+  const hybrid::Solution solution = independentMotions();
+  const Trajectories t = postprocess(testWorld(), solution);
+  expectSound(t, 2);
+  // Each drives 4 m at 0.5 m/s: 8 s each, 16 s one after the other, 8 s together.
+  EXPECT_NEAR(t.makespanSequential, 16.0, 1e-9);
+  EXPECT_NEAR(t.sequential[1].start, 8.0, 1e-9);
+  EXPECT_NEAR(t.makespanCoordinated, 8.0, 1e-9);
+  EXPECT_LT(t.makespanCoordinated, t.makespanSequential);
+  EXPECT_TRUE(overlap(t.coordinated[0], t.coordinated[1]));
+  EXPECT_EQ(t.tracks.size(), 2u);  // both robots move; neither object does
+
+  PostprocessOptions sequentialOnly;
+  sequentialOnly.coordinate = false;
+  const Trajectories s = postprocess(testWorld(), solution, sequentialOnly);
+  EXPECT_NEAR(s.makespanCoordinated, 16.0, 1e-9);
+  EXPECT_FALSE(overlap(s.coordinated[0], s.coordinated[1]));
+}
+
+// forklift-1 crosses the origin along y = 0 (A), forklift-2 along x = 0 (C), then forklift-1
+// drives on far from x = 0 (B). Plan order A, C, B.
+hybrid::Solution crossingMotions() {
+  SolutionBuilder b(testWorld());
+  b.present("door", false);
+  b.place("forklift-1", {-4, 0, 0, 0}).place("forklift-2", {0, -3.5, kPi / 2, 0});
+  b.motion("forklift-1", {{4, 0, 0, 0}}, {0}, {1}, {0});
+  b.motion("forklift-2", {{0, 3.5, kPi / 2, 0}}, {2}, {3}, {2});
+  b.motion("forklift-1", {{6, -3, 0, 0}}, {1}, {4}, {1});
+  return b.done();
+}
+
+TEST(PostProcess, CrossingPathsAreNotOverlappedWhereTheyWouldCollide) {
+  const hybrid::Solution solution = crossingMotions();
+  const Trajectories t = postprocess(testWorld(), solution);
+  expectSound(t, 3);
+  const double a = 16.0, c = 14.0, b = std::sqrt(4.0 + 9.0) / 0.5;
+  EXPECT_NEAR(t.makespanSequential, a + c + b, 1e-9);
+  // C cannot start with A (they meet near the origin): it waits for A's end; B overlaps C.
+  EXPECT_NEAR(t.coordinated[1].start, a, 1e-9);
+  EXPECT_NEAR(t.coordinated[2].start, a, 1e-9);
+  EXPECT_TRUE(overlap(t.coordinated[1], t.coordinated[2]));
+  EXPECT_NEAR(t.makespanCoordinated, a + c, 1e-9);
+
+  // The schedule coordination refused, C with A from time 0, fails the fine check, naming both.
+  Trajectories broken = t;
+  broken.coordinated = {{0, 0.0, a}, {1, 0.0, c}, {2, a, a + b}};
+  broken.tracks = makeTracks(*testWorld(), solution, broken.coordinated, t.check.timeStep);
+  const FineCheck check = checkTrajectories(testWorld(), solution, broken, t.check.timeStep);
+  EXPECT_FALSE(check.ok);
+  ASSERT_FALSE(check.collisions.empty());
+  EXPECT_LE(check.collisions.size(), 20u);
+  const std::string& first = check.collisions.front();
+  EXPECT_NE(first.find("robot vs robot"), std::string::npos) << first;
+  EXPECT_NE(first.find("forklift-1"), std::string::npos) << first;
+  EXPECT_NE(first.find("forklift-2"), std::string::npos) << first;
+  EXPECT_EQ(first.rfind("t=", 0), 0u) << first;
+  // They meet near the origin: forklift-1's tines reach x = -0.4 at 3.4 s, where forklift-2 is.
+  const double when = std::stod(first.substr(2));
+  EXPECT_GT(when, 2.0);
+  EXPECT_LT(when, 10.0);
+}
+
+TEST(PostProcess, SymbolicOrderingIsRespected) {
+  // forklift-1 presses a button (adds fact 10); forklift-2's motion needs it.
+  auto build = [](bool needsButton) {
+    SolutionBuilder b(testWorld());
+    b.present("door", false);
+    b.symbolic("(press-button forklift-1)", "forklift-1", {}, {10}, {});
+    Facts pre{2};
+    if (needsButton) pre.push_back(10);
+    b.motion("forklift-2", {{2, 3, kPi, 0}}, pre, {3}, {2});
+    // forklift-1's motion needs fact 5, which the last step deletes: that step waits for it.
+    b.motion("forklift-1", {{-2, -3, 0, 0}}, {0, 5}, {1}, {0});
+    b.symbolic("(close-gate)", "", {}, {}, {5});
+    return b.done();
+  };
+  PostprocessOptions options;
+  options.symbolicDuration = 2.0;
+  const Trajectories t = postprocess(testWorld(), build(true), options);
+  expectSound(t, 4);
+  EXPECT_NEAR(t.coordinated[1].start, t.coordinated[0].end, 1e-9);  // after the button
+  EXPECT_NEAR(t.coordinated[2].start, t.coordinated[0].end, 1e-9);  // same robot
+  EXPECT_NEAR(t.coordinated[3].start, t.coordinated[2].end, 1e-9);  // deletes what step 2 needs
+  EXPECT_TRUE(overlap(t.coordinated[1], t.coordinated[2]));
+
+  // Without the precondition forklift-2 does not wait.
+  const Trajectories free = postprocess(testWorld(), build(false), options);
+  expectSound(free, 4);
+  EXPECT_NEAR(free.coordinated[1].start, 0.0, 1e-9);
+}
+
+TEST(PostProcess, AMotionWaitsUntilADoorIsGone) {
+  // The door stands 10 cm from forklift-2's tines; forklift-1 opens it (a symbolic step that
+  // removes it as an obstacle) with no fact linking the two steps: only geometry orders them.
+  SolutionBuilder b(testWorld());
+  b.symbolic("(open-door forklift-1 door)", "forklift-1", {}, {20}, {}, "door");
+  b.motion("forklift-2", {{2, 3, kPi, 0}}, {2}, {3}, {2});
+  const hybrid::Solution solution = b.done();
+  PostprocessOptions options;
+  options.symbolicDuration = 3.0;
+  const Trajectories t = postprocess(testWorld(), solution, options);
+  expectSound(t, 2);
+  EXPECT_NEAR(t.coordinated[1].start, 3.0, 1e-9);
+
+  // Driving off at once goes through the door: the fine check says so.
+  Trajectories broken = t;
+  broken.coordinated = {{0, 0.0, 3.0}, {1, 0.0, 8.0}};
+  broken.tracks = makeTracks(*testWorld(), solution, broken.coordinated, t.check.timeStep);
+  const FineCheck check = checkTrajectories(testWorld(), solution, broken, t.check.timeStep);
+  ASSERT_FALSE(check.ok);
+  EXPECT_NE(check.collisions.front().find("door"), std::string::npos) << check.collisions.front();
+  EXPECT_NE(check.collisions.front().find("forklift-2"), std::string::npos) << check.collisions.front();
+}
+
+// forklift-1 drives from (-4, 0) to (4, 0) around forklift-2 parked at the origin, by a zigzag.
+hybrid::Solution detour() {
+  SolutionBuilder b(testWorld());
+  b.present("door", false);
+  b.place("forklift-1", {-4, 0, 0, 0}).place("forklift-2", {0, 0, kPi / 2, 0});
+  b.motion("forklift-1", {{-3, -1.5, 0, 0.5},
+                          {-2.5, -2.0, 0.3, 0},
+                          {-1.5, -3.5, 0, 0.2},
+                          {-0.5, -2.8, -0.2, 0},
+                          {0.5, -3.6, 0, 0.4},
+                          {1.5, -2.9, 0.2, 0},
+                          {3, -1.5, 0, 0},
+                          {4, 0, 0, 0}});
+  return b.done();
+}
+
+TEST(PostProcess, ShortcutNeverLengthensKeepsEndpointsAndAvoidsTheOtherRobots) {
+  const hybrid::Solution solution = detour();
+  const auto world = testWorld();
+  const geo::ComposedRobot f1(*world->findRobot("forklift-1"));
+  const auto space = motion::robotSpace(*world, f1);
+  geo::CollisionChecker checker(world);
+  geo::ObstacleSet others(*world);
+  others.add(geo::ComposedRobot(*world->findRobot("forklift-2")), solution.steps[0].before.robots[1].config);
+  // The straight way collides with forklift-2: a shortcut that ignored it would take it.
+  EXPECT_TRUE(checker.collidesWithObstacles(f1, Q{0, 0, 0, 0}, others));
+
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    PostprocessOptions options;
+    options.seed = seed;
+    const Trajectories t = postprocess(world, solution, options);
+    expectSound(t, 1);
+    const auto& before = solution.steps[0].path;
+    const auto& after = t.paths[0];
+    EXPECT_LT(t.pathLengthAfter, t.pathLengthBefore - 0.5) << "seed " << seed;
+    ASSERT_GE(after.size(), 2u);
+    EXPECT_EQ(after.front(), before.front());
+    EXPECT_EQ(after.back(), before.back());
+    // Densely, the shortcut path is free of forklift-2 and of the pillar.
+    motion::Path path;
+    for (const Q& q : after) path.append(Eigen::Map<const Eigen::VectorXd>(q.data(), 4));
+    const motion::Path dense = path.densified(*space, 0.005);
+    for (const motion::Config& q : dense.waypoints()) {
+      const std::span<const double> v(q.data(), 4);
+      EXPECT_FALSE(checker.collidesWithObstacles(f1, v, others)) << space->format(q);
+      EXPECT_FALSE(checker.inCollision(f1, v)) << space->format(q);
+    }
+    // The sequential makespan follows the shortened length.
+    EXPECT_NEAR(t.makespanSequential, t.pathLengthAfter / 0.5, 1e-9);
+  }
+
+  PostprocessOptions none;
+  none.shortcut = false;
+  const Trajectories t = postprocess(world, solution, none);
+  EXPECT_EQ(t.paths[0], solution.steps[0].path);
+  EXPECT_DOUBLE_EQ(t.pathLengthAfter, t.pathLengthBefore);
+}
+
+TEST(PostProcess, SameSeedSameResult) {
+  hybrid::Solution solution = detour();
+  PostprocessOptions options;
+  options.seed = 42;
+  const Trajectories a = postprocess(testWorld(), solution, options);
+  const Trajectories b = postprocess(testWorld(), solution, options);
+  EXPECT_EQ(a.paths, b.paths);
+  EXPECT_EQ(a.makespanCoordinated, b.makespanCoordinated);
+  ASSERT_EQ(a.tracks.size(), b.tracks.size());
+  for (std::size_t i = 0; i < a.tracks.size(); ++i) {
+    EXPECT_EQ(a.tracks[i].times, b.tracks[i].times);
+    EXPECT_EQ(a.tracks[i].configs, b.tracks[i].configs);
+  }
+  // Another seed draws other shortcuts (the zigzag leaves room for many).
+  options.seed = 43;
+  const Trajectories c = postprocess(testWorld(), solution, options);
+  EXPECT_NE(a.paths, c.paths);
+}
+
+// forklift-1 takes the box where it stands, carries it while turning a quarter, puts it down and
+// backs off with its forks lowered.
+hybrid::Solution carryTheBox() {
+  SolutionBuilder b(testWorld());
+  b.present("door", false);
+  // The box's frame is 1.35 m ahead of the base; lift 0.02 puts the tines' top at its bottom.
+  b.place("forklift-1", {-3.35, -5, 0, 0.02});
+  b.compose("forklift-1", "box");
+  b.motion("forklift-1", {{-3.35, -5, 0, 0.3}, {0, 0, kPi / 2, 0.3}, {0, 1, kPi / 2, 0.02}});
+  b.decompose("forklift-1");
+  b.motion("forklift-1", {{0, 1, kPi / 2, 0}, {0, -1, kPi / 2, 0}});
+  // Meanwhile forklift-2 drives on its own.
+  b.motion("forklift-2", {{3, 3, kPi, 0}}, {2}, {3}, {2});
+  return b.done();
+}
+
+TEST(PostProcess, CarriedObjectTrackFollowsTheForks) {
+  const auto world = testWorld();
+  const hybrid::Solution solution = carryTheBox();
+  const Trajectories t = postprocess(world, solution);
+  // The fine check passes: forks touching the pallet at the grasp count as the grasp, not a collision.
+  expectSound(t, 5);
+  EXPECT_LT(t.makespanCoordinated, t.makespanSequential);  // forklift-2 does not wait
+
+  const geo::RobotId f1 = *world->findRobot("forklift-1"), boxId = *world->findRobot("box");
+  const Track* robotTrack = trackOf(t, f1);
+  const Track* boxTrack = trackOf(t, boxId);
+  ASSERT_TRUE(robotTrack);
+  ASSERT_TRUE(boxTrack);
+  EXPECT_FALSE(trackOf(t, *world->findRobot("door")));  // it never moves
+  const geo::Robot& robot = world->robot(f1);
+  const geo::Robot& box = world->robot(boxId);
+  const int fork = *robot.findFrame("fork");
+  const Eigen::Isometry3d grasp = world->grasps(boxId)[0].frameToObject;
+  const TimedStep& carry = t.coordinated[1];
+  ASSERT_GT(carry.end - carry.start, 5.0);
+  double worst = 0.0;
+  for (double time = carry.start; time <= carry.end; time += 0.013) {
+    const Eigen::Isometry3d expected = robot.framePose(fork, interpolate(*robotTrack, time)) * grasp;
+    const Eigen::Isometry3d actual = box.linkPoses(interpolate(*boxTrack, time)).front();
+    worst = std::max(worst, (expected.translation() - actual.translation()).norm());
+    EXPECT_TRUE(expected.linear().isApprox(actual.linear(), 0.02)) << time;
+  }
+  EXPECT_LT(worst, 0.01);  // within the resolution
+  EXPECT_GT(worst, 0.0);   // (the object track is interpolated, not read off the robot's)
+  // Before: where it rested; after: where it was put down.
+  const Eigen::Isometry3d start = box.linkPoses(interpolate(*boxTrack, 0.0)).front();
+  EXPECT_TRUE(start.isApprox(solution.steps[0].objectPose, 1e-9));
+  const Eigen::Isometry3d end = box.linkPoses(boxTrack->configs.back()).front();
+  EXPECT_TRUE(end.isApprox(solution.steps[2].objectPose, 1e-9));
+  EXPECT_NEAR(end.translation().y(), 1 + 1.35, 1e-9);
+}
+
+TEST(PostProcess, StepsOnTheSameObjectAreOrdered) {
+  // forklift-1 puts the box down; forklift-2 then comes and takes it.
+  SolutionBuilder b(testWorld());
+  b.present("door", false);
+  b.place("forklift-1", {-3.35, -5, 0, 0.02}).place("forklift-2", {4, -5, kPi, 0.0});
+  b.compose("forklift-1", "box");
+  b.motion("forklift-1", {{-3.35, -5, 0, 0.3}, {-1, -5, 0, 0.3}, {-1, -5, 0, 0.02}});
+  b.decompose("forklift-1");
+  b.motion("forklift-1", {{-1, -5, 0, 0}, {-4, -5, 0, 0}});
+  // The box's frame is now at (0.35, -5); forklift-2 faces it from the other side.
+  b.motion("forklift-2", {{1.7, -5, kPi, 0}, {1.7, -5, kPi, 0.02}});
+  b.compose("forklift-2", "box", 1);
+  const hybrid::Solution solution = b.done();
+  const Trajectories t = postprocess(testWorld(), solution);
+  expectSound(t, 6);
+  EXPECT_GE(t.coordinated[5].start, t.coordinated[2].end - 1e-9);  // takes it after it is put down
+  // forklift-2's approach ends where its forks slide under the box: it overlaps forklift-1's work
+  // only as far as geometry allows, and the coordinated plan is still shorter.
+  EXPECT_LT(t.makespanCoordinated, t.makespanSequential);
+}
+
+TEST(PostProcess, RejectsASolutionThatDoesNotFitTheWorld) {
+  hybrid::Solution solution = independentMotions();
+  hybrid::Solution shortPath = solution;
+  shortPath.steps[0].path.resize(1);
+  EXPECT_THROW(postprocess(testWorld(), shortPath), std::invalid_argument);
+  hybrid::Solution missingRobot = solution;
+  missingRobot.steps[1].before.robots.pop_back();
+  EXPECT_THROW(postprocess(testWorld(), missingRobot), std::invalid_argument);
+  hybrid::Solution elsewhere = solution;
+  elsewhere.steps[1].path.front() = {5, 3, kPi, 0};  // not where forklift-2 is
+  EXPECT_THROW(postprocess(testWorld(), elsewhere), std::invalid_argument);
+  PostprocessOptions stopped;
+  stopped.speed = 0.0;
+  EXPECT_THROW(postprocess(testWorld(), solution, stopped), std::invalid_argument);
+  const Trajectories t = postprocess(testWorld(), solution);
+  EXPECT_THROW(checkTrajectories(testWorld(), solution, t, 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace asymov::post
