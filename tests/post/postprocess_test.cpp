@@ -10,6 +10,7 @@
 
 #include "geometry/collision.hpp"
 #include "io/world_loader.hpp"
+#include "core/rng.hpp"
 #include "motion/robot_adapter.hpp"
 
 namespace asymov::post {
@@ -282,6 +283,16 @@ TEST(PostProcess, AMotionWaitsUntilADoorIsGone) {
   expectSound(t, 2);
   EXPECT_NEAR(t.coordinated[1].start, 3.0, 1e-9);
 
+  // forklift-2 closes the door again afterwards: no fact and no geometry orders the two door
+  // steps, only the object they both change.
+  SolutionBuilder c(testWorld());
+  c.present("door", true);
+  c.symbolic("(open-door forklift-1 door)", "forklift-1", {}, {20}, {}, "door");
+  c.symbolic("(close-door forklift-2 door)", "forklift-2", {}, {21}, {}, "", "door");
+  const Trajectories closed = postprocess(testWorld(), c.done(), options);
+  expectSound(closed, 2);
+  EXPECT_NEAR(closed.coordinated[1].start, 3.0, 1e-9);
+
   // Driving off at once goes through the door: the fine check says so.
   Trajectories broken = t;
   broken.coordinated = {{0, 0.0, 3.0}, {1, 0.0, 8.0}};
@@ -441,6 +452,30 @@ TEST(PostProcess, StepsOnTheSameObjectAreOrdered) {
   // forklift-2's approach ends where its forks slide under the box: it overlaps forklift-1's work
   // only as far as geometry allows, and the coordinated plan is still shorter.
   EXPECT_LT(t.makespanCoordinated, t.makespanSequential);
+}
+
+TEST(PostProcess, ALongPlanOfTwoRobotsInterleaved) {
+  // Twenty moves, alternating between forklift-1 (x in [-6, -2]) and forklift-2 (x in [2.5, 6]),
+  // each robot's moves chained by facts; then forklift-1 leaves to the north and forklift-2
+  // crosses the whole hall through where forklift-1 was.
+  SolutionBuilder b(testWorld());
+  b.present("door", false);
+  b.place("forklift-1", {-6, -4, 0, 0}).place("forklift-2", {6, 2, kPi, 0});
+  Rng rng(5);
+  for (std::uint32_t k = 0; k < 10; ++k) {
+    b.motion("forklift-1", {{rng.uniform(-6, -2), rng.uniform(-4, 2), 0, rng.uniform(0, 0.5)}}, {2 * k}, {2 * k + 2}, {2 * k});
+    b.motion("forklift-2", {{rng.uniform(2.5, 6), rng.uniform(-4, 2), kPi, 0}}, {2 * k + 1}, {2 * k + 3}, {2 * k + 1});
+  }
+  b.motion("forklift-1", {{-4, 3.5, 0, 0}});
+  b.motion("forklift-2", {{6, -1, kPi, 0}, {-7.5, -1, kPi, 0}});
+  const hybrid::Solution solution = b.done();
+  const Trajectories t = postprocess(testWorld(), solution);
+  expectSound(t, 22);
+  // The twenty moves run two at a time; the crossing waits until forklift-1 is out of its way.
+  EXPECT_LT(t.makespanCoordinated, 0.8 * t.makespanSequential);
+  EXPECT_LT(t.coordinated[21].start, t.coordinated[20].end);
+  fprintf(stderr, "long plan: sequential %.2f s, coordinated %.2f s, %zu fine samples\n", t.makespanSequential,
+          t.makespanCoordinated, t.check.samples);
 }
 
 TEST(PostProcess, RejectsASolutionThatDoesNotFitTheWorld) {
