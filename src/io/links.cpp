@@ -3,7 +3,17 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/pose.hpp"
+
 namespace asymov::io {
+
+Eigen::Vector3d basePlanar(const geometry::Robot& robot, std::span<const double> q) {
+  auto poses = robot.linkPoses(q);
+  int link = robot.joints()[static_cast<std::size_t>(robot.baseJoint())].child;
+  const auto& pose = poses[static_cast<std::size_t>(link)];
+  Eigen::Vector3d rpy = geometry::rpyFromRotation(pose.linear());
+  return {pose.translation().x(), pose.translation().y(), rpy.z()};
+}
 
 const char* roadTypeName(RoadType road) {
   switch (road) {

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,9 @@ struct PlanarRegion {
   std::optional<std::pair<double, double>> yaw;
   bool contains(double x, double y, double yawValue) const;
 };
+
+// x, y and yaw of the base link of `robot` at configuration q: what a PlanarRegion constrains.
+Eigen::Vector3d basePlanar(const geometry::Robot& robot, std::span<const double> q);
 
 // The geometric meaning of a symbolic position (the links file's `at`).
 struct PositionSpec {

@@ -279,15 +279,6 @@ std::string fmtNumber(double v) {
   return buf;
 }
 
-// x, y and yaw of the base link of `robot` at q.
-Eigen::Vector3d planarOf(const geometry::Robot& robot, std::span<const double> q) {
-  auto poses = robot.linkPoses(q);
-  int link = robot.joints()[static_cast<std::size_t>(robot.baseJoint())].child;
-  const auto& pose = poses[static_cast<std::size_t>(link)];
-  Eigen::Vector3d rpy = geometry::rpyFromRotation(pose.linear());
-  return {pose.translation().x(), pose.translation().y(), rpy.z()};
-}
-
 class Validator {
  public:
   Validator(Links& links, const std::shared_ptr<const geometry::World>& world,
@@ -693,7 +684,7 @@ class Validator {
         return dt <= p.at.tolerance + 1e-9 && dr <= p.at.tolerance + 1e-9;
       }
       case K::kRegion: {
-        Eigen::Vector3d xyyaw = planarOf(robot, q0);
+        Eigen::Vector3d xyyaw = basePlanar(robot, q0);
         return p.at.region->contains(xyyaw.x(), xyyaw.y(), xyyaw.z());
       }
       case K::kGraspPlacement:

@@ -153,21 +153,47 @@ std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& r
   s.surface = choice.surface;
   const GraspSolver& solver = grasps_[rng.below(grasps_.size())];
   s.grasp = solver.grasp;
+  std::optional<Config> q = solve(solver, s.objectPose, rng);
+  if (!q) return std::nullopt;
+  s.config = std::move(*q);
+  last_ = s;
+  return s;
+}
+
+std::optional<Config> GraspPlacementSampler::solve(const GraspSolver& solver, const Pose& objectPose,
+                                                   Rng& rng) const {
   const geo::Grasp& grasp = world_->grasps(object_)[static_cast<std::size_t>(solver.grasp)];
-  const Pose target = s.objectPose * grasp.frameToObject.inverse();
+  const Pose target = objectPose * grasp.frameToObject.inverse();
+  Config q;
   if (solver.closed) {
-    std::optional<Config> q = solver.closed->solve(target);
-    if (!q) return std::nullopt;
-    s.config = std::move(*q);
+    std::optional<Config> closed = solver.closed->solve(target);
+    if (!closed) return std::nullopt;
+    q = std::move(*closed);
   } else {
     IkResult r = solveIkWithRestarts(*solver.model, *space_, target, space_->sample(rng), rng,
                                      options_.ikRestarts, options_.ik);
     if (!r.converged) return std::nullopt;
-    s.config = std::move(r.q);
+    q = std::move(r.q);
   }
-  if (!space_->satisfiesBounds(s.config)) return std::nullopt;
-  last_ = s;
-  return s;
+  // Rounding leaves a value at its limit a hair outside it (a lift of -3e-17 for a load on the
+  // floor): bring back what is within 1e-9 of the bounds, reject the rest.
+  Config clamped = q;
+  space_->enforceBounds(clamped);
+  if (space_->distance(clamped, q) > 1e-9) return std::nullopt;
+  return clamped;
+}
+
+std::optional<Config> GraspPlacementSampler::configFor(const Pose& objectPose, int grasp, Rng& rng) const {
+  for (const GraspSolver& solver : grasps_)
+    if (solver.grasp == grasp) return solve(solver, objectPose, rng);
+  return std::nullopt;
+}
+
+std::vector<int> GraspPlacementSampler::grasps() const {
+  std::vector<int> out;
+  for (const GraspSolver& solver : grasps_) out.push_back(solver.grasp);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 bool GraspPlacementSampler::sample(Rng& rng, Config& out) {

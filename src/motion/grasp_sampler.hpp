@@ -81,6 +81,12 @@ class GraspPlacementSampler final : public Sampler {
   bool constrained() const override { return true; }
   // A sample with what it was made of (the object's pose for that configuration, ...).
   std::optional<GraspPlacementSample> sampleDetailed(Rng& rng);
+  // The configuration holding the object by grasp `grasp` (index into World::grasps) while the
+  // object is at `objectPose`, within the space's bounds; nullopt when this robot does not use
+  // that grasp or there is no solution. Draws from `rng` only for the DLS solver's restarts.
+  std::optional<Config> configFor(const Pose& objectPose, int grasp, Rng& rng) const;
+  // The grasps this sampler uses, ascending.
+  std::vector<int> grasps() const;
   // The last successful sample of either call.
   const GraspPlacementSample& last() const { return last_; }
   // True when the closed-form planar-lift solver is used for every grasp.
@@ -91,6 +97,8 @@ class GraspPlacementSampler final : public Sampler {
     int placement;
     int surface;
   };
+  struct GraspSolver;
+  std::optional<Config> solve(const GraspSolver& solver, const Pose& objectPose, Rng& rng) const;
   struct GraspSolver {
     int grasp;
     int frame;

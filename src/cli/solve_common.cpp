@@ -1,0 +1,119 @@
+#include "cli/solve_common.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <fstream>
+
+#include "core/error.hpp"
+#include "task/plan.hpp"
+
+namespace asymov::cli {
+
+void addSolveOptions(CLI::App& cmd, SolveOptions& o) {
+  cmd.add_option("problem", o.problem, "links file (docs/links-format.md), or a folder holding one")->required();
+  cmd.add_option("--seed", o.seed, "random seed (same seed, same plan)")->capture_default_str();
+  cmd.add_option("--time-limit", o.timeLimit, "seconds of search at most")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd.add_option("--step-limit", o.stepLimit, "search steps at most (0: no limit)")->capture_default_str();
+  cmd.add_option("--heuristic", o.heuristic, "hybrid (relaxed plan + roadmap connectivity), symbolic (relaxed plan) or none")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"hybrid", "symbolic", "none"}));
+  cmd.add_option("--strategy", o.strategy, "learning strategy: plan, uniform or auto (docs/hybrid.md)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"plan", "uniform", "auto"}));
+  cmd.add_option("--static", o.staticLearning,
+                 "static roadmaps: N learning actions per learning unit first, then search without learning")
+      ->capture_default_str();
+  cmd.add_option("--resolution", o.resolution, "collision checking step along paths (m)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_flag("--no-certify", o.noCertify, "do not certify roadmap edges by clearance (faster, less safe)");
+}
+
+hybrid::PlannerOptions toPlannerOptions(const SolveOptions& o) {
+  hybrid::PlannerOptions p;
+  p.seed = o.seed;
+  p.timeLimit = o.timeLimit;
+  p.stepLimit = o.stepLimit;
+  p.heuristic = *hybrid::heuristicModeFromName(o.heuristic);
+  p.strategy = *hybrid::strategyFromName(o.strategy);
+  p.learning = o.staticLearning == 0;
+  if (!p.learning) p.staticLearning = o.staticLearning;
+  p.geometry.resolution = o.resolution;
+  p.geometry.certify = !o.noCertify;
+  return p;
+}
+
+std::filesystem::path findLinksFile(const std::string& problem) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::path p(problem);
+  if (fs::is_directory(p, ec)) {
+    std::vector<fs::path> found;
+    for (const auto& entry : fs::directory_iterator(p, ec)) {
+      const std::string name = entry.path().filename().string();
+      if (name.size() > 11 && name.ends_with(".links.yaml")) found.push_back(entry.path());
+    }
+    if (found.size() == 1) return found[0];
+    std::sort(found.begin(), found.end());
+    std::string names;
+    for (const auto& f : found) names += " " + f.filename().string();
+    throw InputError(SourceLocation{problem, 0, 0},
+                     found.empty() ? "no *.links.yaml file in this folder"
+                                   : "several links files in this folder; name one:" + names);
+  }
+  if (!fs::is_regular_file(p, ec)) throw InputError(SourceLocation{problem, 0, 0}, "no such file or folder");
+  return p;
+}
+
+int runSolve(const SolveOptions& o) {
+  const auto linksFile = findLinksFile(o.problem);
+  auto problem = hybrid::HybridProblem::load(linksFile);
+  hybrid::PlannerOptions options = toPlannerOptions(o);
+  const bool terminal = !o.quiet && isatty(STDERR_FILENO);
+  if (terminal) {
+    options.progress = [](const hybrid::PlannerOptions::Progress& p) {
+      fmt::print(stderr, "\r{:7.2f} s  {:6} steps  {:5} states  {:6} roadmap nodes  best h {:3}   ", p.seconds, p.steps,
+                 p.states, p.nodes, p.bestHeuristic);
+    };
+  }
+  hybrid::HybridPlanner planner(problem, options);
+  hybrid::PlannerResult r = planner.solve();
+  if (terminal) fmt::print(stderr, "\r{:80}\r", "");
+  const auto& s = r.stats;
+  fmt::print("status: {} ({} steps, {:.3f} s search{})\n", hybrid::toString(r.status), s.steps, s.searchSeconds,
+             r.stopReason.empty() ? "" : ", " + r.stopReason);
+  if (r.solution) {
+    fmt::print("plan ({} actions):\n", r.plan.size());
+    for (const auto& line : r.plan) fmt::print("  {}\n", line);
+  }
+  if (!o.quiet) {
+    fmt::print("search: {} steps, {} states, {} learning actions ({} useful), {} actions applied, {} evaluations, "
+               "{} pending re-tried after a merge, {} blocked motions, {} adaptations, {} re-instantiations\n",
+               s.steps, s.states, s.learningActions, s.usefulLearning, s.actionsApplied, s.evaluations, s.pendingWoken,
+               s.blockedMotions, s.adaptations, s.reinstantiations);
+    fmt::print("time: set-up {:.3f} s, static roadmaps {:.3f} s, search {:.3f} s (learning {:.3f} s); {} collision checks\n",
+               s.setupSeconds, s.staticSeconds, s.searchSeconds, s.learningSeconds, s.collisionChecks);
+    fmt::print("roadmaps:\n");
+    for (const auto& m : r.roadmaps)
+      fmt::print("  {:45} {:5} nodes {:5} edges {:4} components\n", m.name, m.nodes, m.edges, m.components);
+  }
+  for (const auto& line : r.explanation) fmt::print("why: {}\n", line);
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    if (r.solution) {
+      std::ofstream f(std::filesystem::path(o.out) / "plan.txt");
+      for (const auto& line : r.plan) f << line << "\n";
+      f << "; cost = " << r.plan.size() << " (unit cost)\n";
+    }
+  }
+  switch (r.status) {
+    case hybrid::PlannerResult::Status::kSolved: return toInt(ExitCode::kSuccess);
+    case hybrid::PlannerResult::Status::kUnsolvable: return toInt(ExitCode::kUnsolvable);
+    case hybrid::PlannerResult::Status::kLimit: return toInt(ExitCode::kLimitReached);
+  }
+  return toInt(ExitCode::kInternalError);
+}
+
+}  // namespace asymov::cli

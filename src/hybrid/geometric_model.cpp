@@ -1,0 +1,657 @@
+#include "hybrid/geometric_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "core/error.hpp"
+#include "core/timer.hpp"
+
+namespace asymov::hybrid {
+
+namespace geo = asymov::geometry;
+using motion::Config;
+using motion::NodeId;
+using K = io::PositionSpec::Kind;
+
+namespace {
+
+std::vector<double> toStd(const Config& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
+Config toConfig(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); }
+
+Eigen::Isometry3d basePose(const geo::Robot& robot, const std::vector<double>& q) {
+  auto poses = robot.linkPoses(q);
+  int link = robot.joints()[static_cast<std::size_t>(robot.baseJoint())].child;
+  return poses[static_cast<std::size_t>(link)];
+}
+
+double yawOf(const Eigen::Isometry3d& pose) {
+  Eigen::Vector3d x = pose.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+bool surfaceAllowed(const std::vector<int>& allowed, int surface) {
+  if (allowed.empty()) return true;
+  return std::find(allowed.begin(), allowed.end(), surface) != allowed.end();
+}
+
+}  // namespace
+
+GeometricModel::GeometricModel(const HybridProblem& problem, GeometricOptions options)
+    : problem_(&problem), options_(options), rng_(options.seed), objectChecker_(problem.linked.world) {
+  buildUnits();
+}
+
+GeometricModel::~GeometricModel() = default;
+
+int GeometricModel::robotIndex(geo::RobotId robot) const {
+  const auto& ids = world().robotIds();
+  auto it = std::find(ids.begin(), ids.end(), robot);
+  return it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
+}
+
+int GeometricModel::objectIndex(geo::RobotId object) const {
+  const auto& ids = world().objectIds();
+  auto it = std::find(ids.begin(), ids.end(), object);
+  return it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
+}
+
+int GeometricModel::transferUnit(int c, int grasp) const {
+  auto it = transfer_.find({c, grasp});
+  return it == transfer_.end() ? -1 : it->second;
+}
+
+std::vector<int> GeometricModel::unitsOf(int entity) const {
+  std::vector<int> out;
+  for (std::size_t u = 0; u < units_.size(); ++u)
+    if (units_[u]->entity == entity) out.push_back(static_cast<int>(u));
+  return out;
+}
+
+int GeometricModel::addUnit(int entity, int robotIndex, int grasp) {
+  const auto& worldPtr = problem_->linked.world;
+  auto u = std::make_unique<Unit>();
+  u->entity = entity;
+  u->robotIndex = robotIndex;
+  u->grasp = grasp;
+  const geo::RobotId robot = world().robotIds()[static_cast<std::size_t>(robotIndex)];
+  u->robot = geo::ComposedRobot(robot);
+  const std::string base = entity >= 0 ? problem_->entity(entity).name : world().robot(robot).name();
+  if (grasp >= 0) {
+    const EntityInfo& c = problem_->entity(entity);
+    u->object = c.load;
+    u->robot = u->robot.withGrasp(world(), c.load, grasp);
+    u->name = base + "/transfer/" + world().grasps(c.load)[static_cast<std::size_t>(grasp)].name;
+  } else {
+    u->name = base + "/transit";
+  }
+  // Every roadmap of one robot uses the transit space (the same metric), so that path lengths
+  // compare across roadmaps.
+  u->space = grasp >= 0 ? unit(transit_[static_cast<std::size_t>(robotIndex)]).space
+                        : motion::robotSpace(world(), u->robot);
+  u->checker = std::make_unique<motion::RobotChecker>(worldPtr, u->robot);
+  u->validator = std::make_unique<motion::MotionValidator>(*u->space, *u->checker, options_.resolution);
+  motion::GrowerOptions grower;
+  grower.seed = options_.seed * 1000003u + units_.size();
+  grower.maxConnectionDistance = options_.maxConnectionDistance;
+  if (options_.certify) {
+    u->clearance = std::make_unique<motion::RobotClearance>(worldPtr, u->robot);
+    motion::CertifierOptions c;
+    c.displacementBound = motion::displacementBound(world(), u->robot, *u->space);
+    u->certifier = std::make_unique<motion::SegmentCertifier>(*u->space, *u->clearance, c);
+    grower.certifier = u->certifier.get();
+  }
+  u->roadmap = std::make_unique<motion::Roadmap>(u->space, u->name);
+  u->grower = std::make_unique<motion::VisibilityPrm>(*u->roadmap, *u->validator, nullptr, grower);
+  u->lazy = std::make_unique<motion::LazyValidator>(*u->roadmap, options_.resolution);
+  u->roadmap->addMergeListener([this](motion::ComponentId, motion::ComponentId, motion::ComponentId) { ++version_; });
+  u->roadmap->addNodeListener([this](NodeId, motion::ComponentId) { ++version_; });
+  units_.push_back(std::move(u));
+  return static_cast<int>(units_.size()) - 1;
+}
+
+void GeometricModel::buildUnits() {
+  const geo::World& w = world();
+  const auto& robots = w.robotIds();
+  transit_.assign(robots.size(), -1);
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    int e = problem_->robotEntity(robots[i]);
+    int u = addUnit(e, static_cast<int>(i), -1);
+    transit_[i] = u;
+    Unit& un = unit(u);
+    const Config q0 = toConfig(w.initialConfiguration(robots[i]));
+    motion::AddResult r = un.grower->addConfiguration(q0);
+    if (!r.ok())
+      throw InputError(SourceLocation{w.source(), 0, 0},
+                       "the initial configuration of robot '" + w.robot(robots[i]).name() + "' is invalid: " + r.failure);
+    un.initialNode = r.node;
+  }
+  samplers_.resize(problem_->entities.size());
+  for (std::size_t e = 0; e < problem_->entities.size(); ++e) {
+    const EntityInfo& c = problem_->entities[e];
+    if (c.kind != io::EntityKind::kComposition) continue;
+    int ri = robotIndex(c.robot);
+    for (int g : c.grasps) transfer_[{static_cast<int>(e), g}] = addUnit(static_cast<int>(e), ri, g);
+    motion::GraspPlacementOptions o;
+    o.grasps = c.grasps;
+    try {
+      samplers_[e] = std::make_unique<motion::GraspPlacementSampler>(problem_->linked.world, c.robot, c.load,
+                                                                     unit(transit_[static_cast<std::size_t>(ri)]).space, o);
+    } catch (const std::invalid_argument&) {
+      samplers_[e].reset();  // this robot cannot hold the object anywhere: no grasp∩placement
+    }
+  }
+  // Specific configurations of robot positions.
+  for (std::size_t p = 0; p < problem_->positions.size(); ++p) {
+    const PositionInfo& pos = problem_->positions[p];
+    if (pos.links->at.kind != K::kConfiguration) continue;
+    for (int u : unitsOf(pos.entity)) {
+      motion::AddResult r = unit(u).grower->addConfiguration(toConfig(pos.links->at.configuration));
+      if (!r.ok())
+        throw InputError(pos.links->atWhere, "the configuration of position '" + pos.links->name + "' is invalid for " +
+                                                 unit(u).name + ": " + r.failure);
+    }
+  }
+  // Initial placements, and the poses that positions name.
+  initialPlacement_.assign(w.objectIds().size(), -1);
+  for (std::size_t k = 0; k < w.objectIds().size(); ++k) {
+    geo::RobotId o = w.objectIds()[k];
+    Eigen::Isometry3d pose = basePose(w.robot(o), w.initialConfiguration(o));
+    initialPlacement_[k] = addPlacement(o, pose, -1);
+    if (initialPlacement_[k] < 0)
+      throw InputError(SourceLocation{w.source(), 0, 0},
+                       "object '" + w.robot(o).name() + "' collides with the static world where it starts");
+  }
+  for (std::size_t p = 0; p < problem_->positions.size(); ++p) {
+    const PositionInfo& pos = problem_->positions[p];
+    if (pos.links->at.kind != K::kPose) continue;
+    const EntityInfo& o = problem_->entity(pos.entity);
+    if (addPlacement(o.robot, pos.links->at.pose, -1) < 0)
+      throw InputError(pos.links->atWhere, "the pose of position '" + pos.links->name + "' is in collision");
+  }
+  // Learning units.
+  for (std::size_t u = 0; u < units_.size(); ++u) {
+    if (units_[u]->entity < 0) continue;
+    LearningUnit lu;
+    lu.kind = LearningUnit::Kind::kRoadmap;
+    lu.unit = static_cast<int>(u);
+    lu.name = "roadmap " + units_[u]->name;
+    learning_.push_back(lu);
+  }
+  for (std::size_t p = 0; p < problem_->positions.size(); ++p) {
+    const PositionInfo& pos = problem_->positions[p];
+    const EntityInfo& e = problem_->entity(pos.entity);
+    if (pos.links->at.kind == K::kRegion && e.kind != io::EntityKind::kObject) {
+      for (int u : unitsOf(pos.entity)) {
+        LearningUnit lu;
+        lu.kind = LearningUnit::Kind::kRegion;
+        lu.unit = u;
+        lu.position = static_cast<int>(p);
+        lu.name = "region " + pos.links->name + " in " + unit(u).name;
+        learning_.push_back(lu);
+      }
+    }
+    if (e.kind == io::EntityKind::kObject && (pos.links->at.kind == K::kAny || pos.links->at.kind == K::kRegion)) {
+      for (std::size_t c = 0; c < problem_->entities.size(); ++c) {
+        if (!samplers_[c] || problem_->entities[c].load != e.robot) continue;
+        LearningUnit lu;
+        lu.kind = LearningUnit::Kind::kGraspPlacement;
+        lu.position = static_cast<int>(p);
+        lu.composition = static_cast<int>(c);
+        lu.name = "grasp-placement " + problem_->entities[c].name + " at " + pos.links->name;
+        learning_.push_back(lu);
+      }
+    }
+  }
+}
+
+int GeometricModel::addPlacement(geo::RobotId object, const Eigen::Isometry3d& pose, int surface) {
+  PlacementRecord rec;
+  rec.object = object;
+  rec.objectIndex = objectIndex(object);
+  rec.pose = pose;
+  rec.surface = surface;
+  rec.config = world().robot(object).configurationForBasePose(pose, 1e-3);
+  ++objectChecks_;
+  if (objectChecker_.inCollision(geo::ComposedRobot(object), rec.config)) return -1;
+  placements_.push_back(std::move(rec));
+  const int p = static_cast<int>(placements_.size()) - 1;
+  addGraspsAt(p);
+  return p;
+}
+
+void GeometricModel::addGraspsAt(int p) {
+  const PlacementRecord rec = placements_[static_cast<std::size_t>(p)];
+  for (std::size_t c = 0; c < problem_->entities.size(); ++c) {
+    const EntityInfo& comp = problem_->entities[c];
+    if (comp.kind != io::EntityKind::kComposition || comp.load != rec.object || !samplers_[c]) continue;
+    const int ri = robotIndex(comp.robot);
+    const int tu = transit_[static_cast<std::size_t>(ri)];
+    for (int g : comp.grasps) {
+      std::optional<Config> q = samplers_[c]->configFor(rec.pose, g, rng_);
+      if (!q) continue;
+      const int fu = transferUnit(static_cast<int>(c), g);
+      Unit& T = unit(tu);
+      Unit& F = unit(fu);
+      if (!T.validator->isValid(*q) || !F.validator->isValid(*q)) continue;
+      motion::AddResult a = T.grower->addConfiguration(*q);
+      if (!a.ok()) continue;
+      motion::AddResult b = F.grower->addConfiguration(*q);
+      if (!b.ok()) continue;
+      GraspRecord gr{p, ri, g, tu, a.node, fu, b.node};
+      const int gi = static_cast<int>(grasps_.size());
+      grasps_.push_back(gr);
+      placements_[static_cast<std::size_t>(p)].grasps.push_back(gi);
+      for (Unit* un : {&T, &F}) {
+        NodeId n = un == &T ? a.node : b.node;
+        if (un->nodeGrasp.size() <= n.index()) un->nodeGrasp.resize(n.index() + 1, -1);
+        un->nodeGrasp[n.index()] = gi;
+        un->graspNodes.push_back(gi);
+      }
+    }
+  }
+}
+
+GeoState GeometricModel::initialState(const task::FactSet& facts) const {
+  GeoState s;
+  for (std::size_t i = 0; i < transit_.size(); ++i) s.robots.push_back({transit_[i], unit(transit_[i]).initialNode});
+  for (int p : initialPlacement_) s.objects.push_back({p, -1, -1});
+  s.absent.assign(initialPlacement_.size(), false);
+  applyEffects(s, facts.view());
+  return s;
+}
+
+void GeometricModel::applyEffects(GeoState& s, task::StateView facts) const {
+  for (const EffectInfo& e : problem_->effects) {
+    bool value = e.fact ? facts.contains(*e.fact) : e.constantValue;
+    int k = objectIndex(e.object);
+    if (k >= 0) s.absent[static_cast<std::size_t>(k)] = value != e.links->presentWhile;
+  }
+}
+
+bool GeometricModel::placementSatisfies(int placement, int p) const {
+  const PlacementRecord& rec = placements_.at(static_cast<std::size_t>(placement));
+  const io::PositionSpec& at = problem_->position(p).links->at;
+  if (problem_->entity(problem_->position(p).entity).robot != rec.object) return false;
+  switch (at.kind) {
+    case K::kInitial: return placement == initialPlacement_[static_cast<std::size_t>(rec.objectIndex)];
+    case K::kAny: return rec.surface >= 0 ? surfaceAllowed(at.surfaces, rec.surface) : at.surfaces.empty();
+    case K::kPose: {
+      double d = (rec.pose.translation() - at.pose.translation()).norm();
+      Eigen::AngleAxisd aa(rec.pose.linear().transpose() * at.pose.linear());
+      return d <= at.tolerance + 1e-6 && std::abs(aa.angle()) <= at.tolerance + 1e-6;
+    }
+    case K::kRegion: {
+      if (!at.region->contains(rec.pose.translation().x(), rec.pose.translation().y(), yawOf(rec.pose))) return false;
+      return rec.surface >= 0 ? surfaceAllowed(at.surfaces, rec.surface) : at.surfaces.empty();
+    }
+    default: return false;
+  }
+}
+
+bool GeometricModel::nodeSatisfies(int u, NodeId n, int p, const GeoState& s) const {
+  const Unit& un = unit(u);
+  const io::PositionSpec& at = problem_->position(p).links->at;
+  switch (at.kind) {
+    case K::kInitial: return n == un.initialNode;
+    case K::kAny: return true;
+    case K::kConfiguration: {
+      const Config q = toConfig(at.configuration);
+      return un.space->distance(q, un.roadmap->config(n)) < 1e-6;
+    }
+    case K::kRegion: {
+      const auto q = toStd(un.roadmap->config(n));
+      Eigen::Vector3d b = io::basePlanar(world().robot(un.robot.robot()), q);
+      return at.region->contains(b.x(), b.y(), b.z());
+    }
+    case K::kGraspPlacement: {
+      int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
+      if (g < 0) return false;
+      const GraspRecord& gr = grasps_[static_cast<std::size_t>(g)];
+      const PlacementRecord& rec = placements_[static_cast<std::size_t>(gr.placement)];
+      if (rec.object != at.objectId) return false;
+      if (at.region && !at.region->contains(rec.pose.translation().x(), rec.pose.translation().y(), yawOf(rec.pose)))
+        return false;
+      if (!at.surfaces.empty() && !surfaceAllowed(at.surfaces, rec.surface)) return false;
+      // A robot alone grasps the object where it rests now.
+      if (un.grasp < 0) {
+        const ObjectAt& o = s.objects[static_cast<std::size_t>(rec.objectIndex)];
+        if (o.holder >= 0 || o.placement != gr.placement) return false;
+      }
+      return true;
+    }
+    default: return false;
+  }
+}
+
+std::vector<NodeId> GeometricModel::accessible(int u, NodeId from, int p, const GeoState& s) const {
+  const Unit& un = unit(u);
+  std::vector<NodeId> out;
+  const motion::ComponentId comp = un.roadmap->componentOf(from);
+  const K kind = problem_->position(p).links->at.kind;
+  if (kind == K::kGraspPlacement) {
+    for (int g : un.graspNodes) {
+      const GraspRecord& gr = grasps_[static_cast<std::size_t>(g)];
+      NodeId n = gr.transitUnit == u ? gr.transitNode : gr.transferNode;
+      if (un.roadmap->componentOf(n) == comp && nodeSatisfies(u, n, p, s)) out.push_back(n);
+    }
+  } else if (kind == K::kInitial) {
+    if (un.initialNode.valid() && un.roadmap->componentOf(un.initialNode) == comp) out.push_back(un.initialNode);
+  } else {
+    for (NodeId n : un.roadmap->componentNodes(comp))
+      if (nodeSatisfies(u, n, p, s)) out.push_back(n);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool GeometricModel::anyNodeSatisfies(int u, int p, const GeoState& s) const {
+  const Unit& un = unit(u);
+  const K kind = problem_->position(p).links->at.kind;
+  if (kind == K::kGraspPlacement) {
+    for (int g : un.graspNodes) {
+      const GraspRecord& gr = grasps_[static_cast<std::size_t>(g)];
+      if (nodeSatisfies(u, gr.transitUnit == u ? gr.transitNode : gr.transferNode, p, s)) return true;
+    }
+    return false;
+  }
+  for (std::size_t n = 0; n < un.roadmap->nodeCount(); ++n)
+    if (nodeSatisfies(u, NodeId(static_cast<std::int32_t>(n)), p, s)) return true;
+  return false;
+}
+
+motion::ValidityChecker* GeometricModel::obstacleFor(Unit& un, const geo::ComposedRobot& other, const Config& q,
+                                                     std::uint64_t& key, std::string& name) {
+  const auto v = toStd(q);
+  key = motion::obstacleKey(other, v);
+  auto it = un.bodies.find(key);
+  if (it == un.bodies.end())
+    it = un.bodies.emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot, other, v)).first;
+  name = it->second->name();
+  return it->second.get();
+}
+
+motion::ValidityChecker* GeometricModel::objectObstacleFor(Unit& un, int placement, bool, std::uint64_t& key,
+                                                           std::string& name) {
+  const PlacementRecord& rec = placements_[static_cast<std::size_t>(placement)];
+  key = motion::obstacleKey(rec.object, rec.pose);
+  auto it = un.bodies.find(key);
+  if (it == un.bodies.end())
+    it = un.bodies.emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot,
+                                                                      rec.object, rec.pose)).first;
+  name = it->second->name();
+  return it->second.get();
+}
+
+std::vector<motion::Obstacle> GeometricModel::obstaclesFor(int u, const GeoState& s, std::vector<int>& kinds,
+                                                           std::span<const int> skipObjects) {
+  Unit& un = unit(u);
+  std::vector<motion::Obstacle> out;
+  kinds.clear();
+  for (std::size_t j = 0; j < s.robots.size(); ++j) {
+    if (static_cast<int>(j) == un.robotIndex) continue;
+    const Unit& other = unit(s.robots[j].unit);
+    motion::Obstacle o;
+    o.checker = obstacleFor(un, other.robot, other.roadmap->config(s.robots[j].node), o.key, o.name);
+    out.push_back(o);
+    kinds.push_back(static_cast<int>(j));
+  }
+  for (std::size_t k = 0; k < s.objects.size(); ++k) {
+    const ObjectAt& o = s.objects[k];
+    if (o.holder >= 0 || s.absent[k] || o.placement < 0) continue;
+    if (std::find(skipObjects.begin(), skipObjects.end(), static_cast<int>(k)) != skipObjects.end()) continue;
+    motion::Obstacle ob;
+    ob.checker = objectObstacleFor(un, o.placement, true, ob.key, ob.name);
+    out.push_back(ob);
+    kinds.push_back(-1 - static_cast<int>(k));
+  }
+  return out;
+}
+
+int GeometricModel::graspedHere(int u, NodeId n, const GeoState& s) const {
+  const Unit& un = unit(u);
+  if (un.grasp >= 0) return -1;  // a composition holds its load; it grasps nothing resting
+  int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
+  if (g < 0) return -1;
+  const GraspRecord& gr = grasps_[static_cast<std::size_t>(g)];
+  const PlacementRecord& rec = placements_[static_cast<std::size_t>(gr.placement)];
+  const ObjectAt& o = s.objects[static_cast<std::size_t>(rec.objectIndex)];
+  return o.holder < 0 && o.placement == gr.placement ? rec.objectIndex : -1;
+}
+
+std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::span<const NodeId> targets,
+                                                    const GeoState& s, std::vector<std::string>* blockers,
+                                                    std::vector<int>* blockingObjects,
+                                                    std::vector<int>* blockingRobots) {
+  // A robot at a grasp of an object resting there touches it (its forks under the load): the
+  // object is not an obstacle for the first edge out of such a node and the last edge into one,
+  // and is one everywhere else on the path.
+  const int startContact = graspedHere(u, from, s);
+  int endContact = -1;
+  for (NodeId t : targets) {
+    endContact = graspedHere(u, t, s);
+    if (endContact >= 0) break;
+  }
+  std::vector<int> skip;
+  for (int k : {startContact, endContact})
+    if (k >= 0 && std::find(skip.begin(), skip.end(), k) == skip.end()) skip.push_back(k);
+  std::vector<int> kinds;
+  std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds, skip);
+  Unit& un = unit(u);
+  const NodeId start[1] = {from};
+  motion::LazyPathResult r = un.lazy->findPath(start, targets, obstacles, StopCondition::stepLimit(options_.pathSearches));
+  auto report = [&](const std::string& name, int kind) {
+    if (blockers && std::find(blockers->begin(), blockers->end(), name) == blockers->end()) blockers->push_back(name);
+    if (kind < 0 && blockingObjects) blockingObjects->push_back(-1 - kind);
+    if (kind >= 0 && blockingRobots) blockingRobots->push_back(kind);
+  };
+  if (!r.path) {
+    for (const motion::Blockage& b : r.blockages) report(obstacles[b.obstacle].name, kinds[b.obstacle]);
+    return std::nullopt;
+  }
+  // The contact objects, away from the contact: every node but the contact node, every edge but
+  // the one into (out of) it, and on that edge every configuration farther than contactRadius
+  // from the contact node.
+  for (int k : skip) {
+    motion::Obstacle ob;
+    ob.checker = objectObstacleFor(un, s.objects[static_cast<std::size_t>(k)].placement, true, ob.key, ob.name);
+    const auto& nodes = r.path->nodes;
+    const auto& edges = r.path->edges;
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      if ((i == 0 && k == startContact) || (i + 1 == nodes.size() && k == endContact)) continue;
+      if (!un.lazy->nodeValid(nodes[i], ob)) {
+        report(ob.name, -1 - k);
+        return std::nullopt;
+      }
+    }
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const bool first = i == 0 && k == startContact;
+      const bool last = i + 1 == edges.size() && k == endContact;
+      bool ok = true;
+      if (!first && !last) {
+        ok = un.lazy->edgeValid(edges[i], ob);
+      } else {
+        const Config& contact = un.roadmap->config(first ? nodes[i] : nodes[i + 1]);
+        const Config& other = un.roadmap->config(first ? nodes[i + 1] : nodes[i]);
+        const double length = un.space->distance(contact, other);
+        const int steps = std::max(1, static_cast<int>(std::ceil(length / options_.resolution)));
+        Config q;
+        for (int j = 0; j <= steps && ok; ++j) {
+          const double t = static_cast<double>(j) / steps;
+          if (t * length <= options_.contactRadius) continue;
+          un.space->interpolate(contact, other, t, q);
+          ok = ob.checker->isValid(q);
+        }
+      }
+      if (!ok) {
+        report(ob.name, -1 - k);
+        return std::nullopt;
+      }
+    }
+  }
+  MotionPath m;
+  m.unit = u;
+  m.nodes = r.path->nodes;
+  for (motion::EdgeId e : r.path->edges) m.length += un.roadmap->edge(e).cost;
+  return m;
+}
+
+bool GeometricModel::configurationFree(int u, NodeId n, const GeoState& s) {
+  std::vector<int> kinds;
+  const int contact[1] = {graspedHere(u, n, s)};
+  std::vector<motion::Obstacle> obstacles =
+      obstaclesFor(u, s, kinds, contact[0] >= 0 ? std::span<const int>(contact) : std::span<const int>());
+  for (const motion::Obstacle& o : obstacles)
+    if (!unit(u).lazy->nodeValid(n, o)) return false;
+  return true;
+}
+
+bool GeometricModel::placementFree(int placement, const GeoState& s, int exceptRobot) {
+  const PlacementRecord& rec = placements_.at(static_cast<std::size_t>(placement));
+  geo::ObstacleSet set(world());
+  for (std::size_t j = 0; j < s.robots.size(); ++j) {
+    if (static_cast<int>(j) == exceptRobot) continue;
+    const Unit& other = unit(s.robots[j].unit);
+    set.add(other.robot, toStd(other.roadmap->config(s.robots[j].node)));
+  }
+  for (std::size_t k = 0; k < s.objects.size(); ++k) {
+    const ObjectAt& o = s.objects[k];
+    if (static_cast<int>(k) == rec.objectIndex || o.holder >= 0 || s.absent[k] || o.placement < 0) continue;
+    set.addObject(world().objectIds()[k], placements_[static_cast<std::size_t>(o.placement)].pose);
+  }
+  ++objectChecks_;
+  return !objectChecker_.collidesWithObstacles(geo::ComposedRobot(rec.object), rec.config, set);
+}
+
+std::vector<int> GeometricModel::roadmapLearning(int u) const {
+  std::vector<int> out;
+  for (std::size_t i = 0; i < learning_.size(); ++i)
+    if (learning_[i].kind == LearningUnit::Kind::kRoadmap && learning_[i].unit == u) out.push_back(static_cast<int>(i));
+  return out;
+}
+
+std::vector<int> GeometricModel::learningFor(int entity, int p) const {
+  std::vector<int> out;
+  const PositionInfo& pos = problem_->position(p);
+  const EntityInfo& owner = problem_->entity(pos.entity);
+  if (owner.kind == io::EntityKind::kObject) {
+    // A place of `entity` (a composition) at object position p.
+    for (std::size_t i = 0; i < learning_.size(); ++i)
+      if (learning_[i].kind == LearningUnit::Kind::kGraspPlacement && learning_[i].position == p &&
+          learning_[i].composition == entity)
+        out.push_back(static_cast<int>(i));
+    for (int u : unitsOf(entity))
+      for (int l : roadmapLearning(u)) out.push_back(l);
+    return out;
+  }
+  for (int u : unitsOf(pos.entity)) {
+    for (int l : roadmapLearning(u)) out.push_back(l);
+    for (std::size_t i = 0; i < learning_.size(); ++i)
+      if (learning_[i].kind == LearningUnit::Kind::kRegion && learning_[i].unit == u && learning_[i].position == p)
+        out.push_back(static_cast<int>(i));
+  }
+  return out;
+}
+
+LearningOutcome GeometricModel::learn(int l) {
+  LearningUnit& lu = learning_.at(static_cast<std::size_t>(l));
+  LearningOutcome out;
+  Timer timer;
+  const std::uint64_t checks = collisionChecks();
+  switch (lu.kind) {
+    case LearningUnit::Kind::kRoadmap: {
+      Unit& un = unit(lu.unit);
+      const std::uint64_t merges = un.roadmap->mergeCount();
+      motion::GrowthStats g = un.grower->grow(StopCondition::stepLimit(options_.prmStepsPerLearning));
+      un.growth += g;
+      out.nodesAdded = g.nodesAdded;
+      out.merges = un.roadmap->mergeCount() - merges;
+      break;
+    }
+    case LearningUnit::Kind::kRegion: learnRegion(lu, out); break;
+    case LearningUnit::Kind::kGraspPlacement: learnGraspPlacement(lu, out); break;
+  }
+  out.seconds = timer.seconds();
+  out.checks = collisionChecks() - checks;
+  lu.checks += out.checks;
+  ++lu.calls;
+  if (out.useful()) ++lu.useful;
+  lu.seconds += out.seconds;
+  return out;
+}
+
+bool GeometricModel::learnRegion(LearningUnit& lu, LearningOutcome& out) {
+  Unit& un = unit(lu.unit);
+  const io::PositionSpec& at = problem_->position(lu.position).links->at;
+  const geo::Robot& robot = world().robot(un.robot.robot());
+  const int base = robot.firstVariable(robot.baseJoint());
+  const auto& r = *at.region;
+  const std::uint64_t merges = un.roadmap->mergeCount();
+  for (std::size_t i = 0; i < options_.samplesPerLearning; ++i) {
+    Config q = un.space->sample(rng_);
+    q[base] = rng_.uniform(r.min.x(), r.max.x());
+    q[base + 1] = rng_.uniform(r.min.y(), r.max.y());
+    if (r.yaw) {
+      double lo = r.yaw->first, hi = r.yaw->second;
+      if (hi < lo) hi += 2 * std::numbers::pi;
+      double y = rng_.uniform(lo, hi);
+      q[base + 2] = std::remainder(y, 2 * std::numbers::pi);
+    }
+    if (!un.space->satisfiesBounds(q)) continue;
+    const auto v = toStd(q);
+    Eigen::Vector3d b = io::basePlanar(robot, v);
+    if (!r.contains(b.x(), b.y(), b.z())) continue;
+    motion::AddResult a = un.grower->addConfiguration(q);
+    if (a.ok()) ++out.nodesAdded;
+  }
+  out.merges = un.roadmap->mergeCount() - merges;
+  return out.nodesAdded > 0;
+}
+
+bool GeometricModel::learnGraspPlacement(LearningUnit& lu, LearningOutcome& out) {
+  const EntityInfo& c = problem_->entity(lu.composition);
+  const io::PositionSpec& at = problem_->position(lu.position).links->at;
+  motion::GraspPlacementSampler& sampler = *samplers_[static_cast<std::size_t>(lu.composition)];
+  for (std::size_t i = 0; i < options_.placementsPerLearning; ++i) {
+    std::optional<motion::GraspPlacementSample> s;
+    for (int tries = 0; tries < 200 && !s; ++tries) {
+      s = sampler.sampleDetailed(rng_);
+      if (!s) continue;
+      if (!surfaceAllowed(at.surfaces, s->surface)) {
+        s.reset();
+        continue;
+      }
+      if (at.region &&
+          !at.region->contains(s->objectPose.translation().x(), s->objectPose.translation().y(), yawOf(s->objectPose)))
+        s.reset();
+    }
+    if (!s) continue;
+    const std::size_t before = placements_.size();
+    int p = addPlacement(c.load, s->objectPose, s->surface);
+    if (p < 0) continue;
+    if (placements_[static_cast<std::size_t>(p)].grasps.empty()) {
+      placements_.resize(before);  // nobody can hold it there: forget it
+      continue;
+    }
+    ++out.placements;
+    ++version_;
+  }
+  return out.placements > 0;
+}
+
+std::uint64_t GeometricModel::collisionChecks() const {
+  std::uint64_t n = objectChecker_.stats().checks;
+  for (const auto& u : units_) n += u->checker->collisionChecker().stats().checks;
+  return n;
+}
+
+std::size_t GeometricModel::totalNodes() const {
+  std::size_t n = 0;
+  for (const auto& u : units_) n += u->roadmap->nodeCount();
+  return n;
+}
+
+std::vector<double> GeometricModel::toVector(const Config& q) const { return toStd(q); }
+
+}  // namespace asymov::hybrid

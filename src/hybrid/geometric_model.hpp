@@ -1,0 +1,251 @@
+#pragma once
+// The geometric side of the hybrid search (paper §2 and §4): one roadmap per robot (transit)
+// and per composition and grasp (transfer), each built as if its robot were alone among the
+// static obstacles; the object placements found so far with, for each, the configurations of
+// every robot that can grasp the object there (the grasp∩placement nodes, shared by a robot's
+// transit roadmap and the composition's transfer roadmap: the links between roadmaps); the
+// node sets of symbolic positions; the learning units that grow all of it; and the validation
+// of a motion against the other robots and objects where they are (lazy, cached by obstacle
+// key).
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "geometry/collision.hpp"
+#include "hybrid/problem.hpp"
+#include "motion/grasp_sampler.hpp"
+#include "motion/lazy_validation.hpp"
+#include "motion/robot_adapter.hpp"
+#include "motion/roadmap.hpp"
+#include "motion/visibility_prm.hpp"
+#include "task/state_registry.hpp"
+
+namespace asymov::hybrid {
+
+struct GeometricOptions {
+  double resolution = 0.02;        // local-planner resolution (metric units)
+  bool certify = true;             // roadmap edges also certified free (motion/certify.hpp)
+  std::uint64_t seed = 1;
+  std::size_t prmStepsPerLearning = 20;   // visibility-PRM steps of one learning action
+  std::size_t samplesPerLearning = 10;    // region draws of one learning action
+  std::size_t placementsPerLearning = 1;  // grasp∩placement draws of one learning action
+  double maxConnectionDistance = 6.0;
+  // A robot at a grasp of a resting object touches it; on the edge into (or out of) such a node
+  // the object is not checked within this metric distance of the node (the approach).
+  double contactRadius = 1.5;
+  std::size_t pathSearches = 100;  // lazy re-searches of one motion validation
+};
+
+// Where one world robot is: a node of one of its roadmaps (transit, or the transfer roadmap of
+// what it holds).
+struct RobotAt {
+  int unit = -1;
+  motion::NodeId node;
+  friend bool operator==(const RobotAt&, const RobotAt&) = default;
+};
+// Where one world object is: resting at a placement, or held by a robot (index into
+// World::robotIds()) with a grasp.
+struct ObjectAt {
+  int placement = -1;
+  int holder = -1;
+  int grasp = -1;
+  friend bool operator==(const ObjectAt&, const ObjectAt&) = default;
+};
+// The geometric part of a hybrid state.
+struct GeoState {
+  std::vector<RobotAt> robots;    // per World::robotIds()
+  std::vector<ObjectAt> objects;  // per World::objectIds()
+  std::vector<bool> absent;       // per World::objectIds(): not an obstacle now (effects)
+  friend bool operator==(const GeoState&, const GeoState&) = default;
+};
+
+// A roadmap of one (composed) robot.
+struct Unit {
+  std::string name;        // "forklift-1/transit", "forklift-1-with-flat-box/transfer/end-a"
+  int entity = -1;         // the robot or composition entity
+  int robotIndex = -1;     // index into World::robotIds()
+  int grasp = -1;          // transfer roadmaps: the grasp
+  geometry::RobotId object;  // transfer roadmaps: the load
+  geometry::ComposedRobot robot;
+  std::shared_ptr<const motion::ConfigurationSpace> space;
+  std::unique_ptr<motion::RobotChecker> checker;
+  std::unique_ptr<motion::MotionValidator> validator;
+  std::unique_ptr<motion::RobotClearance> clearance;
+  std::unique_ptr<motion::SegmentCertifier> certifier;
+  std::unique_ptr<motion::Roadmap> roadmap;
+  std::unique_ptr<motion::VisibilityPrm> grower;
+  std::unique_ptr<motion::LazyValidator> lazy;
+  std::unordered_map<std::uint64_t, std::unique_ptr<motion::BodyObstacle>> bodies;
+  std::vector<int> nodeGrasp;       // per node: index into GeometricModel::grasps(), or -1
+  std::vector<int> graspNodes;      // grasp records with a node in this roadmap
+  motion::NodeId initialNode;       // transit roadmaps
+  motion::GrowthStats growth;       // every learning action on it
+};
+
+// A stable placement of an object found so far.
+struct PlacementRecord {
+  geometry::RobotId object;
+  int objectIndex = -1;  // index into World::objectIds()
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  std::vector<double> config;  // the object's configuration for the pose
+  int surface = -1;            // -1: the initial pose
+  std::vector<int> grasps;     // grasp records at this placement
+};
+
+// A grasp∩placement configuration: robot `robotIndex` holds the object of `placement` with
+// grasp `grasp`; the same configuration is node `transitNode` of the robot's transit roadmap and
+// node `transferNode` of the composition's transfer roadmap for that grasp.
+struct GraspRecord {
+  int placement = -1;
+  int robotIndex = -1;
+  int grasp = -1;
+  int transitUnit = -1;
+  motion::NodeId transitNode;
+  int transferUnit = -1;
+  motion::NodeId transferNode;
+};
+
+// What a learning action grows.
+struct LearningUnit {
+  enum class Kind { kRoadmap, kRegion, kGraspPlacement };
+  Kind kind = Kind::kRoadmap;
+  std::string name;
+  int unit = -1;        // kRoadmap, kRegion: the roadmap
+  int position = -1;    // kRegion: the robot position; kGraspPlacement: the object's position
+  int composition = -1; // kGraspPlacement: the composition entity
+  std::uint64_t calls = 0;
+  std::uint64_t useful = 0;  // calls that added a node with a new component, a merge or a grasp
+  double seconds = 0.0;
+  std::uint64_t checks = 0;  // collision checks made (the work, independent of the machine)
+};
+
+struct LearningOutcome {
+  std::size_t nodesAdded = 0;
+  std::size_t merges = 0;
+  std::size_t placements = 0;
+  double seconds = 0.0;
+  std::uint64_t checks = 0;
+  bool useful() const { return merges > 0 || placements > 0 || nodesAdded > 0; }
+};
+
+// A motion found valid against the other robots and objects.
+struct MotionPath {
+  int unit = -1;
+  std::vector<motion::NodeId> nodes;
+  double length = 0.0;
+};
+
+class GeometricModel {
+ public:
+  GeometricModel(const HybridProblem& problem, GeometricOptions options);
+  ~GeometricModel();
+  GeometricModel(const GeometricModel&) = delete;
+  GeometricModel& operator=(const GeometricModel&) = delete;
+
+  const HybridProblem& problem() const { return *problem_; }
+  const geometry::World& world() const { return problem_->world(); }
+  const GeometricOptions& options() const { return options_; }
+
+  // ---- the data
+  std::size_t unitCount() const { return units_.size(); }
+  Unit& unit(int u) { return *units_.at(static_cast<std::size_t>(u)); }
+  const Unit& unit(int u) const { return *units_.at(static_cast<std::size_t>(u)); }
+  int transitUnit(int robotIndex) const { return transit_.at(static_cast<std::size_t>(robotIndex)); }
+  // The transfer roadmap of composition entity `c` for `grasp`, -1 when it has none.
+  int transferUnit(int c, int grasp) const;
+  // Roadmaps of an entity (one for a robot, one per grasp for a composition).
+  std::vector<int> unitsOf(int entity) const;
+  const std::vector<PlacementRecord>& placements() const { return placements_; }
+  const std::vector<GraspRecord>& grasps() const { return grasps_; }
+  const std::vector<LearningUnit>& learningUnits() const { return learning_; }
+  int robotIndex(geometry::RobotId robot) const;    // index into World::robotIds(), -1
+  int objectIndex(geometry::RobotId object) const;  // index into World::objectIds(), -1
+
+  // The world state at the start: robots at their initial nodes, objects at initial placements.
+  GeoState initialState(const task::FactSet& facts) const;
+  // Object presence from the symbolic facts (links effects).
+  void applyEffects(GeoState& state, task::StateView facts) const;
+
+  // ---- symbolic positions
+  // Does node n of unit u satisfy robot/composition position p, in state `s` (a robot's
+  // grasp∩placement position needs the grasped object to rest where the node grasps it)?
+  bool nodeSatisfies(int u, motion::NodeId n, int p, const GeoState& s) const;
+  // Does placement `placement` satisfy object position p?
+  bool placementSatisfies(int placement, int p) const;
+  // The accessibility list: nodes of u satisfying p in the component of `from`.
+  std::vector<motion::NodeId> accessible(int u, motion::NodeId from, int p, const GeoState& s) const;
+  // Does any node of u satisfy p in state s, anywhere (for the heuristic)?
+  bool anyNodeSatisfies(int u, int p, const GeoState& s) const;
+
+  // ---- validation against the others (§5.4)
+  // The cheapest path in unit u from `from` to one of `targets`, free of every robot and object
+  // of `s` except robot `robotIndex` itself (and what it holds). On failure `blockers` gets the
+  // names of what blocked (the last searches' blockages).
+  std::optional<MotionPath> validPath(int u, motion::NodeId from, std::span<const motion::NodeId> targets,
+                                      const GeoState& s, std::vector<std::string>* blockers = nullptr,
+                                      std::vector<int>* blockingObjects = nullptr,
+                                      std::vector<int>* blockingRobots = nullptr);
+  // The object (index into World::objectIds()) that node n of transit roadmap u grasps where it
+  // rests in s, or -1.
+  int graspedHere(int u, motion::NodeId n, const GeoState& s) const;
+  // Is robot `robotIndex` at node n of u free of the others in s?
+  bool configurationFree(int u, motion::NodeId n, const GeoState& s);
+  // Is the object of `placement` free of every robot (but `exceptRobot`) and object of s?
+  bool placementFree(int placement, const GeoState& s, int exceptRobot);
+
+  // ---- learning
+  LearningOutcome learn(int learningUnit);
+  // Learning units useful for a motion of `entity` to position `p`, or a place at object
+  // position `p` by composition `entity` (its kind says which).
+  std::vector<int> learningFor(int entity, int p) const;
+  std::vector<int> roadmapLearning(int unit) const;
+
+  // ---- statistics
+  std::uint64_t collisionChecks() const;
+  std::size_t totalNodes() const;
+
+  // The world configuration of a robot at (unit, node).
+  const motion::Config& config(int u, motion::NodeId n) const { return unit(u).roadmap->config(n); }
+  // The snapshot of where everything is (for the solution).
+  std::vector<double> toVector(const motion::Config& q) const;
+
+  // A stable id of the roadmaps' connectivity (changes whenever a component merges or a node is
+  // added): for re-trying pending actions.
+  std::uint64_t version() const { return version_; }
+
+ private:
+  void buildUnits();
+  int addUnit(int entity, int robotIndex, int grasp);
+  int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface);
+  void addGraspsAt(int placement);
+  bool learnRegion(LearningUnit& lu, LearningOutcome& out);
+  bool learnGraspPlacement(LearningUnit& lu, LearningOutcome& out);
+  motion::ValidityChecker* obstacleFor(Unit& unit, const geometry::ComposedRobot& other,
+                                       const motion::Config& q, std::uint64_t& key, std::string& name);
+  motion::ValidityChecker* objectObstacleFor(Unit& unit, int placementOrObject, bool isPlacement,
+                                             std::uint64_t& key, std::string& name);
+  std::vector<motion::Obstacle> obstaclesFor(int u, const GeoState& s, std::vector<int>& kinds,
+                                             std::span<const int> skipObjects = {});
+
+  const HybridProblem* problem_;
+  GeometricOptions options_;
+  Rng rng_;
+  std::vector<std::unique_ptr<Unit>> units_;
+  std::vector<int> transit_;  // per robot index
+  std::map<std::pair<int, int>, int> transfer_;  // (composition entity, grasp) -> unit
+  std::vector<PlacementRecord> placements_;
+  std::vector<GraspRecord> grasps_;
+  std::vector<LearningUnit> learning_;
+  std::vector<std::unique_ptr<motion::GraspPlacementSampler>> samplers_;  // per composition entity (or null)
+  std::vector<int> initialPlacement_;  // per object index
+  geometry::CollisionChecker objectChecker_;
+  std::uint64_t version_ = 0;
+  std::uint64_t objectChecks_ = 0;
+};
+
+}  // namespace asymov::hybrid

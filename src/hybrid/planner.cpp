@@ -1,0 +1,984 @@
+#include "hybrid/planner.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <numeric>
+
+#include "core/timer.hpp"
+#include "task/state_registry.hpp"
+
+namespace asymov::hybrid {
+
+using motion::NodeId;
+using task::OperatorId;
+using K = io::PositionSpec::Kind;
+
+const char* toString(HeuristicMode mode) {
+  switch (mode) {
+    case HeuristicMode::kHybrid: return "hybrid";
+    case HeuristicMode::kSymbolic: return "symbolic";
+    case HeuristicMode::kNone: return "none";
+  }
+  return "?";
+}
+const char* toString(Strategy strategy) {
+  switch (strategy) {
+    case Strategy::kPlan: return "plan";
+    case Strategy::kUniform: return "uniform";
+    case Strategy::kAuto: return "auto";
+  }
+  return "?";
+}
+std::optional<HeuristicMode> heuristicModeFromName(const std::string& name) {
+  for (auto m : {HeuristicMode::kHybrid, HeuristicMode::kSymbolic, HeuristicMode::kNone})
+    if (name == toString(m)) return m;
+  return std::nullopt;
+}
+std::optional<Strategy> strategyFromName(const std::string& name) {
+  for (auto s : {Strategy::kPlan, Strategy::kUniform, Strategy::kAuto})
+    if (name == toString(s)) return s;
+  return std::nullopt;
+}
+const char* toString(PlannerResult::Status status) {
+  switch (status) {
+    case PlannerResult::Status::kSolved: return "solved";
+    case PlannerResult::Status::kLimit: return "limit";
+    case PlannerResult::Status::kUnsolvable: return "unsolvable";
+  }
+  return "?";
+}
+
+// One action of a state's history, with its geometry.
+struct HybridPlanner::Step {
+  OperatorId op;
+  ActionKind kind = ActionKind::kSymbolic;
+  int robotIndex = -1;
+  int position = -1;   // motion: the target position; decomposition: the object's position
+  MotionPath path;     // motion
+  int placement = -1;  // composition: taken from; decomposition: left at
+  int grasp = -1;
+  GeoState before;
+  std::vector<std::uint64_t> factsAfter;
+};
+
+struct HybridPlanner::Replayed {
+  std::vector<Step> history;
+  GeoState geo;
+  std::vector<std::uint64_t> facts;
+  double cost = 0.0;
+};
+
+struct HybridPlanner::Option {
+  OperatorId op;
+  Evaluation eval;
+  std::uint64_t version = 0;
+  bool woken = false;
+  bool evaluated = false;
+  std::optional<Replayed> result;
+  int h = 0;
+};
+
+struct HybridPlanner::State {
+  std::vector<std::uint64_t> facts;
+  GeoState geo;
+  std::vector<Step> history;
+  std::size_t parent = 0;
+  int h = 0;
+  bool evaluated = false;
+  std::vector<Option> options;
+};
+
+namespace {
+
+std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
+  h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+  return h;
+}
+
+std::uint64_t hashOf(const std::vector<std::uint64_t>& facts, const GeoState& g) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (auto w : facts) h = mix(h, w);
+  for (const auto& r : g.robots) h = mix(mix(h, static_cast<std::uint64_t>(r.unit)), static_cast<std::uint64_t>(r.node.value()));
+  for (const auto& o : g.objects)
+    h = mix(mix(mix(h, static_cast<std::uint64_t>(o.placement + 7)), static_cast<std::uint64_t>(o.holder + 7)),
+            static_cast<std::uint64_t>(o.grasp + 7));
+  for (bool a : g.absent) h = mix(h, a);
+  return h;
+}
+
+constexpr int kDead = INT_MAX / 4;
+
+}  // namespace
+
+HybridPlanner::HybridPlanner(const HybridProblem& problem, PlannerOptions options)
+    : problem_(&problem),
+      options_(std::move(options)),
+      rng_(options_.seed),
+      successors_(problem.task),
+      ff_(problem.task, task::CostType::kUnit) {
+  Timer t;
+  GeometricOptions g = options_.geometry;
+  g.seed = options_.seed;
+  model_ = std::make_unique<GeometricModel>(problem, g);
+  for (std::size_t u = 0; u < model_->unitCount(); ++u) {
+    const int unit = static_cast<int>(u);
+    model_->unit(unit).roadmap->addMergeListener(
+        [this, unit](motion::ComponentId a, motion::ComponentId b, motion::ComponentId) { onMerge(unit, a, b); });
+  }
+  stats_.setupSeconds = t.seconds();
+  if (const char* env = std::getenv("ASYMOV_TRACE")) trace_ = std::atoi(env);
+}
+
+HybridPlanner::~HybridPlanner() = default;
+
+const GeoState& HybridPlanner::geoState(std::size_t s) const { return states_.at(s)->geo; }
+
+bool HybridPlanner::isGoal(std::size_t s) const {
+  task::StateView v(states_.at(s)->facts);
+  return v.containsAll(problem_->task.goal());
+}
+
+std::size_t HybridPlanner::wokenStates() const {
+  std::size_t n = 0;
+  for (const auto& st : states_)
+    for (const auto& o : st->options)
+      if (o.woken) {
+        ++n;
+        break;
+      }
+  return n;
+}
+
+void HybridPlanner::onMerge(int unit, motion::ComponentId a, motion::ComponentId b) {
+  for (motion::ComponentId c : {a, b}) {
+    auto it = pending_.find({unit, c.value()});
+    if (it == pending_.end()) continue;
+    for (auto [s, op] : it->second) {
+      for (Option& o : states_[s]->options) {
+        if (o.op.value() != op || o.eval.status != Evaluation::Status::kPending || o.woken) continue;
+        o.woken = true;
+        ++stats_.pendingWoken;
+        woken_.push_back(s);
+      }
+    }
+    pending_.erase(it);
+  }
+}
+
+std::vector<OperatorId> HybridPlanner::relaxedPlanOf(const std::vector<std::uint64_t>& facts) {
+  auto plan = ff_.relaxedPlan(task::StateView(facts));
+  return plan ? *plan : std::vector<OperatorId>{};
+}
+
+int HybridPlanner::connectivityTerm(const std::vector<std::uint64_t>& facts, const GeoState& geo,
+                                    const std::vector<OperatorId>& relaxed) {
+  int missing = 0;
+  task::StateView view(facts);
+  for (OperatorId op : relaxed) {
+    const ActionGeometry& a = problem_->actions[op.index()];
+    if (a.kind == ActionKind::kMotion) {
+      const int e = problem_->entityOfObject[static_cast<std::size_t>(a.entity)];
+      const int p2 = problem_->positionOfObject[static_cast<std::size_t>(a.to)];
+      const int r = model_->robotIndex(problem_->entity(e).robot);
+      const RobotAt& at = geo.robots[static_cast<std::size_t>(r)];
+      bool here = model_->unit(at.unit).entity == e && view.containsAll(problem_->task.preconditions(op));
+      bool ok = false;
+      if (here) {
+        auto acc = model_->accessible(at.unit, at.node, p2, geo);
+        ok = std::any_of(acc.begin(), acc.end(), [&](NodeId n) { return n != at.node; });
+      } else {
+        for (int u : model_->unitsOf(e)) ok = ok || model_->anyNodeSatisfies(u, p2, geo);
+      }
+      if (!ok) ++missing;
+    } else if (a.kind == ActionKind::kDecomposition) {
+      const int c = problem_->entityOfObject[static_cast<std::size_t>(a.composed)];
+      const int po = problem_->positionOfObject[static_cast<std::size_t>(a.objectPosition)];
+      bool ok = false;
+      for (int u : model_->unitsOf(c))
+        for (int g : model_->unit(u).graspNodes)
+          ok = ok || model_->placementSatisfies(model_->grasps()[static_cast<std::size_t>(g)].placement, po);
+      if (!ok) ++missing;
+    }
+  }
+  return missing;
+}
+
+int HybridPlanner::heuristic(const std::vector<std::uint64_t>& facts, const GeoState& geo) {
+  if (options_.heuristic == HeuristicMode::kNone) return 0;
+  auto plan = ff_.relaxedPlan(task::StateView(facts));
+  if (!plan) return kDead;
+  int h = 0;
+  for (OperatorId op : *plan) h += problem_->task.isInternal(op) ? 0 : 1;
+  if (options_.heuristic == HeuristicMode::kHybrid) h += connectivityTerm(facts, geo, *plan);
+  return h;
+}
+
+// ---------------------------------------------------------------- applying actions
+
+std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::vector<Step>& history,
+                                                                     const GeoState& geo,
+                                                                     const std::vector<std::uint64_t>& facts,
+                                                                     OperatorId op, Evaluation& eval, bool adapt) {
+  const task::Task& task = problem_->task;
+  const ActionGeometry& a = problem_->actions[op.index()];
+  Step step;
+  step.op = op;
+  step.kind = a.kind;
+  step.before = geo;
+  Replayed out;
+  out.facts.assign(facts.size(), 0);
+  task::applyOperator(task, op, task::StateView(facts), out.facts);
+  step.factsAfter = out.facts;
+  out.geo = geo;
+  eval.status = Evaluation::Status::kApplicable;
+  eval.why.clear();
+
+  auto finish = [&](double cost) {
+    out.history = history;
+    out.history.push_back(std::move(step));
+    out.cost = cost;
+    eval.cost = cost;
+    model_->applyEffects(out.geo, task::StateView(out.facts));
+    return std::optional<Replayed>(std::move(out));
+  };
+
+  switch (a.kind) {
+    case ActionKind::kSymbolic: {
+      for (int obj : task.operatorArguments(op)) {
+        int e = problem_->entityOfObject[static_cast<std::size_t>(obj)];
+        if (e >= 0 && problem_->entity(e).kind == io::EntityKind::kRobot) {
+          step.robotIndex = model_->robotIndex(problem_->entity(e).robot);
+          break;
+        }
+      }
+      GeoState next = geo;
+      model_->applyEffects(next, task::StateView(out.facts));
+      // An obstacle that appears must not appear on someone.
+      for (std::size_t k = 0; k < next.absent.size(); ++k) {
+        if (geo.absent[k] && !next.absent[k] && !model_->placementFree(next.objects[k].placement, next, -1)) {
+          eval.status = Evaluation::Status::kBlocked;
+          eval.why = "'" + model_->world().robot(model_->world().objectIds()[k]).name() + "' would appear on something";
+          return std::nullopt;
+        }
+      }
+      return finish(1.0);
+    }
+    case ActionKind::kMotion: {
+      const int e = problem_->entityOfObject[static_cast<std::size_t>(a.entity)];
+      const int p2 = problem_->positionOfObject[static_cast<std::size_t>(a.to)];
+      const int r = model_->robotIndex(problem_->entity(e).robot);
+      step.robotIndex = r;
+      step.position = p2;
+      const RobotAt at = geo.robots[static_cast<std::size_t>(r)];
+      if (model_->unit(at.unit).entity != e) {
+        eval.status = Evaluation::Status::kInvalid;
+        eval.why = "the geometric state does not hold " + problem_->entity(e).name;
+        return std::nullopt;
+      }
+      std::vector<NodeId> targets = model_->accessible(at.unit, at.node, p2, geo);
+      targets.erase(std::remove(targets.begin(), targets.end(), at.node), targets.end());
+      if (targets.empty()) {
+        bool anywhere = model_->anyNodeSatisfies(at.unit, p2, geo);
+        // Pending on a merge when the position has nodes elsewhere in the roadmap; otherwise
+        // (none at all yet, or none can exist now) re-tried when the roadmaps have changed.
+        eval.status = anywhere ? Evaluation::Status::kPending : Evaluation::Status::kBlocked;
+        eval.why = model_->unit(at.unit).name + ": no node of " + problem_->position(p2).links->name +
+                   " connected to where it is";
+        return std::nullopt;
+      }
+      std::vector<std::string> names;
+      std::vector<int> objects, robots;
+      auto path = model_->validPath(at.unit, at.node, targets, geo, &names, &objects, &robots);
+      if (!path && adapt) {
+        // Adaptation (§5.4): re-instantiate the position of what blocks.
+        for (int k : objects) {
+          const ObjectAt& o = geo.objects[static_cast<std::size_t>(k)];
+          if (o.placement < 0) continue;
+          // The decomposition that left it there, and the motion of its robot before it.
+          int d = -1;
+          for (int i = static_cast<int>(history.size()) - 1; i >= 0; --i) {
+            const Step& st = history[static_cast<std::size_t>(i)];
+            if (st.kind == ActionKind::kDecomposition && st.placement == o.placement) {
+              d = i;
+              break;
+            }
+          }
+          if (d < 0) continue;
+          const int po = history[static_cast<std::size_t>(d)].position;
+          const int holder = history[static_cast<std::size_t>(d)].robotIndex;
+          std::vector<Step> prefix(history.begin(), history.begin() + d + 1);
+          auto accept = [&, po](int u, NodeId n) {
+            const Unit& un = model_->unit(u);
+            int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
+            return g >= 0 && model_->grasps()[static_cast<std::size_t>(g)].placement != o.placement &&
+                   model_->placementSatisfies(model_->grasps()[static_cast<std::size_t>(g)].placement, po);
+          };
+          // Re-instantiate within the prefix up to the decomposition, then replay what follows.
+          auto re = reinstantiate(prefix, holder, accept);
+          if (!re) continue;
+          std::vector<Step> rest(history.begin() + d + 1, history.end());
+          std::optional<Replayed> whole = std::move(re);
+          for (const Step& st : rest) {
+            Evaluation ev;
+            whole = applyGeometric(whole->history, whole->geo, whole->facts, st.op, ev, false);
+            if (!whole) break;
+          }
+          if (!whole) continue;
+          Evaluation ev;
+          auto done = applyGeometric(whole->history, whole->geo, whole->facts, op, ev, false);
+          if (done) {
+            ++stats_.adaptations;
+            eval = ev;
+            return done;
+          }
+        }
+        for (int j : robots) {
+          auto accept = [](int, NodeId) { return true; };
+          auto re = reinstantiate(history, j, accept);
+          if (!re) continue;
+          Evaluation ev;
+          auto done = applyGeometric(re->history, re->geo, re->facts, op, ev, false);
+          if (done) {
+            ++stats_.adaptations;
+            eval = ev;
+            return done;
+          }
+        }
+      }
+      if (!path) {
+        eval.status = Evaluation::Status::kBlocked;
+        eval.why = model_->unit(at.unit).name + " to " + problem_->position(p2).links->name + " blocked by";
+        for (const auto& n : names) eval.why += " " + n;
+        if (names.empty()) eval.why += " the search limit";
+        ++stats_.blockedMotions;
+        for (const auto& n : names) ++blockers_[n];
+        return std::nullopt;
+      }
+      out.geo.robots[static_cast<std::size_t>(r)].node = path->nodes.back();
+      const double cost = 1.0 + path->length / options_.costScale;
+      step.path = std::move(*path);
+      return finish(cost);
+    }
+    case ActionKind::kComposition: {
+      const int re = problem_->entityOfObject[static_cast<std::size_t>(a.robot)];
+      const int oe = problem_->entityOfObject[static_cast<std::size_t>(a.object)];
+      const int r = model_->robotIndex(problem_->entity(re).robot);
+      const int k = model_->objectIndex(problem_->entity(oe).robot);
+      step.robotIndex = r;
+      const RobotAt at = geo.robots[static_cast<std::size_t>(r)];
+      const ObjectAt ob = geo.objects[static_cast<std::size_t>(k)];
+      const Unit& un = model_->unit(at.unit);
+      int g = at.node.index() < un.nodeGrasp.size() ? un.nodeGrasp[at.node.index()] : -1;
+      bool fits = g >= 0 && ob.holder < 0 && model_->grasps()[static_cast<std::size_t>(g)].placement == ob.placement;
+      if (!fits) {
+        if (!adapt || ob.holder >= 0) {
+          eval.status = Evaluation::Status::kBlocked;
+          eval.why = un.name + " does not hold a grasp of " + problem_->entity(oe).name + " where it rests";
+          return std::nullopt;
+        }
+        // Progressive instantiation: choose another node of the robot's last position.
+        auto accept = [&](int u, NodeId n) {
+          const Unit& uu = model_->unit(u);
+          int gg = n.index() < uu.nodeGrasp.size() ? uu.nodeGrasp[n.index()] : -1;
+          return gg >= 0 && model_->grasps()[static_cast<std::size_t>(gg)].placement == ob.placement;
+        };
+        auto re2 = reinstantiate(history, r, accept);
+        if (!re2) {
+          eval.status = Evaluation::Status::kBlocked;
+          eval.why = un.name + ": no grasp of " + problem_->entity(oe).name + " reachable";
+          return std::nullopt;
+        }
+        ++stats_.reinstantiations;
+        return applyGeometric(re2->history, re2->geo, re2->facts, op, eval, false);
+      }
+      const GraspRecord& gr = model_->grasps()[static_cast<std::size_t>(g)];
+      const int ce = problem_->entityOfObject[static_cast<std::size_t>(a.composed)];
+      if (model_->unit(gr.transferUnit).entity != ce) {
+        eval.status = Evaluation::Status::kInvalid;
+        eval.why = "grasp roadmap mismatch";
+        return std::nullopt;
+      }
+      out.geo.robots[static_cast<std::size_t>(r)] = {gr.transferUnit, gr.transferNode};
+      out.geo.objects[static_cast<std::size_t>(k)] = {-1, r, gr.grasp};
+      if (!model_->configurationFree(gr.transferUnit, gr.transferNode, out.geo)) {
+        eval.status = Evaluation::Status::kBlocked;
+        eval.why = model_->unit(gr.transferUnit).name + " collides where it takes the object";
+        return std::nullopt;
+      }
+      step.placement = ob.placement;
+      step.grasp = gr.grasp;
+      return finish(1.0);
+    }
+    case ActionKind::kDecomposition: {
+      const int ce = problem_->entityOfObject[static_cast<std::size_t>(a.composed)];
+      const int oe = problem_->entityOfObject[static_cast<std::size_t>(a.object)];
+      const int po = problem_->positionOfObject[static_cast<std::size_t>(a.objectPosition)];
+      const int r = model_->robotIndex(problem_->entity(ce).robot);
+      const int k = model_->objectIndex(problem_->entity(oe).robot);
+      step.robotIndex = r;
+      step.position = po;
+      const RobotAt at = geo.robots[static_cast<std::size_t>(r)];
+      const Unit& un = model_->unit(at.unit);
+      int g = at.node.index() < un.nodeGrasp.size() ? un.nodeGrasp[at.node.index()] : -1;
+      bool fits = g >= 0 && model_->placementSatisfies(model_->grasps()[static_cast<std::size_t>(g)].placement, po);
+      if (fits) {
+        const GraspRecord& gr = model_->grasps()[static_cast<std::size_t>(g)];
+        GeoState next = geo;
+        next.robots[static_cast<std::size_t>(r)] = {gr.transitUnit, gr.transitNode};
+        next.objects[static_cast<std::size_t>(k)] = {gr.placement, -1, -1};
+        fits = model_->placementFree(gr.placement, next, r);
+        if (fits) {
+          out.geo = next;
+          step.placement = gr.placement;
+          step.grasp = gr.grasp;
+          return finish(1.0);
+        }
+      }
+      if (!adapt) {
+        eval.status = Evaluation::Status::kBlocked;
+        eval.why = un.name + " is not where it can leave the object at " + problem_->position(po).links->name;
+        return std::nullopt;
+      }
+      // Progressive instantiation (§4.3): another node of the composition's position, one
+      // where the object's placement satisfies the position it is left at.
+      auto accept = [&](int u, NodeId n) {
+        const Unit& uu = model_->unit(u);
+        int gg = n.index() < uu.nodeGrasp.size() ? uu.nodeGrasp[n.index()] : -1;
+        return gg >= 0 && model_->placementSatisfies(model_->grasps()[static_cast<std::size_t>(gg)].placement, po);
+      };
+      bool noCandidate = false;
+      auto re2 = reinstantiate(history, r, accept, &noCandidate);
+      if (!re2) {
+        // Pending on a merge when no node of the position is reachable yet; blocked when some
+        // are but none could be reached without collision.
+        eval.status = noCandidate ? Evaluation::Status::kPending : Evaluation::Status::kBlocked;
+        eval.why = un.name + (noCandidate ? ": no node reachable where the object can be left at "
+                                          : ": every node tried where the object can be left at ") +
+                   problem_->position(po).links->name + (noCandidate ? "" : " is blocked");
+        return std::nullopt;
+      }
+      ++stats_.reinstantiations;
+      return applyGeometric(re2->history, re2->geo, re2->facts, op, eval, false);
+    }
+  }
+  return std::nullopt;
+}
+
+// Replays history[k..] with step k's motion ending at `target`.
+std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const std::vector<Step>& history, std::size_t k,
+                                                                 NodeId target) {
+  Replayed cur;
+  cur.history.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(k));
+  cur.geo = history[k].before;
+  cur.facts = k > 0 ? history[k - 1].factsAfter : states_[0]->facts;
+  {
+    const Step& st = history[k];
+    const RobotAt at = cur.geo.robots[static_cast<std::size_t>(st.robotIndex)];
+    const NodeId targets[1] = {target};
+    auto path = model_->validPath(at.unit, at.node, targets, cur.geo);
+    if (!path) return std::nullopt;
+    Step s2 = st;
+    s2.before = cur.geo;
+    s2.path = *path;
+    cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = target;
+    cur.history.push_back(std::move(s2));
+    cur.facts = st.factsAfter;
+  }
+  for (std::size_t i = k + 1; i < history.size(); ++i) {
+    const Step& st = history[i];
+    Evaluation ev;
+    std::optional<Replayed> next;
+    if (st.kind == ActionKind::kMotion) {
+      // Keep the same target node when it is still reachable and free.
+      const RobotAt at = cur.geo.robots[static_cast<std::size_t>(st.robotIndex)];
+      const NodeId want = st.path.nodes.back();
+      const NodeId targets[1] = {want};
+      if (model_->unit(at.unit).roadmap->sameComponent(at.node, want) && want != at.node) {
+        auto path = model_->validPath(at.unit, at.node, targets, cur.geo);
+        if (path) {
+          Step s2 = st;
+          s2.before = cur.geo;
+          s2.path = *path;
+          cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = want;
+          cur.history.push_back(std::move(s2));
+          cur.facts = st.factsAfter;
+          model_->applyEffects(cur.geo, task::StateView(cur.facts));
+          continue;
+        }
+      }
+    }
+    next = applyGeometric(cur.history, cur.geo, cur.facts, st.op, ev, false);
+    if (!next) return std::nullopt;
+    cur = std::move(*next);
+  }
+  return cur;
+}
+
+std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
+    const std::vector<Step>& history, int robotIndex, const std::function<bool(int, NodeId)>& accept,
+    bool* noCandidate) {
+  if (noCandidate) *noCandidate = true;
+  // The last motion of the robot; it must still be where that motion left it.
+  int k = -1;
+  for (int i = static_cast<int>(history.size()) - 1; i >= 0; --i) {
+    const Step& st = history[static_cast<std::size_t>(i)];
+    if (st.robotIndex != robotIndex) continue;
+    if (st.kind == ActionKind::kMotion) k = i;
+    break;
+  }
+  if (k < 0) return std::nullopt;
+  const Step& st = history[static_cast<std::size_t>(k)];
+  const RobotAt start = st.before.robots[static_cast<std::size_t>(robotIndex)];
+  std::vector<NodeId> alternatives = model_->accessible(start.unit, start.node, st.position, st.before);
+  const NodeId current = st.path.nodes.back();
+  std::vector<NodeId> candidates;
+  for (NodeId n : alternatives)
+    if (n != current && n != start.node && accept(start.unit, n)) candidates.push_back(n);
+  if (candidates.empty()) return std::nullopt;
+  if (noCandidate) *noCandidate = false;
+  // A seeded random choice among them, nearest to the start first for half of the picks.
+  const auto& space = *model_->unit(start.unit).space;
+  const motion::Config& from = model_->config(start.unit, start.node);
+  std::sort(candidates.begin(), candidates.end(), [&](NodeId a, NodeId b) {
+    return space.distance(from, model_->config(start.unit, a)) < space.distance(from, model_->config(start.unit, b));
+  });
+  std::vector<NodeId> tries;
+  for (std::size_t i = 0; i < candidates.size() && tries.size() < options_.adaptationAlternatives; ++i) {
+    std::size_t j = rng_.bernoulli(0.5) ? i : i + rng_.below(candidates.size() - i);
+    std::swap(candidates[i], candidates[j]);
+    tries.push_back(candidates[i]);
+  }
+  for (NodeId n : tries) {
+    auto r = replayFrom(history, static_cast<std::size_t>(k), n);
+    if (r) return r;
+  }
+  return std::nullopt;
+}
+
+// ---------------------------------------------------------------- states
+
+std::optional<std::size_t> HybridPlanner::findState(const std::vector<std::uint64_t>& facts, const GeoState& geo) const {
+  auto it = index_.find(hashOf(facts, geo));
+  if (it == index_.end()) return std::nullopt;
+  for (std::size_t s : it->second)
+    if (states_[s]->facts == facts && states_[s]->geo == geo) return s;
+  return std::nullopt;
+}
+
+std::size_t HybridPlanner::addState(std::size_t parent, Replayed&& r, OperatorId) {
+  const std::uint64_t h = hashOf(r.facts, r.geo);
+  auto& bucket = index_[h];
+  for (std::size_t s : bucket)
+    if (states_[s]->facts == r.facts && states_[s]->geo == r.geo) {
+      ++stats_.duplicates;
+      return s;
+    }
+  auto st = std::make_unique<State>();
+  st->facts = std::move(r.facts);
+  st->geo = std::move(r.geo);
+  st->history = std::move(r.history);
+  st->parent = parent;
+  st->h = heuristic(st->facts, st->geo);
+  task::StateView v(st->facts);
+  for (int f = 0; f < problem_->task.numFacts(); ++f)
+    if (v.contains(task::FactId(f))) reached_[static_cast<std::size_t>(f)] = true;
+  states_.push_back(std::move(st));
+  const std::size_t id = states_.size() - 1;
+  bucket.push_back(id);
+  ++stats_.states;
+  bestHeuristic_ = std::min(bestHeuristic_, states_[id]->h);
+  if (isGoal(id) && goal_ == static_cast<std::size_t>(-1)) goal_ = id;
+  return id;
+}
+
+void HybridPlanner::start() {
+  if (started_) return;
+  started_ = true;
+  reached_.assign(static_cast<std::size_t>(problem_->task.numFacts()), false);
+  if (!options_.learning) {
+    Timer t;
+    for (std::size_t l = 0; l < model_->learningUnits().size(); ++l)
+      for (std::size_t i = 0; i < options_.staticLearning; ++i) model_->learn(static_cast<int>(l));
+    stats_.staticSeconds = t.seconds();
+  }
+  task::FactSet init(problem_->task, problem_->task.initialFacts());
+  Replayed r;
+  r.facts.assign(init.view().words().begin(), init.view().words().end());
+  r.geo = model_->initialState(init);
+  bestHeuristic_ = kDead;
+  std::size_t s = addState(0, std::move(r), OperatorId());
+  stats_.initialHeuristic = states_[s]->h;
+  last_ = s;
+}
+
+void HybridPlanner::evaluateOption(std::size_t s, Option& o) {
+  State& st = *states_[s];
+  ++stats_.evaluations;
+  o.evaluated = true;
+  o.woken = false;
+  o.version = model_->version();
+  o.result = applyGeometric(st.history, st.geo, st.facts, o.op, o.eval, true);
+  if (o.result) {
+    o.h = heuristic(o.result->facts, o.result->geo);
+  } else if (o.eval.status == Evaluation::Status::kPending) {
+    const ActionGeometry& a = problem_->actions[o.op.index()];
+    int e = a.kind == ActionKind::kMotion ? problem_->entityOfObject[static_cast<std::size_t>(a.entity)]
+                                          : problem_->entityOfObject[static_cast<std::size_t>(a.composed)];
+    const int r = model_->robotIndex(problem_->entity(e).robot);
+    const RobotAt at = st.geo.robots[static_cast<std::size_t>(r)];
+    auto comp = model_->unit(at.unit).roadmap->componentOf(at.node);
+    pending_[{at.unit, comp.value()}].push_back({s, o.op.value()});
+    ++disconnections_[o.eval.why];
+  }
+}
+
+std::vector<std::pair<OperatorId, HybridPlanner::Evaluation>> HybridPlanner::evaluate(std::size_t s) {
+  State& st = *states_[s];
+  if (!st.evaluated) {
+    st.evaluated = true;
+    for (OperatorId op : successors_.applicableOperators(task::StateView(st.facts))) {
+      Option o;
+      o.op = op;
+      st.options.push_back(std::move(o));
+    }
+  }
+  for (Option& o : st.options) {
+    bool again = !o.evaluated || (o.eval.status == Evaluation::Status::kPending && o.woken) ||
+                 (o.eval.status == Evaluation::Status::kBlocked && model_->version() >= o.version + 64);
+    if (again) evaluateOption(s, o);
+  }
+  std::vector<std::pair<OperatorId, Evaluation>> out;
+  for (const Option& o : st.options) out.push_back({o.op, o.eval});
+  return out;
+}
+
+std::optional<std::size_t> HybridPlanner::apply(std::size_t s, OperatorId op) {
+  evaluate(s);
+  for (Option& o : states_[s]->options) {
+    if (o.op != op || !o.result) continue;
+    Replayed r = *o.result;
+    ++stats_.actionsApplied;
+    return addState(s, std::move(r), op);
+  }
+  return std::nullopt;
+}
+
+std::size_t HybridPlanner::selectState() {
+  if (rng_.bernoulli(options_.lastStateProbability)) return last_;
+  // A state whose pending action a merge put back.
+  while (!woken_.empty() && rng_.bernoulli(0.5)) {
+    std::size_t s = woken_.back();
+    woken_.pop_back();
+    bool any = false;
+    for (const Option& o : states_[s]->options) any = any || o.woken;
+    if (!any) continue;
+    evaluate(s);
+    for (const Option& o : states_[s]->options)
+      if (o.result) return s;
+  }
+  // An earlier state of the front, by heuristic (softmin with a floor).
+  const std::size_t n = states_.size();
+  int best = kDead;
+  for (const auto& st : states_) best = std::min(best, st->h);
+  std::vector<double> w(n);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    double d = states_[i]->h >= kDead ? 50.0 : states_[i]->h - best;
+    w[i] = std::exp(-d) + 0.02;
+    total += w[i];
+  }
+  double x = rng_.uniform(0.0, total);
+  for (std::size_t i = 0; i < n; ++i) {
+    x -= w[i];
+    if (x <= 0) return i;
+  }
+  return n - 1;
+}
+
+int HybridPlanner::chooseLearning(std::size_t s) {
+  State& st = *states_[s];
+  Strategy strategy = options_.strategy;
+  if (strategy == Strategy::kAuto) {
+    if (uniformLeft_ > 0) {
+      --uniformLeft_;
+      strategy = Strategy::kUniform;
+    } else {
+      strategy = Strategy::kPlan;
+      if (fruitlessPlanLearning_ >= options_.autoSwitchAfter) {
+        fruitlessPlanLearning_ = 0;
+        uniformLeft_ = options_.autoSwitchAfter;
+        strategy = Strategy::kUniform;
+      }
+    }
+  }
+  std::vector<int> units;
+  auto addFor = [&](OperatorId op) {
+    const ActionGeometry& a = problem_->actions[op.index()];
+    std::vector<int> l;
+    if (a.kind == ActionKind::kMotion) {
+      const int e = problem_->entityOfObject[static_cast<std::size_t>(a.entity)];
+      const int p = problem_->positionOfObject[static_cast<std::size_t>(a.to)];
+      l = model_->learningFor(e, p);
+      // A composition going where it can leave its load: the placements of the load.
+      if (problem_->position(p).links->at.kind == K::kGraspPlacement && problem_->entity(e).kind == io::EntityKind::kComposition)
+        for (std::size_t q = 0; q < problem_->positions.size(); ++q)
+          if (problem_->entity(problem_->positions[q].entity).robot == problem_->entity(e).load) {
+            auto more = model_->learningFor(e, static_cast<int>(q));
+            l.insert(l.end(), more.begin(), more.end());
+          }
+    }
+    else if (a.kind == ActionKind::kDecomposition)
+      l = model_->learningFor(problem_->entityOfObject[static_cast<std::size_t>(a.composed)],
+                              problem_->positionOfObject[static_cast<std::size_t>(a.objectPosition)]);
+    units.insert(units.end(), l.begin(), l.end());
+  };
+  if (strategy == Strategy::kPlan) {
+    for (OperatorId op : relaxedPlanOf(st.facts)) addFor(op);
+  }
+  if (strategy == Strategy::kUniform || units.empty()) {
+    for (const Option& o : st.options) addFor(o.op);
+  }
+  if (units.empty())
+    for (std::size_t l = 0; l < model_->learningUnits().size(); ++l) units.push_back(static_cast<int>(l));
+  std::sort(units.begin(), units.end());
+  units.erase(std::unique(units.begin(), units.end()), units.end());
+  if (units.empty()) return -1;
+  // Productive units more often (Laplace-smoothed rate of useful learning actions).
+  std::vector<double> w;
+  double total = 0.0;
+  for (int l : units) {
+    const LearningUnit& lu = model_->learningUnits()[static_cast<std::size_t>(l)];
+    double rate = (static_cast<double>(lu.useful) + 1.0) / (static_cast<double>(lu.calls) + 2.0);
+    w.push_back(0.5 + rate);
+    total += 0.5 + rate;
+  }
+  double x = rng_.uniform(0.0, total);
+  for (std::size_t i = 0; i < units.size(); ++i) {
+    x -= w[i];
+    if (x <= 0) return units[i];
+  }
+  return units.back();
+}
+
+bool HybridPlanner::step() {
+  start();
+  if (goal_ != static_cast<std::size_t>(-1)) return true;
+  ++stats_.steps;
+  const std::size_t s = selectState();
+  evaluate(s);
+  State& st = *states_[s];
+  // Options: applicable actions by cost + heuristic of their result; the learning action by its
+  // expected cost + the state's heuristic.
+  struct Choice {
+    int option;  // -1: learning
+    double score;
+  };
+  std::vector<Choice> choices;
+  for (std::size_t i = 0; i < st.options.size(); ++i) {
+    const Option& o = st.options[i];
+    if (!o.result || o.h >= kDead) continue;
+    // An action that leads back to a known state is worth less than one that explores.
+    const double again = findState(o.result->facts, o.result->geo) ? options_.revisitPenalty : 0.0;
+    choices.push_back({static_cast<int>(i), o.eval.cost + o.h + again});
+  }
+  int learning = -1;
+  if (options_.learning) {
+    learning = chooseLearning(s);
+    if (learning >= 0) {
+      const LearningUnit& lu = model_->learningUnits()[static_cast<std::size_t>(learning)];
+      double rate = (static_cast<double>(lu.useful) + 1.0) / (static_cast<double>(lu.calls) + 2.0);
+      // Its cost: dearer as its success rate drops, and as its work (collision checks per call,
+      // a machine-independent measure of its time, so that the same seed gives the same plan)
+      // grows.
+      double perCall = lu.calls ? static_cast<double>(lu.checks) / static_cast<double>(lu.calls) : 0.0;
+      double cost = 1.0 + 2.0 * (1.0 - rate) + std::min(2.0, perCall / options_.learningChecksScale);
+      choices.push_back({-1, cost + (st.h >= kDead ? 50.0 : st.h)});
+    }
+  }
+  if (choices.empty()) return false;
+  double best = choices[0].score;
+  for (const Choice& c : choices) best = std::min(best, c.score);
+  std::vector<double> w;
+  double total = 0.0;
+  for (const Choice& c : choices) {
+    w.push_back(std::exp(-(c.score - best) / options_.temperature));
+    total += w.back();
+  }
+  const double floor = options_.randomFloor * total / static_cast<double>(choices.size());
+  for (double& x : w) x += floor;
+  total += floor * static_cast<double>(choices.size());
+  double x = rng_.uniform(0.0, total);
+  std::size_t pick = choices.size() - 1;
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    x -= w[i];
+    if (x <= 0) {
+      pick = i;
+      break;
+    }
+  }
+  if (trace_) {
+    if (choices[pick].option < 0)
+      std::fprintf(stderr, "step %llu state %zu h %d: learn %s\n", (unsigned long long)stats_.steps, s, st.h,
+                   model_->learningUnits()[static_cast<std::size_t>(learning)].name.c_str());
+    else
+      std::fprintf(stderr, "step %llu state %zu h %d: %s (cost %.2f, h' %d)\n", (unsigned long long)stats_.steps, s, st.h,
+                   problem_->task.operatorName(st.options[static_cast<std::size_t>(choices[pick].option)].op).c_str(),
+                   st.options[static_cast<std::size_t>(choices[pick].option)].eval.cost,
+                   st.options[static_cast<std::size_t>(choices[pick].option)].h);
+    for (const Option& o : st.options)
+      if (!o.result && trace_ > 1)
+        std::fprintf(stderr, "    not: %s: %s\n", problem_->task.operatorName(o.op).c_str(), o.eval.why.c_str());
+  }
+  if (choices[pick].option < 0) {
+    Timer t;
+    LearningOutcome out = model_->learn(learning);
+    stats_.learningSeconds += t.seconds();
+    ++stats_.learningActions;
+    if (out.useful()) ++stats_.usefulLearning;
+    ++fruitlessPlanLearning_;
+    last_ = s;
+    return false;
+  }
+  Option& o = st.options[static_cast<std::size_t>(choices[pick].option)];
+  Replayed r = *o.result;
+  ++stats_.actionsApplied;
+  const std::size_t before = states_.size();
+  last_ = addState(s, std::move(r), o.op);
+  if (states_.size() > before) fruitlessPlanLearning_ = 0;
+  return goal_ != static_cast<std::size_t>(-1);
+}
+
+PlannerResult HybridPlanner::solve() {
+  PlannerResult result;
+  if (!problem_->goalReachable) {
+    result.status = PlannerResult::Status::kUnsolvable;
+    result.stopReason = "the goal is unreachable even without geometry";
+    for (const auto& g : problem_->unreachableGoals) result.explanation.push_back("goal " + g + " is unreachable symbolically");
+    result.stats = stats_;
+    return result;
+  }
+  start();
+  Timer timer;
+  double nextProgress = options_.progressSeconds;
+  bool solved = goal_ != static_cast<std::size_t>(-1);
+  while (!solved) {
+    if (timer.seconds() >= options_.timeLimit) {
+      result.stopReason = "time limit";
+      break;
+    }
+    if (options_.stepLimit && stats_.steps >= options_.stepLimit) {
+      result.stopReason = "step limit";
+      break;
+    }
+    solved = step();
+    if (options_.progress && timer.seconds() >= nextProgress) {
+      nextProgress = timer.seconds() + options_.progressSeconds;
+      PlannerOptions::Progress p{timer.seconds(), stats_.steps, states_.size(), model_->totalNodes(), bestHeuristic_};
+      options_.progress(p);
+    }
+  }
+  stats_.searchSeconds = timer.seconds();
+  stats_.collisionChecks = model_->collisionChecks();
+  result.stats = stats_;
+  for (std::size_t u = 0; u < model_->unitCount(); ++u) {
+    const Unit& un = model_->unit(static_cast<int>(u));
+    result.roadmaps.push_back({un.name, un.roadmap->nodeCount(), un.roadmap->edgeCount(), un.roadmap->componentCount()});
+  }
+  if (solved) {
+    result.status = PlannerResult::Status::kSolved;
+    result.solution = solutionOf(goal_);
+    for (const auto& st : result.solution->steps) result.plan.push_back(st.label);
+  } else {
+    result.status = PlannerResult::Status::kLimit;
+    result.explanation = explain();
+  }
+  return result;
+}
+
+// ---------------------------------------------------------------- output
+
+namespace {
+
+Snapshot snapshotOf(const GeometricModel& model, const GeoState& g) {
+  Snapshot s;
+  const geometry::World& w = model.world();
+  for (std::size_t i = 0; i < g.robots.size(); ++i) {
+    const Unit& un = model.unit(g.robots[i].unit);
+    s.robots.push_back({un.robot, model.toVector(un.roadmap->config(g.robots[i].node))});
+  }
+  for (std::size_t k = 0; k < g.objects.size(); ++k) {
+    ObjectWhere o;
+    o.object = w.objectIds()[k];
+    o.present = !g.absent[k];
+    if (g.objects[k].holder >= 0) {
+      o.held = true;
+      o.holder = w.robotIds()[static_cast<std::size_t>(g.objects[k].holder)];
+      o.grasp = g.objects[k].grasp;
+    } else if (g.objects[k].placement >= 0) {
+      o.pose = model.placements()[static_cast<std::size_t>(g.objects[k].placement)].pose;
+    }
+    s.objects.push_back(o);
+  }
+  return s;
+}
+
+}  // namespace
+
+Solution HybridPlanner::solutionOf(std::size_t s) const {
+  const State& st = *states_.at(s);
+  const task::Task& task = problem_->task;
+  const geometry::World& w = model_->world();
+  Solution out;
+  for (const Step& step : st.history) {
+    SolutionStep o;
+    o.op = step.op.value();
+    o.label = task.operatorName(step.op);
+    o.kind = step.kind;
+    if (step.robotIndex >= 0) o.robot = w.robotIds()[static_cast<std::size_t>(step.robotIndex)];
+    o.before = snapshotOf(*model_, step.before);
+    if (step.kind == ActionKind::kMotion) {
+      const Unit& un = model_->unit(step.path.unit);
+      o.mover = un.robot;
+      for (NodeId n : step.path.nodes) o.path.push_back(model_->toVector(un.roadmap->config(n)));
+    } else if (step.robotIndex >= 0) {
+      const RobotAt& at = step.before.robots[static_cast<std::size_t>(step.robotIndex)];
+      o.mover = model_->unit(at.unit).robot;
+    }
+    if (step.kind == ActionKind::kComposition || step.kind == ActionKind::kDecomposition) {
+      const PlacementRecord& p = model_->placements()[static_cast<std::size_t>(step.placement)];
+      o.object = p.object;
+      o.grasp = step.grasp;
+      o.objectPose = p.pose;
+    }
+    for (task::FactId f : task.preconditions(step.op)) o.preconditions.push_back(static_cast<std::uint32_t>(f.value()));
+    for (int e = 0; e < task.numEffects(step.op); ++e) {
+      task::EffectView ev = task.effect(step.op, e);
+      (ev.isAdd ? o.adds : o.deletes).push_back(static_cast<std::uint32_t>(ev.fact.value()));
+    }
+    out.steps.push_back(std::move(o));
+  }
+  out.final = snapshotOf(*model_, st.geo);
+  return out;
+}
+
+std::vector<std::string> HybridPlanner::explain() const {
+  std::vector<std::string> out;
+  const task::Task& task = problem_->task;
+  for (task::FactId g : task.goal())
+    if (!reached_.empty() && !reached_[g.index()]) out.push_back("goal " + task.factName(g) + " was never reached");
+  auto top = [](const std::map<std::string, std::size_t>& m) {
+    std::vector<std::pair<std::size_t, std::string>> v;
+    for (const auto& [k, n] : m) v.push_back({n, k});
+    std::sort(v.rbegin(), v.rend());
+    if (v.size() > 5) v.resize(5);
+    return v;
+  };
+  for (const auto& [n, why] : top(disconnections_)) out.push_back("disconnected: " + why + " (" + std::to_string(n) + " times)");
+  for (const auto& [n, who] : top(blockers_)) out.push_back("motions blocked by " + who + " (" + std::to_string(n) + " times)");
+  return out;
+}
+
+}  // namespace asymov::hybrid

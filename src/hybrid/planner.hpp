@@ -1,0 +1,194 @@
+#pragma once
+// aSyMov's search (paper §5): a forward search over hybrid states, each made of the symbolic
+// state (the task's facts, `on` facts included) and the geometric state (for every robot a node
+// of one of its roadmaps, for every object a placement or its holder), with the history of
+// steps that led there. Each search step selects a state of the front (usually the last one
+// reached), evaluates its applicable actions (geometric ones validated against the other robots
+// and objects, with adaptation) and the learning action, and chooses among them by cost plus
+// heuristic with a random part that never vanishes. See docs/hybrid.md.
+//
+//   auto problem = HybridProblem::load("examples/forklifts/problem1.links.yaml");
+//   HybridPlanner planner(problem, PlannerOptions{});
+//   PlannerResult r = planner.solve();
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "core/rng.hpp"
+#include "hybrid/geometric_model.hpp"
+#include "hybrid/problem.hpp"
+#include "hybrid/solution.hpp"
+#include "task/heuristics.hpp"
+#include "task/successor_generator.hpp"
+
+namespace asymov::hybrid {
+
+enum class HeuristicMode { kHybrid, kSymbolic, kNone };
+enum class Strategy { kPlan, kUniform, kAuto };
+const char* toString(HeuristicMode mode);
+const char* toString(Strategy strategy);
+std::optional<HeuristicMode> heuristicModeFromName(const std::string& name);
+std::optional<Strategy> strategyFromName(const std::string& name);
+
+struct PlannerOptions {
+  std::uint64_t seed = 1;
+  double timeLimit = 60.0;       // seconds of search (after set-up)
+  std::uint64_t stepLimit = 0;   // search steps; 0: none
+  HeuristicMode heuristic = HeuristicMode::kHybrid;
+  Strategy strategy = Strategy::kAuto;
+  // false: static roadmaps (grown first by staticLearning learning actions per learning unit,
+  // then no learning during the search), as the paper measured its table.
+  bool learning = true;
+  std::size_t staticLearning = 10;
+  double lastStateProbability = 0.85;  // select the last state reached
+  double temperature = 0.5;            // of the softmin over cost + heuristic
+  double randomFloor = 0.05;           // every option keeps at least this share / options
+  double costScale = 10.0;             // a motion costs 1 + length / costScale
+  std::size_t adaptationAlternatives = 6;  // nodes tried when re-instantiating a position
+  double revisitPenalty = 3.0;
+  double learningChecksScale = 20000.0;  // collision checks per learning action worth 1 of cost             // added to an action that leads to a known state
+  // auto strategy: after this many learning actions of `plan` without a new applicable
+  // action, `uniform` for as many.
+  std::size_t autoSwitchAfter = 12;
+  GeometricOptions geometry;
+  // Called about every progressSeconds with the search's progress (for a terminal display).
+  struct Progress {
+    double seconds = 0.0;
+    std::uint64_t steps = 0;
+    std::size_t states = 0;
+    std::size_t nodes = 0;
+    int bestHeuristic = 0;
+  };
+  std::function<void(const Progress&)> progress;
+  double progressSeconds = 0.25;
+};
+
+struct PlannerStats {
+  std::uint64_t steps = 0;              // search steps (one selection and one choice each)
+  std::size_t states = 0;               // hybrid states created
+  std::uint64_t learningActions = 0;
+  std::uint64_t usefulLearning = 0;     // learning actions that added a node, a merge or a placement
+  std::uint64_t actionsApplied = 0;
+  std::uint64_t evaluations = 0;        // (state, action) evaluations
+  std::uint64_t pendingWoken = 0;       // pending actions put back by a component merge
+  std::uint64_t blockedMotions = 0;     // motions blocked by other robots or objects
+  std::uint64_t adaptations = 0;        // motions made possible by re-instantiating another's position
+  std::uint64_t reinstantiations = 0;   // progressive instantiations (place or pick)
+  std::uint64_t duplicates = 0;
+  std::uint64_t collisionChecks = 0;
+  double setupSeconds = 0.0;
+  double staticSeconds = 0.0;           // growing static roadmaps
+  double searchSeconds = 0.0;
+  double learningSeconds = 0.0;         // within the search
+  int initialHeuristic = 0;
+};
+
+struct RoadmapSummary {
+  std::string name;
+  std::size_t nodes = 0, edges = 0, components = 0;
+};
+
+struct PlannerResult {
+  enum class Status { kSolved, kLimit, kUnsolvable };
+  Status status = Status::kLimit;
+  std::optional<Solution> solution;
+  std::vector<std::string> plan;  // the grounded actions, "(goto forklift-1 a b transit)"
+  PlannerStats stats;
+  std::vector<RoadmapSummary> roadmaps;
+  std::vector<std::string> explanation;  // when not solved: what stood in the way
+  std::string stopReason;
+};
+const char* toString(PlannerResult::Status status);
+
+class HybridPlanner {
+ public:
+  HybridPlanner(const HybridProblem& problem, PlannerOptions options);
+  ~HybridPlanner();
+  HybridPlanner(const HybridPlanner&) = delete;
+  HybridPlanner& operator=(const HybridPlanner&) = delete;
+
+  PlannerResult solve();
+
+  // ---- finer control, for tests and tools
+  // Sets up the initial state (and the static roadmaps when learning is off).
+  void start();
+  // One search step; true when a goal state has been reached.
+  bool step();
+  GeometricModel& model() { return *model_; }
+  const PlannerStats& stats() const { return stats_; }
+  std::size_t stateCount() const { return states_.size(); }
+
+  // One action evaluated in a state.
+  struct Evaluation {
+    enum class Status { kApplicable, kPending, kBlocked, kInvalid };
+    Status status = Status::kInvalid;
+    double cost = 0.0;
+    std::string why;  // pending / blocked: what stands in the way
+  };
+  // Evaluates every symbolically applicable action of state `s` (re-using what is still valid).
+  std::vector<std::pair<task::OperatorId, Evaluation>> evaluate(std::size_t s);
+  // Applies an applicable action of state `s`; returns the new (or existing) state's index.
+  std::optional<std::size_t> apply(std::size_t s, task::OperatorId op);
+  // States with pending actions that a component merge put back, not yet re-evaluated.
+  std::size_t wokenStates() const;
+  bool isGoal(std::size_t s) const;
+  Solution solutionOf(std::size_t s) const;
+  std::vector<std::string> explain() const;
+  const GeoState& geoState(std::size_t s) const;
+  std::size_t goalState() const { return goal_; }
+
+ private:
+  struct Step;
+  struct State;
+  struct Option;
+  struct Replayed;
+
+  int heuristic(const std::vector<std::uint64_t>& facts, const GeoState& geo);
+  int connectivityTerm(const std::vector<std::uint64_t>& facts, const GeoState& geo,
+                       const std::vector<task::OperatorId>& relaxed);
+  void evaluateOption(std::size_t s, Option& option);
+  std::optional<Replayed> applyGeometric(const std::vector<Step>& history, const GeoState& geo,
+                                         const std::vector<std::uint64_t>& facts, task::OperatorId op,
+                                         Evaluation& eval, bool adapt);
+  std::optional<Replayed> replayFrom(const std::vector<Step>& history, std::size_t k, motion::NodeId target);
+  std::optional<Replayed> reinstantiate(const std::vector<Step>& history, int robotIndex,
+                                        const std::function<bool(int unit, motion::NodeId)>& accept,
+                                        bool* noCandidate = nullptr);
+  std::optional<std::size_t> findState(const std::vector<std::uint64_t>& facts, const GeoState& geo) const;
+  std::size_t addState(std::size_t parent, Replayed&& r, task::OperatorId op);
+  std::size_t selectState();
+  int chooseLearning(std::size_t s);
+  std::vector<task::OperatorId> relaxedPlanOf(const std::vector<std::uint64_t>& facts);
+  void onMerge(int unit, motion::ComponentId a, motion::ComponentId b);
+
+  const HybridProblem* problem_;
+  PlannerOptions options_;
+  Rng rng_;
+  std::unique_ptr<GeometricModel> model_;
+  task::SuccessorGenerator successors_;
+  task::FFHeuristic ff_;
+  std::vector<std::unique_ptr<State>> states_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> index_;  // hash -> states
+  std::size_t last_ = 0;
+  std::size_t goal_ = static_cast<std::size_t>(-1);
+  bool started_ = false;
+  PlannerStats stats_;
+  // Pending actions by (unit, component): (state, operator).
+  std::map<std::pair<int, std::int32_t>, std::vector<std::pair<std::size_t, std::int32_t>>> pending_;
+  std::vector<std::size_t> woken_;
+  std::vector<bool> reached_;  // per fact: true in some state
+  // For the explanation.
+  std::map<std::string, std::size_t> disconnections_;
+  std::map<std::string, std::size_t> blockers_;
+  // auto strategy
+  std::size_t fruitlessPlanLearning_ = 0;
+  std::size_t uniformLeft_ = 0;
+  int bestHeuristic_ = 0;
+  int trace_ = 0;  // ASYMOV_TRACE=1: every choice on stderr; 2: and the actions not applicable
+};
+
+}  // namespace asymov::hybrid

@@ -1,0 +1,81 @@
+#pragma once
+// A hybrid problem, loaded and checked: the links file with the world, domain and problem it
+// names, the grounded task, the geometric kind of every grounded action, and tables that map
+// the task's objects and `on` facts to the links' entities and positions.
+//
+//   auto problem = hybrid::HybridProblem::load("examples/forklifts/problem1.links.yaml");
+//
+// Every inconsistency is an InputError with a file and line (from io::validateLinks or from the
+// classification of actions), before any search starts.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "geometry/world.hpp"
+#include "hybrid/action_kinds.hpp"
+#include "io/links.hpp"
+#include "io/links_loader.hpp"
+#include "task/task.hpp"
+
+namespace asymov::hybrid {
+
+// A PDDL robot, object or composition (a thing that has `on` facts).
+struct EntityInfo {
+  int object = -1;  // task object index
+  std::string name;
+  io::EntityKind kind = io::EntityKind::kRobot;
+  geometry::RobotId robot;  // the world robot (robots, compositions) or object (objects)
+  geometry::RobotId load;   // compositions: the object held
+  std::vector<int> grasps;  // compositions: the grasps allowed (World::grasps(load) indices)
+};
+
+// A symbolic position (belongs-to p entity road) and its geometric meaning.
+struct PositionInfo {
+  int object = -1;  // task object index
+  int entity = -1;  // index into HybridProblem::entities
+  const io::LinksPosition* links = nullptr;
+};
+
+// A geometric side effect: `object` is an obstacle while `fact` has truth value `presentWhile`.
+// When the task has no such fact (it never changes), `constantValue` is its value.
+struct EffectInfo {
+  const io::LinksEffect* links = nullptr;
+  std::optional<task::FactId> fact;
+  bool constantValue = false;
+  geometry::RobotId object;
+};
+
+class HybridProblem {
+ public:
+  static HybridProblem load(const std::filesystem::path& linksFile);
+  // From parts already loaded (tests).
+  static HybridProblem fromLinked(io::LinkedProblem linked);
+
+  io::LinkedProblem linked;
+  task::Task task;
+  bool goalReachable = true;               // in the delete relaxation of the task
+  std::vector<std::string> unreachableGoals;
+  std::vector<ActionGeometry> actions;     // one per operator
+  std::vector<Composition> compositions;   // by task object index
+  std::vector<EntityInfo> entities;
+  std::vector<PositionInfo> positions;
+  std::vector<EffectInfo> effects;
+  std::vector<int> entityOfObject;    // task object -> entity index or -1
+  std::vector<int> positionOfObject;  // task object -> position index or -1
+  // Per task fact: (entity, position) for an `on` fact, else (-1, -1).
+  std::vector<std::pair<int, int>> onFacts;
+
+  const geometry::World& world() const { return *linked.world; }
+  const io::Links& links() const { return linked.links; }
+  const EntityInfo& entity(int e) const { return entities.at(static_cast<std::size_t>(e)); }
+  const PositionInfo& position(int p) const { return positions.at(static_cast<std::size_t>(p)); }
+  int entityNamed(const std::string& name) const;    // -1 when unknown
+  int positionNamed(const std::string& name) const;  // -1 when unknown
+  // The entity index of a composition of `robot` (entity) holding `object` (entity), or -1.
+  int compositionOf(int robotEntity, int objectEntity) const;
+  // The robot entity of a world robot, -1 when the problem has none.
+  int robotEntity(geometry::RobotId robot) const;
+};
+
+}  // namespace asymov::hybrid
