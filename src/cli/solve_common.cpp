@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "post/postprocess.hpp"
 #include "task/plan.hpp"
 
 namespace asymov::cli {
@@ -100,6 +101,18 @@ int runSolve(const SolveOptions& o) {
       fmt::print("  {:45} {:5} nodes {:5} edges {:4} components\n", m.name, m.nodes, m.edges, m.components);
   }
   for (const auto& line : r.explanation) fmt::print("why: {}\n", line);
+  std::optional<post::Trajectories> trajectories;
+  if (r.solution) {
+    post::PostprocessOptions post;
+    post.seed = o.seed;
+    trajectories = post::postprocess(problem.linked.world, *r.solution, post);
+    const auto& t = *trajectories;
+    fmt::print("trajectories: path length {:.2f} -> {:.2f} after shortcuts; makespan {:.1f} s sequential, {:.1f} s "
+               "coordinated; fine check {} ({} samples every {:.4f} s)\n",
+               t.pathLengthBefore, t.pathLengthAfter, t.makespanSequential, t.makespanCoordinated,
+               t.check.ok ? "collision-free" : "FAILED", t.check.samples, t.check.timeStep);
+    for (const auto& c : t.check.collisions) fmt::print("  collision: {}\n", c);
+  }
   if (!o.out.empty()) {
     std::filesystem::create_directories(o.out);
     if (r.solution) {

@@ -7,6 +7,7 @@ add_library(asymov_geometry
   collision.cpp
   collision_geometry.cpp
   composed_robot.cpp
+  contact.cpp
   pose.cpp
   robot.cpp
   shape.cpp

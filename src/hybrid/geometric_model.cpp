@@ -379,7 +379,7 @@ motion::ValidityChecker* GeometricModel::objectObstacleFor(Unit& un, int placeme
   auto it = un.bodies.find(key);
   if (it == un.bodies.end())
     it = un.bodies.emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot,
-                                                                      rec.object, rec.pose)).first;
+                                                                      rec.object, rec.pose, options_.approach)).first;
   name = it->second->name();
   return it->second.get();
 }
@@ -424,18 +424,7 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
                                                     const GeoState& s, std::vector<std::string>* blockers,
                                                     std::vector<int>* blockingObjects,
                                                     std::vector<int>* blockingRobots) {
-  // A robot at a grasp of an object resting there touches it (its forks under the load): the
-  // object is not an obstacle for the first edge out of such a node and the last edge into one,
-  // and is one everywhere else on the path.
-  const int startContact = graspedHere(u, from, s);
-  int endContact = -1;
-  for (NodeId t : targets) {
-    endContact = graspedHere(u, t, s);
-    if (endContact >= 0) break;
-  }
   std::vector<int> skip;
-  for (int k : {startContact, endContact})
-    if (k >= 0 && std::find(skip.begin(), skip.end(), k) == skip.end()) skip.push_back(k);
   std::vector<int> kinds;
   std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds, skip);
   Unit& un = unit(u);
@@ -450,46 +439,6 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
     for (const motion::Blockage& b : r.blockages) report(obstacles[b.obstacle].name, kinds[b.obstacle]);
     return std::nullopt;
   }
-  // The contact objects, away from the contact: every node but the contact node, every edge but
-  // the one into (out of) it, and on that edge every configuration farther than contactRadius
-  // from the contact node.
-  for (int k : skip) {
-    motion::Obstacle ob;
-    ob.checker = objectObstacleFor(un, s.objects[static_cast<std::size_t>(k)].placement, true, ob.key, ob.name);
-    const auto& nodes = r.path->nodes;
-    const auto& edges = r.path->edges;
-    for (std::size_t i = 0; i < nodes.size(); ++i) {
-      if ((i == 0 && k == startContact) || (i + 1 == nodes.size() && k == endContact)) continue;
-      if (!un.lazy->nodeValid(nodes[i], ob)) {
-        report(ob.name, -1 - k);
-        return std::nullopt;
-      }
-    }
-    for (std::size_t i = 0; i < edges.size(); ++i) {
-      const bool first = i == 0 && k == startContact;
-      const bool last = i + 1 == edges.size() && k == endContact;
-      bool ok = true;
-      if (!first && !last) {
-        ok = un.lazy->edgeValid(edges[i], ob);
-      } else {
-        const Config& contact = un.roadmap->config(first ? nodes[i] : nodes[i + 1]);
-        const Config& other = un.roadmap->config(first ? nodes[i + 1] : nodes[i]);
-        const double length = un.space->distance(contact, other);
-        const int steps = std::max(1, static_cast<int>(std::ceil(length / options_.resolution)));
-        Config q;
-        for (int j = 0; j <= steps && ok; ++j) {
-          const double t = static_cast<double>(j) / steps;
-          if (t * length <= options_.contactRadius) continue;
-          un.space->interpolate(contact, other, t, q);
-          ok = ob.checker->isValid(q);
-        }
-      }
-      if (!ok) {
-        report(ob.name, -1 - k);
-        return std::nullopt;
-      }
-    }
-  }
   MotionPath m;
   m.unit = u;
   m.nodes = r.path->nodes;
@@ -499,9 +448,7 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
 
 bool GeometricModel::configurationFree(int u, NodeId n, const GeoState& s) {
   std::vector<int> kinds;
-  const int contact[1] = {graspedHere(u, n, s)};
-  std::vector<motion::Obstacle> obstacles =
-      obstaclesFor(u, s, kinds, contact[0] >= 0 ? std::span<const int>(contact) : std::span<const int>());
+  std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds);
   for (const motion::Obstacle& o : obstacles)
     if (!unit(u).lazy->nodeValid(n, o)) return false;
   return true;

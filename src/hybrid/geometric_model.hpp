@@ -17,6 +17,7 @@
 
 #include "core/rng.hpp"
 #include "geometry/collision.hpp"
+#include "geometry/contact.hpp"
 #include "hybrid/problem.hpp"
 #include "motion/grasp_sampler.hpp"
 #include "motion/lazy_validation.hpp"
@@ -35,9 +36,9 @@ struct GeometricOptions {
   std::size_t samplesPerLearning = 10;    // region draws of one learning action
   std::size_t placementsPerLearning = 1;  // grasp∩placement draws of one learning action
   double maxConnectionDistance = 6.0;
-  // A robot at a grasp of a resting object touches it; on the edge into (or out of) such a node
-  // the object is not checked within this metric distance of the node (the approach).
-  double contactRadius = 1.5;
+  // Where forks may touch a resting load near its grasps (geometry/contact.hpp); the final
+  // check of the trajectories (post) applies the same rule.
+  geometry::ApproachRule approach;
   std::size_t pathSearches = 100;  // lazy re-searches of one motion validation
 };
 

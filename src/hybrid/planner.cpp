@@ -746,14 +746,15 @@ int HybridPlanner::chooseLearning(std::size_t s) {
   std::sort(units.begin(), units.end());
   units.erase(std::unique(units.begin(), units.end()), units.end());
   if (units.empty()) return -1;
-  // Productive units more often (Laplace-smoothed rate of useful learning actions).
   std::vector<double> w;
   double total = 0.0;
   for (int l : units) {
     const LearningUnit& lu = model_->learningUnits()[static_cast<std::size_t>(l)];
     double rate = (static_cast<double>(lu.useful) + 1.0) / (static_cast<double>(lu.calls) + 2.0);
-    w.push_back(0.5 + rate);
-    total += 0.5 + rate;
+    // Productive units more often, much-used ones less (diminishing returns).
+    double weight = (0.5 + rate) / (1.0 + 0.05 * static_cast<double>(lu.calls));
+    w.push_back(weight);
+    total += weight;
   }
   double x = rng_.uniform(0.0, total);
   for (std::size_t i = 0; i < units.size(); ++i) {
@@ -794,7 +795,8 @@ bool HybridPlanner::step() {
       // a machine-independent measure of its time, so that the same seed gives the same plan)
       // grows.
       double perCall = lu.calls ? static_cast<double>(lu.checks) / static_cast<double>(lu.calls) : 0.0;
-      double cost = 1.0 + 2.0 * (1.0 - rate) + std::min(2.0, perCall / options_.learningChecksScale);
+      double cost = 1.0 + 2.0 * (1.0 - rate) + std::min(2.0, perCall / options_.learningChecksScale) +
+                    std::min(3.0, 0.02 * static_cast<double>(lu.calls));
       choices.push_back({-1, cost + (st.h >= kDead ? 50.0 : st.h)});
     }
   }

@@ -319,8 +319,26 @@ BodyObstacle::BodyObstacle(geo::CollisionChecker& checker, geo::ComposedRobot ro
   name_ = fmt::format("{} at ({:.3f}, {:.3f}, {:.3f})", checker.world().robot(object).name(), t.x(), t.y(), t.z());
 }
 
+BodyObstacle::BodyObstacle(geo::CollisionChecker& checker, geo::ComposedRobot robot, geo::RobotId object,
+                           const Eigen::Isometry3d& pose, const geo::ApproachRule& approach)
+    : BodyObstacle(checker, std::move(robot), object, pose) {
+  approach_ = approach;
+  object_ = object;
+  pose_ = pose;
+}
+
 bool BodyObstacle::isValid(const Config& q) {
-  return !checker_->collidesWithObstacles(robot_, std::span<const double>(q.data(), static_cast<std::size_t>(q.size())), set_);
+  const std::span<const double> v(q.data(), static_cast<std::size_t>(q.size()));
+  if (!approach_) return !checker_->collidesWithObstacles(robot_, v, set_);
+  const geo::World& world = checker_->world();
+  const geo::Robot& robot = world.robot(robot_.robot());
+  linkPoses_.resize(static_cast<std::size_t>(robot.linkCount()));
+  robot.forwardKinematics(v, linkPoses_);
+  const std::vector<int> links = geo::approachLinks(world, robot_.robot(), linkPoses_, object_, pose_, *approach_);
+  if (links.empty()) return !checker_->collidesWithObstacles(robot_, v, set_);
+  report_.clear();
+  if (!checker_->collidesWithObstacles(robot_, v, set_, &report_)) return true;
+  return geo::onlyAllowedContacts(report_, robot_.robot(), links, object_);
 }
 
 }  // namespace asymov::motion

@@ -10,12 +10,14 @@
 //   MotionValidator validator(*space, checker, 0.02);
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "geometry/collision.hpp"
 #include "geometry/composed_robot.hpp"
+#include "geometry/contact.hpp"
 #include "geometry/world.hpp"
 #include "motion/certify.hpp"
 #include "motion/config_space.hpp"
@@ -106,6 +108,9 @@ class BodyObstacle final : public ValidityChecker {
                const geometry::ComposedRobot& other, std::span<const double> otherConfig);
   BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot,
                geometry::RobotId object, const Eigen::Isometry3d& pose);
+  // An object at a pose that the robot's forks may touch near its grasps (geometry/contact.hpp).
+  BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot,
+               geometry::RobotId object, const Eigen::Isometry3d& pose, const geometry::ApproachRule& approach);
 
   bool isValid(const Config& q) override;
   // For LazyValidator; valid while this object lives.
@@ -119,6 +124,11 @@ class BodyObstacle final : public ValidityChecker {
   geometry::ObstacleSet set_;
   std::uint64_t key_ = 0;
   std::string name_;
+  std::optional<geometry::ApproachRule> approach_;
+  geometry::RobotId object_;
+  Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Isometry3d> linkPoses_;
+  geometry::CollisionReport report_;
 };
 
 }  // namespace asymov::motion
