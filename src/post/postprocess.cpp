@@ -566,10 +566,13 @@ std::vector<TimedStep> coordinatedSchedule(const Model& m, std::shared_ptr<const
       if (dependsOn(s, m.steps[i])) earliest = std::max(earliest, out[i].end);
     const double duration = stepDuration(s, o);
     const double horizon = tl.horizon();
-    // Candidate starts: the earliest, then the end of every step already scheduled after it.
+    // Candidate starts: the earliest, the end of every step already scheduled after it, and a
+    // grid of o.startStep seconds up to the horizon (where the step is always free).
     std::vector<double> candidates{earliest};
     for (const TimedStep& ts : out)
       if (ts.end > earliest) candidates.push_back(ts.end);
+    if (o.startStep > 0.0)
+      for (double k = 1.0; earliest + k * o.startStep < horizon; k += 1.0) candidates.push_back(earliest + k * o.startStep);
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     bool placed = false;
@@ -797,8 +800,8 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   if (!world) fail("no world");
   const PostprocessOptions& o = options;
   if (!(o.speed > 0.0) || !(o.resolution > 0.0) || !(o.graspDuration >= 0.0) || !(o.symbolicDuration >= 0.0) ||
-      !(o.fineTimeStep >= 0.0))
-    fail("speed and resolution must be positive, durations and the fine time step >= 0");
+      !(o.fineTimeStep >= 0.0) || !(o.startStep >= 0.0))
+    fail("speed and resolution must be positive; durations, the fine time step and the start step >= 0");
   buildModel(*world, solution);  // validates the input before any work
 
   Trajectories out;

@@ -48,6 +48,9 @@ struct PostprocessOptions {
   // 0: chosen so that no robot point moves more than `resolution` between samples
   // (motion::displacementBound); used by coordination, the fine check and object keyframes.
   double fineTimeStep = 0.0;
+  // Coordination tries each step at its earliest start, at the end of every step scheduled
+  // before it, and every startStep seconds in between (0: not in between).
+  double startStep = 0.5;
   std::size_t shortcutAttempts = 200;  // random shortcut attempts per motion
   // Every new shortcut segment proven free by clearance (motion::SegmentCertifier), not only at
   // its sampled points: a shortcut then never cuts a corner that the fine check would find.

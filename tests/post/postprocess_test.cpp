@@ -216,11 +216,23 @@ TEST(PostProcess, CrossingPathsAreNotOverlappedWhereTheyWouldCollide) {
   expectSound(t, 3);
   const double a = 16.0, c = 14.0, b = std::sqrt(4.0 + 9.0) / 0.5;
   EXPECT_NEAR(t.makespanSequential, a + c + b, 1e-9);
-  // C cannot start with A (they meet near the origin): it waits for A's end; B overlaps C.
-  EXPECT_NEAR(t.coordinated[1].start, a, 1e-9);
+  // C cannot start with A (they would meet near the origin): it starts once forklift-1 has
+  // passed, before A ends (tried every 0.5 s); B follows A at once and overlaps C.
+  EXPECT_GT(t.coordinated[1].start, 5.0);
+  EXPECT_LT(t.coordinated[1].start, a);
+  EXPECT_TRUE(overlap(t.coordinated[0], t.coordinated[1]));
   EXPECT_NEAR(t.coordinated[2].start, a, 1e-9);
   EXPECT_TRUE(overlap(t.coordinated[1], t.coordinated[2]));
-  EXPECT_NEAR(t.makespanCoordinated, a + c, 1e-9);
+  EXPECT_NEAR(t.makespanCoordinated, std::max(t.coordinated[1].start + c, a + b), 1e-9);
+  EXPECT_LT(t.makespanCoordinated, a + c);
+
+  // Trying only the ends of scheduled steps, C waits for the end of A.
+  PostprocessOptions endsOnly;
+  endsOnly.startStep = 0.0;
+  const Trajectories e = postprocess(testWorld(), solution, endsOnly);
+  expectSound(e, 3);
+  EXPECT_NEAR(e.coordinated[1].start, a, 1e-9);
+  EXPECT_NEAR(e.makespanCoordinated, a + c, 1e-9);
 
   // The schedule coordination refused, C with A from time 0, fails the fine check, naming both.
   Trajectories broken = t;
