@@ -442,8 +442,8 @@ class PairChecker {
  public:
   explicit PairChecker(std::shared_ptr<const geo::World> world) : checker_(world), set_(*world) {}
 
-  // Robot r (with its loads) against the other robots and the resting objects except those it
-  // stands at a grasp of; robots in `skipRobots` and objects in `skipObjects` are left out.
+  // Robot r (with its loads) against the other robots (except `skipRobots`) and the resting
+  // objects except those it stands at a grasp of.
   bool robotCollides(const Model& m, const Scene& scene, std::size_t r, const std::vector<bool>& skipRobots,
                      geo::CollisionReport* report) {
     set_.clear();

@@ -63,10 +63,15 @@ Trajectories postprocess(std::shared_ptr<const geometry::World> world,
                          const hybrid::Solution& solution, const PostprocessOptions& options = {});
 
 // The independent fine re-check of `t`: at every multiple of `timeStep` up to the coordinated
-// makespan (and at the makespan), every robot at its track's configuration, with the loads it
-// holds at that time (t.coordinated and the solution's snapshots), against the static world,
-// itself, every other robot and every resting object present at that time. Its own
-// CollisionChecker; nothing of the coordination is reused but the timing conventions above.
+// makespan (and at the makespan), every robot at its track's configuration (linear between
+// keyframes), with the loads it holds at that time, against the static world, itself, every
+// other robot and every resting object present at that time. Configurations come from the
+// tracks only; who holds what and where resting objects are come from t.coordinated and the
+// solution's snapshots by the timing conventions above (the same bookkeeping as coordination).
+// It has its own CollisionChecker and checks every pair, where coordination checks only the
+// pairs of the step it places, and not against the static world or itself. Only the steps'
+// kinds, robots and snapshots of `solution` are used: the original or the shortcut solution.
+// Collisions are listed once per pair of parts, at the first time seen, at most 20.
 FineCheck checkTrajectories(std::shared_ptr<const geometry::World> world,
                             const hybrid::Solution& solution, const Trajectories& t,
                             double timeStep);
