@@ -46,11 +46,6 @@ static:
     surfaces:
       - {name: top, pose: {xyz: [0, -1.75, 0.9]}, size: [0.2, 0.3]}
 
-  # The locked door, closing the passage. The links file makes it an obstacle only while
-  # (door-open door-1) is false.
-  - name: door-1
-    color: [0.45, 0.3, 0.2]
-    shapes: [{box: {size: [0.08, 1.5, 2.5]}, pose: {xyz: [0, 2.25, 1.25]}}]
 
   # Furniture. Room A: a table, and a closet in the north-west corner with no way in.
   - name: table
@@ -107,6 +102,12 @@ robots:
   - {name: forklift-2, model: forklift, color: "#1e8ae0", initial: {base: [5.0, 0.0, 3.141592653589793], lift: 0}}
 
 objects:
+  # The locked door, closing the passage: an object nobody can grasp, so that the links file can
+  # make it an obstacle only while (door-open door-1) is false (roadmaps are built without it).
+  - name: door-1
+    color: [0.45, 0.3, 0.2]
+    shapes: [{box: {size: [0.08, 1.49, 2.45]}, pose: {xyz: [0, 0, 1.23]}}]   # 5 mm clear of the walls
+    pose: {xyz: [0, 2.25, 0]}
   # A long flat board on three runners (1.6 x 0.9 x 0.2), frame at its bottom centre. The tines
   # slide between the runners (y = 0 and +-0.4) and lift the board by its underside (z 0.15).
   # Held by one end: the board's centre is 0.25 m ahead of the fork frame, so its near end is

@@ -29,7 +29,9 @@ void addSolveOptions(CLI::App& cmd, SolveOptions& o) {
   cmd.add_option("--resolution", o.resolution, "collision checking step along paths (m)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  cmd.add_flag("--no-certify", o.noCertify, "do not certify roadmap edges by clearance (faster, less safe)");
+  cmd.add_flag("--certify", o.certify,
+               "certify every roadmap edge by clearance as well (about 4x slower; the final trajectories are "
+               "re-checked finely either way)");
 }
 
 hybrid::PlannerOptions toPlannerOptions(const SolveOptions& o) {
@@ -42,7 +44,7 @@ hybrid::PlannerOptions toPlannerOptions(const SolveOptions& o) {
   p.learning = o.staticLearning == 0;
   if (!p.learning) p.staticLearning = o.staticLearning;
   p.geometry.resolution = o.resolution;
-  p.geometry.certify = !o.noCertify;
+  p.geometry.certify = o.certify;
   return p;
 }
 

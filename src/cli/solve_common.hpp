@@ -21,7 +21,7 @@ struct SolveOptions {
   std::string strategy = "auto";
   std::size_t staticLearning = 0;  // > 0: static roadmaps of that many learning actions per unit
   double resolution = 0.02;
-  bool noCertify = false;
+  bool certify = false;
   std::string out;
   std::string html;
   bool quiet = false;

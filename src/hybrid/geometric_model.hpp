@@ -30,7 +30,9 @@ namespace asymov::hybrid {
 
 struct GeometricOptions {
   double resolution = 0.02;        // local-planner resolution (metric units)
-  bool certify = true;             // roadmap edges also certified free (motion/certify.hpp)
+  // Roadmap edges also certified free by clearance (motion/certify.hpp): about 4x slower; off by
+  // default, the final trajectories being re-checked finely and independently (src/post).
+  bool certify = false;
   std::uint64_t seed = 1;
   std::size_t prmStepsPerLearning = 20;   // visibility-PRM steps of one learning action
   std::size_t samplesPerLearning = 10;    // region draws of one learning action

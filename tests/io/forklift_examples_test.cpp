@@ -184,15 +184,21 @@ TEST_F(ForkliftExamples, KeyAndDoorPositionsAreFree) {
     std::vector<double> q{0.5 * (r.min.x() + r.max.x()), 0.5 * (r.min.y() + r.max.y()), yaw, 0.0};
     ComposedRobot robot(problem.links.findEntity(p->entity)->world);
     EXPECT_FALSE(checker.inCollision(robot, q));
-    // The closed door stands in the way from door-position to the other room.
+    // The closed door (an object at its initial pose) stands in the way from door-position to
+    // the other room; without it the way is free.
+    ObstacleSet door(*world);
+    const auto doorId = *world->findRobot("door-1");
+    door.addObject(doorId, world->robot(doorId).linkPoses(world->initialConfiguration(doorId))[0]);
     double towards = q[0] < 0 ? 2.0 : -2.0;
-    bool blocked = false;
+    bool blocked = false, blockedWithout = false;
     for (double x = q[0]; std::abs(x - towards) > 0.005; x += (towards > q[0] ? 0.01 : -0.01)) {
       std::vector<double> s{x, 2.25, q[2], 0.0};
-      if (checker.inCollision(robot, s)) blocked = true;
+      if (checker.inCollision(robot, s, door)) blocked = true;
+      if (checker.inCollision(robot, s)) blockedWithout = true;
     }
     if (std::string(name).find("door") != std::string::npos) {
       EXPECT_TRUE(blocked);
+      EXPECT_FALSE(blockedWithout);
     }
   }
 }

@@ -164,7 +164,10 @@ TEST_F(LinksLoader, LoadsEveryExample) {
   }
   LinkedProblem p2 = loadLinkedProblem(example("problem2.links.yaml"));
   ASSERT_EQ(p2.links.effects.size(), 1u);
-  EXPECT_EQ(p2.links.effects[0].staticBody, p2.world->findStatic("door-1"));
+  // The door is an object of the world (nobody can grasp it): the hybrid planner switches
+  // objects on and off, not static bodies.
+  EXPECT_EQ(p2.links.effects[0].object, p2.world->findRobot("door-1"));
+  EXPECT_FALSE(p2.links.effects[0].staticBody.has_value());
   LinkedProblem fixed = loadLinkedProblem(example("problem1-big-box-fixed.links.yaml"));
   for (const auto& c : fixed.links.compositions) EXPECT_NE(c.object, "big-box");
 }

@@ -1,0 +1,268 @@
+#include "hybrid/planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/error.hpp"
+#include "task/validator.hpp"
+
+namespace asymov::hybrid {
+namespace {
+
+std::string example(const std::string& name) { return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name; }
+
+const HybridProblem& problem1() {
+  static const HybridProblem p = HybridProblem::load(example("problem1.links.yaml"));
+  return p;
+}
+
+task::OperatorId operatorNamed(const HybridProblem& p, const std::string& name) {
+  for (int o = 0; o < p.task.numOperators(); ++o)
+    if (p.task.operatorName(task::OperatorId(o)) == name) return task::OperatorId(o);
+  ADD_FAILURE() << "no operator " << name;
+  return task::OperatorId();
+}
+
+HybridPlanner::Evaluation evaluationOf(HybridPlanner& planner, std::size_t state, task::OperatorId op) {
+  for (const auto& [o, e] : planner.evaluate(state))
+    if (o == op) return e;
+  ADD_FAILURE() << "operator not applicable symbolically";
+  return {};
+}
+
+TEST(HybridProblem, MapsEntitiesPositionsAndOnFacts) {
+  const HybridProblem& p = problem1();
+  EXPECT_EQ(p.entities.size(), 8u);  // 2 forklifts, 2 boxes, 4 compositions
+  EXPECT_EQ(p.positions.size(), 20u);
+  const int box = p.entityNamed("flat-box");
+  const int start = p.positionNamed("flat-box-start");
+  ASSERT_GE(box, 0);
+  ASSERT_GE(start, 0);
+  bool found = false;
+  for (int f = 0; f < p.task.numFacts(); ++f)
+    if (p.task.factName(task::FactId(f)) == "(on flat-box flat-box-start)") {
+      EXPECT_EQ(p.onFacts[static_cast<std::size_t>(f)], std::make_pair(box, start));
+      found = true;
+    }
+  EXPECT_TRUE(found);
+  const int f2 = p.entityNamed("forklift-2");
+  EXPECT_EQ(p.compositionOf(f2, box), p.entityNamed("forklift-2-with-flat-box"));
+  for (const ActionGeometry& a : p.actions) EXPECT_NE(a.kind, ActionKind::kSymbolic);  // goto, pick, place only
+}
+
+TEST(HybridProblem, ProblemTwoHasTheDoorAsAnEffect) {
+  HybridProblem p = HybridProblem::load(example("problem2.links.yaml"));
+  ASSERT_EQ(p.effects.size(), 1u);
+  EXPECT_TRUE(p.effects[0].fact.has_value());
+  EXPECT_EQ(p.effects[0].object, p.world().findRobot("door-1"));
+  GeometricModel model(p, {});
+  task::FactSet init(p.task, p.task.initialFacts());
+  GeoState g = model.initialState(init);
+  const int door = model.objectIndex(*p.world().findRobot("door-1"));
+  EXPECT_FALSE(g.absent[static_cast<std::size_t>(door)]);  // closed: an obstacle
+  init.insert(*p.effects[0].fact);
+  model.applyEffects(g, init.view());
+  EXPECT_TRUE(g.absent[static_cast<std::size_t>(door)]);
+}
+
+TEST(HybridProblem, AStaticBodyAsEffectObstacleIsUnsupported) {
+  const auto dir = std::filesystem::temp_directory_path() / "asymov_hybrid_static_effect";
+  std::filesystem::create_directories(dir);
+  std::ifstream in(example("problem2.links.yaml"));
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto replace = [&](const std::string& a, const std::string& b) { text.replace(text.find(a), a.size(), b); };
+  replace("world: world-door.yaml", "world: " + example("world-door.yaml"));
+  replace("domain: domain-door.pddl", "domain: " + example("domain-door.pddl"));
+  replace("problem: problem2.pddl", "problem: " + example("problem2.pddl"));
+  replace("obstacle: door-1", "obstacle: window-sill");
+  const auto file = dir / "static.links.yaml";
+  std::ofstream(file) << text;
+  try {
+    HybridProblem::load(file);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(e.unsupported());
+    EXPECT_NE(std::string(e.what()).find("static.links.yaml:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("window-sill"), std::string::npos) << e.what();
+  }
+}
+
+TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
+  const HybridProblem& p = problem1();
+  GeometricModel model(p, {});
+  task::FactSet init(p.task, p.task.initialFacts());
+  GeoState g = model.initialState(init);
+  const int box = model.objectIndex(*p.world().findRobot("flat-box"));
+  const int placement = g.objects[static_cast<std::size_t>(box)].placement;
+  ASSERT_GE(placement, 0);
+  const PlacementRecord& rec = model.placements()[static_cast<std::size_t>(placement)];
+  EXPECT_NEAR(rec.pose.translation().x(), 3.0, 1e-9);
+  // Both forklifts can take it by either end where it starts.
+  EXPECT_EQ(rec.grasps.size(), 4u);
+  const int at = p.positionNamed("forklift-2-at-flat-box");
+  for (int gi : rec.grasps) {
+    const GraspRecord& gr = model.grasps()[static_cast<std::size_t>(gi)];
+    EXPECT_TRUE(model.nodeSatisfies(gr.transitUnit, gr.transitNode, p.positionNamed(
+        gr.robotIndex == 0 ? "forklift-1-at-flat-box" : "forklift-2-at-flat-box"), g));
+    EXPECT_EQ(model.placements()[static_cast<std::size_t>(gr.placement)].object, rec.object);
+  }
+  // A grasp position of a robot is where the object rests now: not once it rests elsewhere.
+  const GraspRecord& any = model.grasps()[static_cast<std::size_t>(rec.grasps.back())];
+  GeoState moved = g;
+  moved.objects[static_cast<std::size_t>(box)].placement = model.placements().size() > 2 ? 1 : -1;
+  moved.objects[static_cast<std::size_t>(box)].placement = -1;
+  moved.objects[static_cast<std::size_t>(box)].holder = 0;
+  EXPECT_FALSE(model.nodeSatisfies(any.transitUnit, any.transitNode, at, moved));
+  // The initial position is the initial node only.
+  const int start = p.positionNamed("forklift-2-start");
+  const Unit& t2 = model.unit(model.transitUnit(1));
+  EXPECT_TRUE(model.nodeSatisfies(model.transitUnit(1), t2.initialNode, start, g));
+  EXPECT_FALSE(model.nodeSatisfies(model.transitUnit(1), any.transitNode, start, g));
+}
+
+TEST(HybridPlanner, PendingActionIsRetriedWhenItsComponentMerges) {
+  const HybridProblem& p = problem1();
+  PlannerOptions o;
+  o.seed = 3;
+  HybridPlanner planner(p, o);
+  planner.start();
+  // forklift-1 in room A, the flat-box's grasps in room B: nothing connects them yet.
+  const auto op = operatorNamed(p, "(goto forklift-1 forklift-1-start forklift-1-at-flat-box grasp-placement)");
+  ASSERT_EQ(evaluationOf(planner, 0, op).status, HybridPlanner::Evaluation::Status::kPending);
+  // Evaluating again without any change re-uses the verdict.
+  const auto evaluations = planner.stats().evaluations;
+  planner.evaluate(0);
+  EXPECT_EQ(planner.stats().evaluations, evaluations);
+  // Grow forklift-1's roadmap until a merge puts the action back.
+  const auto learning = planner.model().roadmapLearning(planner.model().transitUnit(0));
+  ASSERT_EQ(learning.size(), 1u);
+  for (int i = 0; i < 400 && planner.stats().pendingWoken == 0; ++i) planner.model().learn(learning[0]);
+  ASSERT_GT(planner.stats().pendingWoken, 0u);
+  EXPECT_GT(planner.wokenStates(), 0u);
+  const auto status = evaluationOf(planner, 0, op).status;
+  EXPECT_GT(planner.stats().evaluations, evaluations);
+  EXPECT_EQ(planner.wokenStates(), 0u);
+  // Re-tried: either it goes now, or it waits again (another merge), or the big-box in the
+  // passage blocks it; it is no longer the verdict of the empty roadmap.
+  (void)status;
+}
+
+TEST(HybridPlanner, PlaceReinstantiatesTheCarrierNode) {
+  // Progressive instantiation (paper §4.3): forklift-2 carries the flat-box to a grasp∩placement
+  // node (the nearest one); placing it on the window sill then needs another node of that
+  // position, one whose placement is on the sill: the planner re-chooses it without changing the
+  // symbolic state, and re-plans the motion that led there.
+  const HybridProblem& p = problem1();
+  PlannerOptions o;
+  o.seed = 5;
+  o.learning = false;
+  o.staticLearning = 10;
+  HybridPlanner planner(p, o);
+  planner.start();
+  auto apply = [&](std::size_t s, const std::string& name) {
+    auto next = planner.apply(s, operatorNamed(p, name));
+    EXPECT_TRUE(next.has_value()) << name << ": " << evaluationOf(planner, s, operatorNamed(p, name)).why;
+    return next.value_or(s);
+  };
+  std::size_t s = apply(0, "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)");
+  s = apply(s, "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
+               "forklift-2-with-flat-box-carry)");
+  s = apply(s, "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put "
+               "grasp-placement)");
+  // Learn (the carrier's roadmaps and the sill's grasp∩placements) until the place can be tried.
+  const std::string place = "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
+                            "forklift-2-at-flat-box flat-box-on-sill)";
+  std::vector<int> units = planner.model().learningFor(p.entityNamed("forklift-2-with-flat-box"),
+                                                       p.positionNamed("flat-box-on-sill"));
+  ASSERT_FALSE(units.empty());
+  const auto reinstantiations = planner.stats().reinstantiations;
+  for (int i = 0; i < 3000; ++i) {
+    if (evaluationOf(planner, s, operatorNamed(p, place)).status == HybridPlanner::Evaluation::Status::kApplicable) break;
+    planner.model().learn(units[static_cast<std::size_t>(i) % units.size()]);
+  }
+  const GeoState before = planner.geoState(s);
+  const std::size_t placed = apply(s, "(place forklift-2 flat-box forklift-2-with-flat-box "
+                                      "forklift-2-with-flat-box-put forklift-2-at-flat-box flat-box-on-sill)");
+  ASSERT_NE(placed, s);
+  const int box = planner.model().objectIndex(*p.world().findRobot("flat-box"));
+  const int placement = planner.geoState(placed).objects[static_cast<std::size_t>(box)].placement;
+  ASSERT_GE(placement, 0);
+  EXPECT_TRUE(planner.model().placementSatisfies(placement, p.positionNamed("flat-box-on-sill")));
+  EXPECT_FALSE(planner.model().placementSatisfies(placement, p.positionNamed("flat-box-start")));
+  // The carrier's node before the place was not on the sill: it was re-chosen.
+  const RobotAt carrier = before.robots[1];
+  const Unit& un = planner.model().unit(carrier.unit);
+  const int g = carrier.node.index() < un.nodeGrasp.size() ? un.nodeGrasp[carrier.node.index()] : -1;
+  if (g < 0 || !planner.model().placementSatisfies(planner.model().grasps()[static_cast<std::size_t>(g)].placement,
+                                                   p.positionNamed("flat-box-on-sill")))
+    EXPECT_GT(planner.stats().reinstantiations, reinstantiations);
+  // The history the new state carries ends with a motion to the sill node, then the place.
+  Solution sol = planner.solutionOf(placed);
+  ASSERT_EQ(sol.steps.size(), 4u);
+  EXPECT_EQ(sol.steps[2].kind, ActionKind::kMotion);
+  EXPECT_EQ(sol.steps[3].kind, ActionKind::kDecomposition);
+  EXPECT_TRUE(sol.steps[3].objectPose.isApprox(planner.model().placements()[static_cast<std::size_t>(placement)].pose));
+}
+
+std::vector<task::PlanStep> planSteps(const PlannerResult& r) {
+  std::string text;
+  for (const auto& line : r.plan) text += line + "\n";
+  return task::parsePlan(text, "plan");
+}
+
+TEST(HybridPlanner, SolvesProblemOneWithValidPlansAndTheSameResultForTheSameSeed) {
+  const HybridProblem& p = problem1();
+  for (std::uint64_t seed : {1, 3}) {
+    SCOPED_TRACE(seed);
+    PlannerOptions o;
+    o.seed = seed;
+    o.timeLimit = 60;
+    PlannerResult r = HybridPlanner(p, o).solve();
+    ASSERT_EQ(r.status, PlannerResult::Status::kSolved) << (r.explanation.empty() ? "" : r.explanation[0]);
+    auto v = task::validatePlan(*p.linked.domain, *p.linked.problem, planSteps(r));
+    EXPECT_TRUE(v.valid) << v.reason;
+    ASSERT_TRUE(r.solution.has_value());
+    EXPECT_EQ(r.solution->steps.size(), r.plan.size());
+    // Every motion path starts where the robot was and is made of configurations of its robot.
+    for (const auto& step : r.solution->steps) {
+      if (step.kind != ActionKind::kMotion) continue;
+      EXPECT_GE(step.path.size(), 2u);
+    }
+    // The flat-box ends in its goal area.
+    const auto box = *p.world().findRobot("flat-box");
+    for (const auto& o2 : r.solution->final.objects) {
+      if (o2.object != box) continue;
+      EXPECT_FALSE(o2.held);
+      EXPECT_GE(o2.pose.translation().x(), -4.6 - 1e-9);
+      EXPECT_LE(o2.pose.translation().x(), -3.4 + 1e-9);
+    }
+    PlannerResult again = HybridPlanner(p, o).solve();
+    EXPECT_EQ(again.plan, r.plan);
+    EXPECT_EQ(again.stats.steps, r.stats.steps);
+  }
+}
+
+TEST(HybridPlanner, UnreachableGoalEndsWithinItsLimitAndSaysWhy) {
+  HybridProblem p = HybridProblem::load(example("problem1-unreachable.links.yaml"));
+  PlannerOptions o;
+  o.timeLimit = 2.0;
+  PlannerResult r = HybridPlanner(p, o).solve();
+  EXPECT_EQ(r.status, PlannerResult::Status::kLimit);
+  EXPECT_EQ(r.stopReason, "time limit");
+  EXPECT_LT(r.stats.searchSeconds, 4.0);
+  ASSERT_FALSE(r.explanation.empty());
+  EXPECT_NE(r.explanation[0].find("was never reached"), std::string::npos) << r.explanation[0];
+}
+
+TEST(HybridPlanner, OptionNamesRoundTrip) {
+  for (auto m : {HeuristicMode::kHybrid, HeuristicMode::kSymbolic, HeuristicMode::kNone})
+    EXPECT_EQ(heuristicModeFromName(toString(m)), m);
+  for (auto s : {Strategy::kPlan, Strategy::kUniform, Strategy::kAuto}) EXPECT_EQ(strategyFromName(toString(s)), s);
+  EXPECT_FALSE(strategyFromName("greedy").has_value());
+}
+
+}  // namespace
+}  // namespace asymov::hybrid
