@@ -58,6 +58,13 @@ class SolutionBuilder {
     robot(name).config = std::move(q);
     return *this;
   }
+  SolutionBuilder& holding(const std::string& name, const std::string& objectName, int grasp) {
+    robot(name).robot = geo::ComposedRobot(id(name)).withGrasp(*world_, id(objectName), grasp);
+    object(objectName).held = true;
+    object(objectName).holder = id(name);
+    object(objectName).grasp = grasp;
+    return *this;
+  }
   SolutionBuilder& present(const std::string& name, bool present) {
     object(name).present = present;
     return *this;
@@ -466,6 +473,49 @@ TEST(PostProcess, StepsOnTheSameObjectAreOrdered) {
   EXPECT_LT(t.makespanCoordinated, t.makespanSequential);
 }
 
+TEST(PostProcess, HandOverThroughTheWindowOfTheForkliftExample) {
+  // examples/forklifts: forklift-2 has put the flat-box on the window sill (README, "The hand-over
+  // through the window"); it lets go, lowers its forks and backs off; forklift-1 slides its forks
+  // under the box from the other room, takes it, lifts it off the sill, backs off and puts it
+  // down on the floor. Their forks meet under the box if they overlap in time too much.
+  const auto world = io::loadWorld(std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/world.yaml");
+  SolutionBuilder b(world);
+  b.place("forklift-2", {1.6, -1.75, kPi, 0.901}).holding("forklift-2", "flat-box", 1);
+  b.place("forklift-1", {-4, -1.75, 0, 0.86});
+  b.decompose("forklift-2");
+  b.symbolic("(report forklift-2)", "forklift-2");  // forklift-2 stays a while (4 s)
+  b.motion("forklift-2", {{1.6, -1.75, kPi, 0.86}, {4, -1.75, kPi, 0.86}});
+  b.motion("forklift-1", {{-1.6, -1.75, 0, 0.86}, {-1.6, -1.75, 0, 0.901}});
+  b.compose("forklift-1", "flat-box", 0);
+  b.motion("forklift-1", {{-1.6, -1.75, 0, 0.95}, {-4, -1.75, 0, 0.95}, {-4, -1.75, 0, 0}});
+  b.decompose("forklift-1");
+  const hybrid::Solution solution = b.done();
+  // The box rests on the sill, 1 mm above it, where both forklifts' grasps hold it.
+  EXPECT_NEAR(solution.steps[0].objectPose.translation().z(), 0.901, 1e-9);
+  EXPECT_NEAR(solution.steps[0].objectPose.translation().x(), 0.0, 1e-9);
+
+  PostprocessOptions options;
+  options.symbolicDuration = 4.0;
+  const Trajectories t = postprocess(world, solution, options);
+  expectSound(t, 7);
+  EXPECT_LT(t.makespanCoordinated, t.makespanSequential);
+  // forklift-1 drives in while forklift-2 backs off (not from time 0: its tines would meet
+  // forklift-2's, which span x -0.35 .. 0.85 under the box until forklift-2 leaves at 5 s).
+  const TimedStep& leave = t.coordinated[2];
+  const TimedStep& approach = t.coordinated[3];
+  EXPECT_NEAR(leave.start, 5.0, 1e-9);
+  EXPECT_GT(approach.start, 0.0);
+  EXPECT_LT(approach.start, leave.end);
+  EXPECT_GE(t.coordinated[4].start, t.coordinated[0].end);  // the same box: after it is let go
+  const Track* f2 = trackOf(t, *world->findRobot("forklift-2"));
+  const Track* f1 = trackOf(t, *world->findRobot("forklift-1"));
+  ASSERT_TRUE(f1 && f2);
+  const double arrival = approach.end;
+  // When forklift-1 arrives (tine tips at x = -1.6 + 1.95), forklift-2's tips are beyond them.
+  EXPECT_NEAR(interpolate(*f1, arrival)[0], -1.6, 1e-9);
+  EXPECT_GT(interpolate(*f2, arrival)[0] - 1.95, -1.6 + 1.95);
+}
+
 TEST(PostProcess, ALongPlanOfTwoRobotsInterleaved) {
   // Twenty moves, alternating between forklift-1 (x in [-6, -2]) and forklift-2 (x in [2.5, 6]),
   // each robot's moves chained by facts; then forklift-1 leaves to the north and forklift-2
@@ -486,8 +536,6 @@ TEST(PostProcess, ALongPlanOfTwoRobotsInterleaved) {
   // The twenty moves run two at a time; the crossing waits until forklift-1 is out of its way.
   EXPECT_LT(t.makespanCoordinated, 0.8 * t.makespanSequential);
   EXPECT_LT(t.coordinated[21].start, t.coordinated[20].end);
-  fprintf(stderr, "long plan: sequential %.2f s, coordinated %.2f s, %zu fine samples\n", t.makespanSequential,
-          t.makespanCoordinated, t.check.samples);
 }
 
 TEST(PostProcess, RejectsASolutionThatDoesNotFitTheWorld) {
