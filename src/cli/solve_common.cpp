@@ -7,7 +7,9 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "io/html_export.hpp"
 #include "post/postprocess.hpp"
+#include "post/report.hpp"
 #include "task/plan.hpp"
 
 namespace asymov::cli {
@@ -115,13 +117,51 @@ int runSolve(const SolveOptions& o) {
                t.check.ok ? "collision-free" : "FAILED", t.check.samples, t.check.timeStep);
     for (const auto& c : t.check.collisions) fmt::print("  collision: {}\n", c);
   }
+  post::SolveReport report;
+  report.linksFile = linksFile.string();
+  report.worldFile = problem.links().world.string();
+  report.domainFile = problem.links().domain.string();
+  report.problemFile = problem.links().problem.string();
+  report.seed = o.seed;
+  report.heuristic = o.heuristic;
+  report.strategy = o.strategy;
+  report.learning = options.learning;
+  report.result = &r;
+  report.trajectories = trajectories ? &*trajectories : nullptr;
+  if (!o.html.empty()) {
+    // The roadmaps, for the page's toggles.
+    auto& model = planner.model();
+    for (std::size_t u = 0; u < model.unitCount(); ++u) {
+      const hybrid::Unit& un = model.unit(static_cast<int>(u));
+      post::RoadmapDrawing d;
+      d.name = un.name;
+      d.robot = un.robot.robot();
+      for (std::size_t n = 0; n < un.roadmap->nodeCount(); ++n)
+        d.nodes.push_back(model.toVector(un.roadmap->config(motion::NodeId(static_cast<std::int32_t>(n)))));
+      for (std::size_t e = 0; e < un.roadmap->edgeCount(); ++e) {
+        const auto& edge = un.roadmap->edge(motion::EdgeId(static_cast<std::int32_t>(e)));
+        d.edges.push_back({static_cast<int>(edge.a.value()), static_cast<int>(edge.b.value())});
+      }
+      report.roadmaps.push_back(std::move(d));
+    }
+  }
   if (!o.out.empty()) {
-    std::filesystem::create_directories(o.out);
+    const std::filesystem::path dir(o.out);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(SourceLocation{o.out, 0, 0}, "cannot create the folder: " + ec.message());
     if (r.solution) {
-      std::ofstream f(std::filesystem::path(o.out) / "plan.txt");
+      std::ofstream f(dir / "plan.txt");
       for (const auto& line : r.plan) f << line << "\n";
       f << "; cost = " << r.plan.size() << " (unit cost)\n";
+      if (!f) throw InputError(SourceLocation{(dir / "plan.txt").string(), 0, 0}, "cannot write the plan");
     }
+    post::writeResultJson(dir / "result.json", problem.world(), report);
+    if (!o.quiet) fmt::print("wrote {}{}\n", r.solution ? (dir / "plan.txt").string() + ", " : "", (dir / "result.json").string());
+  }
+  if (!o.html.empty()) {
+    io::writeViewHtml(o.html, problem.world(), post::viewContentOf(problem.world(), report));
+    if (!o.quiet) fmt::print("wrote {}\n", o.html);
   }
   switch (r.status) {
     case hybrid::PlannerResult::Status::kSolved: return toInt(ExitCode::kSuccess);
