@@ -13,6 +13,7 @@
 
 #include "core/rng.hpp"
 #include "geometry/collision.hpp"
+#include "geometry/contact.hpp"
 #include "motion/certify.hpp"
 #include "motion/motion_validator.hpp"
 #include "motion/path.hpp"
@@ -43,11 +44,6 @@ Config toConfig(const std::vector<double>& v) {
 std::vector<double> toVector(const Config& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
 std::span<const double> span(const Config& q) { return {q.data(), static_cast<std::size_t>(q.size())}; }
 
-bool samePose(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b, double tolerance) {
-  return (a.translation() - b.translation()).norm() <= tolerance &&
-         (a.linear() - b.linear()).norm() <= tolerance;
-}
-
 // Where an object is, reduced to what the timelines need.
 struct ObjectState {
   enum class Kind { kAbsent, kResting, kHeld } kind = Kind::kResting;
@@ -60,13 +56,6 @@ bool operator==(const ObjectState& a, const ObjectState& b) {
   if (a.kind == ObjectState::Kind::kHeld) return a.holder == b.holder;
   return a.pose.matrix() == b.pose.matrix();
 }
-
-// One usable grasp of an object by a robot.
-struct GraspUse {
-  int grasp = 0;
-  int frame = 0;
-  Eigen::Isometry3d frameToObject = Eigen::Isometry3d::Identity();
-};
 
 // One step of the solution, with what the timelines need precomputed.
 struct StepModel {
@@ -103,7 +92,7 @@ struct Model {
   std::vector<Config> initialConfigs;
   std::vector<ObjectState> initialObjects;
   std::vector<StepModel> steps;
-  std::vector<std::vector<std::vector<GraspUse>>> grasps;  // [robot][object]
+  geo::ApproachRule approach;  // where forks may touch a resting load (geometry/contact.hpp)
 };
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("postprocess: " + what); }
@@ -163,22 +152,14 @@ void checkSnapshot(const Model& m, const hybrid::Snapshot& snap, const std::stri
     }
 }
 
-Model buildModel(const geo::World& world, const hybrid::Solution& solution) {
+Model buildModel(const geo::World& world, const hybrid::Solution& solution, const geo::ApproachRule& approach) {
   Model m;
   m.world = &world;
+  m.approach = approach;
   m.robots = world.robotIds();
   m.objects = world.objectIds();
   for (std::size_t k = 0; k < m.robots.size(); ++k) m.robotIndex[m.robots[k]] = static_cast<int>(k);
   for (std::size_t k = 0; k < m.objects.size(); ++k) m.objectIndex[m.objects[k]] = static_cast<int>(k);
-
-  m.grasps.assign(m.robots.size(), std::vector<std::vector<GraspUse>>(m.objects.size()));
-  for (std::size_t r = 0; r < m.robots.size(); ++r)
-    for (std::size_t o = 0; o < m.objects.size(); ++o) {
-      const auto grasps = world.grasps(m.objects[o]);
-      for (std::size_t g = 0; g < grasps.size(); ++g)
-        if (auto frame = world.graspFrame(m.robots[r], m.objects[o], static_cast<int>(g)))
-          m.grasps[r][o].push_back(GraspUse{static_cast<int>(g), *frame, grasps[g].frameToObject});
-    }
 
   const std::size_t n = solution.steps.size();
   auto snapshot = [&](std::size_t i) -> const hybrid::Snapshot& {
@@ -417,13 +398,29 @@ void sceneAt(const Model& m, const Timeline& tl, double t, Scene& scene) {
   poseRobots(m, scene);
 }
 
-// The grasp of resting object o that robot r stands at exactly in `scene`, or nullptr.
-const GraspUse* alignedGrasp(const Model& m, const Scene& scene, std::size_t r, std::size_t o) {
-  const geo::Robot& robot = m.world->robot(m.robots[r]);
-  for (const GraspUse& g : m.grasps[r][o])
-    if (samePose(robot.framePose(g.frame, scene.linkPoses[r]) * g.frameToObject, scene.objects[o].pose, 1e-6))
-      return &g;
-  return nullptr;
+// The links of robot r that may touch resting object o in `scene`: its forks near a grasp of it
+// (the search's approach rule, geometry/contact.hpp); empty when none may.
+std::vector<int> approachLinks(const Model& m, const Scene& scene, std::size_t r, std::size_t o) {
+  return geo::approachLinks(*m.world, m.robots[r], scene.linkPoses[r], m.objects[o], scene.objects[o].pose, m.approach);
+}
+
+// Robot r (with its loads) against resting object o alone, when some of r's links may touch it:
+// true, with the forbidden pairs added to `report`, when anything else touches.
+bool approachCollides(const Model& m, const Scene& scene, std::size_t r, std::size_t o, std::span<const int> links,
+                      geo::CollisionChecker& checker, geo::ObstacleSet& set, geo::CollisionReport* report) {
+  set.clear();
+  set.addObject(m.objects[o], scene.objects[o].pose);
+  geo::CollisionReport contacts;
+  if (!checker.collidesWithObstacles(*scene.robots[r], span(scene.configs[r]), set, &contacts)) return false;
+  bool forbidden = false;
+  for (const geo::CollisionPair& p : contacts.pairs) {
+    geo::CollisionReport one;
+    one.add(p);
+    if (geo::onlyAllowedContacts(one, m.robots[r], links, m.objects[o])) continue;
+    forbidden = true;
+    if (report) report->add(p);
+  }
+  return forbidden;
 }
 
 std::vector<double> objectConfig(const geo::Robot& object, const Eigen::Isometry3d& pose) {
@@ -443,27 +440,41 @@ class PairChecker {
   explicit PairChecker(std::shared_ptr<const geo::World> world) : checker_(world), set_(*world) {}
 
   // Robot r (with its loads) against the other robots (except `skipRobots`) and the resting
-  // objects except those it stands at a grasp of.
+  // objects (those its forks approach by the approach rule).
   bool robotCollides(const Model& m, const Scene& scene, std::size_t r, const std::vector<bool>& skipRobots,
                      geo::CollisionReport* report) {
+    approached_.clear();
     set_.clear();
     for (std::size_t k = 0; k < m.robots.size(); ++k)
       if (k != r && !skipRobots[k]) set_.add(*scene.robots[k], span(scene.configs[k]));
-    for (std::size_t o = 0; o < m.objects.size(); ++o)
-      if (scene.objects[o].kind == ObjectState::Kind::kResting && !alignedGrasp(m, scene, r, o))
+    for (std::size_t o = 0; o < m.objects.size(); ++o) {
+      if (scene.objects[o].kind != ObjectState::Kind::kResting) continue;
+      std::vector<int> links = approachLinks(m, scene, r, o);
+      if (links.empty())
         set_.addObject(m.objects[o], scene.objects[o].pose);
-    if (set_.parts().empty()) return false;
-    return checker_.collidesWithObstacles(*scene.robots[r], span(scene.configs[r]), set_, report);
+      else
+        approached_.emplace_back(o, std::move(links));
+    }
+    if (!set_.parts().empty() && checker_.collidesWithObstacles(*scene.robots[r], span(scene.configs[r]), set_, report))
+      return true;
+    for (const auto& [o, links] : approached_)
+      if (approachCollides(m, scene, r, o, links, checker_, set_, report)) return true;
+    return false;
   }
 
-  // Resting object o against the robots (except `skipRobots` and those standing at a grasp of it)
-  // and the other resting objects.
+  // Resting object o against the robots (except `skipRobots`; by the approach rule) and the other
+  // resting objects.
   bool objectCollides(const Model& m, const Scene& scene, std::size_t o, const std::vector<bool>& skipRobots,
                       geo::CollisionReport* report) {
     if (scene.objects[o].kind != ObjectState::Kind::kResting) return false;
+    for (std::size_t k = 0; k < m.robots.size(); ++k) {
+      if (skipRobots[k]) continue;
+      const std::vector<int> links = approachLinks(m, scene, k, o);
+      if (!links.empty() && approachCollides(m, scene, k, o, links, checker_, set_, report)) return true;
+    }
     set_.clear();
     for (std::size_t k = 0; k < m.robots.size(); ++k)
-      if (!skipRobots[k] && !alignedGrasp(m, scene, k, o)) set_.add(*scene.robots[k], span(scene.configs[k]));
+      if (!skipRobots[k] && approachLinks(m, scene, k, o).empty()) set_.add(*scene.robots[k], span(scene.configs[k]));
     for (std::size_t p = 0; p < m.objects.size(); ++p)
       if (p != o && scene.objects[p].kind == ObjectState::Kind::kResting) set_.addObject(m.objects[p], scene.objects[p].pose);
     if (set_.parts().empty()) return false;
@@ -475,6 +486,7 @@ class PairChecker {
  private:
   geo::CollisionChecker checker_;
   geo::ObstacleSet set_;
+  std::vector<std::pair<std::size_t, std::vector<int>>> approached_;
 };
 
 // Sample times in [from, to]: every start and end of a scheduled step, and the multiples of dt
@@ -790,7 +802,7 @@ double automaticTimeStep(const geo::World& world, const hybrid::Solution& soluti
 std::vector<Track> makeTracks(const geo::World& world, const hybrid::Solution& solution,
                               const std::vector<TimedStep>& schedule, double timeStep) {
   if (!(timeStep > 0.0)) fail("the time step must be positive");
-  const Model m = buildModel(world, solution);
+  const Model m = buildModel(world, solution, {});
   checkSchedule(m, schedule);
   return tracksOf(m, schedule, timeStep);
 }
@@ -802,12 +814,12 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   if (!(o.speed > 0.0) || !(o.resolution > 0.0) || !(o.graspDuration >= 0.0) || !(o.symbolicDuration >= 0.0) ||
       !(o.fineTimeStep >= 0.0) || !(o.startStep >= 0.0))
     fail("speed and resolution must be positive; durations, the fine time step and the start step >= 0");
-  buildModel(*world, solution);  // validates the input before any work
+  buildModel(*world, solution, o.approach);  // validates the input before any work
 
   Trajectories out;
   hybrid::Solution shorter = solution;
   std::tie(out.pathLengthBefore, out.pathLengthAfter) = shortcutMotions(world, shorter, o);
-  const Model m = buildModel(*world, shorter);
+  const Model m = buildModel(*world, shorter, o.approach);
   const double dt = timeStepFor(*world, shorter, o);
 
   out.sequential = sequentialSchedule(m, o);
@@ -816,16 +828,16 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   for (const TimedStep& ts : out.coordinated) out.makespanCoordinated = std::max(out.makespanCoordinated, ts.end);
   out.tracks = tracksOf(m, out.coordinated, dt);
   for (const hybrid::SolutionStep& s : shorter.steps) out.paths.push_back(s.kind == ActionKind::kMotion ? s.path : decltype(s.path){});
-  out.check = checkTrajectories(world, shorter, out, dt);
+  out.check = checkTrajectories(world, shorter, out, dt, o.approach);
   return out;
 }
 
 FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybrid::Solution& solution,
-                            const Trajectories& t, double timeStep) {
+                            const Trajectories& t, double timeStep, const geo::ApproachRule& approach) {
   if (!world) fail("no world");
   if (!(timeStep > 0.0)) fail("the fine check's time step must be positive");
   const geo::World& w = *world;
-  const Model m = buildModel(w, solution);
+  const Model m = buildModel(w, solution, approach);
   checkSchedule(m, t.coordinated);
   Timeline tl(m);
   for (const TimedStep& ts : t.coordinated) tl.add(ts.step, ts.start, ts.end);
@@ -854,6 +866,7 @@ FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybri
   scene.configs.resize(m.robots.size());
   scene.objects.resize(m.objects.size());
   std::vector<double> q;
+  std::vector<std::pair<std::size_t, std::vector<int>>> approached;
   std::set<std::string> seen;
   geo::CollisionReport report;
   const std::size_t steps = static_cast<std::size_t>(std::floor(makespan / timeStep + 1e-9));
@@ -882,18 +895,19 @@ FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybri
       const std::span<const double> qr = span(scene.configs[r]);
       checker.selfCollides(robot, qr, &report);
       checker.collidesWithStatic(robot, qr, &report);
+      approached.clear();
       set.clear();
       for (std::size_t k = r + 1; k < m.robots.size(); ++k) set.add(*scene.robots[k], span(scene.configs[k]));
       for (std::size_t o = 0; o < m.objects.size(); ++o) {
         if (scene.objects[o].kind != ObjectState::Kind::kResting) continue;
-        if (const GraspUse* g = alignedGrasp(m, scene, r, o)) {
-          // Standing at a grasp of it: the object is checked as this robot's load would be.
-          checker.selfCollides(robot.with(w, g->frame, m.objects[o], g->frameToObject), qr, &report);
-        } else {
+        std::vector<int> links = approachLinks(m, scene, r, o);
+        if (links.empty())
           set.addObject(m.objects[o], scene.objects[o].pose);
-        }
+        else
+          approached.emplace_back(o, std::move(links));  // its forks near a grasp of it
       }
       if (!set.parts().empty()) checker.collidesWithObstacles(robot, qr, set, &report);
+      for (const auto& [o, links] : approached) approachCollides(m, scene, r, o, links, checker, set, &report);
     }
     for (const std::string& line : report.describe(w)) {
       if (seen.count(line)) continue;

@@ -473,6 +473,29 @@ TEST(PostProcess, StepsOnTheSameObjectAreOrdered) {
   EXPECT_LT(t.makespanCoordinated, t.makespanSequential);
 }
 
+TEST(PostProcess, OnlyTheForksMayTouchALoadTheyApproach) {
+  // forklift-1 slides its tines under the box and stops at the grasp: fine. Driving 0.3 m further
+  // pushes its mast into the crate: still near the grasp, but the mast is not the forks.
+  auto approach = [](double x) {
+    SolutionBuilder b(testWorld());
+    b.present("door", false);
+    b.place("forklift-1", {-5.5, -5, 0, 0});
+    b.motion("forklift-1", {{x, -5, 0, 0}});
+    return b.done();
+  };
+  const Trajectories stops = postprocess(testWorld(), approach(-3.35));
+  expectSound(stops, 1);
+  const Trajectories pushes = postprocess(testWorld(), approach(-3.05));
+  EXPECT_FALSE(pushes.check.ok);
+  ASSERT_FALSE(pushes.check.collisions.empty());
+  for (const std::string& c : pushes.check.collisions) {
+    EXPECT_NE(c.find("box"), std::string::npos) << c;
+    EXPECT_EQ(c.find("forks"), std::string::npos) << c;  // the tines under it are allowed
+  }
+  EXPECT_NE(pushes.check.collisions.front().find("forklift-1/mast"), std::string::npos)
+      << pushes.check.collisions.front();
+}
+
 TEST(PostProcess, HandOverThroughTheWindowOfTheForkliftExample) {
   // examples/forklifts: forklift-2 has put the flat-box on the window sill (README, "The hand-over
   // through the window"); it lets go, lowers its forks and backs off; forklift-1 slides its forks
