@@ -291,7 +291,14 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::
       }
       std::vector<std::string> names;
       std::vector<int> objects, robots;
-      auto path = model_->validPath(at.unit, at.node, targets, geo, &names, &objects, &robots);
+      std::optional<MotionPath> path;
+      if (randomTarget_ && targets.size() > 1) {
+        // A variant: another node of the accessibility list than the nearest (§5: the chosen
+        // node is one of the list; drawing it keeps the search complete with fixed roadmaps).
+        const NodeId pick[1] = {targets[rng_.below(targets.size())]};
+        path = model_->validPath(at.unit, at.node, pick, geo);
+      }
+      if (!path) path = model_->validPath(at.unit, at.node, targets, geo, &names, &objects, &robots);
       if (!path && adapt) {
         // Adaptation (§5.4): re-instantiate the position of what blocks.
         for (int k : objects) {
@@ -771,6 +778,26 @@ bool HybridPlanner::step() {
   const std::size_t s = selectState();
   evaluate(s);
   State& st = *states_[s];
+  // Sometimes one applicable motion is evaluated again towards a random node of its list.
+  if (rng_.bernoulli(options_.variantProbability)) {
+    std::vector<std::size_t> motions;
+    for (std::size_t i = 0; i < st.options.size(); ++i)
+      if (st.options[i].result && problem_->actions[st.options[i].op.index()].kind == ActionKind::kMotion)
+        motions.push_back(i);
+    if (!motions.empty()) {
+      Option& o = st.options[motions[rng_.below(motions.size())]];
+      randomTarget_ = true;
+      Evaluation ev;
+      auto variant = applyGeometric(st.history, st.geo, st.facts, o.op, ev, false);
+      randomTarget_ = false;
+      ++stats_.evaluations;
+      if (variant) {
+        o.result = std::move(variant);
+        o.eval = ev;
+        o.h = heuristic(o.result->facts, o.result->geo);
+      }
+    }
+  }
   // Options: applicable actions by cost + heuristic of their result; the learning action by its
   // expected cost + the state's heuristic.
   struct Choice {

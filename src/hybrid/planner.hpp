@@ -49,7 +49,10 @@ struct PlannerOptions {
   double randomFloor = 0.05;           // every option keeps at least this share / options
   double costScale = 10.0;             // a motion costs 1 + length / costScale
   std::size_t adaptationAlternatives = 6;  // nodes tried when re-instantiating a position
-  double revisitPenalty = 3.0;
+  double revisitPenalty = 3.0;  // added to an action that leads to a known state
+  // Per search step: one applicable motion of the selected state is evaluated again towards a
+  // random node of its accessibility list (new geometric choices even with static roadmaps).
+  double variantProbability = 0.15;
   double learningChecksScale = 20000.0;  // collision checks per learning action worth 1 of cost             // added to an action that leads to a known state
   // auto strategy: after this many learning actions of `plan` without a new applicable
   // action, `uniform` for as many.
@@ -188,7 +191,9 @@ class HybridPlanner {
   std::size_t fruitlessPlanLearning_ = 0;
   std::size_t uniformLeft_ = 0;
   int bestHeuristic_ = 0;
-  int trace_ = 0;  // ASYMOV_TRACE=1: every choice on stderr; 2: and the actions not applicable
+  int trace_ = 0;
+  // ASYMOV_TRACE=1: every choice on stderr; 2: and the actions not applicable
+  bool randomTarget_ = false;  // applyGeometric: a motion goes to a random node of its list
 };
 
 }  // namespace asymov::hybrid

@@ -1,0 +1,188 @@
+// asymov bench PROBLEM --runs N: the paper's results table for our planner. Every configuration
+// (heuristic on or off, learning during the search or static roadmaps grown first) runs on seeds
+// first..first+N-1; the table gives success rate, median search steps, median time and more, and
+// --csv writes one row per run.
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/solve_common.hpp"
+#include "core/error.hpp"
+#include "core/timer.hpp"
+
+namespace asymov::cli {
+namespace {
+
+struct BenchOptions {
+  std::string problem;
+  std::size_t runs = 20;
+  std::uint64_t firstSeed = 1;
+  double timeLimit = 60.0;
+  std::string configs = "hybrid-learning,none-learning,hybrid-static,none-static";
+  std::string strategy = "auto";
+  std::size_t staticLearning = 10;
+  std::string csv;
+  bool quiet = false;
+};
+
+struct Config {
+  std::string name;
+  hybrid::HeuristicMode heuristic;
+  bool learning;
+};
+
+struct Run {
+  std::uint64_t seed = 0;
+  bool solved = false;
+  std::uint64_t steps = 0;
+  double seconds = 0.0;  // set-up + static roadmaps + search
+  double searchSeconds = 0.0;
+  std::size_t states = 0, planLength = 0, nodes = 0;
+  std::uint64_t learning = 0, checks = 0;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::vector<Config> parseConfigs(const std::string& text) {
+  std::vector<Config> out;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    const auto dash = item.find('-');
+    if (dash == std::string::npos) throw CLI::ValidationError("--configs", "'" + item + "': expected HEURISTIC-MODE");
+    auto h = hybrid::heuristicModeFromName(item.substr(0, dash));
+    const std::string mode = item.substr(dash + 1);
+    if (!h || (mode != "learning" && mode != "static"))
+      throw CLI::ValidationError("--configs", "'" + item +
+                                                  "': heuristic hybrid, symbolic or none, then learning or static "
+                                                  "(hybrid-learning, none-static, ...)");
+    out.push_back({item, *h, mode == "learning"});
+  }
+  if (out.empty()) throw CLI::ValidationError("--configs", "no configuration");
+  return out;
+}
+
+int runBench(const BenchOptions& o) {
+  const std::vector<Config> configs = parseConfigs(o.configs);
+  const auto linksFile = findLinksFile(o.problem);
+  auto problem = hybrid::HybridProblem::load(linksFile);
+  std::ofstream csv;
+  if (!o.csv.empty()) {
+    csv.open(o.csv);
+    if (!csv) throw InputError(SourceLocation{o.csv, 0, 0}, "cannot write the CSV file");
+    csv << "problem,configuration,seed,solved,steps,seconds,search_seconds,states,plan_length,learning_actions,"
+           "roadmap_nodes,collision_checks\n";
+  }
+  const bool terminal = !o.quiet && isatty(STDERR_FILENO);
+  const std::size_t total = configs.size() * o.runs;
+  std::size_t done = 0;
+  Timer wall;
+  std::vector<std::vector<Run>> all(configs.size());
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    for (std::size_t i = 0; i < o.runs; ++i) {
+      if (terminal)
+        fmt::print(stderr, "\r{:7.1f} s  run {}/{}  {} seed {}        ", wall.seconds(), done + 1, total, configs[c].name,
+                   o.firstSeed + i);
+      hybrid::PlannerOptions p;
+      p.seed = o.firstSeed + i;
+      p.timeLimit = o.timeLimit;
+      p.heuristic = configs[c].heuristic;
+      p.strategy = *hybrid::strategyFromName(o.strategy);
+      p.learning = configs[c].learning;
+      p.staticLearning = o.staticLearning;
+      hybrid::HybridPlanner planner(problem, p);
+      hybrid::PlannerResult r = planner.solve();
+      Run run;
+      run.seed = p.seed;
+      run.solved = r.status == hybrid::PlannerResult::Status::kSolved;
+      run.steps = r.stats.steps;
+      run.searchSeconds = r.stats.searchSeconds;
+      run.seconds = r.stats.setupSeconds + r.stats.staticSeconds + r.stats.searchSeconds;
+      run.states = r.stats.states;
+      run.planLength = r.plan.size();
+      run.learning = r.stats.learningActions;
+      run.checks = r.stats.collisionChecks;
+      for (const auto& m : r.roadmaps) run.nodes += m.nodes;
+      all[c].push_back(run);
+      if (csv)
+        csv << fmt::format("{},{},{},{},{},{:.6f},{:.6f},{},{},{},{},{}\n", linksFile.filename().string(),
+                           configs[c].name, run.seed, run.solved ? 1 : 0, run.steps, run.seconds, run.searchSeconds,
+                           run.states, run.planLength, run.learning, run.nodes, run.checks);
+      ++done;
+    }
+  }
+  if (terminal) fmt::print(stderr, "\r{:80}\r", "");
+  fmt::print("{}: {} runs per configuration (seeds {}..{}), time limit {} s, strategy {}, static roadmaps: {} "
+             "learning actions per unit\n",
+             linksFile.filename().string(), o.runs, o.firstSeed, o.firstSeed + o.runs - 1, o.timeLimit, o.strategy,
+             o.staticLearning);
+  fmt::print("| configuration | solved | median steps | median time (s) | median plan length | median states | "
+             "median learning actions | median roadmap nodes | median collision checks |\n");
+  fmt::print("|---|---|---|---|---|---|---|---|---|\n");
+  for (std::size_t c = 0; c < configs.size(); ++c) {
+    std::vector<double> steps, secs, plan, states, learning, nodes, checks;
+    std::size_t solved = 0;
+    for (const Run& r : all[c]) {
+      if (!r.solved) continue;
+      ++solved;
+      steps.push_back(static_cast<double>(r.steps));
+      secs.push_back(r.seconds);
+      plan.push_back(static_cast<double>(r.planLength));
+      states.push_back(static_cast<double>(r.states));
+      learning.push_back(static_cast<double>(r.learning));
+      nodes.push_back(static_cast<double>(r.nodes));
+      checks.push_back(static_cast<double>(r.checks));
+    }
+    fmt::print("| {} | {}/{} ({:.0f}%) | {:.0f} | {:.3f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} |\n", configs[c].name,
+               solved, all[c].size(), 100.0 * static_cast<double>(solved) / static_cast<double>(all[c].size()),
+               median(steps), median(secs), median(plan), median(states), median(learning), median(nodes),
+               median(checks));
+  }
+  fmt::print("(medians over the solved runs; time = set-up + static roadmaps + search)\n");
+  return toInt(ExitCode::kSuccess);
+}
+
+void addBenchCommand(CLI::App& app, int& exitCode) {
+  auto opts = std::make_shared<BenchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "bench",
+      "Run the hybrid planner on PROBLEM (a links file or a folder holding one) for several seeds and "
+      "configurations and print the paper's results table (success rate, median search steps, median "
+      "time, ...). --csv writes one row per run.\n"
+      "Exit codes: 0 table printed, 3 input error, 2 bad command line.");
+  cmd->add_option("problem", opts->problem, "links file (docs/links-format.md), or a folder holding one")->required();
+  cmd->add_option("--runs", opts->runs, "seeds per configuration")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--seed", opts->firstSeed, "first seed")->capture_default_str();
+  cmd->add_option("--time-limit", opts->timeLimit, "seconds of search per run")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--configs", opts->configs,
+                  "comma-separated HEURISTIC-MODE list: heuristic hybrid, symbolic or none; mode learning (roadmaps "
+                  "grown during the search) or static (grown first, no learning in the search)")
+      ->capture_default_str();
+  cmd->add_option("--strategy", opts->strategy, "learning strategy: plan, uniform or auto")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"plan", "uniform", "auto"}));
+  cmd->add_option("--static-learning", opts->staticLearning, "learning actions per learning unit for static roadmaps")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--csv", opts->csv, "write one row per run to this file");
+  cmd->add_flag("--quiet,-q", opts->quiet, "no progress on stderr");
+  cmd->callback([opts, &exitCode] { exitCode = runBench(*opts); });
+}
+
+const Registration registration{"bench", &addBenchCommand};
+
+}  // namespace
+}  // namespace asymov::cli
