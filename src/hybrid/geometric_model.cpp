@@ -239,6 +239,7 @@ void GeometricModel::addGraspsAt(int p) {
       if (!a.ok()) continue;
       motion::AddResult b = F.grower->addConfiguration(*q);
       if (!b.ok()) continue;
+      addApproach(T, a.node, *q, rec.object, g);
       GraspRecord gr{p, ri, g, tu, a.node, fu, b.node};
       const int gi = static_cast<int>(grasps_.size());
       grasps_.push_back(gr);
@@ -251,6 +252,37 @@ void GeometricModel::addGraspsAt(int p) {
       }
     }
   }
+}
+
+void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::RobotId object, int g) {
+  // The way in under a resting load: the same configuration backed off along the grasp frame's
+  // x axis (the tines' direction) by approachDistance, joined to the grasp node by a straight
+  // edge when that motion is free of the static world. Without it the edges out of a grasp node
+  // may lower the forks while they are still under the load.
+  if (options_.approachDistance <= 0.0) return;
+  const geo::World& w = world();
+  const geo::Robot& robot = w.robot(T.robot.robot());
+  const geo::Joint& base = robot.joints()[static_cast<std::size_t>(robot.baseJoint())];
+  if (base.type != geo::JointType::kPlanar) return;
+  auto frame = w.graspFrame(T.robot.robot(), object, g);
+  if (!frame) return;
+  const auto v = toStd(q);
+  const Eigen::Isometry3d f = robot.framePose(*frame, v);
+  Eigen::Vector2d dir(f.linear()(0, 0), f.linear()(1, 0));
+  if (dir.norm() < 1e-6) return;
+  dir.normalize();
+  // The base's x, y are in the planar joint's frame: turn the world direction into it.
+  const Eigen::Matrix3d r = base.origin.linear().transpose();
+  const Eigen::Vector3d local = r * Eigen::Vector3d(dir.x(), dir.y(), 0.0);
+  Config back = q;
+  const int x = robot.firstVariable(robot.baseJoint());
+  back[x] -= options_.approachDistance * local.x();
+  back[x + 1] -= options_.approachDistance * local.y();
+  if (!T.space->satisfiesBounds(back) || !T.validator->isValid(back)) return;
+  if (!T.validator->checkMotion(back, q)) return;
+  motion::AddResult a = T.grower->addConfiguration(back);
+  if (!a.ok()) return;
+  T.roadmap->addEdge(a.node, grasp);
 }
 
 GeoState GeometricModel::initialState(const task::FactSet& facts) const {
@@ -428,13 +460,30 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
   std::vector<int> kinds;
   std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds, skip);
   Unit& un = unit(u);
-  const NodeId start[1] = {from};
-  motion::LazyPathResult r = un.lazy->findPath(start, targets, obstacles, StopCondition::stepLimit(options_.pathSearches));
   auto report = [&](const std::string& name, int kind) {
     if (blockers && std::find(blockers->begin(), blockers->end(), name) == blockers->end()) blockers->push_back(name);
     if (kind < 0 && blockingObjects) blockingObjects->push_back(-1 - kind);
     if (kind >= 0 && blockingRobots) blockingRobots->push_back(kind);
   };
+  // The targets first: when every one of them is taken, say by what (the lazy search would only
+  // find them excluded by earlier verdicts, and name nothing).
+  std::vector<NodeId> free;
+  std::vector<std::size_t> takenBy;
+  for (NodeId t : targets) {
+    bool ok = true;
+    for (std::size_t i = 0; i < obstacles.size() && ok; ++i)
+      if (!un.lazy->nodeValid(t, obstacles[i])) {
+        ok = false;
+        takenBy.push_back(i);
+      }
+    if (ok) free.push_back(t);
+  }
+  if (free.empty()) {
+    for (std::size_t i : takenBy) report(obstacles[i].name, kinds[i]);
+    return std::nullopt;
+  }
+  const NodeId start[1] = {from};
+  motion::LazyPathResult r = un.lazy->findPath(start, free, obstacles, StopCondition::stepLimit(options_.pathSearches));
   if (!r.path) {
     for (const motion::Blockage& b : r.blockages) report(obstacles[b.obstacle].name, kinds[b.obstacle]);
     return std::nullopt;

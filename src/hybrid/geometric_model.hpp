@@ -41,6 +41,9 @@ struct GeometricOptions {
   // Where forks may touch a resting load near its grasps (geometry/contact.hpp); the final
   // check of the trajectories (post) applies the same rule.
   geometry::ApproachRule approach;
+  // A grasp node of a robot alone gets an approach node this far back along its grasp frame's x
+  // axis, joined by a straight edge (0: none).
+  double approachDistance = 1.3;
   std::size_t pathSearches = 100;  // lazy re-searches of one motion validation
 };
 
@@ -226,6 +229,7 @@ class GeometricModel {
   int addUnit(int entity, int robotIndex, int grasp);
   int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface);
   void addGraspsAt(int placement);
+  void addApproach(Unit& transit, motion::NodeId node, const motion::Config& q, geometry::RobotId object, int grasp);
   bool learnRegion(LearningUnit& lu, LearningOutcome& out);
   bool learnGraspPlacement(LearningUnit& lu, LearningOutcome& out);
   motion::ValidityChecker* obstacleFor(Unit& unit, const geometry::ComposedRobot& other,

@@ -357,6 +357,8 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::
       }
       if (!path) {
         eval.status = Evaluation::Status::kBlocked;
+        eval.blockingRobots = robots;
+        eval.blockingObjects = objects;
         eval.why = model_->unit(at.unit).name + " to " + problem_->position(p2).links->name + " blocked by";
         for (const auto& n : names) eval.why += " " + n;
         if (names.empty()) eval.why += " the search limit";
@@ -805,12 +807,33 @@ bool HybridPlanner::step() {
     double score;
   };
   std::vector<Choice> choices;
+  // What blocks the blocked actions of this state: moving it is worth something.
+  std::vector<bool> blockingRobot(model_->world().robotIds().size(), false);
+  std::vector<bool> blockingObject(model_->world().objectIds().size(), false);
+  for (const Option& o : st.options) {
+    if (o.eval.status != Evaluation::Status::kBlocked) continue;
+    for (int r : o.eval.blockingRobots) blockingRobot[static_cast<std::size_t>(r)] = true;
+    for (int k : o.eval.blockingObjects) blockingObject[static_cast<std::size_t>(k)] = true;
+  }
+  auto clears = [&](OperatorId op) -> bool {
+    const ActionGeometry& a = problem_->actions[op.index()];
+    if (a.kind == ActionKind::kMotion) {
+      const int r = model_->robotIndex(problem_->entity(problem_->entityOfObject[static_cast<std::size_t>(a.entity)]).robot);
+      return blockingRobot[static_cast<std::size_t>(r)];
+    }
+    if (a.kind == ActionKind::kComposition) {
+      const int k = model_->objectIndex(problem_->entity(problem_->entityOfObject[static_cast<std::size_t>(a.object)]).robot);
+      return k >= 0 && blockingObject[static_cast<std::size_t>(k)];
+    }
+    return false;
+  };
   for (std::size_t i = 0; i < st.options.size(); ++i) {
     const Option& o = st.options[i];
     if (!o.result || o.h >= kDead) continue;
     // An action that leads back to a known state is worth less than one that explores.
     const double again = findState(o.result->facts, o.result->geo) ? options_.revisitPenalty : 0.0;
-    choices.push_back({static_cast<int>(i), o.eval.cost + o.h + again});
+    const double bonus = clears(o.op) ? options_.clearingBonus : 0.0;
+    choices.push_back({static_cast<int>(i), o.eval.cost + o.h + again - bonus});
   }
   int learning = -1;
   if (options_.learning) {

@@ -53,6 +53,10 @@ struct PlannerOptions {
   // Per search step: one applicable motion of the selected state is evaluated again towards a
   // random node of its accessibility list (new geometric choices even with static roadmaps).
   double variantProbability = 0.15;
+  // Taken off the score of an action that moves a robot, or takes an object, that blocks
+  // another action of the same state (a hint to clear the way; the paper's adaptation only
+  // re-instantiates positions).
+  double clearingBonus = 2.0;
   double learningChecksScale = 20000.0;  // collision checks per learning action worth 1 of cost             // added to an action that leads to a known state
   // auto strategy: after this many learning actions of `plan` without a new applicable
   // action, `uniform` for as many.
@@ -131,6 +135,9 @@ class HybridPlanner {
     Status status = Status::kInvalid;
     double cost = 0.0;
     std::string why;  // pending / blocked: what stands in the way
+    // blocked: the robots (World::robotIds() indices) and objects (World::objectIds() indices)
+    // found in the way
+    std::vector<int> blockingRobots, blockingObjects;
   };
   // Evaluates every symbolically applicable action of state `s` (re-using what is still valid).
   std::vector<std::pair<task::OperatorId, Evaluation>> evaluate(std::size_t s);
