@@ -197,8 +197,9 @@ TEST(HybridPlanner, PlaceReinstantiatesTheCarrierNode) {
   const Unit& un = planner.model().unit(carrier.unit);
   const int g = carrier.node.index() < un.nodeGrasp.size() ? un.nodeGrasp[carrier.node.index()] : -1;
   if (g < 0 || !planner.model().placementSatisfies(planner.model().grasps()[static_cast<std::size_t>(g)].placement,
-                                                   p.positionNamed("flat-box-on-sill")))
+                                                   p.positionNamed("flat-box-on-sill"))) {
     EXPECT_GT(planner.stats().reinstantiations, reinstantiations);
+  }
   // The history the new state carries ends with a motion to the sill node, then the place.
   Solution sol = planner.solutionOf(placed);
   ASSERT_EQ(sol.steps.size(), 4u);

@@ -1,0 +1,145 @@
+// asymov solve and asymov bench on the paper's forklift examples, end to end: plans valid for
+// validate-plan, final trajectories collision-free under the independent fine check, the same
+// seed the same result, both kinds of solution across seeds, exit codes and explanations.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "run_program.hpp"
+
+namespace asymov {
+namespace {
+
+using testing::runAsymov;
+using testing::tempDir;
+
+const std::string kForklifts = std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/";
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+struct Solved {
+  testing::ProgramResult run;
+  std::string dir;
+};
+
+Solved solve(const std::string& problem, int seed, const std::string& tag) {
+  const std::string dir = tempDir() + "/" + tag + "-" + std::to_string(seed);
+  auto r = runAsymov({"solve", kForklifts + problem + ".links.yaml", "--seed", std::to_string(seed), "--time-limit",
+                      "60", "--out", dir, "-q"});
+  return {r, dir};
+}
+
+void expectValidAndFree(const Solved& s, const std::string& domain, const std::string& problem) {
+  ASSERT_EQ(s.run.exitCode, 0) << s.run.out << s.run.err;
+  EXPECT_TRUE(has(s.run.out, "status: solved")) << s.run.out;
+  EXPECT_TRUE(has(s.run.out, "fine check collision-free")) << s.run.out;
+  auto v = runAsymov({"validate-plan", kForklifts + domain, kForklifts + problem, s.dir + "/plan.txt"});
+  EXPECT_EQ(v.exitCode, 0) << v.out << v.err;
+  EXPECT_TRUE(has(v.out, "plan valid")) << v.out;
+  EXPECT_TRUE(std::filesystem::exists(s.dir + "/result.json"));
+  EXPECT_TRUE(has(readFile(s.dir + "/result.json"), "\"status\": \"solved\""));
+}
+
+TEST(HybridSolve, ProblemOneAcrossSeedsFindsBothKindsOfSolution) {
+  // forklift-2 brings the box through the passage once the big-box is moved, or forklift-1
+  // takes it over: from the window sill, or from room B once the passage is clear.
+  int byForklift2 = 0, byForklift1 = 0;
+  for (int seed : {1, 2, 5, 7}) {
+    SCOPED_TRACE(seed);
+    Solved s = solve("problem1", seed, "p1");
+    expectValidAndFree(s, "domain.pddl", "problem1.pddl");
+    const std::string plan = readFile(s.dir + "/plan.txt");
+    if (has(plan, "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
+                  "forklift-2-at-flat-box flat-box-goal)"))
+      ++byForklift2;
+    if (has(plan, "(place forklift-1 flat-box forklift-1-with-flat-box forklift-1-with-flat-box-put "
+                  "forklift-1-at-flat-box flat-box-goal)"))
+      ++byForklift1;
+    if (byForklift2 > 0 && byForklift1 > 0 && seed >= 2) break;
+  }
+  EXPECT_GT(byForklift2, 0);
+  EXPECT_GT(byForklift1, 0);
+}
+
+TEST(HybridSolve, SameSeedSamePlanAndResult) {
+  Solved a = solve("problem1", 4, "same-a");
+  Solved b = solve("problem1", 4, "same-b");
+  ASSERT_EQ(a.run.exitCode, 0);
+  ASSERT_EQ(b.run.exitCode, 0);
+  EXPECT_EQ(readFile(a.dir + "/plan.txt"), readFile(b.dir + "/plan.txt"));
+  // The search's step count is in the first line; times differ, steps may not.
+  auto steps = [](const std::string& out) { return out.substr(0, out.find(" steps")); };
+  EXPECT_EQ(steps(a.run.out), steps(b.run.out));
+}
+
+TEST(HybridSolve, TheVariantsForceEachKindOfSolution) {
+  {
+    // The window walled up: the big-box must be moved out of the passage.
+    Solved s = solve("problem1-window-closed", 1, "closed");
+    expectValidAndFree(s, "domain.pddl", "problem1-window-closed.pddl");
+    const std::string plan = readFile(s.dir + "/plan.txt");
+    EXPECT_TRUE(has(plan, "(pick forklift-1 big-box") || has(plan, "(pick forklift-2 big-box")) << plan;
+    EXPECT_FALSE(has(plan, "flat-box-on-sill")) << plan;
+  }
+  {
+    // The big-box cannot be picked: the hand-over through the window is the only way.
+    Solved s = solve("problem1-big-box-fixed", 2, "fixed");
+    expectValidAndFree(s, "domain.pddl", "problem1-big-box-fixed.pddl");
+    const std::string plan = readFile(s.dir + "/plan.txt");
+    // forklift-2 leaves it in the window (at flat-box-on-sill, or at an `any` placement, which
+    // includes the sill) and forklift-1 takes it from there.
+    EXPECT_TRUE(has(plan, "(pick forklift-1 flat-box")) << plan;
+    EXPECT_FALSE(has(plan, "big-box")) << plan;
+  }
+}
+
+TEST(HybridSolve, ProblemTwoWithTheDoorAndTheKey) {
+  Solved s = solve("problem2", 1, "door");
+  expectValidAndFree(s, "domain-door.pddl", "problem2.pddl");
+}
+
+TEST(HybridSolve, UnreachableGoalEndsInItsTimeLimitAndSaysWhy) {
+  auto r = runAsymov({"solve", kForklifts + "problem1-unreachable.links.yaml", "--time-limit", "2", "-q"});
+  EXPECT_EQ(r.exitCode, 11) << r.out << r.err;
+  EXPECT_TRUE(has(r.out, "status: limit")) << r.out;
+  EXPECT_TRUE(has(r.out, "why: goal (on flat-box flat-box-goal) was never reached")) << r.out;
+}
+
+TEST(HybridSolve, InputErrorsAreReported) {
+  auto missing = runAsymov({"solve", "/no/such/problem.links.yaml"});
+  EXPECT_EQ(missing.exitCode, 3);
+  EXPECT_TRUE(has(missing.err, "/no/such/problem.links.yaml")) << missing.err;
+  // A folder with several links files must be told which one.
+  auto several = runAsymov({"solve", kForklifts});
+  EXPECT_EQ(several.exitCode, 3);
+  EXPECT_TRUE(has(several.err, "several links files")) << several.err;
+  auto bad = runAsymov({"solve", kForklifts + "problem1.links.yaml", "--strategy", "greedy"});
+  EXPECT_EQ(bad.exitCode, 2);
+}
+
+TEST(HybridBench, PrintsTheTableAndOneCsvRowPerRun) {
+  const std::string csv = tempDir() + "/bench.csv";
+  auto r = runAsymov({"bench", kForklifts + "problem1-window-closed.links.yaml", "--runs", "2", "--configs",
+                      "hybrid-learning,none-learning", "--time-limit", "30", "--csv", csv, "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out, "| hybrid-learning | 2/2 (100%) |")) << r.out;
+  EXPECT_TRUE(has(r.out, "| none-learning |")) << r.out;
+  const std::string rows = readFile(csv);
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5);  // header + 2 configurations x 2 runs
+  auto bad = runAsymov({"bench", kForklifts + "problem1.links.yaml", "--configs", "fast-learning"});
+  EXPECT_EQ(bad.exitCode, 2);
+}
+
+}  // namespace
+}  // namespace asymov
