@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "core/error.hpp"
+#include "core/timer.hpp"
 #include "io/html_export.hpp"
 #include "post/postprocess.hpp"
 #include "post/report.hpp"
@@ -109,13 +110,17 @@ int runSolve(const SolveOptions& o) {
   if (r.solution) {
     post::PostprocessOptions post;
     post.seed = o.seed;
+    Timer postTimer;
     trajectories = post::postprocess(problem.linked.world, *r.solution, post);
+    const double postSeconds = postTimer.seconds();
     const auto& t = *trajectories;
     fmt::print("trajectories: path length {:.2f} -> {:.2f} after shortcuts; makespan {:.1f} s sequential, {:.1f} s "
                "coordinated; fine check {} ({} samples every {:.4f} s)\n",
                t.pathLengthBefore, t.pathLengthAfter, t.makespanSequential, t.makespanCoordinated,
                t.check.ok ? "collision-free" : "FAILED", t.check.samples, t.check.timeStep);
     for (const auto& c : t.check.collisions) fmt::print("  collision: {}\n", c);
+    for (const auto& n : t.notes) fmt::print("  note: {}\n", n);
+    if (!o.quiet) fmt::print("time: post-processing {:.3f} s\n", postSeconds);
   }
   post::SolveReport report;
   report.linksFile = linksFile.string();
