@@ -28,7 +28,7 @@ struct BenchOptions {
   double timeLimit = 60.0;
   std::string configs = "hybrid-learning,none-learning,hybrid-static,none-static";
   std::string strategy = "auto";
-  std::size_t staticLearning = 10;
+  std::size_t staticLearning = 30;
   std::string csv;
   bool quiet = false;
 };
