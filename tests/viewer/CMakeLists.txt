@@ -15,7 +15,7 @@ set(viewer_dir ${ASYMOV_SOURCE_DIR}/viewer)
 add_test(NAME viewer.replay_model
          COMMAND ${ASYMOV_NODE_EXECUTABLE} --test ${viewer_dir}/test/replay.test.mjs)
 
-foreach(scenario world replay big)
+foreach(scenario world replay solution big)
   add_test(NAME viewer.browser.${scenario}
            COMMAND ${ASYMOV_NODE_EXECUTABLE} ${viewer_dir}/test/browser.test.mjs ${scenario}
                    --asymov $<TARGET_FILE:asymov> --source ${ASYMOV_SOURCE_DIR}

@@ -253,6 +253,39 @@ static:
     assert.equal(await page.evaluate(() => document.getElementById('play').textContent), 'Play');
     assert.deepEqual(errors, []);
   });
+} else if (scenario === 'solution') {
+  // A real solution: forklift problem 1 solved by `asymov solve --html`, its steps as in result.json.
+  const out = path.join(work, 'problem1');
+  const page1 = path.join(work, 'problem1.html');
+  execFileSync(asymov, ['solve', path.join(source, 'examples', 'forklifts', 'problem1.links.yaml'), '--seed', '5',
+    '--out', out, '--html', page1, '-q'], { stdio: 'inherit' });
+  const result = JSON.parse(fs.readFileSync(path.join(out, 'result.json'), 'utf8'));
+
+  check('the solution page lists the steps of result.json and replays them', async (context) => {
+    const { page, errors } = await openViewer(context, page1);
+    assert.equal(await page.evaluate(() => document.getElementById('error').hidden), true, 'the page shows an error');
+    const labels = await page.evaluate(() => [...document.querySelectorAll('#steps li .label')].map((e) => e.textContent));
+    assert.deepEqual(labels, result.steps.map((s) => s.action));
+    const { png } = await canvasShot(page);
+    assert.ok(distinctColours(png) > 20, 'the canvas looks blank');
+    // forklift-2 moves during its first step: two times in it give different pictures where it is.
+    const first = result.steps.find((s) => s.robot === 'forklift-2' && s.kind === 'motion');
+    assert.ok(first, 'no motion of forklift-2');
+    await page.locator('#slider').fill(String(first.start));
+    const before = await canvasShot(page);
+    const rect0 = await robotRect(page, 'forklift-2', before.box, 6);
+    await page.locator('#slider').fill(String(first.end));
+    const after = await canvasShot(page);
+    const rect1 = await robotRect(page, 'forklift-2', after.box, 6);
+    const diff = compare(before.png, after.png, [rect0, rect1]);
+    assert.ok(diff.inside > 500, `forklift-2 did not move on screen: ${JSON.stringify(diff)}`);
+    // The roadmaps of the solve are in the page, hidden until toggled.
+    const off = await page.evaluate(() => window.asymovViewer.render());
+    await page.locator('input[data-roadmap="forklift-2/transit"]').check();
+    const on = await page.evaluate(() => window.asymovViewer.render());
+    assert.ok(on.points > off.points, `the roadmap toggle added no nodes: ${JSON.stringify([off, on])}`);
+    assert.deepEqual(errors, []);
+  });
 } else if (scenario === 'big') {
   // 10 forklifts in one hall, each with a 1,000-node roadmap and a 10-step plan.
   const robots = 10;
