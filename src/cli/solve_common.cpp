@@ -32,6 +32,9 @@ void addSolveOptions(CLI::App& cmd, SolveOptions& o) {
   cmd.add_option("--resolution", o.resolution, "collision checking step along paths (m)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--prm-steps", o.prmSteps, "visibility-PRM steps of one learning action (default 20)");
+  cmd.add_option("--connection-distance", o.connectionDistance,
+                 "longest local path tried when growing roadmaps, in metric units (default 6)");
   cmd.add_flag("--certify", o.certify,
                "certify every roadmap edge by clearance as well (about 4x slower; the final trajectories are "
                "re-checked finely either way)");
@@ -48,6 +51,8 @@ hybrid::PlannerOptions toPlannerOptions(const SolveOptions& o) {
   if (!p.learning) p.staticLearning = o.staticLearning;
   p.geometry.resolution = o.resolution;
   p.geometry.certify = o.certify;
+  if (o.prmSteps) p.geometry.prmStepsPerLearning = o.prmSteps;
+  if (o.connectionDistance > 0) p.geometry.maxConnectionDistance = o.connectionDistance;
   return p;
 }
 

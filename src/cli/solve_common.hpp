@@ -22,6 +22,8 @@ struct SolveOptions {
   std::size_t staticLearning = 0;  // > 0: static roadmaps of that many learning actions per unit
   double resolution = 0.02;
   bool certify = false;
+  std::size_t prmSteps = 0;        // 0: the planner's default
+  double connectionDistance = 0;   // 0: the planner's default
   std::string out;
   std::string html;
   bool quiet = false;
