@@ -104,8 +104,12 @@ int runSolve(const SolveOptions& o) {
                "{} pending re-tried after a merge, {} blocked motions, {} adaptations, {} re-instantiations\n",
                s.steps, s.states, s.learningActions, s.usefulLearning, s.actionsApplied, s.evaluations, s.pendingWoken,
                s.blockedMotions, s.adaptations, s.reinstantiations);
-    fmt::print("time: set-up {:.3f} s, static roadmaps {:.3f} s, search {:.3f} s (learning {:.3f} s); {} collision checks\n",
-               s.setupSeconds, s.staticSeconds, s.searchSeconds, s.learningSeconds, s.collisionChecks);
+    fmt::print("time: set-up {:.3f} s, static roadmaps {:.3f} s, search {:.3f} s (learning {:.3f} s), plan reduction "
+               "{:.3f} s; {} collision checks\n",
+               s.setupSeconds, s.staticSeconds, s.searchSeconds, s.learningSeconds, s.reduceSeconds, s.collisionChecks);
+    if (r.solution)
+      fmt::print("plan reduction: {} actions found, {} kept (steps dropped whose removal keeps the plan valid)\n",
+                 s.planLengthFound, r.plan.size());
     fmt::print("roadmaps:\n");
     for (const auto& m : r.roadmaps)
       fmt::print("  {:45} {:5} nodes {:5} edges {:4} components\n", m.name, m.nodes, m.edges, m.components);

@@ -497,32 +497,55 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const std::vect
     cur.facts = st.factsAfter;
   }
   for (std::size_t i = k + 1; i < history.size(); ++i) {
-    const Step& st = history[i];
-    Evaluation ev;
-    std::optional<Replayed> next;
-    if (st.kind == ActionKind::kMotion) {
-      // Keep the same target node when it is still reachable and free.
-      const RobotAt at = cur.geo.robots[static_cast<std::size_t>(st.robotIndex)];
-      const NodeId want = st.path.nodes.back();
-      const NodeId targets[1] = {want};
-      if (model_->unit(at.unit).roadmap->sameComponent(at.node, want) && want != at.node) {
-        auto path = model_->validPath(at.unit, at.node, targets, cur.geo);
-        if (path) {
-          Step s2 = st;
-          s2.before = cur.geo;
-          s2.path = *path;
-          cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = want;
-          cur.history.push_back(std::move(s2));
-          cur.facts = st.factsAfter;
-          model_->applyEffects(cur.geo, task::StateView(cur.facts));
-          continue;
-        }
+    if (!reapply(cur, history[i])) return std::nullopt;
+  }
+  return cur;
+}
+
+bool HybridPlanner::reapply(Replayed& cur, const Step& st) {
+  if (st.kind == ActionKind::kMotion && st.robotIndex >= 0 && !st.path.nodes.empty()) {
+    // Keep the same target node when it is still reachable and free.
+    const RobotAt at = cur.geo.robots[static_cast<std::size_t>(st.robotIndex)];
+    const NodeId want = st.path.nodes.back();
+    const NodeId targets[1] = {want};
+    if (at.unit == st.path.unit && want != at.node && model_->unit(at.unit).roadmap->sameComponent(at.node, want) &&
+        model_->nodeSatisfies(at.unit, want, st.position, cur.geo)) {
+      auto path = model_->validPath(at.unit, at.node, targets, cur.geo);
+      if (path) {
+        Step s2 = st;
+        s2.before = cur.geo;
+        s2.path = *path;
+        std::vector<std::uint64_t> facts(cur.facts.size(), 0);
+        task::applyOperator(problem_->task, st.op, task::StateView(cur.facts), facts);
+        s2.factsAfter = facts;
+        cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = want;
+        cur.history.push_back(std::move(s2));
+        cur.facts = std::move(facts);
+        model_->applyEffects(cur.geo, task::StateView(cur.facts));
+        return true;
       }
     }
-    next = applyGeometric(cur.history, cur.geo, cur.facts, st.op, ev, false);
-    if (!next) return std::nullopt;
-    cur = std::move(*next);
   }
+  Evaluation ev;
+  auto next = applyGeometric(cur.history, cur.geo, cur.facts, st.op, ev, false);
+  if (!next) return false;
+  cur = std::move(*next);
+  return true;
+}
+
+std::optional<HybridPlanner::Replayed> HybridPlanner::replayWithout(const std::vector<Step>& history,
+                                                                    std::size_t drop) {
+  Replayed cur;
+  cur.facts = states_[0]->facts;
+  cur.geo = states_[0]->geo;
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    if (i == drop) continue;
+    const Step& st = history[i];
+    // A later step that no longer applies (symbolically or geometrically) goes too.
+    if (!task::isApplicable(problem_->task, st.op, task::StateView(cur.facts))) continue;
+    reapply(cur, st);
+  }
+  if (!task::StateView(cur.facts).containsAll(problem_->task.goal())) return std::nullopt;
   return cur;
 }
 
@@ -565,6 +588,20 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
     if (r) return r;
   }
   return std::nullopt;
+}
+
+HybridPlanner::Replayed HybridPlanner::reduce(Replayed plan) {
+  // Greedy action elimination: drop a step (and what then no longer applies) whenever the rest,
+  // replayed and validated again, still reaches the goal.
+  for (std::size_t i = 0; i < plan.history.size();) {
+    auto shorter = replayWithout(plan.history, i);
+    if (shorter && shorter->history.size() < plan.history.size()) {
+      plan = std::move(*shorter);
+      continue;
+    }
+    ++i;
+  }
+  return plan;
 }
 
 // ---------------------------------------------------------------- states
@@ -941,7 +978,22 @@ PlannerResult HybridPlanner::solve() {
   }
   if (solved) {
     result.status = PlannerResult::Status::kSolved;
-    result.solution = solutionOf(goal_);
+    const State& goal = *states_[goal_];
+    stats_.planLengthFound = goal.history.size();
+    if (options_.reducePlan) {
+      Timer t;
+      Replayed found;
+      found.history = goal.history;
+      found.geo = goal.geo;
+      found.facts = goal.facts;
+      Replayed reduced = reduce(std::move(found));
+      stats_.reduceSeconds = t.seconds();
+      result.solution = solutionOf(reduced.history, reduced.geo);
+    } else {
+      result.solution = solutionOf(goal_);
+    }
+    stats_.collisionChecks = model_->collisionChecks();
+    result.stats = stats_;
     for (const auto& st : result.solution->steps) result.plan.push_back(st.label);
   } else {
     result.status = PlannerResult::Status::kLimit;
@@ -981,10 +1033,14 @@ Snapshot snapshotOf(const GeometricModel& model, const GeoState& g) {
 
 Solution HybridPlanner::solutionOf(std::size_t s) const {
   const State& st = *states_.at(s);
+  return solutionOf(st.history, st.geo);
+}
+
+Solution HybridPlanner::solutionOf(const std::vector<Step>& history, const GeoState& finalGeo) const {
   const task::Task& task = problem_->task;
   const geometry::World& w = model_->world();
   Solution out;
-  for (const Step& step : st.history) {
+  for (const Step& step : history) {
     SolutionStep o;
     o.op = step.op.value();
     o.label = task.operatorName(step.op);
@@ -1012,7 +1068,7 @@ Solution HybridPlanner::solutionOf(std::size_t s) const {
     }
     out.steps.push_back(std::move(o));
   }
-  out.final = snapshotOf(*model_, st.geo);
+  out.final = snapshotOf(*model_, finalGeo);
   return out;
 }
 

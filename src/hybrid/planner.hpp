@@ -57,6 +57,9 @@ struct PlannerOptions {
   // another action of the same state (a hint to clear the way; the paper's adaptation only
   // re-instantiates positions).
   double clearingBonus = 2.0;
+  // After the search: drop every step whose removal (with what then no longer applies) keeps the
+  // plan valid, symbolically and geometrically (the rest replayed and validated again).
+  bool reducePlan = true;
   double learningChecksScale = 20000.0;  // collision checks per learning action worth 1 of cost             // added to an action that leads to a known state
   // auto strategy: after this many learning actions of `plan` without a new applicable
   // action, `uniform` for as many.
@@ -92,6 +95,8 @@ struct PlannerStats {
   double searchSeconds = 0.0;
   double learningSeconds = 0.0;         // within the search
   int initialHeuristic = 0;
+  std::size_t planLengthFound = 0;  // before the plan reduction
+  double reduceSeconds = 0.0;
 };
 
 struct RoadmapSummary {
@@ -168,6 +173,10 @@ class HybridPlanner {
   std::optional<Replayed> reinstantiate(const std::vector<Step>& history, int robotIndex,
                                         const std::function<bool(int unit, motion::NodeId)>& accept,
                                         bool* noCandidate = nullptr);
+  bool reapply(Replayed& cur, const Step& step);
+  std::optional<Replayed> replayWithout(const std::vector<Step>& history, std::size_t drop);
+  Replayed reduce(Replayed plan);
+  Solution solutionOf(const std::vector<Step>& history, const GeoState& finalGeo) const;
   std::optional<std::size_t> findState(const std::vector<std::uint64_t>& facts, const GeoState& geo) const;
   std::size_t addState(std::size_t parent, Replayed&& r, task::OperatorId op);
   std::size_t selectState();

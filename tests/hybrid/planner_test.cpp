@@ -243,6 +243,18 @@ TEST(HybridPlanner, SolvesProblemOneWithValidPlansAndTheSameResultForTheSameSeed
     PlannerResult again = HybridPlanner(p, o).solve();
     EXPECT_EQ(again.plan, r.plan);
     EXPECT_EQ(again.stats.steps, r.stats.steps);
+    // The plan reduction keeps a valid plan that is never longer than the one found, and here
+    // strictly shorter (the search wanders: a goto there and back, a box put down and taken
+    // again); the problem needs at least 6 actions (4 with the flat-box, 2 to free the way or
+    // hand it over).
+    EXPECT_LE(r.plan.size(), r.stats.planLengthFound);
+    EXPECT_LT(r.plan.size(), r.stats.planLengthFound);
+    EXPECT_GE(r.plan.size(), 6u);
+    PlannerOptions keep = o;
+    keep.reducePlan = false;
+    PlannerResult unreduced = HybridPlanner(p, keep).solve();
+    EXPECT_EQ(unreduced.plan.size(), unreduced.stats.planLengthFound);
+    EXPECT_EQ(unreduced.stats.planLengthFound, r.stats.planLengthFound);
   }
 }
 
