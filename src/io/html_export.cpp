@@ -1,4 +1,5 @@
 #include "io/html_export.hpp"
+#include "io/json_fields.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -161,9 +162,9 @@ SourceLocation locationOf(const std::string& fileName, const std::string& text,
 }
 
 // Strict reading of the replay file: every key known, every value of the right type.
-class ReplayReader {
+class ReplayReader : JsonFields {
  public:
-  ReplayReader(const std::string& fileName, const World& world) : file_(fileName), world_(world) {}
+  ReplayReader(const std::string& fileName, const World& world) : JsonFields(fileName), world_(world) {}
 
   ViewContent read(const json& root) {
     object(root, "the replay file", {"asymov_replay", "title", "tracks", "steps", "roadmaps"});
@@ -192,8 +193,6 @@ class ReplayReader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& message) const { throw InputError({file_}, message); }
-
   void object(const json& j, const std::string& what,
               std::initializer_list<const char*> keys) const {
     if (!j.is_object()) fail(what + " must be a JSON object");
@@ -202,41 +201,7 @@ class ReplayReader {
         fail(what + ": unknown key \"" + key + "\"");
     }
   }
-  static const json& empty() {
-    static const json e = json::array();
-    return e;
-  }
-  const json& array(const json& j, const char* key, const std::string& what) const {
-    if (!j.contains(key)) return empty();
-    if (!j[key].is_array()) fail(what + ": \"" + key + "\" must be an array");
-    return j[key];
-  }
-  const json& required(const json& j, const char* key, const std::string& what) const {
-    if (!j.contains(key)) fail(what + ": missing \"" + key + "\"");
-    return j[key];
-  }
-  std::string string(const json& j, const std::string& what) const {
-    if (!j.is_string()) fail(what + " must be a string");
-    return j.get<std::string>();
-  }
-  double number(const json& j, const std::string& what) const {
-    if (!j.is_number()) fail(what + " must be a number");
-    return j.get<double>();
-  }
-  std::vector<double> numbers(const json& j, const std::string& what) const {
-    if (!j.is_array()) fail(what + " must be an array of numbers");
-    std::vector<double> out;
-    out.reserve(j.size());
-    for (const json& v : j) out.push_back(number(v, what + " (an element)"));
-    return out;
-  }
-  RobotId robot(const json& j, const std::string& what) const {
-    std::string name = string(j, what);
-    auto id = world_.findRobot(name);
-    if (!id)
-      fail(what + ": no robot or object named '" + name + "' in world '" + world_.name() + "'");
-    return *id;
-  }
+  RobotId robot(const json& j, const std::string& what) const { return robotNamed(j, world_, what); }
 
   ReplayTrack track(const json& j) {
     std::string what = "track " + std::to_string(tracks_++);
@@ -278,7 +243,6 @@ class ReplayReader {
     return r;
   }
 
-  std::string file_;
   const World& world_;
   int tracks_ = 0;
   int steps_ = 0;

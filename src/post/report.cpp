@@ -1,5 +1,7 @@
 #include "post/report.hpp"
 
+#include "io/json_fields.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -336,9 +338,9 @@ std::string readText(const fs::path& file, const char* what) {
 
 // Reading a result file back: the keys the viewer needs, each of the right type; other keys
 // (statistics, fine check, ...) are not the viewer's business and are not checked.
-class ResultReader {
+class ResultReader : io::JsonFields {
  public:
-  explicit ResultReader(const fs::path& file) : file_(file), name_(file.string()) {}
+  explicit ResultReader(const fs::path& file) : io::JsonFields(file.string()), path_(file) {}
 
   LoadedResult read(const std::string& text) {
     json root;
@@ -349,13 +351,13 @@ class ResultReader {
       // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." -> the part
       // after the location, since we print our own.
       if (auto colon = message.find(": "); colon != std::string::npos) message = message.substr(colon + 2);
-      throw InputError(locationOf(name_, text, e.byte > 0 ? e.byte - 1 : 0), message);
+      throw InputError(locationOf(file_, text, e.byte > 0 ? e.byte - 1 : 0), message);
     }
     if (!root.is_object()) fail("a result file is a JSON object");
     if (!root.contains("asymov_result")) fail("not a result file: no \"asymov_result\" key");
     const json& version = root["asymov_result"];
     if (!version.is_number_integer() || version.get<long long>() != kResultVersion)
-      throw InputError({name_}, "asymov_result version " + version.dump() + "; this asymov reads " + std::to_string(kResultVersion),
+      throw InputError({file_}, "asymov_result version " + version.dump() + "; this asymov reads " + std::to_string(kResultVersion),
                        true);
 
     LoadedResult out;
@@ -363,7 +365,7 @@ class ResultReader {
     const std::string worldName = string(required(problem, "world", "problem"), "problem world");
     if (worldName.empty()) fail("problem world: empty");
     out.world = fs::path(worldName);
-    if (out.world.is_relative()) out.world = file_.parent_path() / out.world;
+    if (out.world.is_relative()) out.world = path_.parent_path() / out.world;
     std::error_code ec;
     if (!fs::is_regular_file(out.world, ec)) fail("the world file it names, " + out.world.string() + ", does not exist");
     world_ = io::loadWorld(out.world);
@@ -402,45 +404,13 @@ class ResultReader {
   }
 
  private:
-  [[noreturn]] void fail(const std::string& message) const { throw InputError({name_}, message); }
-
   const json& object(const json& j, const std::string& what) const {
     if (!j.is_object()) fail(what + " must be a JSON object");
     return j;
   }
-  static const json& empty() {
-    static const json e = json::array();
-    return e;
-  }
+  RobotId robot(const json& j, const std::string& what) const { return robotNamed(j, *world_, what); }
   const json& array(const json& j, const char* key, const std::string& what) const {
-    if (!j.contains(key) || j[key].is_null()) return empty();
-    if (!j[key].is_array()) fail(what + ": \"" + key + "\" must be an array");
-    return j[key];
-  }
-  const json& required(const json& j, const char* key, const std::string& what) const {
-    if (!j.contains(key)) fail(what + ": missing \"" + key + "\"");
-    return j[key];
-  }
-  std::string string(const json& j, const std::string& what) const {
-    if (!j.is_string()) fail(what + " must be a string");
-    return j.get<std::string>();
-  }
-  double number(const json& j, const std::string& what) const {
-    if (!j.is_number()) fail(what + " must be a number");
-    return j.get<double>();
-  }
-  std::vector<double> numbers(const json& j, const std::string& what) const {
-    if (!j.is_array()) fail(what + " must be an array of numbers");
-    std::vector<double> out;
-    out.reserve(j.size());
-    for (const json& v : j) out.push_back(number(v, what + " (an element)"));
-    return out;
-  }
-  RobotId robot(const json& j, const std::string& what) const {
-    const std::string name = string(j, what);
-    auto id = world_->findRobot(name);
-    if (!id) fail(what + ": no robot or object named '" + name + "' in world '" + world_->name() + "'");
-    return *id;
+    return JsonFields::array(j, key, what, /*nullIsEmpty=*/true);
   }
 
   io::ReplayTrack track(const json& j) {
@@ -487,8 +457,7 @@ class ResultReader {
     return r;
   }
 
-  fs::path file_;
-  std::string name_;
+  fs::path path_;
   std::shared_ptr<const World> world_;
   int robots_ = 0;
   int tracks_ = 0;
