@@ -85,7 +85,7 @@ int runSolve(const SolveOptions& o) {
   const bool terminal = !o.quiet && isatty(STDERR_FILENO);
   if (terminal) {
     options.progress = [](const hybrid::PlannerOptions::Progress& p) {
-      fmt::print(stderr, "\r{:7.2f} s  {:6} steps  {:5} states  {:6} roadmap nodes  best h {:3}   ", p.seconds, p.steps,
+      fmt::print(stderr, "\r{:7.2f} s  {:6} steps  front {:5} states  {:6} roadmap nodes  best h {:3}   ", p.seconds, p.steps,
                  p.states, p.nodes, p.bestHeuristic);
     };
   }
