@@ -404,7 +404,7 @@ motion::ValidityChecker* GeometricModel::obstacleFor(Unit& un, const geo::Compos
   return it->second.get();
 }
 
-motion::ValidityChecker* GeometricModel::objectObstacleFor(Unit& un, int placement, bool, std::uint64_t& key,
+motion::ValidityChecker* GeometricModel::objectObstacleFor(Unit& un, int placement, std::uint64_t& key,
                                                            std::string& name) {
   const PlacementRecord& rec = placements_[static_cast<std::size_t>(placement)];
   key = motion::obstacleKey(rec.object, rec.pose);
@@ -416,8 +416,7 @@ motion::ValidityChecker* GeometricModel::objectObstacleFor(Unit& un, int placeme
   return it->second.get();
 }
 
-std::vector<motion::Obstacle> GeometricModel::obstaclesFor(int u, const GeoState& s, std::vector<int>& kinds,
-                                                           std::span<const int> skipObjects) {
+std::vector<motion::Obstacle> GeometricModel::obstaclesFor(int u, const GeoState& s, std::vector<int>& kinds) {
   Unit& un = unit(u);
   std::vector<motion::Obstacle> out;
   kinds.clear();
@@ -432,33 +431,20 @@ std::vector<motion::Obstacle> GeometricModel::obstaclesFor(int u, const GeoState
   for (std::size_t k = 0; k < s.objects.size(); ++k) {
     const ObjectAt& o = s.objects[k];
     if (o.holder >= 0 || s.absent[k] || o.placement < 0) continue;
-    if (std::find(skipObjects.begin(), skipObjects.end(), static_cast<int>(k)) != skipObjects.end()) continue;
     motion::Obstacle ob;
-    ob.checker = objectObstacleFor(un, o.placement, true, ob.key, ob.name);
+    ob.checker = objectObstacleFor(un, o.placement, ob.key, ob.name);
     out.push_back(ob);
     kinds.push_back(-1 - static_cast<int>(k));
   }
   return out;
 }
 
-int GeometricModel::graspedHere(int u, NodeId n, const GeoState& s) const {
-  const Unit& un = unit(u);
-  if (un.grasp >= 0) return -1;  // a composition holds its load; it grasps nothing resting
-  int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
-  if (g < 0) return -1;
-  const GraspRecord& gr = grasps_[static_cast<std::size_t>(g)];
-  const PlacementRecord& rec = placements_[static_cast<std::size_t>(gr.placement)];
-  const ObjectAt& o = s.objects[static_cast<std::size_t>(rec.objectIndex)];
-  return o.holder < 0 && o.placement == gr.placement ? rec.objectIndex : -1;
-}
-
 std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::span<const NodeId> targets,
                                                     const GeoState& s, std::vector<std::string>* blockers,
                                                     std::vector<int>* blockingObjects,
                                                     std::vector<int>* blockingRobots) {
-  std::vector<int> skip;
   std::vector<int> kinds;
-  std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds, skip);
+  std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds);
   Unit& un = unit(u);
   auto report = [&](const std::string& name, int kind) {
     if (blockers && std::find(blockers->begin(), blockers->end(), name) == blockers->end()) blockers->push_back(name);

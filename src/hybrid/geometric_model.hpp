@@ -196,9 +196,6 @@ class GeometricModel {
                                       const GeoState& s, std::vector<std::string>* blockers = nullptr,
                                       std::vector<int>* blockingObjects = nullptr,
                                       std::vector<int>* blockingRobots = nullptr);
-  // The object (index into World::objectIds()) that node n of transit roadmap u grasps where it
-  // rests in s, or -1.
-  int graspedHere(int u, motion::NodeId n, const GeoState& s) const;
   // Is robot `robotIndex` at node n of u free of the others in s?
   bool configurationFree(int u, motion::NodeId n, const GeoState& s);
   // Is the object of `placement` free of every robot (but `exceptRobot`) and object of s?
@@ -234,10 +231,8 @@ class GeometricModel {
   bool learnGraspPlacement(LearningUnit& lu, LearningOutcome& out);
   motion::ValidityChecker* obstacleFor(Unit& unit, const geometry::ComposedRobot& other,
                                        const motion::Config& q, std::uint64_t& key, std::string& name);
-  motion::ValidityChecker* objectObstacleFor(Unit& unit, int placementOrObject, bool isPlacement,
-                                             std::uint64_t& key, std::string& name);
-  std::vector<motion::Obstacle> obstaclesFor(int u, const GeoState& s, std::vector<int>& kinds,
-                                             std::span<const int> skipObjects = {});
+  motion::ValidityChecker* objectObstacleFor(Unit& unit, int placement, std::uint64_t& key, std::string& name);
+  std::vector<motion::Obstacle> obstaclesFor(int u, const GeoState& s, std::vector<int>& kinds);
 
   const HybridProblem* problem_;
   GeometricOptions options_;
