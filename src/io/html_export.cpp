@@ -146,21 +146,6 @@ void checkConfiguration(const World& world, RobotId id, const std::vector<double
     if (!std::isfinite(v)) throw std::invalid_argument(what + ": a value is not finite");
 }
 
-// Line and column of byte `offset` of `text`, counting from 1.
-SourceLocation locationOf(const std::string& fileName, const std::string& text,
-                          std::size_t offset) {
-  SourceLocation where{fileName, 1, 1};
-  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++where.line;
-      where.column = 1;
-    } else {
-      ++where.column;
-    }
-  }
-  return where;
-}
-
 // Strict reading of the replay file: every key known, every value of the right type.
 class ReplayReader : JsonFields {
  public:
@@ -423,18 +408,7 @@ void writeViewHtml(const std::filesystem::path& file, const World& world,
 }
 
 ViewContent parseReplay(const std::string& text, const std::string& fileName, const World& world) {
-  json root;
-  try {
-    root = json::parse(text);
-  } catch (const json::parse_error& e) {
-    std::string message = e.what();
-    // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." -> the part after
-    // the location, since we print our own.
-    if (auto colon = message.find(": "); colon != std::string::npos)
-      message = message.substr(colon + 2);
-    throw InputError(locationOf(fileName, text, e.byte > 0 ? e.byte - 1 : 0), message);
-  }
-  return ReplayReader(fileName, world).read(root);
+  return ReplayReader(fileName, world).read(parseJson(text, fileName));
 }
 
 ViewContent readReplayFile(const std::filesystem::path& file, const World& world) {

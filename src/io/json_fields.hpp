@@ -5,6 +5,7 @@
 // Header-only: each reader's .cpp links nlohmann_json itself.
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,30 @@
 #include "geometry/world.hpp"
 
 namespace asymov::io {
+
+// Parses `text` (the contents of `fileName`); a syntax error is an InputError at the line and
+// column of the byte where nlohmann stopped, with its message after the location.
+inline nlohmann::json parseJson(const std::string& text, const std::string& fileName) {
+  try {
+    return nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& e) {
+    std::string message = e.what();
+    // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." -> the part after
+    // the location, since we print our own.
+    if (auto colon = message.find(": "); colon != std::string::npos) message = message.substr(colon + 2);
+    SourceLocation where{fileName, 1, 1};
+    const std::size_t offset = e.byte > 0 ? e.byte - 1 : 0;
+    for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
+      if (text[i] == '\n') {
+        ++where.line;
+        where.column = 1;
+      } else {
+        ++where.column;
+      }
+    }
+    throw InputError(where, message);
+  }
+}
 
 class JsonFields {
  public:

@@ -314,20 +314,6 @@ std::string dump(const ojson& doc) {
   return out;
 }
 
-// Line and column of byte `offset` of `text`, counting from 1.
-SourceLocation locationOf(const std::string& fileName, const std::string& text, std::size_t offset) {
-  SourceLocation where{fileName, 1, 1};
-  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++where.line;
-      where.column = 1;
-    } else {
-      ++where.column;
-    }
-  }
-  return where;
-}
-
 std::string readText(const fs::path& file, const char* what) {
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError({file.string()}, std::string("cannot open the ") + what);
@@ -343,16 +329,7 @@ class ResultReader : io::JsonFields {
   explicit ResultReader(const fs::path& file) : io::JsonFields(file.string()), path_(file) {}
 
   LoadedResult read(const std::string& text) {
-    json root;
-    try {
-      root = json::parse(text);
-    } catch (const json::parse_error& e) {
-      std::string message = e.what();
-      // "[json.exception.parse_error.101] parse error at line 1, column 2: ..." -> the part
-      // after the location, since we print our own.
-      if (auto colon = message.find(": "); colon != std::string::npos) message = message.substr(colon + 2);
-      throw InputError(locationOf(file_, text, e.byte > 0 ? e.byte - 1 : 0), message);
-    }
+    const json root = io::parseJson(text, file_);
     if (!root.is_object()) fail("a result file is a JSON object");
     if (!root.contains("asymov_result")) fail("not a result file: no \"asymov_result\" key");
     const json& version = root["asymov_result"];
