@@ -22,6 +22,7 @@
 #include "io/html_export.hpp"
 #include "io/world_loader.hpp"
 #include "post/postprocess.hpp"
+#include "solution_builder.hpp"
 
 namespace asymov::post {
 namespace {
@@ -30,7 +31,8 @@ namespace fs = std::filesystem;
 namespace geo = asymov::geometry;
 using hybrid::ActionKind;
 using nlohmann::json;
-using Q = std::vector<double>;
+using testing::Q;
+using testing::SolutionBuilder;
 constexpr double kPi = std::numbers::pi;
 
 const std::string kExamples = std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/";
@@ -40,95 +42,6 @@ std::shared_ptr<const geo::World> forkliftWorld() {
   return world;
 }
 
-// Builds a hybrid::Solution step by step, keeping the snapshot of where everything is (a small
-// version of the one in postprocess_test.cpp).
-class SolutionBuilder {
- public:
-  explicit SolutionBuilder(std::shared_ptr<const geo::World> world) : world_(std::move(world)) {
-    for (geo::RobotId id : world_->robotIds())
-      now_.robots.push_back({geo::ComposedRobot(id), world_->initialConfiguration(id)});
-    for (geo::RobotId id : world_->objectIds()) {
-      hybrid::ObjectWhere w;
-      w.object = id;
-      w.pose = world_->robot(id).linkPoses(world_->initialConfiguration(id)).front();
-      now_.objects.push_back(w);
-    }
-  }
-
-  geo::RobotId id(const std::string& name) const { return *world_->findRobot(name); }
-
-  SolutionBuilder& motion(const std::string& name, std::vector<Q> waypoints) {
-    hybrid::SolutionStep s = step("(goto " + name + " " + std::to_string(solution_.steps.size()) + ")",
-                                  ActionKind::kMotion, name);
-    s.mover = robot(name).robot;
-    s.path.push_back(robot(name).config);
-    for (Q& q : waypoints) s.path.push_back(std::move(q));
-    robot(name).config = s.path.back();
-    solution_.steps.push_back(std::move(s));
-    return *this;
-  }
-  SolutionBuilder& compose(const std::string& name, const std::string& objectName, int grasp) {
-    hybrid::SolutionStep s = step("(pick " + name + " " + objectName + ")", ActionKind::kComposition, name);
-    s.object = id(objectName);
-    s.grasp = grasp;
-    s.objectPose = object(objectName).pose;
-    robot(name).robot = robot(name).robot.withGrasp(*world_, id(objectName), grasp);
-    object(objectName).held = true;
-    object(objectName).holder = id(name);
-    object(objectName).grasp = grasp;
-    solution_.steps.push_back(std::move(s));
-    return *this;
-  }
-  SolutionBuilder& decompose(const std::string& name) {
-    const geo::ComposedRobot holder = robot(name).robot;
-    const geo::RobotId objectId = holder.attachments().front().object;
-    const std::string objectName = world_->robot(objectId).name();
-    hybrid::SolutionStep s = step("(place " + name + " " + objectName + ")", ActionKind::kDecomposition, name);
-    s.object = objectId;
-    s.grasp = object(objectName).grasp;
-    s.objectPose = holder.loadPose(*world_, 0, world_->robot(id(name)).linkPoses(robot(name).config));
-    robot(name).robot = geo::ComposedRobot(id(name));
-    object(objectName).held = false;
-    object(objectName).holder = geo::RobotId();
-    object(objectName).pose = s.objectPose;
-    solution_.steps.push_back(std::move(s));
-    return *this;
-  }
-  SolutionBuilder& symbolic(const std::string& label, const std::string& name) {
-    solution_.steps.push_back(step(label, ActionKind::kSymbolic, name));
-    return *this;
-  }
-  hybrid::Solution done() {
-    hybrid::Solution out = solution_;
-    out.final = now_;
-    return out;
-  }
-
- private:
-  hybrid::Snapshot::RobotWhere& robot(const std::string& name) {
-    for (auto& r : now_.robots)
-      if (r.robot.robot() == id(name)) return r;
-    throw std::logic_error(name);
-  }
-  hybrid::ObjectWhere& object(const std::string& name) {
-    for (auto& o : now_.objects)
-      if (o.object == id(name)) return o;
-    throw std::logic_error(name);
-  }
-  hybrid::SolutionStep step(const std::string& label, ActionKind kind, const std::string& name) {
-    hybrid::SolutionStep s;
-    s.label = label;
-    s.kind = kind;
-    if (!name.empty()) s.robot = id(name);
-    s.adds = {static_cast<std::uint32_t>(solution_.steps.size())};
-    s.before = now_;
-    return s;
-  }
-
-  std::shared_ptr<const geo::World> world_;
-  hybrid::Snapshot now_;
-  hybrid::Solution solution_;
-};
 
 // A solved result by hand: forklift-2 takes the flat-box by its end-b, lifts and backs away,
 // puts it down; meanwhile forklift-1 drives in room A; two symbolic steps, one without robot.
