@@ -189,7 +189,15 @@ struct CollisionChecker::Impl {
   const detail::CollisionGeometryCache* cache = nullptr;
   std::vector<std::unique_ptr<Object>> staticObjects;
   std::vector<CollisionPart> staticTags;
-  fcl::DynamicAABBTreeCollisionManagerd staticManager;
+  fcl::DynamicAABBTreeCollisionManagerd staticManager;  // distance queries, large worlds
+  // Up to this many static shapes, collision queries loop over their bounds (kept flat) instead
+  // of descending the broadphase tree: with the tens of walls and furniture parts of an indoor
+  // world the tree's recursion cost more than everything else in a check (58% of the
+  // instructions of a forklift search; the flat loop with a mover-bounds prefilter is a few
+  // percent).
+  static constexpr std::size_t kFlatStaticLimit = 256;
+  std::vector<Eigen::AlignedBox3d> staticBounds;  // world AABB of each static object
+  std::vector<std::size_t> staticCandidates;     // scratch: statics overlapping the mover
   std::vector<RobotSlot> robots;
   std::vector<MoverShape> mover;
   Eigen::AlignedBox3d moverBounds;
@@ -213,6 +221,7 @@ struct CollisionChecker::Impl {
         auto object = std::make_unique<Object>(cache->statics[b][s]);
         object->setTransform(statics[b].pose * statics[b].shapes[s].pose);
         object->computeAABB();
+        staticBounds.emplace_back(object->getAABB().min_, object->getAABB().max_);
         staticTags.push_back(CollisionPart{CollisionPart::Kind::kStatic, static_cast<int>(b), 0,
                                            static_cast<int>(s)});
         object->setUserData(&staticTags.back());
@@ -326,12 +335,30 @@ struct CollisionChecker::Impl {
   // Static world, mover already posed.
   bool staticCollision(CollisionReport* report) {
     if (staticObjects.empty()) return false;
-    CollideData data{this, report};
-    for (const MoverShape& s : mover) {
-      staticManager.collide(s.object, &data, &collideCallback);
-      if (data.collided && !report) return true;
+    if (staticObjects.size() > kFlatStaticLimit) {
+      CollideData data{this, report};
+      for (const MoverShape& s : mover) {
+        staticManager.collide(s.object, &data, &collideCallback);
+        if (data.collided && !report) return true;
+      }
+      return data.collided;
     }
-    return data.collided;
+    staticCandidates.clear();
+    for (std::size_t i = 0; i < staticBounds.size(); ++i)
+      if (staticBounds[i].intersects(moverBounds)) staticCandidates.push_back(i);
+    bool collided = false;
+    for (const MoverShape& s : mover) {
+      const fcl::AABBd& box = s.object->getAABB();
+      for (std::size_t i : staticCandidates) {
+        if (!overlaps(box, staticBounds[i])) continue;
+        const Object* other = staticObjects[i].get();
+        if (!narrow(s.object, other)) continue;
+        collided = true;
+        if (!report) return true;
+        report->add(CollisionPair{tagOf(s.object), tagOf(other), false});
+      }
+    }
+    return collided;
   }
 
   bool testPair(const Object* a, const Object* b, bool self, CollisionReport* report) {
@@ -341,40 +368,74 @@ struct CollisionChecker::Impl {
     return true;
   }
 
-  // Self-collision, mover already posed.
+  // Which (load shape, holder shape) pairs of one attachment can touch in some configuration of
+  // the holder: flags indexed [load shape * holder shapes + holder shape]. The link the load
+  // hangs on and the frame's touch links are never tested (flag 0).
+  struct LoadFilter {
+    int robot = 0;
+    Attachment attachment;
+    std::vector<char> mayTouch;
+  };
+  std::vector<LoadFilter> loadFilters;
+
+  const std::vector<char>& loadFilter(const ComposedRobot& m, const Attachment& a) {
+    for (const LoadFilter& f : loadFilters)
+      if (f.robot == m.robot().value() && f.attachment == a) return f.mayTouch;
+    const Robot& robot = world->robot(m.robot());
+    const Robot& object = world->robot(a.object);
+    const AttachmentFrame& frame = robot.frame(a.frame);
+    const Eigen::Isometry3d toLoad = frame.pose * a.frameToObject;
+    const auto holderShapes = robot.shapes();
+    LoadFilter filter{m.robot().value(), a, {}};
+    filter.mayTouch.assign(object.shapes().size() * holderShapes.size(), 0);
+    for (std::size_t ls = 0; ls < object.shapes().size(); ++ls) {
+      // The object's base link is the load frame; shapes of other links (none for objects) are
+      // kept conservatively.
+      const bool onBase = object.shapes()[ls].link == 0;
+      const Eigen::AlignedBox3d box =
+          transformBounds(shapeBounds(object.shape(static_cast<int>(ls))), toLoad);
+      for (std::size_t s = 0; s < holderShapes.size(); ++s) {
+        const int link = holderShapes[s].link;
+        if (link == frame.link ||
+            std::find(frame.touchLinks.begin(), frame.touchLinks.end(), link) != frame.touchLinks.end())
+          continue;
+        const auto swept = onBase ? robot.sweptBounds(link, frame.link, box) : std::nullopt;
+        filter.mayTouch[ls * holderShapes.size() + s] =
+            !swept || swept->intersects(shapeBounds(robot.shape(static_cast<int>(s))));
+      }
+    }
+    loadFilters.push_back(std::move(filter));
+    return loadFilters.back().mayTouch;
+  }
+
+  // Self-collision, mover already posed. Shape pairs that no configuration can bring together
+  // (Robot::selfCollisionShapePairs, loadFilter) are not tested.
   bool selfCollision(const ComposedRobot& m, CollisionReport* report) {
     const Robot& robot = world->robot(m.robot());
     RobotSlot& slot = robots[m.robot().index()];
     bool collided = false;
-    for (const auto& [la, lb] : robot.selfCollisionPairs()) {
-      auto [a0, a1] = robot.linkShapeRange(la);
-      auto [b0, b1] = robot.linkShapeRange(lb);
-      for (int i = a0; i < a1; ++i)
-        for (int j = b0; j < b1; ++j)
-          if (testPair(slot.objects[static_cast<std::size_t>(i)].get(),
-                       slot.objects[static_cast<std::size_t>(j)].get(), true, report)) {
-            if (!report) return true;
-            collided = true;
-          }
-    }
+    for (const auto& [i, j] : robot.selfCollisionShapePairs())
+      if (testPair(slot.objects[static_cast<std::size_t>(i)].get(),
+                   slot.objects[static_cast<std::size_t>(j)].get(), true, report)) {
+        if (!report) return true;
+        collided = true;
+      }
     const auto attachments = m.attachments();
     for (std::size_t k = 0; k < attachments.size(); ++k) {
-      const AttachmentFrame& frame = robot.frame(attachments[k].frame);
       RobotSlot& load = robots[attachments[k].object.index()];
-      for (auto& lo : load.objects) {
+      const std::vector<char>& mayTouch = loadFilter(m, attachments[k]);
+      for (std::size_t ls = 0; ls < load.objects.size(); ++ls) {
+        const Object* lo = load.objects[ls].get();
         for (std::size_t s = 0; s < slot.objects.size(); ++s) {
-          int link = slot.shapeLinks[s];
-          if (link == frame.link ||
-              std::find(frame.touchLinks.begin(), frame.touchLinks.end(), link) != frame.touchLinks.end())
-            continue;
-          if (testPair(lo.get(), slot.objects[s].get(), true, report)) {
+          if (!mayTouch[ls * slot.objects.size() + s]) continue;
+          if (testPair(lo, slot.objects[s].get(), true, report)) {
             if (!report) return true;
             collided = true;
           }
         }
         for (std::size_t k2 = k + 1; k2 < attachments.size(); ++k2)
           for (auto& other : robots[attachments[k2].object.index()].objects)
-            if (testPair(lo.get(), other.get(), true, report)) {
+            if (testPair(lo, other.get(), true, report)) {
               if (!report) return true;
               collided = true;
             }

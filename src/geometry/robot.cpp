@@ -211,6 +211,70 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
       selfPairs_.push_back(pair);
     }
   }
+  for (const auto& [a, b] : selfPairs_) {
+    const auto [a0, a1] = linkShapes_[static_cast<std::size_t>(a)];
+    const auto [b0, b1] = linkShapes_[static_cast<std::size_t>(b)];
+    std::vector<std::optional<Eigen::AlignedBox3d>> swept;
+    for (int j = b0; j < b1; ++j) swept.push_back(sweptBounds(a, b, shapeBounds(shape(j))));
+    for (int i = a0; i < a1; ++i)
+      for (int j = b0; j < b1; ++j) {
+        const auto& box = swept[static_cast<std::size_t>(j - b0)];
+        if (!box || box->intersects(shapeBounds(shape(i)))) selfShapePairs_.emplace_back(i, j);
+      }
+  }
+}
+
+std::optional<Eigen::AlignedBox3d> Robot::sweptBounds(int a, int b, const Eigen::AlignedBox3d& box) const {
+  if (a < 0 || a >= linkCount() || b < 0 || b >= linkCount())
+    throw std::invalid_argument("Robot::sweptBounds: invalid link index");
+  // Links from `l` up to the root link.
+  auto chain = [&](int l) {
+    std::vector<int> links{l};
+    for (int p = d_.joints[static_cast<std::size_t>(parentJoint(l))].parent; p >= 0;
+         p = d_.joints[static_cast<std::size_t>(parentJoint(p))].parent)
+      links.push_back(p);
+    return links;
+  };
+  const std::vector<int> upA = chain(a);
+  const std::vector<int> upB = chain(b);
+  const auto common = std::find_first_of(upA.begin(), upA.end(), upB.begin(), upB.end());
+  if (common == upA.end()) return std::nullopt;  // cannot happen: one root link
+  const int ancestor = *common;
+  // The pose of a link in the ancestor's frame with every prismatic value at zero, and the
+  // directions (in the ancestor's frame) with limits of the prismatic joints on the way.
+  struct Segment {
+    Eigen::Vector3d direction;
+    double lower, upper;
+  };
+  auto relative = [&](const std::vector<int>& up, Eigen::Isometry3d& pose,
+                      std::vector<Segment>& segments) {
+    pose.setIdentity();
+    const auto top = std::find(up.begin(), up.end(), ancestor);
+    for (auto it = std::make_reverse_iterator(top); it != up.rend(); ++it) {
+      const Joint& joint = d_.joints[static_cast<std::size_t>(parentJoint(*it))];
+      if (joint.type == JointType::kPrismatic)
+        segments.push_back(Segment{pose.linear() * joint.origin.linear() * joint.axis,
+                                   joint.limits[0].first, joint.limits[0].second});
+      else if (joint.type != JointType::kFixed)
+        return false;
+      pose = pose * joint.origin;
+    }
+    return true;
+  };
+  Eigen::Isometry3d poseA, poseB;
+  std::vector<Segment> segA, segB;
+  if (!relative(upA, poseA, segA) || !relative(upB, poseB, segB)) return std::nullopt;
+  Eigen::AlignedBox3d out = transformBounds(box, poseA.inverse() * poseB);
+  const Eigen::Matrix3d toA = poseA.linear().transpose();
+  auto sweep = [&](const Segment& s, double sign) {
+    const Eigen::Vector3d lo = sign * s.lower * (toA * s.direction);
+    const Eigen::Vector3d hi = sign * s.upper * (toA * s.direction);
+    out.min() += lo.cwiseMin(hi);
+    out.max() += lo.cwiseMax(hi);
+  };
+  for (const Segment& s : segB) sweep(s, 1.0);
+  for (const Segment& s : segA) sweep(s, -1.0);
+  return out;
 }
 
 std::optional<int> Robot::findLink(std::string_view name) const {

@@ -146,7 +146,18 @@ class Robot {
   // Link pairs (a < b) tested for self-collision: both have shapes, neither is the parent of the
   // other through a joint, and the pair is not in allowedCollisions.
   std::span<const std::pair<int, int>> selfCollisionPairs() const { return selfPairs_; }
+  // Flat shape pairs (shape of the first link, shape of the second) of those link pairs that
+  // some configuration may bring into contact: a shape pair that sweptBounds proves apart in
+  // every configuration is left out (a mast and its fork carriage, a chassis and the tines).
+  std::span<const std::pair<int, int>> selfCollisionShapePairs() const { return selfShapePairs_; }
   bool adjacent(int linkA, int linkB) const;
+
+  // Bounds, in the frame of link `a`, of every place that `box` (fixed in the frame of link
+  // `b`) takes over all configurations within the joint limits, when only fixed and prismatic
+  // joints lie between the two links (the links' relative rotation is then constant and their
+  // relative translation a sum of bounded segments); std::nullopt when a planar, free or
+  // revolute joint lies between them. Conservative: the true swept volume is inside.
+  std::optional<Eigen::AlignedBox3d> sweptBounds(int a, int b, const Eigen::AlignedBox3d& box) const;
 
   // For a robot whose base joint is planar or free and which is the only joint with values
   // (a movable object): the configuration that puts the base link at `pose`. Throws
@@ -166,6 +177,7 @@ class Robot {
   std::vector<RobotShapeRef> shapes_;
   std::vector<std::pair<int, int>> linkShapes_;
   std::vector<std::pair<int, int>> selfPairs_;
+  std::vector<std::pair<int, int>> selfShapePairs_;
   int baseJoint_ = -1;
 };
 

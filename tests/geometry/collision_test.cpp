@@ -100,6 +100,31 @@ TEST(Collision, ReportNamesEveryCollidingPair) {
   EXPECT_TRUE(report.empty());
 }
 
+// Static worlds of a few shapes are checked by a flat loop, large ones through FCL's broadphase
+// tree: both give the same verdicts and name the same parts.
+TEST(Collision, SmallAndLargeStaticWorldsAgree) {
+  for (const int side : {3, 20}) {  // 9 posts, then 400
+    std::vector<Shape> posts;
+    for (int i = 0; i < side; ++i)
+      for (int j = 0; j < side; ++j)
+        posts.push_back(box(0.2, 0.2, 1, {1.0 * i, 1.0 * j, 0}, "post-" + std::to_string(i) + "-" + std::to_string(j)));
+    auto world = worldWith({staticBody("posts", posts)}, {entry(planarRobot("r", {box(0.3, 0.3, 0.3)}))});
+    CollisionChecker checker(world);
+    ComposedRobot r(RobotId(0));
+    CollisionReport report;
+    EXPECT_TRUE(checker.collidesWithStatic(r, at(2.2, 1.0), &report)) << side;
+    EXPECT_EQ(report.describe(*world), (std::vector<std::string>{"robot vs static: r/body -- posts:post-2-1"})) << side;
+    EXPECT_FALSE(checker.collidesWithStatic(r, at(1.5, 1.5))) << side;
+    EXPECT_FALSE(checker.inCollision(r, at(0.5, 2.0))) << side;
+    // The face of post-1-1 is 0.2 m from the robot's centre: clear of the robot's 0.15 m half-width,
+    // not of its 0.21 m half-diagonal once turned by 45 degrees.
+    EXPECT_FALSE(checker.collidesWithStatic(r, at(1.3, 1.0))) << side;
+    EXPECT_TRUE(checker.collidesWithStatic(r, at(1.3, 1.0, kPi / 4))) << side;
+    // Far outside the posts.
+    EXPECT_FALSE(checker.collidesWithStatic(r, at(-5, -5))) << side;
+  }
+}
+
 TEST(Collision, StaticBodiesThatDoNotCollideAreIgnored) {
   StaticBody floor = staticBody("floor", {box(10, 10, 0.1)});
   floor.collides = false;
@@ -238,6 +263,39 @@ TEST(Collision, LoadAgainstItsHolder) {
   EXPECT_FALSE(checker.selfCollides(ComposedRobot(RobotId(0)), folded));
   auto touching = ComposedRobot(RobotId(1)).with(*world, "tip", RobotId(2), poseFromXyzRpy(-0.1, 0, 0, 0, 0, 0));
   EXPECT_FALSE(checker.selfCollides(touching, folded));
+}
+
+TEST(Collision, PrismaticSelfCollisionAndLoadsAgainstTheMast) {
+  WorldDescription d = testing::emptyWorld();
+  RobotDescription back = testing::liftRobot("lift", -1.0, 1.0);
+  back.joints[2].axis = Eigen::Vector3d::UnitX();  // the forks slide back into the chassis
+  d.robots.push_back(entry(testing::liftRobot("forklift")));
+  d.robots.push_back(entry(back));
+  d.robots.push_back(entry(testing::freeObject("crate", {box(0.6, 0.6, 0.4, Eigen::Vector3d(0, 0, 0.2))}),
+                           {0, -5, 0, 0, 0, 0}));
+  auto world = std::make_shared<const World>(std::move(d));
+  CollisionChecker checker(world);
+  const ComposedRobot forklift(RobotId(0));
+  const ComposedRobot slider(RobotId(1));
+  for (double lift : {0.0, 0.5, 1.0}) EXPECT_FALSE(checker.selfCollides(forklift, std::vector<double>{0, 0, 0, lift}));
+  EXPECT_FALSE(checker.selfCollides(slider, std::vector<double>{0, 0, 0, 0.5}));
+  CollisionReport report;
+  EXPECT_TRUE(checker.selfCollides(slider, std::vector<double>{0, 0, 0, -0.6}, &report));
+  ASSERT_EQ(report.pairs.size(), 1u);
+  EXPECT_EQ(report.describe(*world)[0], "self-collision: lift/chassis -- lift/forks");
+  // A crate on the fork frame (x 1.0 .. 1.6 from the mast): clear of the mast at every lift.
+  const auto carried = forklift.with(*world, "fork", RobotId(2), Eigen::Isometry3d::Identity());
+  for (double lift : {0.0, 1.0}) EXPECT_FALSE(checker.selfCollides(carried, std::vector<double>{0, 0, 0, lift}));
+  // Held 0.5 m further back it goes through the mast whatever the lift, and through the chassis
+  // too when the forks are down.
+  const auto deep = forklift.with(*world, "fork", RobotId(2), poseFromXyzRpy(-0.5, 0, 0, 0, 0, 0));
+  CollisionReport up;
+  EXPECT_TRUE(checker.selfCollides(deep, std::vector<double>{0, 0, 0, 1.0}, &up));
+  EXPECT_EQ(up.describe(*world), (std::vector<std::string>{"self-collision: crate -- forklift/mast"}));
+  CollisionReport down;
+  EXPECT_TRUE(checker.selfCollides(deep, std::vector<double>{0, 0, 0, 0.0}, &down));
+  EXPECT_EQ(down.describe(*world), (std::vector<std::string>{"self-collision: crate -- forklift/chassis",
+                                                             "self-collision: crate -- forklift/mast"}));
 }
 
 TEST(Collision, TwoLoadsAgainstEachOther) {

@@ -143,6 +143,44 @@ TEST(Robot, SelfCollisionPairsExcludeAdjacentAndAllowedLinks) {
   EXPECT_EQ(selfPairs(allowed), expected);
 }
 
+TEST(Robot, SweptBoundsFollowPrismaticLimits) {
+  Robot r(testing::liftRobot("lift", 0.0, 1.0));
+  const Eigen::AlignedBox3d unit(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0.1, 0.1));
+  // A box on the forks seen from the chassis: the mast (0.5) and the lift origin (0.1, 0, 0.1),
+  // swept up by the lift's range [0, 1].
+  auto swept = r.sweptBounds(0, 2, unit);
+  ASSERT_TRUE(swept.has_value());
+  EXPECT_TRUE(swept->min().isApprox(Eigen::Vector3d(0.6, 0, 0.1), 1e-12)) << swept->min().transpose();
+  EXPECT_TRUE(swept->max().isApprox(Eigen::Vector3d(0.7, 0.1, 1.2), 1e-12)) << swept->max().transpose();
+  // Seen from the forks, a box of the chassis sweeps down instead.
+  swept = r.sweptBounds(2, 0, unit);
+  ASSERT_TRUE(swept.has_value());
+  EXPECT_TRUE(swept->min().isApprox(Eigen::Vector3d(-0.6, 0, -1.1), 1e-12)) << swept->min().transpose();
+  EXPECT_TRUE(swept->max().isApprox(Eigen::Vector3d(-0.5, 0.1, -0.0), 1e-12)) << swept->max().transpose();
+  // A link against itself does not move.
+  EXPECT_TRUE(r.sweptBounds(1, 1, unit)->isApprox(unit));
+  // Revolute joints in between: no bound.
+  Robot arm(planarArm("arm", {1, 1, 1}));
+  EXPECT_FALSE(arm.sweptBounds(1, 3, unit).has_value());
+  EXPECT_THROW(arm.sweptBounds(0, 9, unit), std::invalid_argument);
+}
+
+TEST(Robot, SelfCollisionShapePairsLeaveOutPairsThatNeverMeet) {
+  // The forks ride 0.1 m above the floor and ahead of the mast: they never reach the chassis.
+  Robot lift(testing::liftRobot("lift", 0.0, 1.0));
+  EXPECT_EQ(selfPairs(lift), (Pairs{{0, 2}}));
+  EXPECT_TRUE(lift.selfCollisionShapePairs().empty());
+  // Let the lift go 1 m backwards along x instead of up and the forks can reach the chassis.
+  RobotDescription d = testing::liftRobot("lift", -1.0, 1.0);
+  d.joints[2].axis = Eigen::Vector3d::UnitX();
+  Robot back(d);
+  ASSERT_EQ(back.selfCollisionShapePairs().size(), 1u);
+  EXPECT_EQ(back.selfCollisionShapePairs()[0], (std::pair<int, int>{0, 2}));
+  // Revolute arms keep every shape pair of their link pairs.
+  Robot arm(planarArm("arm", {1, 1, 1, 1}));
+  EXPECT_EQ(arm.selfCollisionShapePairs().size(), 3u);
+}
+
 TEST(Robot, RejectsMalformedDescriptions) {
   auto base = planarArm("arm", {1, 1});
   {

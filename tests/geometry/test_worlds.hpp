@@ -111,6 +111,44 @@ inline RobotDescription planarArm(std::string name, std::vector<double> lengths,
   return r;
 }
 
+// A small forklift: a 1 m chassis cube on a planar base, a mast fixed at its front (x 0.5 ..
+// 0.6), a fork plate on a prismatic lift along z with limits [lower, upper], 0.1 m in front of
+// the mast (x 0.7 .. 1.7 at height 0.1 + lift) and a "fork" frame on the plate's top.
+inline RobotDescription liftRobot(std::string name, double lower = 0.0, double upper = 1.0) {
+  RobotDescription r;
+  r.name = std::move(name);
+  r.links.push_back(Body{"chassis", {box(1, 1, 1, Eigen::Vector3d(0, 0, 0.5))}});
+  r.links.push_back(Body{"mast", {box(0.1, 0.8, 2, Eigen::Vector3d(0.05, 0, 1))}});
+  r.links.push_back(Body{"forks", {box(1, 0.8, 0.05, Eigen::Vector3d(0.6, 0, 0.025))}});
+  Joint base;
+  base.name = "base";
+  base.type = JointType::kPlanar;
+  base.parent = -1;
+  base.child = 0;
+  base.limits = {{-10, 10}, {-10, 10}};
+  Joint mast;
+  mast.name = "mast";
+  mast.type = JointType::kFixed;
+  mast.parent = 0;
+  mast.child = 1;
+  mast.origin.translation() = Eigen::Vector3d(0.5, 0, 0);
+  Joint lift;
+  lift.name = "lift";
+  lift.type = JointType::kPrismatic;
+  lift.parent = 1;
+  lift.child = 2;
+  lift.origin.translation() = Eigen::Vector3d(0.1, 0, 0.1);
+  lift.axis = Eigen::Vector3d::UnitZ();
+  lift.limits = {{lower, upper}};
+  r.joints = {base, mast, lift};
+  AttachmentFrame fork;
+  fork.name = "fork";
+  fork.link = 2;
+  fork.pose.translation() = Eigen::Vector3d(0.6, 0, 0.05);
+  r.frames.push_back(fork);
+  return r;
+}
+
 inline WorldDescription emptyWorld() {
   WorldDescription d;
   d.name = "test";
