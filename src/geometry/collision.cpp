@@ -151,9 +151,9 @@ const CollisionPart& tagOf(const Object* o) {
   return *static_cast<const CollisionPart*>(o->getUserData());
 }
 
-bool overlaps(const fcl::AABBd& a, const Eigen::AlignedBox3d& b) {
-  return !(a.min_.x() > b.max().x() || a.min_.y() > b.max().y() || a.min_.z() > b.max().z() ||
-           b.min().x() > a.max_.x() || b.min().y() > a.max_.y() || b.min().z() > a.max_.z());
+bool overlaps(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
+  return !(a.min().x() > b.max().x() || a.min().y() > b.max().y() || a.min().z() > b.max().z() ||
+           b.min().x() > a.max().x() || b.min().y() > a.max().y() || b.min().z() > a.max().z());
 }
 
 }  // namespace
@@ -163,6 +163,11 @@ struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<Object>> objects;  // one per flat shape
     std::vector<CollisionPart> tags;
     std::vector<Eigen::Isometry3d> shapePoses;  // shape in link frame
+    std::vector<Eigen::AlignedBox3d> localBounds;  // shape in its own frame
+    // World bounds of each shape where it was last posed: transformBounds of localBounds, exact
+    // for boxes. FCL's own computeAABB bounds the shape's bounding sphere instead once it turns
+    // (a 1.2 m tine becomes a 1.2 m cube), which let many more pairs reach the narrow phase.
+    std::vector<Eigen::AlignedBox3d> bounds;
     std::vector<int> shapeLinks;
     std::vector<Eigen::Isometry3d> linkPoses;  // scratch for forward kinematics
   };
@@ -170,6 +175,7 @@ struct CollisionChecker::Impl {
   // One shape of the posed mover.
   struct MoverShape {
     Object* object;
+    const Eigen::AlignedBox3d* bounds;
     bool isLoad;
   };
 
@@ -219,9 +225,10 @@ struct CollisionChecker::Impl {
       if (!statics[b].collides) continue;
       for (std::size_t s = 0; s < statics[b].shapes.size(); ++s) {
         auto object = std::make_unique<Object>(cache->statics[b][s]);
-        object->setTransform(statics[b].pose * statics[b].shapes[s].pose);
-        object->computeAABB();
-        staticBounds.emplace_back(object->getAABB().min_, object->getAABB().max_);
+        const Eigen::Isometry3d pose = statics[b].pose * statics[b].shapes[s].pose;
+        object->setTransform(pose);
+        object->computeAABB();  // for the tree (distance queries, large worlds)
+        staticBounds.push_back(transformBounds(kindBounds(statics[b].shapes[s].kind), pose));
         staticTags.push_back(CollisionPart{CollisionPart::Kind::kStatic, static_cast<int>(b), 0,
                                            static_cast<int>(s)});
         object->setUserData(&staticTags.back());
@@ -248,9 +255,11 @@ struct CollisionChecker::Impl {
         slot.tags.push_back(CollisionPart{kind, r, shapes[s].link, shapes[s].shape});
         slot.objects.back()->setUserData(&slot.tags.back());
         slot.shapePoses.push_back(robot.shape(static_cast<int>(s)).pose);
+        slot.localBounds.push_back(kindBounds(robot.shape(static_cast<int>(s)).kind));
         slot.shapeLinks.push_back(shapes[s].link);
       }
       slot.linkPoses.assign(static_cast<std::size_t>(robot.linkCount()), Eigen::Isometry3d::Identity());
+      slot.bounds.resize(shapes.size());
       maxShapes += shapes.size();
     }
     mover.reserve(maxShapes);
@@ -265,11 +274,12 @@ struct CollisionChecker::Impl {
   void poseSlotShapes(RobotSlot& slot, bool isLoad) {
     for (std::size_t s = 0; s < slot.objects.size(); ++s) {
       Object* o = slot.objects[s].get();
-      o->setTransform(slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])] * slot.shapePoses[s]);
-      o->computeAABB();
-      const fcl::AABBd& box = o->getAABB();
-      moverBounds.extend(Eigen::AlignedBox3d(box.min_, box.max_));
-      mover.push_back(MoverShape{o, isLoad});
+      const Eigen::Isometry3d pose =
+          slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])] * slot.shapePoses[s];
+      o->setTransform(pose);
+      slot.bounds[s] = transformBounds(slot.localBounds[s], pose);
+      moverBounds.extend(slot.bounds[s]);
+      mover.push_back(MoverShape{o, &slot.bounds[s], isLoad});
     }
   }
 
@@ -338,6 +348,7 @@ struct CollisionChecker::Impl {
     if (staticObjects.size() > kFlatStaticLimit) {
       CollideData data{this, report};
       for (const MoverShape& s : mover) {
+        s.object->computeAABB();  // the tree reads FCL's own bounds
         staticManager.collide(s.object, &data, &collideCallback);
         if (data.collided && !report) return true;
       }
@@ -348,7 +359,7 @@ struct CollisionChecker::Impl {
       if (staticBounds[i].intersects(moverBounds)) staticCandidates.push_back(i);
     bool collided = false;
     for (const MoverShape& s : mover) {
-      const fcl::AABBd& box = s.object->getAABB();
+      const Eigen::AlignedBox3d& box = *s.bounds;
       for (std::size_t i : staticCandidates) {
         if (!overlaps(box, staticBounds[i])) continue;
         const Object* other = staticObjects[i].get();
@@ -361,8 +372,9 @@ struct CollisionChecker::Impl {
     return collided;
   }
 
-  bool testPair(const Object* a, const Object* b, bool self, CollisionReport* report) {
-    if (!a->getAABB().overlap(b->getAABB())) return false;
+  bool testPair(const Object* a, const Eigen::AlignedBox3d& boundsA, const Object* b,
+                const Eigen::AlignedBox3d& boundsB, bool self, CollisionReport* report) {
+    if (!overlaps(boundsA, boundsB)) return false;
     if (!narrow(a, b)) return false;
     if (report) report->add(CollisionPair{tagOf(a), tagOf(b), self});
     return true;
@@ -415,8 +427,9 @@ struct CollisionChecker::Impl {
     RobotSlot& slot = robots[m.robot().index()];
     bool collided = false;
     for (const auto& [i, j] : robot.selfCollisionShapePairs())
-      if (testPair(slot.objects[static_cast<std::size_t>(i)].get(),
-                   slot.objects[static_cast<std::size_t>(j)].get(), true, report)) {
+      if (testPair(slot.objects[static_cast<std::size_t>(i)].get(), slot.bounds[static_cast<std::size_t>(i)],
+                   slot.objects[static_cast<std::size_t>(j)].get(), slot.bounds[static_cast<std::size_t>(j)],
+                   true, report)) {
         if (!report) return true;
         collided = true;
       }
@@ -426,19 +439,22 @@ struct CollisionChecker::Impl {
       const std::vector<char>& mayTouch = loadFilter(m, attachments[k]);
       for (std::size_t ls = 0; ls < load.objects.size(); ++ls) {
         const Object* lo = load.objects[ls].get();
+        const Eigen::AlignedBox3d& loBounds = load.bounds[ls];
         for (std::size_t s = 0; s < slot.objects.size(); ++s) {
           if (!mayTouch[ls * slot.objects.size() + s]) continue;
-          if (testPair(lo, slot.objects[s].get(), true, report)) {
+          if (testPair(lo, loBounds, slot.objects[s].get(), slot.bounds[s], true, report)) {
             if (!report) return true;
             collided = true;
           }
         }
-        for (std::size_t k2 = k + 1; k2 < attachments.size(); ++k2)
-          for (auto& other : robots[attachments[k2].object.index()].objects)
-            if (testPair(lo, other.get(), true, report)) {
+        for (std::size_t k2 = k + 1; k2 < attachments.size(); ++k2) {
+          RobotSlot& other = robots[attachments[k2].object.index()];
+          for (std::size_t os = 0; os < other.objects.size(); ++os)
+            if (testPair(lo, loBounds, other.objects[os].get(), other.bounds[os], true, report)) {
               if (!report) return true;
               collided = true;
             }
+        }
       }
     }
     return collided;
@@ -459,7 +475,7 @@ struct CollisionChecker::Impl {
     if (obstacles.parts().empty() || !moverBounds.intersects(obstacles.bounds())) return false;
     bool collided = false;
     for (const MoverShape& s : mover) {
-      const fcl::AABBd& box = s.object->getAABB();
+      const Eigen::AlignedBox3d& box = *s.bounds;
       if (!overlaps(box, obstacles.bounds())) continue;
       for (const auto& part : obstacles.parts()) {
         if (!overlaps(box, part.bounds)) continue;
@@ -568,6 +584,7 @@ double CollisionChecker::distanceToStatic(const ComposedRobot& robot, std::span<
   impl_->distanceRequest.enable_nearest_points = closest != nullptr;
   if (!impl_->staticObjects.empty()) {
     for (const auto& s : impl_->mover) {
+      s.object->computeAABB();  // the tree reads FCL's own bounds
       impl_->staticManager.distance(s.object, &data, &Impl::distanceCallback);
       if (data.best.distance <= 0) break;
     }
