@@ -1,6 +1,7 @@
 #include "geometry/collision.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -9,6 +10,7 @@
 #include <fcl/narrowphase/distance.h>
 
 #include "geometry/collision_geometry.hpp"
+#include "geometry/pose.hpp"
 
 namespace asymov::geometry {
 
@@ -163,20 +165,27 @@ struct CollisionChecker::Impl {
     std::vector<std::unique_ptr<Object>> objects;  // one per flat shape
     std::vector<CollisionPart> tags;
     std::vector<Eigen::Isometry3d> shapePoses;  // shape in link frame
-    std::vector<Eigen::AlignedBox3d> localBounds;  // shape in its own frame
-    // World bounds of each shape where it was last posed: transformBounds of localBounds, exact
-    // for boxes. FCL's own computeAABB bounds the shape's bounding sphere instead once it turns
-    // (a 1.2 m tine becomes a 1.2 m cube), which let many more pairs reach the narrow phase.
+    // Bounds of each shape in its link's frame (centre, half sizes): exact for boxes whose
+    // rotation in the link is about the link's axes, conservative otherwise.
+    std::vector<Eigen::Vector3d> linkCentres, linkHalves;
+    // World bounds of each shape where it was last posed: the link bounds turned. FCL's own
+    // computeAABB bounds the shape's bounding sphere instead once it turns (a 1.2 m tine
+    // becomes a 1.2 m cube), which let many more pairs reach the narrow phase.
     std::vector<Eigen::AlignedBox3d> bounds;
+    // The FCL objects' transforms are set only when a pair reaches the narrow phase: the
+    // bounds decide most checks alone, and setting every shape's full pose was a third of the
+    // instructions of a check. posedAt[s] == Impl::stamp when object s has the current pose.
+    std::vector<std::uint64_t> posedAt;
     std::vector<int> shapeLinks;
     std::vector<Eigen::Isometry3d> linkPoses;  // scratch for forward kinematics
   };
 
   // One shape of the posed mover.
   struct MoverShape {
-    Object* object;
-    const Eigen::AlignedBox3d* bounds;
+    RobotSlot* slot;
+    std::size_t shape;
     bool isLoad;
+    const Eigen::AlignedBox3d& bounds() const { return slot->bounds[shape]; }
   };
 
   struct CollideData {
@@ -207,6 +216,7 @@ struct CollisionChecker::Impl {
   std::vector<RobotSlot> robots;
   std::vector<MoverShape> mover;
   Eigen::AlignedBox3d moverBounds;
+  std::uint64_t stamp = 0;  // bumped by every poseMover
   CheckStats stats;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
@@ -255,11 +265,14 @@ struct CollisionChecker::Impl {
         slot.tags.push_back(CollisionPart{kind, r, shapes[s].link, shapes[s].shape});
         slot.objects.back()->setUserData(&slot.tags.back());
         slot.shapePoses.push_back(robot.shape(static_cast<int>(s)).pose);
-        slot.localBounds.push_back(kindBounds(robot.shape(static_cast<int>(s)).kind));
+        const Eigen::AlignedBox3d inLink = shapeBounds(robot.shape(static_cast<int>(s)));
+        slot.linkCentres.push_back(inLink.center());
+        slot.linkHalves.push_back(0.5 * inLink.sizes());
         slot.shapeLinks.push_back(shapes[s].link);
       }
       slot.linkPoses.assign(static_cast<std::size_t>(robot.linkCount()), Eigen::Isometry3d::Identity());
       slot.bounds.resize(shapes.size());
+      slot.posedAt.assign(shapes.size(), 0);
       maxShapes += shapes.size();
     }
     mover.reserve(maxShapes);
@@ -271,17 +284,37 @@ struct CollisionChecker::Impl {
       throw std::invalid_argument("CollisionChecker: invalid robot id");
   }
 
+  // The shapes' world bounds from their links' poses.
   void poseSlotShapes(RobotSlot& slot, bool isLoad) {
+    int lastLink = -1;
+    Eigen::Matrix3d spread;
     for (std::size_t s = 0; s < slot.objects.size(); ++s) {
-      Object* o = slot.objects[s].get();
-      const Eigen::Isometry3d pose =
-          slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])] * slot.shapePoses[s];
-      o->setTransform(pose);
-      slot.bounds[s] = transformBounds(slot.localBounds[s], pose);
+      const int link = slot.shapeLinks[s];
+      const Eigen::Isometry3d& linkPose = slot.linkPoses[static_cast<std::size_t>(link)];
+      if (link != lastLink) {
+        spread = linkPose.linear().cwiseAbs();
+        lastLink = link;
+      }
+      const Eigen::Vector3d centre = linkPose.linear() * slot.linkCentres[s] + linkPose.translation();
+      const Eigen::Vector3d half = spread * slot.linkHalves[s];
+      slot.bounds[s] = Eigen::AlignedBox3d(centre - half, centre + half);
       moverBounds.extend(slot.bounds[s]);
-      mover.push_back(MoverShape{o, &slot.bounds[s], isLoad});
+      mover.push_back(MoverShape{&slot, s, isLoad});
     }
   }
+
+  // The FCL object of shape s with its current pose.
+  Object* posed(RobotSlot& slot, std::size_t s) {
+    Object* o = slot.objects[s].get();
+    if (slot.posedAt[s] != stamp) {
+      Eigen::Isometry3d pose;
+      composeRigid(slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])], slot.shapePoses[s], pose);
+      o->setTransform(pose);
+      slot.posedAt[s] = stamp;
+    }
+    return o;
+  }
+  Object* posed(const MoverShape& m) { return posed(*m.slot, m.shape); }
 
   // Forward kinematics of the mover and its loads; fills `mover`.
   void poseMover(const ComposedRobot& m, std::span<const double> q) {
@@ -291,11 +324,12 @@ struct CollisionChecker::Impl {
     robot.forwardKinematics(q, slot.linkPoses);
     mover.clear();
     moverBounds.setEmpty();
+    ++stamp;
     poseSlotShapes(slot, false);
     for (const Attachment& a : m.attachments()) {
       checkRobotId(a.object);
       RobotSlot& load = robots[a.object.index()];
-      load.linkPoses[0] = robot.framePose(a.frame, slot.linkPoses) * a.frameToObject;
+      composeRigid(robot.framePose(a.frame, slot.linkPoses), a.frameToObject, load.linkPoses[0]);
       poseSlotShapes(load, true);
     }
   }
@@ -348,8 +382,9 @@ struct CollisionChecker::Impl {
     if (staticObjects.size() > kFlatStaticLimit) {
       CollideData data{this, report};
       for (const MoverShape& s : mover) {
-        s.object->computeAABB();  // the tree reads FCL's own bounds
-        staticManager.collide(s.object, &data, &collideCallback);
+        Object* o = posed(s);
+        o->computeAABB();  // the tree reads FCL's own bounds
+        staticManager.collide(o, &data, &collideCallback);
         if (data.collided && !report) return true;
       }
       return data.collided;
@@ -359,22 +394,25 @@ struct CollisionChecker::Impl {
       if (staticBounds[i].intersects(moverBounds)) staticCandidates.push_back(i);
     bool collided = false;
     for (const MoverShape& s : mover) {
-      const Eigen::AlignedBox3d& box = *s.bounds;
+      const Eigen::AlignedBox3d& box = s.bounds();
       for (std::size_t i : staticCandidates) {
         if (!overlaps(box, staticBounds[i])) continue;
         const Object* other = staticObjects[i].get();
-        if (!narrow(s.object, other)) continue;
+        const Object* o = posed(s);
+        if (!narrow(o, other)) continue;
         collided = true;
         if (!report) return true;
-        report->add(CollisionPair{tagOf(s.object), tagOf(other), false});
+        report->add(CollisionPair{tagOf(o), tagOf(other), false});
       }
     }
     return collided;
   }
 
-  bool testPair(const Object* a, const Eigen::AlignedBox3d& boundsA, const Object* b,
-                const Eigen::AlignedBox3d& boundsB, bool self, CollisionReport* report) {
-    if (!overlaps(boundsA, boundsB)) return false;
+  bool testPair(RobotSlot& slotA, std::size_t shapeA, RobotSlot& slotB, std::size_t shapeB, bool self,
+                CollisionReport* report) {
+    if (!overlaps(slotA.bounds[shapeA], slotB.bounds[shapeB])) return false;
+    const Object* a = posed(slotA, shapeA);
+    const Object* b = posed(slotB, shapeB);
     if (!narrow(a, b)) return false;
     if (report) report->add(CollisionPair{tagOf(a), tagOf(b), self});
     return true;
@@ -427,9 +465,7 @@ struct CollisionChecker::Impl {
     RobotSlot& slot = robots[m.robot().index()];
     bool collided = false;
     for (const auto& [i, j] : robot.selfCollisionShapePairs())
-      if (testPair(slot.objects[static_cast<std::size_t>(i)].get(), slot.bounds[static_cast<std::size_t>(i)],
-                   slot.objects[static_cast<std::size_t>(j)].get(), slot.bounds[static_cast<std::size_t>(j)],
-                   true, report)) {
+      if (testPair(slot, static_cast<std::size_t>(i), slot, static_cast<std::size_t>(j), true, report)) {
         if (!report) return true;
         collided = true;
       }
@@ -438,11 +474,9 @@ struct CollisionChecker::Impl {
       RobotSlot& load = robots[attachments[k].object.index()];
       const std::vector<char>& mayTouch = loadFilter(m, attachments[k]);
       for (std::size_t ls = 0; ls < load.objects.size(); ++ls) {
-        const Object* lo = load.objects[ls].get();
-        const Eigen::AlignedBox3d& loBounds = load.bounds[ls];
         for (std::size_t s = 0; s < slot.objects.size(); ++s) {
           if (!mayTouch[ls * slot.objects.size() + s]) continue;
-          if (testPair(lo, loBounds, slot.objects[s].get(), slot.bounds[s], true, report)) {
+          if (testPair(load, ls, slot, s, true, report)) {
             if (!report) return true;
             collided = true;
           }
@@ -450,7 +484,7 @@ struct CollisionChecker::Impl {
         for (std::size_t k2 = k + 1; k2 < attachments.size(); ++k2) {
           RobotSlot& other = robots[attachments[k2].object.index()];
           for (std::size_t os = 0; os < other.objects.size(); ++os)
-            if (testPair(lo, loBounds, other.objects[os].get(), other.bounds[os], true, report)) {
+            if (testPair(load, ls, other, os, true, report)) {
               if (!report) return true;
               collided = true;
             }
@@ -475,21 +509,21 @@ struct CollisionChecker::Impl {
     if (obstacles.parts().empty() || !moverBounds.intersects(obstacles.bounds())) return false;
     bool collided = false;
     for (const MoverShape& s : mover) {
-      const Eigen::AlignedBox3d& box = *s.bounds;
+      const Eigen::AlignedBox3d& box = s.bounds();
       if (!overlaps(box, obstacles.bounds())) continue;
       for (const auto& part : obstacles.parts()) {
         if (!overlaps(box, part.bounds)) continue;
         ++stats.narrowphaseTests;
         result.clear();
         const auto& geometry = cache->robots[part.robot.index()][static_cast<std::size_t>(part.shape)];
-        fcl::collide(s.object->collisionGeometry().get(), s.object->getTransform(), geometry.get(),
-                     part.pose, request, result);
+        const Object* o = posed(s);
+        fcl::collide(o->collisionGeometry().get(), o->getTransform(), geometry.get(), part.pose, request, result);
         if (!result.isCollision()) continue;
         collided = true;
         if (!report) return true;
         const CollisionPart& other =
             robots[part.robot.index()].tags[static_cast<std::size_t>(part.shape)];
-        report->add(CollisionPair{tagOf(s.object), other, false});
+        report->add(CollisionPair{tagOf(posed(s)), other, false});
       }
     }
     return collided;
@@ -503,12 +537,13 @@ struct CollisionChecker::Impl {
         ++stats.narrowphaseTests;
         distanceResult.clear();
         const auto& geometry = cache->robots[part.robot.index()][static_cast<std::size_t>(part.shape)];
-        double d = fcl::distance(s.object->collisionGeometry().get(), s.object->getTransform(),
-                                 geometry.get(), part.pose, req, distanceResult);
+        const Object* o = posed(s);
+        double d = fcl::distance(o->collisionGeometry().get(), o->getTransform(), geometry.get(), part.pose, req,
+                                 distanceResult);
         if (d < 0) d = 0;
         if (d < best.distance) {
           best.distance = d;
-          best.a = tagOf(s.object);
+          best.a = tagOf(o);
           best.b = robots[part.robot.index()].tags[static_cast<std::size_t>(part.shape)];
           best.pointA = distanceResult.nearest_points[0];
           best.pointB = distanceResult.nearest_points[1];
@@ -584,8 +619,9 @@ double CollisionChecker::distanceToStatic(const ComposedRobot& robot, std::span<
   impl_->distanceRequest.enable_nearest_points = closest != nullptr;
   if (!impl_->staticObjects.empty()) {
     for (const auto& s : impl_->mover) {
-      s.object->computeAABB();  // the tree reads FCL's own bounds
-      impl_->staticManager.distance(s.object, &data, &Impl::distanceCallback);
+      Object* o = impl_->posed(s);
+      o->computeAABB();  // the tree reads FCL's own bounds
+      impl_->staticManager.distance(o, &data, &Impl::distanceCallback);
       if (data.best.distance <= 0) break;
     }
   }

@@ -131,6 +131,8 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
                    "' is not the child of any joint");
 
   // Parents before children; links not reached from the world are on a cycle.
+  for (const Joint& joint : d_.joints)
+    originIsIdentity_.push_back(joint.origin.matrix() == Eigen::Matrix4d::Identity());
   jointOrder_.push_back(baseJoint_);
   for (std::size_t k = 0; k < jointOrder_.size(); ++k) {
     int child = d_.joints[static_cast<std::size_t>(jointOrder_[k])].child;
@@ -331,11 +333,37 @@ void Robot::forwardKinematics(std::span<const double> q,
     const Joint& joint = d_.joints[static_cast<std::size_t>(j)];
     const double* v = q.data() + firstVariable_[static_cast<std::size_t>(j)];
     Eigen::Isometry3d& out = linkPoses[static_cast<std::size_t>(joint.child)];
+    // The joint frame: parent * origin (either may be the identity).
+    Eigen::Isometry3d frame;
     if (joint.parent < 0)
-      out = joint.origin * jointMotion(joint, v);
+      frame = joint.origin;
+    else if (originIsIdentity_[static_cast<std::size_t>(j)])
+      frame = linkPoses[static_cast<std::size_t>(joint.parent)];
     else
-      out = linkPoses[static_cast<std::size_t>(joint.parent)] * joint.origin *
-            jointMotion(joint, v);
+      composeRigid(linkPoses[static_cast<std::size_t>(joint.parent)], joint.origin, frame);
+    switch (joint.type) {
+      case JointType::kFixed:
+        out = frame;
+        break;
+      case JointType::kPrismatic:
+        out = frame;
+        out.translation().noalias() += frame.linear() * (joint.axis * v[0]);
+        break;
+      case JointType::kPlanar: {
+        const double c = std::cos(v[2]);
+        const double s = std::sin(v[2]);
+        Eigen::Matrix3d turn;
+        turn << c, -s, 0, s, c, 0, 0, 0, 1;
+        out.linear().noalias() = frame.linear() * turn;
+        out.translation().noalias() = frame.linear() * Eigen::Vector3d(v[0], v[1], 0.0);
+        out.translation() += frame.translation();
+        break;
+      }
+      case JointType::kFree:
+      case JointType::kRevolute:
+        composeRigid(frame, jointMotion(joint, v), out);
+        break;
+    }
   }
 }
 
@@ -347,7 +375,9 @@ std::vector<Eigen::Isometry3d> Robot::linkPoses(std::span<const double> q) const
 
 Eigen::Isometry3d Robot::framePose(int frame, std::span<const Eigen::Isometry3d> linkPoses) const {
   const AttachmentFrame& f = this->frame(frame);
-  return linkPoses[static_cast<std::size_t>(f.link)] * f.pose;
+  Eigen::Isometry3d pose;
+  composeRigid(linkPoses[static_cast<std::size_t>(f.link)], f.pose, pose);
+  return pose;
 }
 
 Eigen::Isometry3d Robot::framePose(int frame, std::span<const double> q) const {

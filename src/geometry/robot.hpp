@@ -174,6 +174,7 @@ class Robot {
   std::vector<int> firstVariable_;
   std::vector<int> parentJoint_;
   std::vector<int> jointOrder_;  // joints sorted so that parents come before children
+  std::vector<char> originIsIdentity_;  // per joint: origin exactly the identity
   std::vector<RobotShapeRef> shapes_;
   std::vector<std::pair<int, int>> linkShapes_;
   std::vector<std::pair<int, int>> selfPairs_;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "core/rng.hpp"
@@ -40,6 +41,23 @@ TEST(Pose, RollIsAboutXThenPitchAboutYThenYawAboutZ) {
 
 TEST(Pose, PlanarPoseAndPoseFromXyzRpyAgree) {
   EXPECT_TRUE(planarPose(1, 2, 0.7).isApprox(poseFromXyzRpy(1, 2, 0, 0, 0, 0.7), 1e-12));
+}
+
+TEST(Pose, ComposeRigidIsTheIsometryProduct) {
+  Rng rng(3);
+  for (int trial = 0; trial < 100; ++trial) {
+    auto random = [&] {
+      return poseFromXyzRpy(rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-5, 5), rng.uniform(-kPi, kPi),
+                            rng.uniform(-kPi / 2, kPi / 2), rng.uniform(-kPi, kPi));
+    };
+    const Eigen::Isometry3d a = random();
+    const Eigen::Isometry3d b = random();
+    Eigen::Isometry3d out;
+    out.matrix().setConstant(std::nan(""));  // every coefficient must be written
+    composeRigid(a, b, out);
+    EXPECT_TRUE(out.matrix().isApprox((a * b).matrix(), 1e-12)) << trial;
+    EXPECT_EQ(out.matrix().row(3), Eigen::RowVector4d(0, 0, 0, 1));
+  }
 }
 
 TEST(Pose, WrapAngle) {
