@@ -176,6 +176,12 @@ struct CollisionChecker::Impl {
     // bounds decide most checks alone, and setting every shape's full pose was a third of the
     // instructions of a check. posedAt[s] == Impl::stamp when object s has the current pose.
     std::vector<std::uint64_t> posedAt;
+    // Per link, the union of its shapes' bounds in the link frame (half < 0: no shape), and
+    // its world bounds where last posed. A shape's own world bounds are computed only when its
+    // link's overlap something (boundsAt[s] == Impl::stamp when bounds[s] is current).
+    std::vector<Eigen::Vector3d> linkBoxCentres, linkBoxHalves;
+    std::vector<Eigen::AlignedBox3d> linkBounds;
+    std::vector<std::uint64_t> boundsAt;
     std::vector<int> shapeLinks;
     std::vector<Eigen::Isometry3d> linkPoses;  // scratch for forward kinematics
   };
@@ -185,7 +191,9 @@ struct CollisionChecker::Impl {
     RobotSlot* slot;
     std::size_t shape;
     bool isLoad;
-    const Eigen::AlignedBox3d& bounds() const { return slot->bounds[shape]; }
+    const Eigen::AlignedBox3d& linkBounds() const {
+      return slot->linkBounds[static_cast<std::size_t>(slot->shapeLinks[shape])];
+    }
   };
 
   struct CollideData {
@@ -273,6 +281,14 @@ struct CollisionChecker::Impl {
       slot.linkPoses.assign(static_cast<std::size_t>(robot.linkCount()), Eigen::Isometry3d::Identity());
       slot.bounds.resize(shapes.size());
       slot.posedAt.assign(shapes.size(), 0);
+      slot.boundsAt.assign(shapes.size(), 0);
+      for (int l = 0; l < robot.linkCount(); ++l) {
+        Eigen::AlignedBox3d box;  // empty
+        for (const Shape& shape : robot.link(l).shapes) box.extend(shapeBounds(shape));
+        slot.linkBoxCentres.push_back(box.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(box.center()));
+        slot.linkBoxHalves.push_back(box.isEmpty() ? Eigen::Vector3d::Constant(-1.0) : Eigen::Vector3d(0.5 * box.sizes()));
+      }
+      slot.linkBounds.resize(static_cast<std::size_t>(robot.linkCount()));
       maxShapes += shapes.size();
     }
     mover.reserve(maxShapes);
@@ -284,24 +300,31 @@ struct CollisionChecker::Impl {
       throw std::invalid_argument("CollisionChecker: invalid robot id");
   }
 
-  // The shapes' world bounds from their links' poses.
+  // The links' world bounds from their poses; the shapes join the mover.
   void poseSlotShapes(RobotSlot& slot, bool isLoad) {
-    int lastLink = -1;
-    Eigen::Matrix3d spread;
-    for (std::size_t s = 0; s < slot.objects.size(); ++s) {
-      const int link = slot.shapeLinks[s];
-      const Eigen::Isometry3d& linkPose = slot.linkPoses[static_cast<std::size_t>(link)];
-      if (link != lastLink) {
-        spread = linkPose.linear().cwiseAbs();
-        lastLink = link;
-      }
-      const Eigen::Vector3d centre = linkPose.linear() * slot.linkCentres[s] + linkPose.translation();
-      const Eigen::Vector3d half = spread * slot.linkHalves[s];
-      slot.bounds[s] = Eigen::AlignedBox3d(centre - half, centre + half);
-      moverBounds.extend(slot.bounds[s]);
-      mover.push_back(MoverShape{&slot, s, isLoad});
+    for (std::size_t l = 0; l < slot.linkBounds.size(); ++l) {
+      if (slot.linkBoxHalves[l].x() < 0.0) continue;
+      const Eigen::Isometry3d& pose = slot.linkPoses[l];
+      const Eigen::Vector3d centre = pose.linear() * slot.linkBoxCentres[l] + pose.translation();
+      const Eigen::Vector3d half = pose.linear().cwiseAbs() * slot.linkBoxHalves[l];
+      slot.linkBounds[l] = Eigen::AlignedBox3d(centre - half, centre + half);
+      moverBounds.extend(slot.linkBounds[l]);
     }
+    for (std::size_t s = 0; s < slot.objects.size(); ++s) mover.push_back(MoverShape{&slot, s, isLoad});
   }
+
+  // The world bounds of shape s where it is now.
+  const Eigen::AlignedBox3d& boundsOf(RobotSlot& slot, std::size_t s) {
+    if (slot.boundsAt[s] != stamp) {
+      const Eigen::Isometry3d& linkPose = slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])];
+      const Eigen::Vector3d centre = linkPose.linear() * slot.linkCentres[s] + linkPose.translation();
+      const Eigen::Vector3d half = linkPose.linear().cwiseAbs() * slot.linkHalves[s];
+      slot.bounds[s] = Eigen::AlignedBox3d(centre - half, centre + half);
+      slot.boundsAt[s] = stamp;
+    }
+    return slot.bounds[s];
+  }
+  const Eigen::AlignedBox3d& boundsOf(const MoverShape& m) { return boundsOf(*m.slot, m.shape); }
 
   // The FCL object of shape s with its current pose.
   Object* posed(RobotSlot& slot, std::size_t s) {
@@ -394,9 +417,9 @@ struct CollisionChecker::Impl {
       if (staticBounds[i].intersects(moverBounds)) staticCandidates.push_back(i);
     bool collided = false;
     for (const MoverShape& s : mover) {
-      const Eigen::AlignedBox3d& box = s.bounds();
+      const Eigen::AlignedBox3d& link = s.linkBounds();
       for (std::size_t i : staticCandidates) {
-        if (!overlaps(box, staticBounds[i])) continue;
+        if (!overlaps(link, staticBounds[i]) || !overlaps(boundsOf(s), staticBounds[i])) continue;
         const Object* other = staticObjects[i].get();
         const Object* o = posed(s);
         if (!narrow(o, other)) continue;
@@ -410,7 +433,7 @@ struct CollisionChecker::Impl {
 
   bool testPair(RobotSlot& slotA, std::size_t shapeA, RobotSlot& slotB, std::size_t shapeB, bool self,
                 CollisionReport* report) {
-    if (!overlaps(slotA.bounds[shapeA], slotB.bounds[shapeB])) return false;
+    if (!overlaps(boundsOf(slotA, shapeA), boundsOf(slotB, shapeB))) return false;
     const Object* a = posed(slotA, shapeA);
     const Object* b = posed(slotB, shapeB);
     if (!narrow(a, b)) return false;
@@ -509,7 +532,8 @@ struct CollisionChecker::Impl {
     if (obstacles.parts().empty() || !moverBounds.intersects(obstacles.bounds())) return false;
     bool collided = false;
     for (const MoverShape& s : mover) {
-      const Eigen::AlignedBox3d& box = s.bounds();
+      if (!overlaps(s.linkBounds(), obstacles.bounds())) continue;
+      const Eigen::AlignedBox3d& box = boundsOf(s);
       if (!overlaps(box, obstacles.bounds())) continue;
       for (const auto& part : obstacles.parts()) {
         if (!overlaps(box, part.bounds)) continue;
