@@ -635,6 +635,11 @@ bool CollisionChecker::inCollision(const ComposedRobot& robot, std::span<const d
   return impl_->obstacleCollision(obstacles, report) || self || fixed;
 }
 
+Eigen::AlignedBox3d CollisionChecker::bounds(const ComposedRobot& robot, std::span<const double> q) {
+  impl_->poseMover(robot, q);
+  return impl_->moverBounds;
+}
+
 double CollisionChecker::distanceToStatic(const ComposedRobot& robot, std::span<const double> q,
                                           DistanceReport* closest) {
   ++impl_->stats.distanceQueries;

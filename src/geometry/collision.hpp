@@ -163,6 +163,10 @@ class CollisionChecker {
   bool inCollision(const ComposedRobot& robot, std::span<const double> q,
                    const ObstacleSet& obstacles, CollisionReport* report = nullptr);
 
+  // World bounds of the (composed) robot at q: the union of its links' and loads' bounds (each
+  // link's shapes bounded in the link frame, then turned). Not counted as a check.
+  Eigen::AlignedBox3d bounds(const ComposedRobot& robot, std::span<const double> q);
+
   // Smallest distance between the (composed) robot at q and the colliding static bodies, 0 when
   // they touch, infinity when there are none. Self-distance is not included.
   double distanceToStatic(const ComposedRobot& robot, std::span<const double> q,

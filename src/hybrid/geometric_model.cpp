@@ -92,13 +92,14 @@ int GeometricModel::addUnit(int entity, int robotIndex, int grasp) {
                         : motion::robotSpace(world(), u->robot);
   u->checker = std::make_unique<motion::RobotChecker>(worldPtr, u->robot);
   u->validator = std::make_unique<motion::MotionValidator>(*u->space, *u->checker, options_.resolution);
+  u->kappa = motion::displacementBound(world(), u->robot, *u->space);
   motion::GrowerOptions grower;
   grower.seed = options_.seed * 1000003u + units_.size();
   grower.maxConnectionDistance = options_.maxConnectionDistance;
   if (options_.certify) {
     u->clearance = std::make_unique<motion::RobotClearance>(worldPtr, u->robot);
     motion::CertifierOptions c;
-    c.displacementBound = motion::displacementBound(world(), u->robot, *u->space);
+    c.displacementBound = u->kappa;
     u->certifier = std::make_unique<motion::SegmentCertifier>(*u->space, *u->clearance, c);
     grower.certifier = u->certifier.get();
   }
@@ -398,8 +399,10 @@ motion::ValidityChecker* GeometricModel::obstacleFor(Unit& un, const geo::Compos
   const auto v = toStd(q);
   key = motion::obstacleKey(other, v);
   auto it = un.bodies.find(key);
-  if (it == un.bodies.end())
+  if (it == un.bodies.end()) {
     it = un.bodies.emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot, other, v)).first;
+    it->second->setSweepTest(*un.space, un.kappa);
+  }
   name = it->second->name();
   return it->second.get();
 }
@@ -409,9 +412,11 @@ motion::ValidityChecker* GeometricModel::objectObstacleFor(Unit& un, int placeme
   const PlacementRecord& rec = placements_[static_cast<std::size_t>(placement)];
   key = motion::obstacleKey(rec.object, rec.pose);
   auto it = un.bodies.find(key);
-  if (it == un.bodies.end())
+  if (it == un.bodies.end()) {
     it = un.bodies.emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot,
                                                                       rec.object, rec.pose, options_.approach)).first;
+    it->second->setSweepTest(*un.space, un.kappa);
+  }
   name = it->second->name();
   return it->second.get();
 }

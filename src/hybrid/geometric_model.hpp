@@ -87,6 +87,7 @@ struct Unit {
   std::unique_ptr<motion::VisibilityPrm> grower;
   std::unique_ptr<motion::LazyValidator> lazy;
   std::unordered_map<std::uint64_t, std::unique_ptr<motion::BodyObstacle>> bodies;
+  double kappa = 0.0;  // motion::displacementBound of this robot in this space (bodies' sweep test)
   std::vector<int> nodeGrasp;       // per node: index into GeometricModel::grasps(), or -1
   std::vector<int> graspNodes;      // grasp records with a node in this roadmap
   motion::NodeId initialNode;       // transit roadmaps

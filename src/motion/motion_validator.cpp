@@ -53,6 +53,7 @@ bool MotionValidator::checkMotionWith(ValidityChecker& checker, const Config& a,
   ++motionChecks_;
   const int n = stepCount(a, b);
   if (n <= 1) return true;
+  if (n > 2 && checker.segmentClear(a, b)) return true;
   const std::vector<int>& order = orderFor(n);
   const double inv = 1.0 / n;
   for (int k : order) {

@@ -327,6 +327,34 @@ BodyObstacle::BodyObstacle(geo::CollisionChecker& checker, geo::ComposedRobot ro
   pose_ = pose;
 }
 
+void BodyObstacle::setSweepTest(const ConfigurationSpace& space, double kappa, double margin) {
+  if (!(kappa > 0.0) || !(margin > 0.0) || !std::isfinite(kappa) || !std::isfinite(margin))
+    throw std::invalid_argument("BodyObstacle::setSweepTest: kappa and margin must be positive");
+  sweepSpace_ = &space;
+  kappa_ = kappa;
+  margin_ = margin;
+}
+
+bool BodyObstacle::segmentClear(const Config& a, const Config& b) {
+  if (!sweepSpace_ || set_.parts().empty()) return false;
+  const double length = sweepSpace_->distance(a, b);
+  const double pieces = std::ceil(kappa_ * length / (2.0 * margin_));
+  if (!(pieces >= 1.0) || pieces > 64.0) return false;  // not worth it: check step by step
+  const int k = static_cast<int>(pieces);
+  const Eigen::AlignedBox3d& obstacle = set_.bounds();
+  const Eigen::Vector3d grow = Eigen::Vector3d::Constant(margin_);
+  sweepScratch_.resize(a.size());
+  for (int i = 0; i <= k; ++i) {
+    sweepSpace_->interpolate(a, b, static_cast<double>(i) / k, sweepScratch_);
+    const std::span<const double> v(sweepScratch_.data(), static_cast<std::size_t>(sweepScratch_.size()));
+    Eigen::AlignedBox3d box = checker_->bounds(robot_, v);
+    box.min() -= grow;
+    box.max() += grow;
+    if (box.intersects(obstacle)) return false;
+  }
+  return true;
+}
+
 bool BodyObstacle::isValid(const Config& q) {
   const std::span<const double> v(q.data(), static_cast<std::size_t>(q.size()));
   if (!approach_) return !checker_->collidesWithObstacles(robot_, v, set_);

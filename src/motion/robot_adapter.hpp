@@ -113,6 +113,15 @@ class BodyObstacle final : public ValidityChecker {
                geometry::RobotId object, const Eigen::Isometry3d& pose, const geometry::ApproachRule& approach);
 
   bool isValid(const Config& q) override;
+  // With a sweep test set (setSweepTest): true when the robot's bounds, at k + 1 evenly spaced
+  // configurations of the segment and grown by `margin`, all miss the obstacle's bounds, k
+  // chosen so that kappa * (length / k) / 2 <= margin (no point of the robot moves more than
+  // kappa times the metric distance, so every configuration between two samples lies within
+  // the margin of the nearer one). Far obstacles then cost a few bounds instead of a check per
+  // resolution step.
+  bool segmentClear(const Config& a, const Config& b) override;
+  // kappa: displacementBound(world, robot, space); space must outlive this object.
+  void setSweepTest(const ConfigurationSpace& space, double kappa, double margin = 0.25);
   // For LazyValidator; valid while this object lives.
   Obstacle obstacle() { return Obstacle{key_, this, name_}; }
   std::uint64_t key() const { return key_; }
@@ -129,6 +138,9 @@ class BodyObstacle final : public ValidityChecker {
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> linkPoses_;
   geometry::CollisionReport report_;
+  const ConfigurationSpace* sweepSpace_ = nullptr;
+  double kappa_ = 0.0, margin_ = 0.0;
+  Config sweepScratch_;
 };
 
 }  // namespace asymov::motion

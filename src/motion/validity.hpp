@@ -15,6 +15,14 @@ class ValidityChecker {
   virtual ~ValidityChecker() = default;
   // True when q is collision-free (and satisfies whatever else the checker requires).
   virtual bool isValid(const Config& q) = 0;
+  // True when every configuration of the interpolated segment a-b is known valid without
+  // checking them one by one (a cheap conservative test); false means "check them". The
+  // default knows nothing.
+  virtual bool segmentClear(const Config& a, const Config& b) {
+    (void)a;
+    (void)b;
+    return false;
+  }
 };
 
 // A checker made of a callable: FunctionChecker checker([&](const Config& q) { return ...; });

@@ -4,7 +4,9 @@
 
 #include <array>
 
+#include "core/rng.hpp"
 #include "geometry/pose.hpp"
+#include "motion/motion_validator.hpp"
 #include "motion/lazy_validation.hpp"
 #include "motion/motion_query.hpp"
 #include "rover_world.hpp"
@@ -143,6 +145,37 @@ TEST(MotionBodyObstacle, LazyValidationAgainstACrateAndAnotherRobotPose) {
   const std::uint64_t checks = lazy.stats().stateChecks;
   EXPECT_TRUE(lazy.findPath(from, to, obstacles).path);
   EXPECT_EQ(lazy.stats().stateChecks, checks);
+}
+
+TEST(MotionBodyObstacle, SweepTestClearsFarSegmentsAndAgreesWithTheFineCheck) {
+  Rover r;
+  auto space = robotSpace(*r.world, r.robot);
+  RobotChecker checker(r.world, r.robot);
+  BodyObstacle crate(checker.collisionChecker(), r.robot, r.crate, geometry::planarPose(2, 3, 0));
+  const Config far1 = se2(3.5, 0.5, 0), far2 = se2(3.5, 5.5, 1.0);  // 1.5 m from the crate
+  const Config through1 = se2(2, 1, 1.57), through2 = se2(2, 5, 1.57);
+  EXPECT_FALSE(crate.segmentClear(far1, far2));  // no sweep test set: knows nothing
+  EXPECT_THROW(crate.setSweepTest(*space, 0.0), std::invalid_argument);
+  const double kappa = displacementBound(*r.world, r.robot, *space);
+  crate.setSweepTest(*space, kappa);
+  EXPECT_TRUE(crate.segmentClear(far1, far2));
+  EXPECT_FALSE(crate.segmentClear(through1, through2));
+  // Whatever it clears, the fine check finds free; the validator's verdicts do not change.
+  BodyObstacle plain(checker.collisionChecker(), r.robot, r.crate, geometry::planarPose(2, 3, 0));
+  MotionValidator fine(*space, plain, 0.02);
+  MotionValidator swept(*space, crate, 0.02);
+  Rng rng(11);
+  int cleared = 0;
+  for (int i = 0; i < 400; ++i) {
+    Config a = space->sample(rng), b(3);
+    space->sampleNear(rng, a, 3.0, b);
+    const bool clear = crate.segmentClear(a, b);
+    cleared += clear;
+    if (clear) EXPECT_TRUE(fine.checkMotion(a, b)) << space->format(a) << " -> " << space->format(b);
+    EXPECT_EQ(swept.checkMotion(a, b), fine.checkMotion(a, b)) << space->format(a) << " -> " << space->format(b);
+  }
+  EXPECT_GT(cleared, 100);
+  EXPECT_LT(swept.stateChecks(), fine.stateChecks() / 2);
 }
 
 }  // namespace
