@@ -2,15 +2,23 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include "geometry/pose.hpp"
 
 namespace asymov::io {
 
 Eigen::Vector3d basePlanar(const geometry::Robot& robot, std::span<const double> q) {
-  auto poses = robot.linkPoses(q);
-  int link = robot.joints()[static_cast<std::size_t>(robot.baseJoint())].child;
-  const auto& pose = poses[static_cast<std::size_t>(link)];
+  if (q.size() != static_cast<std::size_t>(robot.variableCount()))
+    throw std::invalid_argument("basePlanar: configuration of robot '" + robot.name() + "' has " +
+                                std::to_string(q.size()) + " values, expected " +
+                                std::to_string(robot.variableCount()));
+  // The base link hangs from the world by the base joint alone: no need for the whole chain
+  // (this runs for every node a position predicate tests).
+  const int j = robot.baseJoint();
+  const geometry::Joint& joint = robot.joints()[static_cast<std::size_t>(j)];
+  const Eigen::Isometry3d pose = joint.origin * geometry::jointMotion(joint, q.data() + robot.firstVariable(j));
   Eigen::Vector3d rpy = geometry::rpyFromRotation(pose.linear());
   return {pose.translation().x(), pose.translation().y(), rpy.z()};
 }

@@ -9,6 +9,7 @@
 
 #include "geometry/collision.hpp"
 #include "geometry/composed_robot.hpp"
+#include "io/links.hpp"
 #include "io/links_loader.hpp"
 #include "io/world_loader.hpp"
 
@@ -54,6 +55,31 @@ class ForkliftExamples : public ::testing::Test {
   std::unique_ptr<CollisionChecker> checker_;
   RobotId f1_, f2_, flat_, big_;
 };
+
+TEST_F(ForkliftExamples, BasePlanarReadsTheBaseLinkPose) {
+  // x, y and heading of the base link: the same as the full forward kinematics gives, for the
+  // forklift (planar base, lift below) and for the flat-box (free base).
+  for (RobotId id : {f1_, flat_}) {
+    const Robot& robot = world_->robot(id);
+    std::vector<double> q = robot.neutralConfiguration();
+    for (int trial = 0; trial < 50; ++trial) {
+      for (std::size_t i = 0; i < q.size(); ++i) {
+        const auto& v = robot.variables()[i];
+        const double lo = v.kind == VariableKind::kWrappingAngle ? -kPi : v.lower;
+        const double hi = v.kind == VariableKind::kWrappingAngle ? kPi : v.upper;
+        q[i] = lo + (hi - lo) * ((trial * 37 + static_cast<int>(i) * 11) % 101) / 100.0;
+      }
+      if (robot.isObject()) q[3] = q[4] = 0.0;  // upright: the heading is the yaw
+      const auto poses = robot.linkPoses(q);
+      const Eigen::Isometry3d& base = poses[static_cast<std::size_t>(robot.joints()[static_cast<std::size_t>(robot.baseJoint())].child)];
+      const Eigen::Vector3d b = basePlanar(robot, q);
+      EXPECT_NEAR(b.x(), base.translation().x(), 1e-12);
+      EXPECT_NEAR(b.y(), base.translation().y(), 1e-12);
+      EXPECT_NEAR(std::remainder(b.z() - std::atan2(base.linear()(1, 0), base.linear()(0, 0)), 2 * kPi), 0.0, 1e-12);
+    }
+    EXPECT_THROW(basePlanar(robot, std::vector<double>{1.0}), std::invalid_argument);
+  }
+}
 
 TEST_F(ForkliftExamples, AForkliftCannotStandInTheWindow) {
   // Any base position in the wall's plane within the window's width collides, whatever the
