@@ -334,34 +334,46 @@ void Robot::forwardKinematics(std::span<const double> q,
     const double* v = q.data() + firstVariable_[static_cast<std::size_t>(j)];
     Eigen::Isometry3d& out = linkPoses[static_cast<std::size_t>(joint.child)];
     // The joint frame: parent * origin (either may be the identity).
-    Eigen::Isometry3d frame;
-    if (joint.parent < 0)
-      frame = joint.origin;
-    else if (originIsIdentity_[static_cast<std::size_t>(j)])
-      frame = linkPoses[static_cast<std::size_t>(joint.parent)];
-    else
-      composeRigid(linkPoses[static_cast<std::size_t>(joint.parent)], joint.origin, frame);
+    Eigen::Isometry3d composed;
+    const Eigen::Isometry3d* frame = &joint.origin;
+    if (joint.parent >= 0) {
+      const Eigen::Isometry3d& parent = linkPoses[static_cast<std::size_t>(joint.parent)];
+      if (originIsIdentity_[static_cast<std::size_t>(j)]) {
+        frame = &parent;
+      } else {
+        composeRigid(parent, joint.origin, composed);
+        frame = &composed;
+      }
+    }
     switch (joint.type) {
       case JointType::kFixed:
-        out = frame;
+        out = *frame;
         break;
       case JointType::kPrismatic:
-        out = frame;
-        out.translation().noalias() += frame.linear() * (joint.axis * v[0]);
+        out = *frame;
+        out.translation().noalias() += frame->linear() * (joint.axis * v[0]);
         break;
       case JointType::kPlanar: {
         const double c = std::cos(v[2]);
         const double s = std::sin(v[2]);
+        if (joint.parent < 0 && originIsIdentity_[static_cast<std::size_t>(j)]) {
+          // A base on the floor of the world: the motion itself.
+          out.linear() << c, -s, 0, s, c, 0, 0, 0, 1;
+          out.translation() << v[0], v[1], 0.0;
+          out.makeAffine();
+          break;
+        }
         Eigen::Matrix3d turn;
         turn << c, -s, 0, s, c, 0, 0, 0, 1;
-        out.linear().noalias() = frame.linear() * turn;
-        out.translation().noalias() = frame.linear() * Eigen::Vector3d(v[0], v[1], 0.0);
-        out.translation() += frame.translation();
+        out.linear().noalias() = frame->linear() * turn;
+        out.translation().noalias() = frame->linear() * Eigen::Vector3d(v[0], v[1], 0.0);
+        out.translation() += frame->translation();
+        out.makeAffine();
         break;
       }
       case JointType::kFree:
       case JointType::kRevolute:
-        composeRigid(frame, jointMotion(joint, v), out);
+        composeRigid(*frame, jointMotion(joint, v), out);
         break;
     }
   }

@@ -65,11 +65,13 @@ bool MotionValidator::checkMotionWith(ValidityChecker& checker, const Config& a,
 }
 
 const std::vector<int>& MotionValidator::orderFor(int n) {
-  // Orders for short segments are cached; long ones are rare and rebuilt.
+  // Orders for short segments are cached, once per thread for every validator (the hybrid
+  // planner has two per roadmap); long ones are rare and rebuilt.
   constexpr int kCached = 4096;
+  // Sized once: references handed out stay valid.
+  static thread_local std::vector<std::vector<int>> orderCache(kCached);
   if (n < kCached) {
-    if (orderCache_.size() <= static_cast<std::size_t>(n)) orderCache_.resize(n + 1);
-    std::vector<int>& o = orderCache_[n];
+    std::vector<int>& o = orderCache[static_cast<std::size_t>(n)];
     if (o.empty()) o = bisectionOrder(n);
     return o;
   }

@@ -50,7 +50,6 @@ class MotionValidator {
   double resolution_;
   std::uint64_t stateChecks_ = 0;
   std::uint64_t motionChecks_ = 0;
-  std::vector<std::vector<int>> orderCache_;
   Config scratch_;
 };
 

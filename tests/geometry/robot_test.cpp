@@ -37,6 +37,42 @@ TEST(Robot, TwoLinkArmMatchesClosedForm) {
   }
 }
 
+TEST(Robot, KinematicsOfEveryJointTypeIsParentTimesOriginTimesMotion) {
+  // A chain through every joint type, each with a turned and shifted origin, against the
+  // definition (parentPose * origin * motion(values)) written with Eigen's products.
+  RobotDescription d;
+  d.name = "chain";
+  for (const char* n : {"l0", "l1", "l2", "l3", "l4"}) d.links.push_back(Body{n, {}});
+  auto joint = [](const char* name, JointType type, int parent, int child, std::vector<std::pair<double, double>> limits) {
+    Joint j{name, type, parent, child, poseFromXyzRpy(0.3, -0.2, 0.1, 0.2, -0.4, 0.7), Eigen::Vector3d(1, 2, 2).normalized(),
+            std::move(limits)};
+    return j;
+  };
+  d.joints = {joint("free", JointType::kFree, -1, 0, {{-5, 5}, {-5, 5}, {-5, 5}}),
+              joint("planar", JointType::kPlanar, 0, 1, {{-5, 5}, {-5, 5}}),
+              joint("slide", JointType::kPrismatic, 1, 2, {{-1, 1}}),
+              joint("turn", JointType::kRevolute, 2, 3, {}),
+              joint("fixed", JointType::kFixed, 3, 4, {})};
+  Robot r(d);
+  ASSERT_EQ(r.variableCount(), 11);
+  Rng rng(5);
+  std::vector<Eigen::Isometry3d> poses(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<double> q(11);
+    for (double& v : q) v = rng.uniform(-1, 1);
+    r.forwardKinematics(q, poses);
+    Eigen::Isometry3d expected = Eigen::Isometry3d::Identity();
+    for (int j = 0; j < 5; ++j) {
+      const Joint& jt = r.joints()[static_cast<std::size_t>(j)];
+      expected = expected * jt.origin * jointMotion(jt, q.data() + r.firstVariable(j));
+      EXPECT_TRUE(poses[static_cast<std::size_t>(j)].matrix().isApprox(expected.matrix(), 1e-12)) << trial << " " << j;
+    }
+  }
+  // A planar base on the world's floor (no origin): the planar pose itself.
+  Robot base(testing::planarRobot("p", {box(1, 1, 1)}));
+  EXPECT_TRUE(base.linkPoses(std::vector<double>{1.5, -2, 0.7})[0].matrix().isApprox(planarPose(1.5, -2, 0.7).matrix(), 1e-12));
+}
+
 TEST(Robot, VariablesFollowJointDeclarationOrder) {
   RobotDescription d;
   d.name = "r";

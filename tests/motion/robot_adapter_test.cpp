@@ -171,7 +171,9 @@ TEST(MotionBodyObstacle, SweepTestClearsFarSegmentsAndAgreesWithTheFineCheck) {
     space->sampleNear(rng, a, 3.0, b);
     const bool clear = crate.segmentClear(a, b);
     cleared += clear;
-    if (clear) EXPECT_TRUE(fine.checkMotion(a, b)) << space->format(a) << " -> " << space->format(b);
+    if (clear) {
+      EXPECT_TRUE(fine.checkMotion(a, b)) << space->format(a) << " -> " << space->format(b);
+    }
     EXPECT_EQ(swept.checkMotion(a, b), fine.checkMotion(a, b)) << space->format(a) << " -> " << space->format(b);
   }
   EXPECT_GT(cleared, 100);
