@@ -115,17 +115,10 @@ inline RobotDescription planarArm(std::string name, std::vector<double> lengths,
 // 0.6), a fork plate on a prismatic lift along z with limits [lower, upper], 0.1 m in front of
 // the mast (x 0.7 .. 1.7 at height 0.1 + lift) and a "fork" frame on the plate's top.
 inline RobotDescription liftRobot(std::string name, double lower = 0.0, double upper = 1.0) {
-  RobotDescription r;
-  r.name = std::move(name);
-  r.links.push_back(Body{"chassis", {box(1, 1, 1, Eigen::Vector3d(0, 0, 0.5))}});
+  RobotDescription r = planarRobot(std::move(name), {box(1, 1, 1, Eigen::Vector3d(0, 0, 0.5))});
+  r.links[0].name = "chassis";
   r.links.push_back(Body{"mast", {box(0.1, 0.8, 2, Eigen::Vector3d(0.05, 0, 1))}});
   r.links.push_back(Body{"forks", {box(1, 0.8, 0.05, Eigen::Vector3d(0.6, 0, 0.025))}});
-  Joint base;
-  base.name = "base";
-  base.type = JointType::kPlanar;
-  base.parent = -1;
-  base.child = 0;
-  base.limits = {{-10, 10}, {-10, 10}};
   Joint mast;
   mast.name = "mast";
   mast.type = JointType::kFixed;
@@ -140,7 +133,8 @@ inline RobotDescription liftRobot(std::string name, double lower = 0.0, double u
   lift.origin.translation() = Eigen::Vector3d(0.1, 0, 0.1);
   lift.axis = Eigen::Vector3d::UnitZ();
   lift.limits = {{lower, upper}};
-  r.joints = {base, mast, lift};
+  r.joints.push_back(mast);
+  r.joints.push_back(lift);
   AttachmentFrame fork;
   fork.name = "fork";
   fork.link = 2;
