@@ -153,6 +153,15 @@ const CollisionPart& tagOf(const Object* o) {
   return *static_cast<const CollisionPart*>(o->getUserData());
 }
 
+// World bounds of a box (centre, half sizes) fixed in a frame at `pose`: the centre moves, the
+// half sizes spread by |R| (transformBounds, without building the local box).
+Eigen::AlignedBox3d turnedBounds(const Eigen::Isometry3d& pose, const Eigen::Vector3d& centre,
+                                 const Eigen::Vector3d& half) {
+  const Eigen::Vector3d c = pose.linear() * centre + pose.translation();
+  const Eigen::Vector3d h = pose.linear().cwiseAbs() * half;
+  return Eigen::AlignedBox3d(c - h, c + h);
+}
+
 bool overlaps(const Eigen::AlignedBox3d& a, const Eigen::AlignedBox3d& b) {
   return !(a.min().x() > b.max().x() || a.min().y() > b.max().y() || a.min().z() > b.max().z() ||
            b.min().x() > a.max().x() || b.min().y() > a.max().y() || b.min().z() > a.max().z());
@@ -285,8 +294,9 @@ struct CollisionChecker::Impl {
       for (int l = 0; l < robot.linkCount(); ++l) {
         Eigen::AlignedBox3d box;  // empty
         for (const Shape& shape : robot.link(l).shapes) box.extend(shapeBounds(shape));
-        slot.linkBoxCentres.push_back(box.isEmpty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(box.center()));
-        slot.linkBoxHalves.push_back(box.isEmpty() ? Eigen::Vector3d::Constant(-1.0) : Eigen::Vector3d(0.5 * box.sizes()));
+        if (box.isEmpty()) box = Eigen::AlignedBox3d(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(-2.0));
+        slot.linkBoxCentres.push_back(box.center());
+        slot.linkBoxHalves.push_back(0.5 * box.sizes());  // negative for a link without shapes
       }
       slot.linkBounds.resize(static_cast<std::size_t>(robot.linkCount()));
       maxShapes += shapes.size();
@@ -304,10 +314,7 @@ struct CollisionChecker::Impl {
   void poseSlotShapes(RobotSlot& slot, bool isLoad) {
     for (std::size_t l = 0; l < slot.linkBounds.size(); ++l) {
       if (slot.linkBoxHalves[l].x() < 0.0) continue;
-      const Eigen::Isometry3d& pose = slot.linkPoses[l];
-      const Eigen::Vector3d centre = pose.linear() * slot.linkBoxCentres[l] + pose.translation();
-      const Eigen::Vector3d half = pose.linear().cwiseAbs() * slot.linkBoxHalves[l];
-      slot.linkBounds[l] = Eigen::AlignedBox3d(centre - half, centre + half);
+      slot.linkBounds[l] = turnedBounds(slot.linkPoses[l], slot.linkBoxCentres[l], slot.linkBoxHalves[l]);
       moverBounds.extend(slot.linkBounds[l]);
     }
     for (std::size_t s = 0; s < slot.objects.size(); ++s) mover.push_back(MoverShape{&slot, s, isLoad});
@@ -316,10 +323,8 @@ struct CollisionChecker::Impl {
   // The world bounds of shape s where it is now.
   const Eigen::AlignedBox3d& boundsOf(RobotSlot& slot, std::size_t s) {
     if (slot.boundsAt[s] != stamp) {
-      const Eigen::Isometry3d& linkPose = slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])];
-      const Eigen::Vector3d centre = linkPose.linear() * slot.linkCentres[s] + linkPose.translation();
-      const Eigen::Vector3d half = linkPose.linear().cwiseAbs() * slot.linkHalves[s];
-      slot.bounds[s] = Eigen::AlignedBox3d(centre - half, centre + half);
+      slot.bounds[s] = turnedBounds(slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])],
+                                    slot.linkCentres[s], slot.linkHalves[s]);
       slot.boundsAt[s] = stamp;
     }
     return slot.bounds[s];

@@ -119,22 +119,18 @@ inline RobotDescription liftRobot(std::string name, double lower = 0.0, double u
   r.links[0].name = "chassis";
   r.links.push_back(Body{"mast", {box(0.1, 0.8, 2, Eigen::Vector3d(0.05, 0, 1))}});
   r.links.push_back(Body{"forks", {box(1, 0.8, 0.05, Eigen::Vector3d(0.6, 0, 0.025))}});
-  Joint mast;
-  mast.name = "mast";
-  mast.type = JointType::kFixed;
-  mast.parent = 0;
-  mast.child = 1;
-  mast.origin.translation() = Eigen::Vector3d(0.5, 0, 0);
-  Joint lift;
-  lift.name = "lift";
-  lift.type = JointType::kPrismatic;
-  lift.parent = 1;
-  lift.child = 2;
-  lift.origin.translation() = Eigen::Vector3d(0.1, 0, 0.1);
-  lift.axis = Eigen::Vector3d::UnitZ();
-  lift.limits = {{lower, upper}};
-  r.joints.push_back(mast);
-  r.joints.push_back(lift);
+  auto joint = [](const char* name, JointType type, int parent, Eigen::Vector3d at) {
+    Joint j;
+    j.name = name;
+    j.type = type;
+    j.parent = parent;
+    j.child = parent + 1;
+    j.origin.translation() = at;
+    return j;
+  };
+  r.joints.push_back(joint("mast", JointType::kFixed, 0, Eigen::Vector3d(0.5, 0, 0)));
+  r.joints.push_back(joint("lift", JointType::kPrismatic, 1, Eigen::Vector3d(0.1, 0, 0.1)));
+  r.joints.back().limits = {{lower, upper}};  // along z, the default axis
   AttachmentFrame fork;
   fork.name = "fork";
   fork.link = 2;
