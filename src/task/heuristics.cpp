@@ -28,6 +28,7 @@ RelaxationHeuristic::RelaxationHeuristic(const Task& task, CostType costType, Co
   std::vector<std::int32_t> pre;
   using UnaryKey = std::pair<std::int32_t, std::vector<std::int32_t>>;
   std::map<UnaryKey, std::int32_t> seen;
+  std::vector<std::vector<std::int32_t>> others;  // per unary: the merged duplicates' operators
   for (int o = 0; o < task.numOperators(); ++o) {
     const OperatorId op(o);
     const Cost cost = adjustedCost(task, op, costType);
@@ -47,12 +48,17 @@ RelaxationHeuristic::RelaxationHeuristic(const Task& task, CostType costType, Co
           seen.try_emplace(UnaryKey{e.fact.value(), pre}, static_cast<std::int32_t>(unaryEffect_.size()));
       if (!inserted) {
         const auto previous = static_cast<std::size_t>(it->second);
-        if (unaryBaseCost_[previous] <= cost) continue;
+        if (unaryBaseCost_[previous] <= cost) {
+          others[previous].push_back(o);
+          continue;
+        }
         // Cheaper: take over the earlier slot (same effect and preconditions).
+        others[previous].push_back(unaryOperator_[previous]);
         unaryOperator_[previous] = o;
         unaryBaseCost_[previous] = cost;
         continue;
       }
+      others.emplace_back();
       const auto u = static_cast<std::int32_t>(unaryEffect_.size());
       unaryEffect_.push_back(e.fact.value());
       unaryOperator_.push_back(o);
@@ -64,6 +70,28 @@ RelaxationHeuristic::RelaxationHeuristic(const Task& task, CostType costType, Co
     }
   }
   unaryPreBegin_.push_back(static_cast<std::uint32_t>(unaryPrePool_.size()));
+  builtOperator_ = unaryOperator_;
+  builtCost_ = unaryBaseCost_;
+  // Operators of each unary (its own first), and unaries of each operator.
+  const auto numOps = static_cast<std::size_t>(task.numOperators());
+  opUnariesBegin_.assign(numOps + 1, 0);
+  unaryOpsBegin_.push_back(0);
+  for (std::size_t u = 0; u < unaryEffect_.size(); ++u) {
+    unaryOpsPool_.push_back(unaryOperator_[u]);
+    unaryOpsPool_.insert(unaryOpsPool_.end(), others[u].begin(), others[u].end());
+    unaryOpsBegin_.push_back(static_cast<std::uint32_t>(unaryOpsPool_.size()));
+  }
+  for (std::int32_t o : unaryOpsPool_) ++opUnariesBegin_[static_cast<std::size_t>(o) + 1];
+  for (std::size_t o = 0; o < numOps; ++o) opUnariesBegin_[o + 1] += opUnariesBegin_[o];
+  opUnariesPool_.resize(unaryOpsPool_.size());
+  {
+    std::vector<std::uint32_t> at(opUnariesBegin_.begin(), opUnariesBegin_.end() - 1);
+    for (std::size_t u = 0; u < unaryEffect_.size(); ++u)
+      for (std::uint32_t k = unaryOpsBegin_[u]; k < unaryOpsBegin_[u + 1]; ++k)
+        opUnariesPool_[at[static_cast<std::size_t>(unaryOpsPool_[k])]++] = static_cast<std::int32_t>(u);
+  }
+  operatorExcluded_.assign(numOps, 0);
+  unaryOff_.assign(unaryEffect_.size(), 0);
 
   triggerBegin_.assign(numFacts + 1, 0);
   for (std::int32_t f : unaryPrePool_) ++triggerBegin_[static_cast<std::size_t>(f) + 1];
@@ -95,6 +123,49 @@ void RelaxationHeuristic::newEvaluationStamp() {
     for (auto& d : unaryData_) d.stamp = 0;
     evalStamp_ = 1;
   }
+}
+
+void RelaxationHeuristic::setExcludedOperators(std::span<const OperatorId> ops) {
+  for (std::int32_t u : touchedUnaries_) {
+    const auto uu = static_cast<std::size_t>(u);
+    unaryOperator_[uu] = builtOperator_[uu];
+    unaryBaseCost_[uu] = builtCost_[uu];
+    unaryOff_[uu] = 0;
+  }
+  touchedUnaries_.clear();
+  for (std::int32_t o : excludedOperators_) operatorExcluded_[static_cast<std::size_t>(o)] = 0;
+  excludedOperators_.clear();
+  for (OperatorId op : ops) {
+    if (op.index() >= operatorExcluded_.size()) throw std::invalid_argument("excluded operator out of range");
+    operatorExcluded_[op.index()] = 1;
+    excludedOperators_.push_back(op.value());
+  }
+  for (OperatorId op : ops)
+    for (std::uint32_t k = opUnariesBegin_[op.index()]; k < opUnariesBegin_[op.index() + 1]; ++k) {
+      const auto u = static_cast<std::size_t>(opUnariesPool_[k]);
+      if (std::find(touchedUnaries_.begin(), touchedUnaries_.end(), static_cast<std::int32_t>(u)) !=
+          touchedUnaries_.end())
+        continue;
+      touchedUnaries_.push_back(static_cast<std::int32_t>(u));
+      // The cheapest operator of u still in, if any.
+      std::int32_t best = -1;
+      Cost bestCost = kInfiniteCost;
+      for (std::uint32_t j = unaryOpsBegin_[u]; j < unaryOpsBegin_[u + 1]; ++j) {
+        const std::int32_t o = unaryOpsPool_[j];
+        if (operatorExcluded_[static_cast<std::size_t>(o)]) continue;
+        const Cost c = adjustedCost(task_, OperatorId(o), costType());
+        if (best < 0 || c < bestCost) {
+          best = o;
+          bestCost = c;
+        }
+      }
+      if (best < 0) {
+        unaryOff_[u] = 1;
+      } else {
+        unaryOperator_[u] = best;
+        unaryBaseCost_[u] = bestCost;
+      }
+    }
 }
 
 Cost RelaxationHeuristic::lastFactCost(FactId f) const {
@@ -161,7 +232,8 @@ Cost RelaxationHeuristic::explore(StateView state) {
     }
   }
   for (std::int32_t u : noPreconditionUnaries_)
-    reach(unaryEffect_[static_cast<std::size_t>(u)], unaryBaseCost_[static_cast<std::size_t>(u)], u);
+    if (!unaryOff_[static_cast<std::size_t>(u)])
+      reach(unaryEffect_[static_cast<std::size_t>(u)], unaryBaseCost_[static_cast<std::size_t>(u)], u);
 
   std::size_t goalsLeft = goal_.size();
   const bool sum = combine_ == Combine::kSum;
@@ -184,7 +256,7 @@ Cost RelaxationHeuristic::explore(StateView state) {
         ud.cost = saturatingAdd(ud.cost, c);
       else
         ud.cost = std::max(ud.cost, saturatingAdd(unaryBaseCost_[u], c));
-      if (--ud.remaining == 0) reach(unaryEffect_[u], ud.cost, static_cast<std::int32_t>(u));
+      if (--ud.remaining == 0 && !unaryOff_[u]) reach(unaryEffect_[u], ud.cost, static_cast<std::int32_t>(u));
     }
   }
   clearQueue();

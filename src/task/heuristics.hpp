@@ -17,6 +17,7 @@
 // its preconditions true in the state.
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "task/heuristic.hpp"
@@ -43,6 +44,11 @@ class RelaxationHeuristic : public Heuristic {
   enum class Combine { kMax, kSum };
 
   std::size_t numUnaryOperators() const { return unaryEffect_.size(); }
+  // Operators the following explorations leave out, as if they were not in the task (an empty
+  // span brings all of them back). A unary operator shared by several operators (exact
+  // duplicates are merged) stays while one of them is left in, at that operator's cost. Used by
+  // the hybrid planner to drop actions the geometry has found impossible in a state.
+  void setExcludedOperators(std::span<const OperatorId> ops);
   // Cost of reaching `f` in the last exploration (kInfiniteCost when unreached or when the
   // exploration stopped before settling it; every fact of the relaxed plan is settled).
   Cost lastFactCost(FactId f) const;
@@ -72,6 +78,20 @@ class RelaxationHeuristic : public Heuristic {
   std::vector<std::uint32_t> unaryPreBegin_;
   std::vector<std::int32_t> unaryPrePool_;
   std::vector<std::int32_t> noPreconditionUnaries_;
+  // Every operator of a unary operator (CSR; the merged duplicates too) and the unary operators
+  // of each operator (CSR), with the unary's own operator and cost as built.
+  std::vector<std::uint32_t> unaryOpsBegin_;
+  std::vector<std::int32_t> unaryOpsPool_;
+  std::vector<std::uint32_t> opUnariesBegin_;
+  std::vector<std::int32_t> opUnariesPool_;
+  std::vector<std::int32_t> builtOperator_;
+  std::vector<Cost> builtCost_;
+  // Exclusion: per operator, per unary operator (1: every operator of it left out), and the
+  // unary operators changed by the current exclusion.
+  std::vector<std::uint8_t> operatorExcluded_;
+  std::vector<std::uint8_t> unaryOff_;
+  std::vector<std::int32_t> touchedUnaries_;
+  std::vector<std::int32_t> excludedOperators_;
   // Fact -> unary operators having it as a precondition (CSR).
   std::vector<std::uint32_t> triggerBegin_;
   std::vector<std::int32_t> triggers_;

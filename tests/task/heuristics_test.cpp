@@ -4,7 +4,9 @@
 
 #include "random_task.hpp"
 
+#include <array>
 #include <random>
+#include <stdexcept>
 
 #include "task/successor_generator.hpp"
 
@@ -190,6 +192,58 @@ TEST(Heuristics, ConditionalEffectNeededAfterItsOperatorRepeatsIt) {
   EXPECT_EQ(*hff.relaxedPlan(std::vector<FactId>{c}), std::vector<OperatorId>{x});
   MaxHeuristic hmax(t, CostType::kUnit);
   EXPECT_EQ(hmax.evaluate(std::vector<FactId>{}), 3);
+}
+
+// Leaving operators out of the relaxation (the hybrid planner drops actions the geometry found
+// impossible in a state): the relaxed plan goes around them, a goal reachable only through them
+// is a dead end, and an empty exclusion brings every operator back.
+TEST(Heuristics, ExcludedOperatorsAreLeftOutUntilCleared) {
+  Chain x;
+  FFHeuristic hff(x.t, CostType::kNormal);
+  AdditiveHeuristic hadd(x.t, CostType::kNormal);
+  EXPECT_EQ(hff.evaluate(x.init()), 6);  // {o1, o2, o4}
+  const std::array out{x.o4};
+  hff.setExcludedOperators(out);
+  hadd.setExcludedOperators(out);
+  // d now only through o3 (cost 4): {o1, o2, o3} = 9; h_add = 5 + 4.
+  EXPECT_EQ(hff.evaluate(x.init()), 9);
+  EXPECT_EQ(*hff.relaxedPlan(x.init()), (std::vector<OperatorId>{x.o1, x.o2, x.o3}));
+  EXPECT_EQ(hadd.evaluate(x.init()), 9);
+  // Without o2 nothing reaches c.
+  const std::array both{x.o4, x.o2};
+  hff.setExcludedOperators(both);
+  EXPECT_EQ(hff.evaluate(x.init()), kInfiniteCost);
+  EXPECT_FALSE(hff.relaxedPlan(x.init()).has_value());
+  hff.setExcludedOperators({});
+  EXPECT_EQ(hff.evaluate(x.init()), 6);
+  EXPECT_EQ(*hff.relaxedPlan(x.init()), (std::vector<OperatorId>{x.o1, x.o2, x.o4}));
+  const std::array bad{OperatorId(99)};
+  EXPECT_THROW(hff.setExcludedOperators(bad), std::invalid_argument);
+}
+
+// Two operators with the same effect and preconditions share one unary operator: excluding one
+// keeps the other (at its own cost) in the relaxation; excluding both removes it.
+TEST(Heuristics, ExcludingOneOfTwoDuplicateOperatorsKeepsTheOther) {
+  Task t;
+  const FactId a = t.addFact(info("a")), g = t.addFact(info("g"));
+  const OperatorId cheap = t.addOperator("cheap", 1, {a}, {{{}, g, true}});
+  const OperatorId dear = t.addOperator("dear", 5, {a}, {{{}, g, true}});
+  t.setInitial({a});
+  t.setGoal({g});
+  t.setUsesActionCosts(true);
+  FFHeuristic h(t, CostType::kNormal);
+  FactSet init(t, t.initialFacts());
+  EXPECT_EQ(h.evaluate(init.view()), 1);
+  const std::array one{cheap};
+  h.setExcludedOperators(one);
+  EXPECT_EQ(h.evaluate(init.view()), 5);
+  EXPECT_EQ(*h.relaxedPlan(init.view()), std::vector<OperatorId>{dear});
+  const std::array two{cheap, dear};
+  h.setExcludedOperators(two);
+  EXPECT_EQ(h.evaluate(init.view()), kInfiniteCost);
+  h.setExcludedOperators({});
+  EXPECT_EQ(h.evaluate(init.view()), 1);
+  EXPECT_EQ(*h.relaxedPlan(init.view()), std::vector<OperatorId>{cheap});
 }
 
 TEST(Heuristics, LargeCostsUseTheHeapBeyondTheBuckets) {
