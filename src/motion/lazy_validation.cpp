@@ -106,6 +106,42 @@ std::optional<std::pair<std::size_t, std::size_t>> LazyValidator::checkPath(
   return std::nullopt;
 }
 
+// No path with what earlier searches found blocked: name the obstacles whose earlier verdicts
+// alone cut every path (a path exists when only that obstacle's verdicts are ignored), each
+// with the first of its blocked nodes or edges on that path.
+void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
+                                       std::span<const Obstacle> obstacles, LazyPathResult& result) const {
+  for (std::size_t skip = 0; skip < obstacles.size(); ++skip) {
+    SearchOptions options;
+    options.nodeAllowed = [&](NodeId n) {
+      for (std::size_t o = 0; o < obstacles.size(); ++o)
+        if (o != skip && knownNode(n, obstacles[o].key) == false) return false;
+      return true;
+    };
+    options.edgeAllowed = [&](EdgeId e) {
+      for (std::size_t o = 0; o < obstacles.size(); ++o)
+        if (o != skip && knownEdge(e, obstacles[o].key) == false) return false;
+      return true;
+    };
+    std::optional<RoadmapPath> path = shortestPath(*roadmap_, from, to, options);
+    if (!path) continue;
+    Blockage b;
+    b.obstacle = skip;
+    for (NodeId n : path->nodes)
+      if (knownNode(n, obstacles[skip].key) == false) {
+        b.node = n;
+        break;
+      }
+    if (!b.node.valid())
+      for (EdgeId e : path->edges)
+        if (knownEdge(e, obstacles[skip].key) == false) {
+          b.edge = e;
+          break;
+        }
+    if (b.node.valid() || b.edge.valid()) result.blockages.push_back(b);
+  }
+}
+
 LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<const NodeId> to,
                                        std::span<const Obstacle> obstacles, const StopCondition& stop) {
   LazyPathResult result;
@@ -128,6 +164,7 @@ LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<c
     ++result.searches;
     std::optional<RoadmapPath> candidate = shortestPath(*roadmap_, from, to, options);
     if (!candidate) {
+      if (result.blockages.empty()) nameKnownBlockages(from, to, obstacles, result);
       result.failure = result.blockages.empty()
                            ? "the start and goal nodes are not connected in the roadmap"
                            : fmt::format("every roadmap path is blocked ({} blockages found, first: {})",

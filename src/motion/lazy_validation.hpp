@@ -85,6 +85,8 @@ class LazyValidator {
   static std::uint32_t nodeSlot(NodeId n) { return static_cast<std::uint32_t>(n.value()); }
   static std::uint32_t edgeSlot(EdgeId e) { return static_cast<std::uint32_t>(e.value()) | 0x80000000u; }
   std::optional<bool> known(std::uint64_t key, std::uint32_t slot) const;
+  void nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
+                          std::span<const Obstacle> obstacles, LazyPathResult& result) const;
 
   const Roadmap* roadmap_;
   FunctionChecker unused_;  // the validator's own checker; only checkMotionWith is used

@@ -150,6 +150,48 @@ TEST(MotionLazyValidator, ReportsWhenEverythingIsBlocked) {
   EXPECT_NE(bounded.failure.find("step limit"), std::string::npos) << bounded.failure;
 }
 
+// A search that finds no path only because earlier searches found edges blocked still names
+// the obstacle whose verdicts cut the way (without it, nothing would say what blocks).
+TEST(MotionLazyValidator, NamesTheObstacleWhoseEarlierVerdictsCutTheWay) {
+  Ring r;
+  // Blockers on both ways from n0 to n4: at n2 and at n6.
+  const Config n2 = r.map.config(r.n[2]), n6 = r.map.config(r.n[6]);
+  DiscObstacle up(n2[0], n2[1]), down(n6[0], n6[1]);
+  DiscObstacle far(0.5, 9.5);
+  LazyValidator lazy(r.map, 0.05);
+  const std::array obstacles{Obstacle{1, &up, "up"}, Obstacle{2, &far, "far"}};
+  const std::array from{r.n[0]}, to{r.n[4]};
+  // First search: n2 is found blocked, the way round through n6 is free.
+  LazyPathResult first = lazy.findPath(from, to, obstacles);
+  ASSERT_TRUE(first.path);
+  // Now `down` closes the other way; `up`'s cached verdict closes the first at once.
+  const std::array both{Obstacle{1, &up, "up"}, Obstacle{2, &far, "far"}, Obstacle{3, &down, "down"}};
+  LazyPathResult second = lazy.findPath(from, to, both);
+  ASSERT_FALSE(second.path);
+  bool upNamed = false, downNamed = false, farNamed = false;
+  for (const Blockage& b : second.blockages) {
+    upNamed = upNamed || b.obstacle == 0;
+    farNamed = farNamed || b.obstacle == 1;
+    downNamed = downNamed || b.obstacle == 2;
+  }
+  EXPECT_TRUE(downNamed);
+  // Asked once more, every verdict is cached: the search fails at once and still names both.
+  LazyPathResult third = lazy.findPath(from, to, both);
+  ASSERT_FALSE(third.path);
+  EXPECT_EQ(third.searches, 1u);
+  upNamed = downNamed = farNamed = false;
+  for (const Blockage& b : third.blockages) {
+    upNamed = upNamed || b.obstacle == 0;
+    farNamed = farNamed || b.obstacle == 1;
+    downNamed = downNamed || b.obstacle == 2;
+    EXPECT_TRUE(b.node.valid() || b.edge.valid());
+  }
+  EXPECT_TRUE(upNamed);
+  EXPECT_TRUE(downNamed);
+  EXPECT_FALSE(farNamed);
+  EXPECT_NE(third.failure.find("blocked"), std::string::npos) << third.failure;
+}
+
 TEST(MotionLazyValidator, ChecksFreeFormPaths) {
   Ring r;
   DiscObstacle centre(5, 5);
