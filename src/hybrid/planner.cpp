@@ -86,7 +86,9 @@ struct HybridPlanner::State {
   GeoState geo;
   std::vector<Step> history;
   std::size_t parent = 0;
-  int h = 0;
+  int h = 0;       // the heuristic, refined once the state's actions are evaluated
+  int h0 = 0;      // the heuristic before its actions were evaluated
+  std::vector<OperatorId> excluded;  // the actions the refined heuristic leaves out
   bool evaluated = false;
   std::vector<Option> options;
 };
@@ -299,61 +301,12 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::
         path = model_->validPath(at.unit, at.node, pick, geo);
       }
       if (!path) path = model_->validPath(at.unit, at.node, targets, geo, &names, &objects, &robots);
-      if (!path && adapt) {
+      if (!path && adapt && options_.adaptBlockers) {
         // Adaptation (§5.4): re-instantiate the position of what blocks.
-        for (int k : objects) {
-          const ObjectAt& o = geo.objects[static_cast<std::size_t>(k)];
-          if (o.placement < 0) continue;
-          // The decomposition that left it there, and the motion of its robot before it.
-          int d = -1;
-          for (int i = static_cast<int>(history.size()) - 1; i >= 0; --i) {
-            const Step& st = history[static_cast<std::size_t>(i)];
-            if (st.kind == ActionKind::kDecomposition && st.placement == o.placement) {
-              d = i;
-              break;
-            }
-          }
-          if (d < 0) continue;
-          const int po = history[static_cast<std::size_t>(d)].position;
-          const int holder = history[static_cast<std::size_t>(d)].robotIndex;
-          std::vector<Step> prefix(history.begin(), history.begin() + d + 1);
-          auto accept = [&, po](int u, NodeId n) {
-            const Unit& un = model_->unit(u);
-            int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
-            return g >= 0 && model_->grasps()[static_cast<std::size_t>(g)].placement != o.placement &&
-                   model_->placementSatisfies(model_->grasps()[static_cast<std::size_t>(g)].placement, po);
-          };
-          // Re-instantiate within the prefix up to the decomposition, then replay what follows.
-          auto re = reinstantiate(prefix, holder, accept);
-          if (!re) continue;
-          std::vector<Step> rest(history.begin() + d + 1, history.end());
-          std::optional<Replayed> whole = std::move(re);
-          for (const Step& st : rest) {
-            Evaluation ev;
-            whole = applyGeometric(whole->history, whole->geo, whole->facts, st.op, ev, false);
-            if (!whole) break;
-          }
-          if (!whole) continue;
-          Evaluation ev;
-          auto done = applyGeometric(whole->history, whole->geo, whole->facts, op, ev, false);
-          if (done) {
-            ++stats_.adaptations;
-            eval = ev;
-            return done;
-          }
-        }
-        for (int j : robots) {
-          auto accept = [](int, NodeId) { return true; };
-          auto re = reinstantiate(history, j, accept);
-          if (!re) continue;
-          Evaluation ev;
-          auto done = applyGeometric(re->history, re->geo, re->facts, op, ev, false);
-          if (done) {
-            ++stats_.adaptations;
-            eval = ev;
-            return done;
-          }
-        }
+        auto done = adaptBlockers(history, geo, objects, robots, [&](const Replayed& w, Evaluation& ev) {
+          return applyGeometric(w.history, w.geo, w.facts, op, ev, false);
+        }, eval);
+        if (done) return done;
       }
       if (!path) {
         eval.status = Evaluation::Status::kBlocked;
@@ -459,7 +412,8 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::
         return gg >= 0 && model_->placementSatisfies(model_->grasps()[static_cast<std::size_t>(gg)].placement, po);
       };
       bool noCandidate = false;
-      auto re2 = reinstantiate(history, r, accept, &noCandidate);
+      Blockers blockers;
+      auto re2 = reinstantiate(history, r, accept, &noCandidate, &blockers);
       if (!re2) {
         // Pending on a merge when no node of the position is reachable yet; blocked when some
         // are but none could be reached without collision.
@@ -467,6 +421,32 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::
         eval.why = un.name + (noCandidate ? ": no node reachable where the object can be left at "
                                           : ": every node tried where the object can be left at ") +
                    problem_->position(po).links->name + (noCandidate ? "" : " is blocked");
+        if (!noCandidate) {
+          // What stands in the way may be re-instantiated itself (§5.4), then the carrier's
+          // node chosen again.
+          if (options_.adaptBlockers) {
+            std::vector<int> robots, objects;
+            for (int j : blockers.robots)
+              if (j != r && std::find(robots.begin(), robots.end(), j) == robots.end()) robots.push_back(j);
+            for (int j : blockers.objects)
+              if (std::find(objects.begin(), objects.end(), j) == objects.end()) objects.push_back(j);
+            Evaluation ev;
+            auto done = adaptBlockers(history, geo, objects, robots, [&](const Replayed& w, Evaluation& e2) {
+              auto re3 = reinstantiate(w.history, r, accept);
+              if (!re3) return std::optional<Replayed>();
+              return applyGeometric(re3->history, re3->geo, re3->facts, op, e2, false);
+            }, ev);
+            if (done) {
+              ++stats_.reinstantiations;
+              eval = ev;
+              return done;
+            }
+          }
+          eval.blockingRobots = blockers.robots;
+          eval.blockingObjects = blockers.objects;
+          if (!blockers.names.empty()) eval.why += " by";
+          for (const auto& n : blockers.names) eval.why += " " + n;
+        }
         return std::nullopt;
       }
       ++stats_.reinstantiations;
@@ -476,9 +456,71 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::
   return std::nullopt;
 }
 
+// Adaptation (§5.4): an action is blocked by `objects` (left where they rest by earlier
+// decompositions) and `robots` (where their last motions left them). Re-instantiates each
+// blocker in turn to another node of the same position (an object: the motion of its holder
+// before it was put down, so that it rests elsewhere; a robot: its last motion), replays what
+// followed, and tries the action again with `retry`. The first success is returned, with its
+// evaluation in `eval`.
+std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
+    const std::vector<Step>& history, const GeoState& geo, const std::vector<int>& objects,
+    const std::vector<int>& robots, const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry,
+    Evaluation& eval) {
+  for (int k : objects) {
+    const ObjectAt& o = geo.objects[static_cast<std::size_t>(k)];
+    if (o.placement < 0) continue;
+    // The decomposition that left it there, and the motion of its robot before it.
+    int d = -1;
+    for (int i = static_cast<int>(history.size()) - 1; i >= 0; --i) {
+      const Step& st = history[static_cast<std::size_t>(i)];
+      if (st.kind == ActionKind::kDecomposition && st.placement == o.placement) {
+        d = i;
+        break;
+      }
+    }
+    if (d < 0) continue;
+    const int po = history[static_cast<std::size_t>(d)].position;
+    const int holder = history[static_cast<std::size_t>(d)].robotIndex;
+    std::vector<Step> prefix(history.begin(), history.begin() + d + 1);
+    auto accept = [&, po](int u, NodeId n) {
+      const Unit& un = model_->unit(u);
+      int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
+      return g >= 0 && model_->grasps()[static_cast<std::size_t>(g)].placement != o.placement &&
+             model_->placementSatisfies(model_->grasps()[static_cast<std::size_t>(g)].placement, po);
+    };
+    // Re-instantiate within the prefix up to the decomposition, then replay what follows.
+    auto re = reinstantiate(prefix, holder, accept);
+    if (!re) continue;
+    std::optional<Replayed> whole = std::move(re);
+    for (std::size_t i = static_cast<std::size_t>(d) + 1; i < history.size() && whole; ++i) {
+      Evaluation ev;
+      whole = applyGeometric(whole->history, whole->geo, whole->facts, history[i].op, ev, false);
+    }
+    if (!whole) continue;
+    Evaluation ev;
+    if (auto done = retry(*whole, ev)) {
+      ++stats_.adaptations;
+      eval = ev;
+      return done;
+    }
+  }
+  for (int j : robots) {
+    auto accept = [](int, NodeId) { return true; };
+    auto re = reinstantiate(history, j, accept);
+    if (!re) continue;
+    Evaluation ev;
+    if (auto done = retry(*re, ev)) {
+      ++stats_.adaptations;
+      eval = ev;
+      return done;
+    }
+  }
+  return std::nullopt;
+}
+
 // Replays history[k..] with step k's motion ending at `target`.
 std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const std::vector<Step>& history, std::size_t k,
-                                                                 NodeId target) {
+                                                                 NodeId target, Blockers* blockers) {
   Replayed cur;
   cur.history.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(k));
   cur.geo = history[k].before;
@@ -487,7 +529,9 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const std::vect
     const Step& st = history[k];
     const RobotAt at = cur.geo.robots[static_cast<std::size_t>(st.robotIndex)];
     const NodeId targets[1] = {target};
-    auto path = model_->validPath(at.unit, at.node, targets, cur.geo);
+    auto path = blockers ? model_->validPath(at.unit, at.node, targets, cur.geo, &blockers->names, &blockers->objects,
+                                             &blockers->robots)
+                         : model_->validPath(at.unit, at.node, targets, cur.geo);
     if (!path) return std::nullopt;
     Step s2 = st;
     s2.before = cur.geo;
@@ -551,15 +595,14 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::replayWithout(const std::v
 
 std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
     const std::vector<Step>& history, int robotIndex, const std::function<bool(int, NodeId)>& accept,
-    bool* noCandidate) {
+    bool* noCandidate, Blockers* blockers) {
   if (noCandidate) *noCandidate = true;
-  // The last motion of the robot; it must still be where that motion left it.
+  // The last motion of the robot (what it did since, a place or a pick, is replayed and
+  // validated again after it).
   int k = -1;
-  for (int i = static_cast<int>(history.size()) - 1; i >= 0; --i) {
+  for (int i = static_cast<int>(history.size()) - 1; i >= 0 && k < 0; --i) {
     const Step& st = history[static_cast<std::size_t>(i)];
-    if (st.robotIndex != robotIndex) continue;
-    if (st.kind == ActionKind::kMotion) k = i;
-    break;
+    if (st.robotIndex == robotIndex && st.kind == ActionKind::kMotion) k = i;
   }
   if (k < 0) return std::nullopt;
   const Step& st = history[static_cast<std::size_t>(k)];
@@ -584,10 +627,51 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
     tries.push_back(candidates[i]);
   }
   for (NodeId n : tries) {
-    auto r = replayFrom(history, static_cast<std::size_t>(k), n);
+    auto r = replayFrom(history, static_cast<std::size_t>(k), n, blockers);
     if (r) return r;
   }
+  // The motion as the last step instead, among where everything else now is: what stood in its
+  // way when it was made may have moved since.
+  if (static_cast<std::size_t>(k) + 1 < history.size())
+    if (auto r = replayMovedLast(history, static_cast<std::size_t>(k), candidates, blockers)) return r;
   return std::nullopt;
+}
+
+// Replays history without its step k (a motion of a robot that does nothing after it), then that
+// motion again, towards one of `targets`, as the last step. Every replayed step must still be
+// applicable symbolically.
+std::optional<HybridPlanner::Replayed> HybridPlanner::replayMovedLast(const std::vector<Step>& history, std::size_t k,
+                                                                      std::span<const NodeId> targets,
+                                                                      Blockers* blockers) {
+  const task::Task& task = problem_->task;
+  const Step& moved = history[k];
+  for (std::size_t i = k + 1; i < history.size(); ++i)
+    if (history[i].robotIndex == moved.robotIndex) return std::nullopt;
+  Replayed cur;
+  cur.history.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(k));
+  cur.geo = moved.before;
+  cur.facts = k > 0 ? history[k - 1].factsAfter : states_[0]->facts;
+  for (std::size_t i = k + 1; i < history.size(); ++i) {
+    if (!task::StateView(cur.facts).containsAll(task.preconditions(history[i].op))) return std::nullopt;
+    if (!reapply(cur, history[i])) return std::nullopt;
+  }
+  if (!task::StateView(cur.facts).containsAll(task.preconditions(moved.op))) return std::nullopt;
+  const RobotAt at = cur.geo.robots[static_cast<std::size_t>(moved.robotIndex)];
+  auto path = blockers ? model_->validPath(at.unit, at.node, targets, cur.geo, &blockers->names, &blockers->objects,
+                                           &blockers->robots)
+                       : model_->validPath(at.unit, at.node, targets, cur.geo);
+  if (!path) return std::nullopt;
+  Step s2 = moved;
+  s2.before = cur.geo;
+  cur.geo.robots[static_cast<std::size_t>(moved.robotIndex)].node = path->nodes.back();
+  s2.path = std::move(*path);
+  std::vector<std::uint64_t> facts(cur.facts.size(), 0);
+  task::applyOperator(task, moved.op, task::StateView(cur.facts), facts);
+  s2.factsAfter = facts;
+  cur.facts = std::move(facts);
+  model_->applyEffects(cur.geo, task::StateView(cur.facts));
+  cur.history.push_back(std::move(s2));
+  return cur;
 }
 
 HybridPlanner::Replayed HybridPlanner::reduce(Replayed plan) {
@@ -627,7 +711,7 @@ std::size_t HybridPlanner::addState(std::size_t parent, Replayed&& r, OperatorId
   st->geo = std::move(r.geo);
   st->history = std::move(r.history);
   st->parent = parent;
-  st->h = heuristic(st->facts, st->geo);
+  st->h = st->h0 = heuristic(st->facts, st->geo);
   task::StateView v(st->facts);
   for (int f = 0; f < problem_->task.numFacts(); ++f)
     if (v.contains(task::FactId(f))) reached_[static_cast<std::size_t>(f)] = true;
@@ -696,9 +780,39 @@ std::vector<std::pair<OperatorId, HybridPlanner::Evaluation>> HybridPlanner::eva
                  (o.eval.status == Evaluation::Status::kBlocked && model_->version() >= o.version + 64);
     if (again) evaluateOption(s, o);
   }
+  refineHeuristic(st);
   std::vector<std::pair<OperatorId, Evaluation>> out;
   for (const Option& o : st.options) out.push_back({o.op, o.eval});
   return out;
+}
+
+// Once a state's actions are evaluated, its heuristic is computed again without those the
+// geometry found blocked there (by other bodies, or by the search limit of the motion): the
+// relaxed plan through them is not one the robots can follow from this state. When no relaxed
+// plan avoids them, the state keeps its first value plus one for each such action that plan used.
+// Actions that wait on a roadmap merge are not left out: learning is what makes them possible
+// (leaving them out too was measured worse: 81 of 100 seeds of problem 2 solved against 90).
+void HybridPlanner::refineHeuristic(State& st) {
+  if (options_.heuristic == HeuristicMode::kNone) return;
+  std::vector<OperatorId> out;
+  for (const Option& o : st.options)
+    if (o.eval.status == Evaluation::Status::kBlocked) out.push_back(o.op);
+  if (out == st.excluded) return;
+  st.excluded = out;
+  if (out.empty()) {
+    st.h = st.h0;
+    return;
+  }
+  ff_.setExcludedOperators(out);
+  const int refined = heuristic(st.facts, st.geo);
+  ff_.setExcludedOperators({});
+  if (refined < kDead) {
+    st.h = std::max(st.h0, refined);
+    return;
+  }
+  int used = 0;
+  for (OperatorId op : relaxedPlanOf(st.facts)) used += std::count(out.begin(), out.end(), op) > 0 ? 1 : 0;
+  st.h = st.h0 >= kDead ? kDead : st.h0 + std::max(1, used);
 }
 
 std::optional<std::size_t> HybridPlanner::apply(std::size_t s, OperatorId op) {
@@ -906,6 +1020,20 @@ bool HybridPlanner::step() {
     if (x <= 0) {
       pick = i;
       break;
+    }
+  }
+  if (trace_ > 2) {
+    // The selected state: its facts and where each robot is.
+    task::StateView v(st.facts);
+    std::string line;
+    for (int f = 0; f < problem_->task.numFacts(); ++f)
+      if (v.contains(task::FactId(f))) line += " " + problem_->task.factName(task::FactId(f));
+    std::fprintf(stderr, "  facts:%s\n", line.c_str());
+    for (std::size_t r = 0; r < st.geo.robots.size(); ++r) {
+      const RobotAt at = st.geo.robots[r];
+      std::fprintf(stderr, "  %s at node %d:", model_->unit(at.unit).name.c_str(), static_cast<int>(at.node.value()));
+      for (double x : model_->config(at.unit, at.node)) std::fprintf(stderr, " %.2f", x);
+      std::fprintf(stderr, "\n");
     }
   }
   if (trace_) {

@@ -14,6 +14,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -49,6 +50,10 @@ struct PlannerOptions {
   double randomFloor = 0.05;           // every option keeps at least this share / options
   double costScale = 10.0;             // a motion costs 1 + length / costScale
   std::size_t adaptationAlternatives = 6;  // nodes tried when re-instantiating a position
+  // Validation and adaptation (§5.4): a motion or a place blocked by another robot or object
+  // re-instantiates that robot's or object's position and tries again. Off: blocked stays
+  // blocked (progressive instantiation of the acting robot's own node still happens).
+  bool adaptBlockers = true;
   double revisitPenalty = 3.0;  // added to an action that leads to a known state
   // Per search step: one applicable motion of the selected state is evaluated again towards a
   // random node of its accessibility list (new geometric choices even with static roadmaps).
@@ -166,13 +171,27 @@ class HybridPlanner {
   int connectivityTerm(const std::vector<std::uint64_t>& facts, const GeoState& geo,
                        const std::vector<task::OperatorId>& relaxed);
   void evaluateOption(std::size_t s, Option& option);
+  void refineHeuristic(State& state);
   std::optional<Replayed> applyGeometric(const std::vector<Step>& history, const GeoState& geo,
                                          const std::vector<std::uint64_t>& facts, task::OperatorId op,
                                          Evaluation& eval, bool adapt);
-  std::optional<Replayed> replayFrom(const std::vector<Step>& history, std::size_t k, motion::NodeId target);
+  // What stood in the way of a re-instantiated motion (names for the explanation, indices for
+  // the clearing bonus).
+  struct Blockers {
+    std::vector<std::string> names;
+    std::vector<int> objects, robots;
+  };
+  std::optional<Replayed> replayFrom(const std::vector<Step>& history, std::size_t k, motion::NodeId target,
+                                     Blockers* blockers = nullptr);
   std::optional<Replayed> reinstantiate(const std::vector<Step>& history, int robotIndex,
                                         const std::function<bool(int unit, motion::NodeId)>& accept,
-                                        bool* noCandidate = nullptr);
+                                        bool* noCandidate = nullptr, Blockers* blockers = nullptr);
+  std::optional<Replayed> adaptBlockers(const std::vector<Step>& history, const GeoState& geo,
+                                        const std::vector<int>& objects, const std::vector<int>& robots,
+                                        const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry,
+                                        Evaluation& eval);
+  std::optional<Replayed> replayMovedLast(const std::vector<Step>& history, std::size_t k,
+                                          std::span<const motion::NodeId> targets, Blockers* blockers);
   bool reapply(Replayed& cur, const Step& step);
   std::optional<Replayed> replayWithout(const std::vector<Step>& history, std::size_t drop);
   Replayed reduce(Replayed plan);

@@ -270,6 +270,88 @@ TEST(HybridPlanner, UnreachableGoalEndsWithinItsLimitAndSaysWhy) {
   EXPECT_NE(r.explanation[0].find("was never reached"), std::string::npos) << r.explanation[0];
 }
 
+// The paper's example of adaptation (§5.4, §6): forklift-1 puts the big-box aside, forklift-2
+// then carries the flat-box to its goal in room A. Where the big-box (or forklift-1 beside it)
+// was left in forklift-2's way, the place at the goal is blocked without adaptation; with it, the
+// planner re-instantiates the blocker's position (another node of the same symbolic position),
+// replays what followed, and the place goes through. Seeds differ in where the big-box lands, so
+// the test looks for a seed where it blocks and checks the adaptation there.
+TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
+  const HybridProblem& p = problem1();
+  const std::vector<std::string> prefix = {
+      "(goto forklift-1 forklift-1-start forklift-1-at-big-box grasp-placement)",
+      "(pick forklift-1 big-box forklift-1-with-big-box forklift-1-at-big-box big-box-start "
+      "forklift-1-with-big-box-carry)",
+      "(goto forklift-1-with-big-box forklift-1-with-big-box-carry forklift-1-with-big-box-put grasp-placement)",
+      "(place forklift-1 big-box forklift-1-with-big-box forklift-1-with-big-box-put forklift-1-at-big-box "
+      "big-box-aside)",
+      "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)",
+      "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
+      "forklift-2-with-flat-box-carry)",
+      "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put grasp-placement)"};
+  const auto place = operatorNamed(p, "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
+                                      "forklift-2-at-flat-box flat-box-goal)");
+  const int bigBox = p.entityNamed("big-box");
+  ASSERT_GE(bigBox, 0);
+  bool seen = false;
+  for (std::uint64_t seed = 1; seed <= 40 && !seen; ++seed) {
+    SCOPED_TRACE(seed);
+    PlannerOptions o;
+    o.seed = seed;
+    o.learning = false;
+    o.staticLearning = 40;
+    PlannerOptions fixed = o;
+    fixed.adaptBlockers = false;
+    HybridPlanner with(p, o), without(p, fixed);
+    with.start();
+    without.start();
+    std::size_t a = 0, b = 0;
+    bool ok = true;
+    for (const std::string& name : prefix) {
+      auto na = with.apply(a, operatorNamed(p, name));
+      auto nb = without.apply(b, operatorNamed(p, name));
+      if (!na || !nb) {
+        ok = false;
+        break;
+      }
+      a = *na;
+      b = *nb;
+    }
+    // Up to here both planners took the same steps to the same geometric state.
+    if (!ok || !(with.geoState(a) == without.geoState(b))) continue;
+    const auto blocked = evaluationOf(without, b, place);
+    if (blocked.status != HybridPlanner::Evaluation::Status::kBlocked) continue;
+    const int box = without.model().objectIndex(*p.world().findRobot("big-box"));
+    const int forklift1 = 0;
+    const bool byBox = std::count(blocked.blockingObjects.begin(), blocked.blockingObjects.end(), box) > 0;
+    const bool byForklift = std::count(blocked.blockingRobots.begin(), blocked.blockingRobots.end(), forklift1) > 0;
+    if (!byBox && !byForklift) continue;
+    // Without adaptation nothing was re-instantiated.
+    EXPECT_EQ(without.stats().adaptations, 0u);
+    const auto adaptations = with.stats().adaptations;
+    const auto adapted = evaluationOf(with, a, place);
+    if (adapted.status != HybridPlanner::Evaluation::Status::kApplicable) continue;  // no other node freed the way
+    seen = true;
+    EXPECT_GT(with.stats().adaptations, adaptations);
+    auto placed = with.apply(a, place);
+    ASSERT_TRUE(placed.has_value());
+    EXPECT_TRUE(with.isGoal(*placed));
+    // The blocker rests (or stands) elsewhere than where the first instantiation left it, and
+    // the plan that leads there is the same sequence of actions.
+    const GeoState& before = without.geoState(b);
+    const GeoState& after = with.geoState(*placed);
+    if (byBox)
+      EXPECT_TRUE(after.objects[static_cast<std::size_t>(box)].placement != before.objects[static_cast<std::size_t>(box)].placement ||
+                  !(after.robots[0] == before.robots[0]));
+    else
+      EXPECT_FALSE(after.robots[0] == before.robots[0]);
+    Solution sol = with.solutionOf(*placed);
+    ASSERT_EQ(sol.steps.size(), prefix.size() + 1);
+    for (std::size_t i = 0; i < prefix.size(); ++i) EXPECT_EQ(sol.steps[i].label, prefix[i]);
+  }
+  EXPECT_TRUE(seen) << "no seed in 1..40 left a blocker that adaptation could move";
+}
+
 TEST(HybridPlanner, OptionNamesRoundTrip) {
   for (auto m : {HeuristicMode::kHybrid, HeuristicMode::kSymbolic, HeuristicMode::kNone})
     EXPECT_EQ(heuristicModeFromName(toString(m)), m);
