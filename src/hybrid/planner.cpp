@@ -65,7 +65,7 @@ struct HybridPlanner::Step {
 };
 
 struct HybridPlanner::Replayed {
-  std::vector<Step> history;
+  History history;
   GeoState geo;
   std::vector<std::uint64_t> facts;
   double cost = 0.0;
@@ -84,7 +84,7 @@ struct HybridPlanner::Option {
 struct HybridPlanner::State {
   std::vector<std::uint64_t> facts;
   GeoState geo;
-  std::vector<Step> history;
+  History history;
   std::size_t parent = 0;
   int h = 0;       // the heuristic, refined once the state's actions are evaluated
   int h0 = 0;      // the heuristic before its actions were evaluated
@@ -220,7 +220,7 @@ int HybridPlanner::heuristic(const std::vector<std::uint64_t>& facts, const GeoS
 
 // ---------------------------------------------------------------- applying actions
 
-std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::vector<Step>& history,
+std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const History& history,
                                                                      const GeoState& geo,
                                                                      const std::vector<std::uint64_t>& facts,
                                                                      OperatorId op, Evaluation& eval, bool adapt) {
@@ -240,7 +240,7 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::
 
   auto finish = [&](double cost) {
     out.history = history;
-    out.history.push_back(std::move(step));
+    out.history.push_back(std::make_shared<const Step>(std::move(step)));
     out.cost = cost;
     eval.cost = cost;
     model_->applyEffects(out.geo, task::StateView(out.facts));
@@ -463,7 +463,7 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const std::
 // followed, and tries the action again with `retry`. The first success is returned, with its
 // evaluation in `eval`.
 std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
-    const std::vector<Step>& history, const GeoState& geo, const std::vector<int>& objects,
+    const History& history, const GeoState& geo, const std::vector<int>& objects,
     const std::vector<int>& robots, const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry,
     Evaluation& eval) {
   for (int k : objects) {
@@ -472,16 +472,16 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
     // The decomposition that left it there, and the motion of its robot before it.
     int d = -1;
     for (int i = static_cast<int>(history.size()) - 1; i >= 0; --i) {
-      const Step& st = history[static_cast<std::size_t>(i)];
+      const Step& st = *history[static_cast<std::size_t>(i)];
       if (st.kind == ActionKind::kDecomposition && st.placement == o.placement) {
         d = i;
         break;
       }
     }
     if (d < 0) continue;
-    const int po = history[static_cast<std::size_t>(d)].position;
-    const int holder = history[static_cast<std::size_t>(d)].robotIndex;
-    std::vector<Step> prefix(history.begin(), history.begin() + d + 1);
+    const int po = history[static_cast<std::size_t>(d)]->position;
+    const int holder = history[static_cast<std::size_t>(d)]->robotIndex;
+    History prefix(history.begin(), history.begin() + d + 1);
     auto accept = [&, po](int u, NodeId n) {
       const Unit& un = model_->unit(u);
       int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
@@ -494,7 +494,7 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
     std::optional<Replayed> whole = std::move(re);
     for (std::size_t i = static_cast<std::size_t>(d) + 1; i < history.size() && whole; ++i) {
       Evaluation ev;
-      whole = applyGeometric(whole->history, whole->geo, whole->facts, history[i].op, ev, false);
+      whole = applyGeometric(whole->history, whole->geo, whole->facts, history[i]->op, ev, false);
     }
     if (!whole) continue;
     Evaluation ev;
@@ -519,14 +519,14 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
 }
 
 // Replays history[k..] with step k's motion ending at `target`.
-std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const std::vector<Step>& history, std::size_t k,
+std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const History& history, std::size_t k,
                                                                  NodeId target, Blockers* blockers) {
   Replayed cur;
   cur.history.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(k));
-  cur.geo = history[k].before;
-  cur.facts = k > 0 ? history[k - 1].factsAfter : states_[0]->facts;
+  cur.geo = history[k]->before;
+  cur.facts = k > 0 ? history[k - 1]->factsAfter : states_[0]->facts;
   {
-    const Step& st = history[k];
+    const Step& st = *history[k];
     const RobotAt at = cur.geo.robots[static_cast<std::size_t>(st.robotIndex)];
     const NodeId targets[1] = {target};
     auto path = blockers ? model_->validPath(at.unit, at.node, targets, cur.geo, &blockers->names, &blockers->objects,
@@ -537,11 +537,11 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const std::vect
     s2.before = cur.geo;
     s2.path = *path;
     cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = target;
-    cur.history.push_back(std::move(s2));
+    cur.history.push_back(std::make_shared<const Step>(std::move(s2)));
     cur.facts = st.factsAfter;
   }
   for (std::size_t i = k + 1; i < history.size(); ++i) {
-    if (!reapply(cur, history[i])) return std::nullopt;
+    if (!reapply(cur, *history[i])) return std::nullopt;
   }
   return cur;
 }
@@ -563,7 +563,7 @@ bool HybridPlanner::reapply(Replayed& cur, const Step& st) {
         task::applyOperator(problem_->task, st.op, task::StateView(cur.facts), facts);
         s2.factsAfter = facts;
         cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = want;
-        cur.history.push_back(std::move(s2));
+        cur.history.push_back(std::make_shared<const Step>(std::move(s2)));
         cur.facts = std::move(facts);
         model_->applyEffects(cur.geo, task::StateView(cur.facts));
         return true;
@@ -577,14 +577,14 @@ bool HybridPlanner::reapply(Replayed& cur, const Step& st) {
   return true;
 }
 
-std::optional<HybridPlanner::Replayed> HybridPlanner::replayWithout(const std::vector<Step>& history,
+std::optional<HybridPlanner::Replayed> HybridPlanner::replayWithout(const History& history,
                                                                     std::size_t drop) {
   Replayed cur;
   cur.facts = states_[0]->facts;
   cur.geo = states_[0]->geo;
   for (std::size_t i = 0; i < history.size(); ++i) {
     if (i == drop) continue;
-    const Step& st = history[i];
+    const Step& st = *history[i];
     // A later step that no longer applies (symbolically or geometrically) goes too.
     if (!task::isApplicable(problem_->task, st.op, task::StateView(cur.facts))) continue;
     reapply(cur, st);
@@ -594,18 +594,18 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::replayWithout(const std::v
 }
 
 std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
-    const std::vector<Step>& history, int robotIndex, const std::function<bool(int, NodeId)>& accept,
+    const History& history, int robotIndex, const std::function<bool(int, NodeId)>& accept,
     bool* noCandidate, Blockers* blockers) {
   if (noCandidate) *noCandidate = true;
   // The last motion of the robot (what it did since, a place or a pick, is replayed and
   // validated again after it).
   int k = -1;
   for (int i = static_cast<int>(history.size()) - 1; i >= 0 && k < 0; --i) {
-    const Step& st = history[static_cast<std::size_t>(i)];
+    const Step& st = *history[static_cast<std::size_t>(i)];
     if (st.robotIndex == robotIndex && st.kind == ActionKind::kMotion) k = i;
   }
   if (k < 0) return std::nullopt;
-  const Step& st = history[static_cast<std::size_t>(k)];
+  const Step& st = *history[static_cast<std::size_t>(k)];
   const RobotAt start = st.before.robots[static_cast<std::size_t>(robotIndex)];
   std::vector<NodeId> alternatives = model_->accessible(start.unit, start.node, st.position, st.before);
   const NodeId current = st.path.nodes.back();
@@ -640,20 +640,20 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
 // Replays history without its step k (a motion of a robot that does nothing after it), then that
 // motion again, towards one of `targets`, as the last step. Every replayed step must still be
 // applicable symbolically.
-std::optional<HybridPlanner::Replayed> HybridPlanner::replayMovedLast(const std::vector<Step>& history, std::size_t k,
+std::optional<HybridPlanner::Replayed> HybridPlanner::replayMovedLast(const History& history, std::size_t k,
                                                                       std::span<const NodeId> targets,
                                                                       Blockers* blockers) {
   const task::Task& task = problem_->task;
-  const Step& moved = history[k];
+  const Step& moved = *history[k];
   for (std::size_t i = k + 1; i < history.size(); ++i)
-    if (history[i].robotIndex == moved.robotIndex) return std::nullopt;
+    if (history[i]->robotIndex == moved.robotIndex) return std::nullopt;
   Replayed cur;
   cur.history.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(k));
   cur.geo = moved.before;
-  cur.facts = k > 0 ? history[k - 1].factsAfter : states_[0]->facts;
+  cur.facts = k > 0 ? history[k - 1]->factsAfter : states_[0]->facts;
   for (std::size_t i = k + 1; i < history.size(); ++i) {
-    if (!task::StateView(cur.facts).containsAll(task.preconditions(history[i].op))) return std::nullopt;
-    if (!reapply(cur, history[i])) return std::nullopt;
+    if (!task::StateView(cur.facts).containsAll(task.preconditions(history[i]->op))) return std::nullopt;
+    if (!reapply(cur, *history[i])) return std::nullopt;
   }
   if (!task::StateView(cur.facts).containsAll(task.preconditions(moved.op))) return std::nullopt;
   const RobotAt at = cur.geo.robots[static_cast<std::size_t>(moved.robotIndex)];
@@ -670,7 +670,7 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::replayMovedLast(const std:
   s2.factsAfter = facts;
   cur.facts = std::move(facts);
   model_->applyEffects(cur.geo, task::StateView(cur.facts));
-  cur.history.push_back(std::move(s2));
+  cur.history.push_back(std::make_shared<const Step>(std::move(s2)));
   return cur;
 }
 
@@ -1164,11 +1164,12 @@ Solution HybridPlanner::solutionOf(std::size_t s) const {
   return solutionOf(st.history, st.geo);
 }
 
-Solution HybridPlanner::solutionOf(const std::vector<Step>& history, const GeoState& finalGeo) const {
+Solution HybridPlanner::solutionOf(const History& history, const GeoState& finalGeo) const {
   const task::Task& task = problem_->task;
   const geometry::World& w = model_->world();
   Solution out;
-  for (const Step& step : history) {
+  for (const auto& stepPtr : history) {
+    const Step& step = *stepPtr;
     SolutionStep o;
     o.op = step.op.value();
     o.label = task.operatorName(step.op);

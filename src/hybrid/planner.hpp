@@ -163,6 +163,8 @@ class HybridPlanner {
 
  private:
   struct Step;
+  // A state's history: its steps are shared, never changed once made (a replay makes new ones).
+  using History = std::vector<std::shared_ptr<const Step>>;
   struct State;
   struct Option;
   struct Replayed;
@@ -172,7 +174,7 @@ class HybridPlanner {
                        const std::vector<task::OperatorId>& relaxed);
   void evaluateOption(std::size_t s, Option& option);
   void refineHeuristic(State& state);
-  std::optional<Replayed> applyGeometric(const std::vector<Step>& history, const GeoState& geo,
+  std::optional<Replayed> applyGeometric(const History& history, const GeoState& geo,
                                          const std::vector<std::uint64_t>& facts, task::OperatorId op,
                                          Evaluation& eval, bool adapt);
   // What stood in the way of a re-instantiated motion (names for the explanation, indices for
@@ -181,21 +183,21 @@ class HybridPlanner {
     std::vector<std::string> names;
     std::vector<int> objects, robots;
   };
-  std::optional<Replayed> replayFrom(const std::vector<Step>& history, std::size_t k, motion::NodeId target,
+  std::optional<Replayed> replayFrom(const History& history, std::size_t k, motion::NodeId target,
                                      Blockers* blockers = nullptr);
-  std::optional<Replayed> reinstantiate(const std::vector<Step>& history, int robotIndex,
+  std::optional<Replayed> reinstantiate(const History& history, int robotIndex,
                                         const std::function<bool(int unit, motion::NodeId)>& accept,
                                         bool* noCandidate = nullptr, Blockers* blockers = nullptr);
-  std::optional<Replayed> adaptBlockers(const std::vector<Step>& history, const GeoState& geo,
+  std::optional<Replayed> adaptBlockers(const History& history, const GeoState& geo,
                                         const std::vector<int>& objects, const std::vector<int>& robots,
                                         const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry,
                                         Evaluation& eval);
-  std::optional<Replayed> replayMovedLast(const std::vector<Step>& history, std::size_t k,
+  std::optional<Replayed> replayMovedLast(const History& history, std::size_t k,
                                           std::span<const motion::NodeId> targets, Blockers* blockers);
   bool reapply(Replayed& cur, const Step& step);
-  std::optional<Replayed> replayWithout(const std::vector<Step>& history, std::size_t drop);
+  std::optional<Replayed> replayWithout(const History& history, std::size_t drop);
   Replayed reduce(Replayed plan);
-  Solution solutionOf(const std::vector<Step>& history, const GeoState& finalGeo) const;
+  Solution solutionOf(const History& history, const GeoState& finalGeo) const;
   std::optional<std::size_t> findState(const std::vector<std::uint64_t>& facts, const GeoState& geo) const;
   std::size_t addState(std::size_t parent, Replayed&& r, task::OperatorId op);
   std::size_t selectState();
