@@ -100,9 +100,14 @@ std::uint64_t mix(std::uint64_t h, std::uint64_t v) {
   return h;
 }
 
-std::uint64_t hashOf(const std::vector<std::uint64_t>& facts, const GeoState& g) {
+std::uint64_t factsHash(const std::vector<std::uint64_t>& facts) {
   std::uint64_t h = 1469598103934665603ull;
   for (auto w : facts) h = mix(h, w);
+  return h;
+}
+
+std::uint64_t hashOf(const std::vector<std::uint64_t>& facts, const GeoState& g) {
+  std::uint64_t h = factsHash(facts);
   for (const auto& r : g.robots) h = mix(mix(h, static_cast<std::uint64_t>(r.unit)), static_cast<std::uint64_t>(r.node.value()));
   for (const auto& o : g.objects)
     h = mix(mix(mix(h, static_cast<std::uint64_t>(o.placement + 7)), static_cast<std::uint64_t>(o.holder + 7)),
@@ -715,6 +720,7 @@ std::size_t HybridPlanner::addState(std::size_t parent, Replayed&& r, OperatorId
   task::StateView v(st->facts);
   for (int f = 0; f < problem_->task.numFacts(); ++f)
     if (v.contains(task::FactId(f))) reached_[static_cast<std::size_t>(f)] = true;
+  ++symbolicVisits_[factsHash(st->facts)];
   states_.push_back(std::move(st));
   const std::size_t id = states_.size() - 1;
   bucket.push_back(id);
@@ -981,8 +987,17 @@ bool HybridPlanner::step() {
   for (std::size_t i = 0; i < st.options.size(); ++i) {
     const Option& o = st.options[i];
     if (!o.result || o.h >= kDead) continue;
-    // An action that leads back to a known state is worth less than one that explores.
-    const double again = findState(o.result->facts, o.result->geo) ? options_.revisitPenalty : 0.0;
+    // An action that leads back to a known state is worth less than one that explores; so is,
+    // less so, one that leads to another geometric variant of facts already reached c times
+    // (0.5 log2(1 + c), at most the same penalty): without it, a search stuck where the robots
+    // are in each other's way finds new states forever (a robot parked at another node) and
+    // never learns.
+    double again = findState(o.result->facts, o.result->geo) ? options_.revisitPenalty : 0.0;
+    if (again == 0.0) {
+      auto it = symbolicVisits_.find(factsHash(o.result->facts));
+      const double c = it == symbolicVisits_.end() ? 0.0 : static_cast<double>(it->second);
+      again = std::min(options_.revisitPenalty, 0.5 * std::log2(1.0 + c));
+    }
     const double bonus = clears(o.op) ? options_.clearingBonus : 0.0;
     choices.push_back({static_cast<int>(i), o.eval.cost + o.h + again - bonus});
   }

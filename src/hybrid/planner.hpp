@@ -213,6 +213,7 @@ class HybridPlanner {
   task::FFHeuristic ff_;
   std::vector<std::unique_ptr<State>> states_;
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> index_;  // hash -> states
+  std::unordered_map<std::uint64_t, std::size_t> symbolicVisits_;      // facts hash -> states
   std::size_t last_ = 0;
   std::size_t goal_ = static_cast<std::size_t>(-1);
   bool started_ = false;
