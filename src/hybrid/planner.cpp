@@ -471,6 +471,15 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
     const History& history, const GeoState& geo, const std::vector<int>& objects,
     const std::vector<int>& robots, const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry,
     Evaluation& eval) {
+  auto retried = [&](const Replayed& adapted) -> std::optional<Replayed> {
+    Evaluation ev;
+    auto done = retry(adapted, ev);
+    if (done) {
+      ++stats_.adaptations;
+      eval = ev;
+    }
+    return done;
+  };
   for (int k : objects) {
     const ObjectAt& o = geo.objects[static_cast<std::size_t>(k)];
     if (o.placement < 0) continue;
@@ -502,23 +511,13 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
       whole = applyGeometric(whole->history, whole->geo, whole->facts, history[i]->op, ev, false);
     }
     if (!whole) continue;
-    Evaluation ev;
-    if (auto done = retry(*whole, ev)) {
-      ++stats_.adaptations;
-      eval = ev;
-      return done;
-    }
+    if (auto done = retried(*whole)) return done;
   }
   for (int j : robots) {
     auto accept = [](int, NodeId) { return true; };
     auto re = reinstantiate(history, j, accept);
     if (!re) continue;
-    Evaluation ev;
-    if (auto done = retry(*re, ev)) {
-      ++stats_.adaptations;
-      eval = ev;
-      return done;
-    }
+    if (auto done = retried(*re)) return done;
   }
   return std::nullopt;
 }

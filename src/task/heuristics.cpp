@@ -18,6 +18,20 @@ Cost saturatingAdd(Cost a, Cost b) {
   return sum;
 }
 
+// Inverts a relation held as CSR (row r: pool[begin[r] .. begin[r + 1]), values below
+// `columns`) into the same form by column, each column's rows in increasing order.
+void invertCsr(const std::vector<std::uint32_t>& begin, const std::vector<std::int32_t>& pool, std::size_t columns,
+               std::vector<std::uint32_t>& outBegin, std::vector<std::int32_t>& outPool) {
+  outBegin.assign(columns + 1, 0);
+  for (std::int32_t c : pool) ++outBegin[static_cast<std::size_t>(c) + 1];
+  for (std::size_t c = 0; c < columns; ++c) outBegin[c + 1] += outBegin[c];
+  outPool.resize(pool.size());
+  std::vector<std::uint32_t> at(outBegin.begin(), outBegin.end() - 1);
+  for (std::size_t r = 0; r + 1 < begin.size(); ++r)
+    for (std::uint32_t k = begin[r]; k < begin[r + 1]; ++k)
+      outPool[at[static_cast<std::size_t>(pool[k])]++] = static_cast<std::int32_t>(r);
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------- RelaxationHeuristic
@@ -74,33 +88,17 @@ RelaxationHeuristic::RelaxationHeuristic(const Task& task, CostType costType, Co
   builtCost_ = unaryBaseCost_;
   // Operators of each unary (its own first), and unaries of each operator.
   const auto numOps = static_cast<std::size_t>(task.numOperators());
-  opUnariesBegin_.assign(numOps + 1, 0);
   unaryOpsBegin_.push_back(0);
   for (std::size_t u = 0; u < unaryEffect_.size(); ++u) {
     unaryOpsPool_.push_back(unaryOperator_[u]);
     unaryOpsPool_.insert(unaryOpsPool_.end(), others[u].begin(), others[u].end());
     unaryOpsBegin_.push_back(static_cast<std::uint32_t>(unaryOpsPool_.size()));
   }
-  for (std::int32_t o : unaryOpsPool_) ++opUnariesBegin_[static_cast<std::size_t>(o) + 1];
-  for (std::size_t o = 0; o < numOps; ++o) opUnariesBegin_[o + 1] += opUnariesBegin_[o];
-  opUnariesPool_.resize(unaryOpsPool_.size());
-  {
-    std::vector<std::uint32_t> at(opUnariesBegin_.begin(), opUnariesBegin_.end() - 1);
-    for (std::size_t u = 0; u < unaryEffect_.size(); ++u)
-      for (std::uint32_t k = unaryOpsBegin_[u]; k < unaryOpsBegin_[u + 1]; ++k)
-        opUnariesPool_[at[static_cast<std::size_t>(unaryOpsPool_[k])]++] = static_cast<std::int32_t>(u);
-  }
+  invertCsr(unaryOpsBegin_, unaryOpsPool_, numOps, opUnariesBegin_, opUnariesPool_);
   operatorExcluded_.assign(numOps, 0);
   unaryOff_.assign(unaryEffect_.size(), 0);
 
-  triggerBegin_.assign(numFacts + 1, 0);
-  for (std::int32_t f : unaryPrePool_) ++triggerBegin_[static_cast<std::size_t>(f) + 1];
-  for (std::size_t f = 0; f < numFacts; ++f) triggerBegin_[f + 1] += triggerBegin_[f];
-  triggers_.resize(unaryPrePool_.size());
-  std::vector<std::uint32_t> fill(triggerBegin_.begin(), triggerBegin_.end() - 1);
-  for (std::size_t u = 0; u < unaryEffect_.size(); ++u)
-    for (std::uint32_t k = unaryPreBegin_[u]; k < unaryPreBegin_[u + 1]; ++k)
-      triggers_[fill[static_cast<std::size_t>(unaryPrePool_[k])]++] = static_cast<std::int32_t>(u);
+  invertCsr(unaryPreBegin_, unaryPrePool_, numFacts, triggerBegin_, triggers_);
 
   isGoal_.assign(numFacts, 0);
   for (FactId g : task.goal()) {
