@@ -447,7 +447,8 @@ std::vector<motion::Obstacle> GeometricModel::obstaclesFor(int u, const GeoState
 std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::span<const NodeId> targets,
                                                     const GeoState& s, std::vector<std::string>* blockers,
                                                     std::vector<int>* blockingObjects,
-                                                    std::vector<int>* blockingRobots) {
+                                                    std::vector<int>* blockingRobots, bool* searchLimited) {
+  if (searchLimited) *searchLimited = false;
   std::vector<int> kinds;
   std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds);
   Unit& un = unit(u);
@@ -476,6 +477,7 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
   const NodeId start[1] = {from};
   motion::LazyPathResult r = un.lazy->findPath(start, free, obstacles, StopCondition::stepLimit(options_.pathSearches));
   if (!r.path) {
+    if (searchLimited) *searchLimited = r.stopped;
     for (const motion::Blockage& b : r.blockages) report(obstacles[b.obstacle].name, kinds[b.obstacle]);
     return std::nullopt;
   }

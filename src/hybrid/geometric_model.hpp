@@ -192,11 +192,12 @@ class GeometricModel {
   // ---- validation against the others (§5.4)
   // The cheapest path in unit u from `from` to one of `targets`, free of every robot and object
   // of `s` except robot `robotIndex` itself (and what it holds). On failure `blockers` gets the
-  // names of what blocked (the last searches' blockages).
+  // names of what blocked (the last searches' blockages), and `searchLimited` says whether the
+  // lazy search ran out of its searches (GeometricOptions::pathSearches).
   std::optional<MotionPath> validPath(int u, motion::NodeId from, std::span<const motion::NodeId> targets,
                                       const GeoState& s, std::vector<std::string>* blockers = nullptr,
                                       std::vector<int>* blockingObjects = nullptr,
-                                      std::vector<int>* blockingRobots = nullptr);
+                                      std::vector<int>* blockingRobots = nullptr, bool* searchLimited = nullptr);
   // Is robot `robotIndex` at node n of u free of the others in s?
   bool configurationFree(int u, motion::NodeId n, const GeoState& s);
   // Is the object of `placement` free of every robot (but `exceptRobot`) and object of s?

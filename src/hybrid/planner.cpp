@@ -305,7 +305,8 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const Histo
         const NodeId pick[1] = {targets[rng_.below(targets.size())]};
         path = model_->validPath(at.unit, at.node, pick, geo);
       }
-      if (!path) path = model_->validPath(at.unit, at.node, targets, geo, &names, &objects, &robots);
+      bool searchLimited = false;
+      if (!path) path = model_->validPath(at.unit, at.node, targets, geo, &names, &objects, &robots, &searchLimited);
       if (!path && adapt && options_.adaptBlockers) {
         // Adaptation (§5.4): re-instantiate the position of what blocks.
         auto done = adaptBlockers(history, geo, objects, robots, [&](const Replayed& w, Evaluation& ev) {
@@ -319,7 +320,9 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const Histo
         eval.blockingObjects = objects;
         eval.why = model_->unit(at.unit).name + " to " + problem_->position(p2).links->name + " blocked by";
         for (const auto& n : names) eval.why += " " + n;
-        if (names.empty()) eval.why += " the search limit";
+        // Nothing named: the lazy search ran out of searches, or the earlier verdicts of several
+        // bodies together cut every path (none of them alone does, so none is named).
+        if (names.empty()) eval.why += searchLimited ? " the search limit" : " several bodies together";
         ++stats_.blockedMotions;
         for (const auto& n : names) ++blockers_[n];
         return std::nullopt;

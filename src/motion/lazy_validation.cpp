@@ -158,6 +158,7 @@ LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<c
   };
   while (true) {
     if (stop(result.searches)) {
+      result.stopped = true;
       result.failure = fmt::format("{} after {} searches", stop.reason(), result.searches);
       return result;
     }

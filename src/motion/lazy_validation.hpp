@@ -49,6 +49,7 @@ struct LazyPathResult {
   std::size_t searches = 0;          // graph searches made
   std::vector<Blockage> blockages;   // what was found blocked on the way
   std::string failure;               // when no path: why
+  bool stopped = false;              // no path because the stop condition ended the search
 };
 
 class LazyValidator {

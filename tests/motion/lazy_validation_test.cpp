@@ -141,12 +141,14 @@ TEST(MotionLazyValidator, ReportsWhenEverythingIsBlocked) {
   const std::array from{r.n[0]}, to{r.n[4]};
   LazyPathResult result = lazy.findPath(from, to, obstacles);
   EXPECT_FALSE(result.path);
+  EXPECT_FALSE(result.stopped);
   EXPECT_NE(result.failure.find("blocked"), std::string::npos) << result.failure;
   // A bounded search stops on its condition.
   LazyValidator fresh(r.map, 0.05);
   LazyPathResult bounded = fresh.findPath(from, to, obstacles, StopCondition::stepLimit(1));
   EXPECT_FALSE(bounded.path);
   EXPECT_EQ(bounded.searches, 1u);
+  EXPECT_TRUE(bounded.stopped);
   EXPECT_NE(bounded.failure.find("step limit"), std::string::npos) << bounded.failure;
 }
 
