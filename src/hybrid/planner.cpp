@@ -528,24 +528,14 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
 // Replays history[k..] with step k's motion ending at `target`.
 std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const History& history, std::size_t k,
                                                                  NodeId target, Blockers* blockers) {
-  Replayed cur;
-  cur.history.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(k));
-  cur.geo = history[k]->before;
-  cur.facts = k > 0 ? history[k - 1]->factsAfter : states_[0]->facts;
+  Replayed cur = prefixOf(history, k);
   {
     const Step& st = *history[k];
     const RobotAt at = cur.geo.robots[static_cast<std::size_t>(st.robotIndex)];
     const NodeId targets[1] = {target};
-    auto path = blockers ? model_->validPath(at.unit, at.node, targets, cur.geo, &blockers->names, &blockers->objects,
-                                             &blockers->robots)
-                         : model_->validPath(at.unit, at.node, targets, cur.geo);
+    auto path = pathAvoiding(at, targets, cur.geo, blockers);
     if (!path) return std::nullopt;
-    Step s2 = st;
-    s2.before = cur.geo;
-    s2.path = *path;
-    cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = target;
-    cur.history.push_back(std::make_shared<const Step>(std::move(s2)));
-    cur.facts = st.factsAfter;
+    appendMotion(cur, st, std::move(*path));
   }
   for (std::size_t i = k + 1; i < history.size(); ++i) {
     if (!reapply(cur, *history[i])) return std::nullopt;
@@ -563,16 +553,7 @@ bool HybridPlanner::reapply(Replayed& cur, const Step& st) {
         model_->nodeSatisfies(at.unit, want, st.position, cur.geo)) {
       auto path = model_->validPath(at.unit, at.node, targets, cur.geo);
       if (path) {
-        Step s2 = st;
-        s2.before = cur.geo;
-        s2.path = *path;
-        std::vector<std::uint64_t> facts(cur.facts.size(), 0);
-        task::applyOperator(problem_->task, st.op, task::StateView(cur.facts), facts);
-        s2.factsAfter = facts;
-        cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = want;
-        cur.history.push_back(std::make_shared<const Step>(std::move(s2)));
-        cur.facts = std::move(facts);
-        model_->applyEffects(cur.geo, task::StateView(cur.facts));
+        appendMotion(cur, st, std::move(*path));
         return true;
       }
     }
@@ -654,31 +635,48 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::replayMovedLast(const Hist
   const Step& moved = *history[k];
   for (std::size_t i = k + 1; i < history.size(); ++i)
     if (history[i]->robotIndex == moved.robotIndex) return std::nullopt;
-  Replayed cur;
-  cur.history.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(k));
-  cur.geo = moved.before;
-  cur.facts = k > 0 ? history[k - 1]->factsAfter : states_[0]->facts;
+  Replayed cur = prefixOf(history, k);
   for (std::size_t i = k + 1; i < history.size(); ++i) {
     if (!task::StateView(cur.facts).containsAll(task.preconditions(history[i]->op))) return std::nullopt;
     if (!reapply(cur, *history[i])) return std::nullopt;
   }
   if (!task::StateView(cur.facts).containsAll(task.preconditions(moved.op))) return std::nullopt;
   const RobotAt at = cur.geo.robots[static_cast<std::size_t>(moved.robotIndex)];
-  auto path = blockers ? model_->validPath(at.unit, at.node, targets, cur.geo, &blockers->names, &blockers->objects,
-                                           &blockers->robots)
-                       : model_->validPath(at.unit, at.node, targets, cur.geo);
+  auto path = pathAvoiding(at, targets, cur.geo, blockers);
   if (!path) return std::nullopt;
-  Step s2 = moved;
+  appendMotion(cur, moved, std::move(*path));
+  return cur;
+}
+
+// The history before step k, with the geometric state and facts just before it.
+HybridPlanner::Replayed HybridPlanner::prefixOf(const History& history, std::size_t k) const {
+  Replayed cur;
+  cur.history.assign(history.begin(), history.begin() + static_cast<std::ptrdiff_t>(k));
+  cur.geo = history[k]->before;
+  cur.facts = k > 0 ? history[k - 1]->factsAfter : states_[0]->facts;
+  return cur;
+}
+
+// A valid path for the robot at `at` to one of `targets`; what blocked it goes to `blockers`.
+std::optional<MotionPath> HybridPlanner::pathAvoiding(const RobotAt& at, std::span<const NodeId> targets,
+                                                       const GeoState& geo, Blockers* blockers) {
+  return blockers ? model_->validPath(at.unit, at.node, targets, geo, &blockers->names, &blockers->objects,
+                                      &blockers->robots)
+                  : model_->validPath(at.unit, at.node, targets, geo);
+}
+
+// Appends motion step `st` again along `path`, from where everything is in `cur`.
+void HybridPlanner::appendMotion(Replayed& cur, const Step& st, MotionPath path) {
+  Step s2 = st;
   s2.before = cur.geo;
-  cur.geo.robots[static_cast<std::size_t>(moved.robotIndex)].node = path->nodes.back();
-  s2.path = std::move(*path);
+  cur.geo.robots[static_cast<std::size_t>(st.robotIndex)].node = path.nodes.back();
+  s2.path = std::move(path);
   std::vector<std::uint64_t> facts(cur.facts.size(), 0);
-  task::applyOperator(task, moved.op, task::StateView(cur.facts), facts);
+  task::applyOperator(problem_->task, st.op, task::StateView(cur.facts), facts);
   s2.factsAfter = facts;
   cur.facts = std::move(facts);
   model_->applyEffects(cur.geo, task::StateView(cur.facts));
   cur.history.push_back(std::make_shared<const Step>(std::move(s2)));
-  return cur;
 }
 
 HybridPlanner::Replayed HybridPlanner::reduce(Replayed plan) {

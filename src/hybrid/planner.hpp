@@ -195,6 +195,10 @@ class HybridPlanner {
   std::optional<Replayed> replayMovedLast(const History& history, std::size_t k,
                                           std::span<const motion::NodeId> targets, Blockers* blockers);
   bool reapply(Replayed& cur, const Step& step);
+  Replayed prefixOf(const History& history, std::size_t k) const;
+  std::optional<MotionPath> pathAvoiding(const RobotAt& at, std::span<const motion::NodeId> targets,
+                                         const GeoState& geo, Blockers* blockers);
+  void appendMotion(Replayed& cur, const Step& step, MotionPath path);
   std::optional<Replayed> replayWithout(const History& history, std::size_t drop);
   Replayed reduce(Replayed plan);
   Solution solutionOf(const History& history, const GeoState& finalGeo) const;
