@@ -334,8 +334,15 @@ bool GeometricModel::nodeSatisfies(int u, NodeId n, int p, const GeoState& s) co
       return un.space->distance(q, un.roadmap->config(n)) < 1e-6;
     }
     case K::kRegion: {
-      const auto q = toStd(un.roadmap->config(n));
-      Eigen::Vector3d b = io::basePlanar(world().robot(un.robot.robot()), q);
+      if (un.nodeBase.size() <= n.index()) {
+        un.nodeBase.resize(un.roadmap->nodeCount());
+        un.nodeBaseKnown.resize(un.roadmap->nodeCount(), 0);
+      }
+      if (!un.nodeBaseKnown[n.index()]) {
+        un.nodeBase[n.index()] = io::basePlanar(world().robot(un.robot.robot()), toStd(un.roadmap->config(n)));
+        un.nodeBaseKnown[n.index()] = 1;
+      }
+      const Eigen::Vector3d& b = un.nodeBase[n.index()];
       return at.region->contains(b.x(), b.y(), b.z());
     }
     case K::kGraspPlacement: {
@@ -375,7 +382,7 @@ std::vector<NodeId> GeometricModel::accessible(int u, NodeId from, int p, const 
     for (NodeId n : un.roadmap->componentNodes(comp))
       if (nodeSatisfies(u, n, p, s)) out.push_back(n);
   }
-  std::sort(out.begin(), out.end());
+  if (!std::is_sorted(out.begin(), out.end())) std::sort(out.begin(), out.end());
   return out;
 }
 

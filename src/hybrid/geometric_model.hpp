@@ -92,6 +92,10 @@ struct Unit {
   std::vector<int> graspNodes;      // grasp records with a node in this roadmap
   motion::NodeId initialNode;       // transit roadmaps
   motion::GrowthStats growth;       // every learning action on it
+  // Per node, filled on first use: the base's planar pose (x, y, yaw) for `region` positions
+  // (nodes never move once added).
+  mutable std::vector<Eigen::Vector3d> nodeBase;
+  mutable std::vector<char> nodeBaseKnown;
 };
 
 // A stable placement of an object found so far.

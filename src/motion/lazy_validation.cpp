@@ -111,16 +111,23 @@ std::optional<std::pair<std::size_t, std::size_t>> LazyValidator::checkPath(
 // with the first of its blocked nodes or edges on that path.
 void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
                                        std::span<const Obstacle> obstacles, LazyPathResult& result) const {
+  // Each obstacle's verdicts, looked up once (the filters run for every node and edge reached).
+  std::vector<const SlotVerdicts*> verdicts(obstacles.size(), nullptr);
+  for (std::size_t o = 0; o < obstacles.size(); ++o)
+    if (auto it = cache_.find(obstacles[o].key); it != cache_.end()) verdicts[o] = &it->second;
   for (std::size_t skip = 0; skip < obstacles.size(); ++skip) {
     SearchOptions options;
+    // Most of these searches fail (the skipped obstacle is not alone in the way) and explore
+    // the whole component: the A* heuristic would only add its cost.
+    options.useHeuristic = false;
     options.nodeAllowed = [&](NodeId n) {
       for (std::size_t o = 0; o < obstacles.size(); ++o)
-        if (o != skip && knownNode(n, obstacles[o].key) == false) return false;
+        if (o != skip && isBlocked(verdicts[o], nodeSlot(n))) return false;
       return true;
     };
     options.edgeAllowed = [&](EdgeId e) {
       for (std::size_t o = 0; o < obstacles.size(); ++o)
-        if (o != skip && knownEdge(e, obstacles[o].key) == false) return false;
+        if (o != skip && isBlocked(verdicts[o], edgeSlot(e))) return false;
       return true;
     };
     std::optional<RoadmapPath> path = shortestPath(*roadmap_, from, to, options);
@@ -128,13 +135,13 @@ void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<c
     Blockage b;
     b.obstacle = skip;
     for (NodeId n : path->nodes)
-      if (knownNode(n, obstacles[skip].key) == false) {
+      if (isBlocked(verdicts[skip], nodeSlot(n))) {
         b.node = n;
         break;
       }
     if (!b.node.valid())
       for (EdgeId e : path->edges)
-        if (knownEdge(e, obstacles[skip].key) == false) {
+        if (isBlocked(verdicts[skip], edgeSlot(e))) {
           b.edge = e;
           break;
         }
@@ -145,15 +152,20 @@ void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<c
 LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<const NodeId> to,
                                        std::span<const Obstacle> obstacles, const StopCondition& stop) {
   LazyPathResult result;
+  // Each obstacle's verdicts, looked up once; made here when there are none yet, so that the
+  // checks below add to the same maps (elements of an unordered_map never move).
+  std::vector<const SlotVerdicts*> verdicts;
+  verdicts.reserve(obstacles.size());
+  for (const Obstacle& o : obstacles) verdicts.push_back(&cache_[o.key]);
   SearchOptions options;
   options.nodeAllowed = [&](NodeId n) {
-    for (const Obstacle& o : obstacles)
-      if (knownNode(n, o.key) == false) return false;
+    for (const SlotVerdicts* v : verdicts)
+      if (isBlocked(v, nodeSlot(n))) return false;
     return true;
   };
   options.edgeAllowed = [&](EdgeId e) {
-    for (const Obstacle& o : obstacles)
-      if (knownEdge(e, o.key) == false) return false;
+    for (const SlotVerdicts* v : verdicts)
+      if (isBlocked(v, edgeSlot(e))) return false;
     return true;
   };
   while (true) {

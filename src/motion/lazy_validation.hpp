@@ -86,6 +86,12 @@ class LazyValidator {
   static std::uint32_t nodeSlot(NodeId n) { return static_cast<std::uint32_t>(n.value()); }
   static std::uint32_t edgeSlot(EdgeId e) { return static_cast<std::uint32_t>(e.value()) | 0x80000000u; }
   std::optional<bool> known(std::uint64_t key, std::uint32_t slot) const;
+  using SlotVerdicts = std::unordered_map<std::uint32_t, bool>;  // slot -> free?
+  static bool isBlocked(const SlotVerdicts* v, std::uint32_t slot) {
+    if (!v) return false;
+    auto it = v->find(slot);
+    return it != v->end() && !it->second;
+  }
   void nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
                           std::span<const Obstacle> obstacles, LazyPathResult& result) const;
 
@@ -93,7 +99,7 @@ class LazyValidator {
   FunctionChecker unused_;  // the validator's own checker; only checkMotionWith is used
   MotionValidator validator_;
   // key -> (slot -> free?)
-  std::unordered_map<std::uint64_t, std::unordered_map<std::uint32_t, bool>> cache_;
+  std::unordered_map<std::uint64_t, SlotVerdicts> cache_;
   LazyStats stats_;
 };
 
