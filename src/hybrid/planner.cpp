@@ -79,6 +79,7 @@ struct HybridPlanner::Option {
   bool evaluated = false;
   std::optional<Replayed> result;
   int h = 0;
+  std::uint64_t hVersion = 0;  // requirementsVersion_ when h was computed
 };
 
 struct HybridPlanner::State {
@@ -89,6 +90,7 @@ struct HybridPlanner::State {
   int h = 0;       // the heuristic, refined once the state's actions are evaluated
   int h0 = 0;      // the heuristic before its actions were evaluated
   std::vector<OperatorId> excluded;  // the actions the refined heuristic leaves out
+  std::uint64_t hVersion = 0;         // requirementsVersion_ when h0 and h were computed
   bool evaluated = false;
   std::vector<Option> options;
 };
@@ -135,6 +137,22 @@ HybridPlanner::HybridPlanner(const HybridProblem& problem, PlannerOptions option
     model_->unit(unit).roadmap->addMergeListener(
         [this, unit](motion::ComponentId a, motion::ComponentId b, motion::ComponentId) { onMerge(unit, a, b); });
   }
+  requirements_.resize(static_cast<std::size_t>(problem.task.numOperators()));
+  const auto& objectIds = model_->world().objectIds();
+  awayFacts_.resize(objectIds.size());
+  removingFact_.resize(objectIds.size());
+  for (int f = 0; f < problem.task.numFacts(); ++f) {
+    auto [e, p] = problem.onFacts[static_cast<std::size_t>(f)];
+    if (e < 0 || problem.entity(e).kind != io::EntityKind::kObject) continue;
+    const int k = model_->objectIndex(problem.entity(e).robot);
+    if (k >= 0 && problem.position(p).links->at.kind != K::kInitial)
+      awayFacts_[static_cast<std::size_t>(k)].push_back(task::FactId(f));
+  }
+  for (const EffectInfo& e : problem.effects) {
+    const int k = model_->objectIndex(e.object);
+    // Only an obstacle that a fact becoming true removes is a goal the relaxation can reach.
+    if (k >= 0 && e.fact && !e.links->presentWhile) removingFact_[static_cast<std::size_t>(k)] = e.fact;
+  }
   stats_.setupSeconds = t.seconds();
   if (const char* env = std::getenv("ASYMOV_TRACE")) trace_ = std::atoi(env);
 }
@@ -142,6 +160,12 @@ HybridPlanner::HybridPlanner(const HybridProblem& problem, PlannerOptions option
 HybridPlanner::~HybridPlanner() = default;
 
 const GeoState& HybridPlanner::geoState(std::size_t s) const { return states_.at(s)->geo; }
+
+int HybridPlanner::heuristicOf(std::size_t s) {
+  State& st = *states_.at(s);
+  refineHeuristic(st);
+  return st.h;
+}
 
 bool HybridPlanner::isGoal(std::size_t s) const {
   task::StateView v(states_.at(s)->facts);
@@ -213,14 +237,99 @@ int HybridPlanner::connectivityTerm(const std::vector<std::uint64_t>& facts, con
   return missing;
 }
 
-int HybridPlanner::heuristic(const std::vector<std::uint64_t>& facts, const GeoState& geo) {
+// The hybrid heuristic: the relaxed plan's length plus its geometric steps the roadmaps cannot
+// do now. When that plan uses actions the geometry found blocked elsewhere by something a fact
+// or a move would take away (requirements), the value is the better of two relaxed plans: one
+// that also reaches what they need (the door open, the box away), one that avoids them.
+int HybridPlanner::heuristic(const std::vector<std::uint64_t>& facts, const GeoState& geo,
+                             std::span<const OperatorId> excluded) {
   if (options_.heuristic == HeuristicMode::kNone) return 0;
-  auto plan = ff_.relaxedPlan(task::StateView(facts));
-  if (!plan) return kDead;
-  int h = 0;
-  for (OperatorId op : *plan) h += problem_->task.isInternal(op) ? 0 : 1;
-  if (options_.heuristic == HeuristicMode::kHybrid) h += connectivityTerm(facts, geo, *plan);
+  const bool hybrid = options_.heuristic == HeuristicMode::kHybrid;
+  const task::StateView view(facts);
+  auto value = [&](const std::vector<OperatorId>& plan) {
+    int h = 0;
+    for (OperatorId op : plan) h += problem_->task.isInternal(op) ? 0 : 1;
+    if (hybrid) h += connectivityTerm(facts, geo, plan);
+    return h;
+  };
+  if (!excluded.empty()) ff_.setExcludedOperators(excluded);
+  auto plan = ff_.relaxedPlan(view);
+  int h = plan ? value(*plan) : kDead;
+  if (plan && hybrid && requirementCount_ > 0) {
+    std::vector<task::FactId> extra;
+    std::vector<OperatorId> needy;
+    std::optional<std::vector<OperatorId>> withNeeds = plan;
+    for (int round = 0; round < 3 && withNeeds; ++round) {
+      bool added = false;
+      for (OperatorId op : *withNeeds)
+        for (const Requirement& req : requirements_[op.index()]) {
+          if (!unmet(req, view, geo)) continue;
+          if (std::find(needy.begin(), needy.end(), op) == needy.end()) needy.push_back(op);
+          task::FactId f;
+          if (req.fact) {
+            f = *req.fact;
+          } else {
+            // The cheapest position that takes the object away (costs of the last exploration).
+            const auto& away = awayFacts_[static_cast<std::size_t>(req.object)];
+            f = away.front();
+            for (task::FactId a : away)
+              if (ff_.lastFactCost(a) < ff_.lastFactCost(f)) f = a;
+          }
+          if (std::find(extra.begin(), extra.end(), f) != extra.end()) continue;
+          extra.push_back(f);
+          added = true;
+        }
+      if (!added) break;
+      ff_.setExtraGoals(extra);
+      withNeeds = ff_.relaxedPlan(view);
+    }
+    if (!extra.empty()) ff_.setExtraGoals({});
+    if (!needy.empty()) {
+      const int hNeeds = withNeeds ? value(*withNeeds) : kDead;
+      std::vector<OperatorId> out(excluded.begin(), excluded.end());
+      out.insert(out.end(), needy.begin(), needy.end());
+      ff_.setExcludedOperators(out);
+      auto around = ff_.relaxedPlan(view);
+      const int hAround = around ? value(*around) : kDead;
+      h = std::max(h, std::min(hNeeds, hAround));
+    }
+  }
+  if (!excluded.empty() || requirementCount_ > 0) ff_.setExcludedOperators({});
   return h;
+}
+
+bool HybridPlanner::unmet(const Requirement& req, task::StateView facts, const GeoState& geo) const {
+  if (req.fact) return !facts.contains(*req.fact);
+  const ObjectAt& o = geo.objects[static_cast<std::size_t>(req.object)];
+  if (o.holder >= 0 || o.placement != req.placement || geo.absent[static_cast<std::size_t>(req.object)]) return false;
+  // Only when a symbolic move takes it away: a position it is not at now, other than `initial`.
+  for (task::FactId f : awayFacts_[static_cast<std::size_t>(req.object)])
+    if (!facts.contains(f)) return true;
+  return false;
+}
+
+// A blocked action teaches the hybrid heuristic what it needs first: for each object named in
+// its way, the fact that removes it (a door: its fact in the links effects) or, for an object
+// resting where it can be moved from, the object away from that placement.
+void HybridPlanner::learnRequirements(const State& st, const Option& o) {
+  if (options_.heuristic != HeuristicMode::kHybrid || o.eval.status != Evaluation::Status::kBlocked) return;
+  auto& reqs = requirements_[o.op.index()];
+  for (int k : o.eval.blockingObjects) {
+    const auto kk = static_cast<std::size_t>(k);
+    Requirement req;
+    if (removingFact_[kk]) {
+      req.fact = removingFact_[kk];
+    } else if (!awayFacts_[kk].empty() && st.geo.objects[kk].holder < 0 && st.geo.objects[kk].placement >= 0) {
+      req.object = k;
+      req.placement = st.geo.objects[kk].placement;
+    } else {
+      continue;
+    }
+    if (std::find(reqs.begin(), reqs.end(), req) != reqs.end()) continue;
+    reqs.push_back(req);
+    ++requirementCount_;
+    ++requirementsVersion_;
+  }
 }
 
 // ---------------------------------------------------------------- applying actions
@@ -605,9 +714,12 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
   // A seeded random choice among them, nearest to the start first for half of the picks.
   const auto& space = *model_->unit(start.unit).space;
   const motion::Config& from = model_->config(start.unit, start.node);
-  std::sort(candidates.begin(), candidates.end(), [&](NodeId a, NodeId b) {
-    return space.distance(from, model_->config(start.unit, a)) < space.distance(from, model_->config(start.unit, b));
-  });
+  std::vector<std::pair<double, NodeId>> byDistance;
+  byDistance.reserve(candidates.size());
+  for (NodeId n : candidates) byDistance.emplace_back(space.distance(from, model_->config(start.unit, n)), n);
+  std::sort(byDistance.begin(), byDistance.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (std::size_t i = 0; i < candidates.size(); ++i) candidates[i] = byDistance[i].second;
   std::vector<NodeId> tries;
   for (std::size_t i = 0; i < candidates.size() && tries.size() < options_.adaptationAlternatives; ++i) {
     std::size_t j = rng_.bernoulli(0.5) ? i : i + rng_.below(candidates.size() - i);
@@ -717,6 +829,7 @@ std::size_t HybridPlanner::addState(std::size_t parent, Replayed&& r, OperatorId
   st->history = std::move(r.history);
   st->parent = parent;
   st->h = st->h0 = heuristic(st->facts, st->geo);
+  st->hVersion = requirementsVersion_;
   task::StateView v(st->facts);
   for (int f = 0; f < problem_->task.numFacts(); ++f)
     if (v.contains(task::FactId(f))) reached_[static_cast<std::size_t>(f)] = true;
@@ -757,8 +870,10 @@ void HybridPlanner::evaluateOption(std::size_t s, Option& o) {
   o.woken = false;
   o.version = model_->version();
   o.result = applyGeometric(st.history, st.geo, st.facts, o.op, o.eval, true);
+  learnRequirements(st, o);
   if (o.result) {
     o.h = heuristic(o.result->facts, o.result->geo);
+    o.hVersion = requirementsVersion_;
   } else if (o.eval.status == Evaluation::Status::kPending) {
     const ActionGeometry& a = problem_->actions[o.op.index()];
     int e = a.kind == ActionKind::kMotion ? problem_->entityOfObject[static_cast<std::size_t>(a.entity)]
@@ -803,15 +918,18 @@ void HybridPlanner::refineHeuristic(State& st) {
   std::vector<OperatorId> out;
   for (const Option& o : st.options)
     if (o.eval.status == Evaluation::Status::kBlocked) out.push_back(o.op);
-  if (out == st.excluded) return;
+  const bool stale = st.hVersion != requirementsVersion_;
+  if (stale) {
+    st.h0 = heuristic(st.facts, st.geo);
+    st.hVersion = requirementsVersion_;
+  }
+  if (out == st.excluded && !stale) return;
   st.excluded = out;
   if (out.empty()) {
     st.h = st.h0;
     return;
   }
-  ff_.setExcludedOperators(out);
-  const int refined = heuristic(st.facts, st.geo);
-  ff_.setExcludedOperators({});
+  const int refined = heuristic(st.facts, st.geo, out);
   if (refined < kDead) {
     st.h = std::max(st.h0, refined);
     return;
@@ -954,6 +1072,7 @@ bool HybridPlanner::step() {
         o.result = std::move(variant);
         o.eval = ev;
         o.h = heuristic(o.result->facts, o.result->geo);
+        o.hVersion = requirementsVersion_;
       }
     }
   }
@@ -985,7 +1104,11 @@ bool HybridPlanner::step() {
     return false;
   };
   for (std::size_t i = 0; i < st.options.size(); ++i) {
-    const Option& o = st.options[i];
+    Option& o = st.options[i];
+    if (o.result && o.hVersion != requirementsVersion_) {
+      o.h = heuristic(o.result->facts, o.result->geo);
+      o.hVersion = requirementsVersion_;
+    }
     if (!o.result || o.h >= kDead) continue;
     // An action that leads back to a known state is worth less than one that explores; so is,
     // less so, one that leads to another geometric variant of facts already reached c times

@@ -159,6 +159,9 @@ class HybridPlanner {
   Solution solutionOf(std::size_t s) const;
   std::vector<std::string> explain() const;
   const GeoState& geoState(std::size_t s) const;
+  // The heuristic of state `s` as the search sees it now (refined by its blocked actions,
+  // computed again when the requirements learnt since call for it).
+  int heuristicOf(std::size_t s);
   std::size_t goalState() const { return goal_; }
 
  private:
@@ -169,7 +172,20 @@ class HybridPlanner {
   struct Option;
   struct Replayed;
 
-  int heuristic(const std::vector<std::uint64_t>& facts, const GeoState& geo);
+  // The heuristic of a state (facts and geometry), the operators in `excluded` left out of the
+  // relaxation.
+  int heuristic(const std::vector<std::uint64_t>& facts, const GeoState& geo,
+                std::span<const task::OperatorId> excluded = {});
+  // What a blocked action was found to need first (see docs/hybrid.md, "requirements"): a fact
+  // (the door open: its body is what blocked) or an object away from the placement where it
+  // blocked.
+  struct Requirement {
+    std::optional<task::FactId> fact;
+    int object = -1, placement = -1;
+    bool operator==(const Requirement&) const = default;
+  };
+  void learnRequirements(const State& state, const Option& option);
+  bool unmet(const Requirement& req, task::StateView facts, const GeoState& geo) const;
   int connectivityTerm(const std::vector<std::uint64_t>& facts, const GeoState& geo,
                        const std::vector<task::OperatorId>& relaxed);
   void evaluateOption(std::size_t s, Option& option);
@@ -226,6 +242,15 @@ class HybridPlanner {
   std::map<std::pair<int, std::int32_t>, std::vector<std::pair<std::size_t, std::int32_t>>> pending_;
   std::vector<std::size_t> woken_;
   std::vector<bool> reached_;  // per fact: true in some state
+  // Per operator: what the geometry found it needs first (hybrid heuristic only); the version
+  // counts additions, so that heuristic values computed before one are computed again.
+  std::vector<std::vector<Requirement>> requirements_;
+  std::size_t requirementCount_ = 0;
+  std::uint64_t requirementsVersion_ = 0;
+  // Per World::objectIds() index: the `on` facts that take it away from where it rests
+  // (its positions other than `initial` ones), and the fact that removes it (links effects).
+  std::vector<std::vector<task::FactId>> awayFacts_;
+  std::vector<std::optional<task::FactId>> removingFact_;
   // For the explanation.
   std::map<std::string, std::size_t> disconnections_;
   std::map<std::string, std::size_t> blockers_;

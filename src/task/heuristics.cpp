@@ -105,6 +105,7 @@ RelaxationHeuristic::RelaxationHeuristic(const Task& task, CostType costType, Co
     if (!isGoal_[g.index()]) goal_.push_back(g.value());
     isGoal_[g.index()] = 1;
   }
+  taskGoals_ = goal_.size();
 
   factData_.resize(numFacts);
   unaryData_.resize(unaryEffect_.size());
@@ -164,6 +165,17 @@ void RelaxationHeuristic::setExcludedOperators(std::span<const OperatorId> ops) 
         unaryBaseCost_[u] = bestCost;
       }
     }
+}
+
+void RelaxationHeuristic::setExtraGoals(std::span<const FactId> facts) {
+  for (std::size_t i = taskGoals_; i < goal_.size(); ++i) isGoal_[static_cast<std::size_t>(goal_[i])] = 0;
+  goal_.resize(taskGoals_);
+  for (FactId f : facts) {
+    if (f.index() >= isGoal_.size()) throw std::invalid_argument("extra goal out of range");
+    if (isGoal_[f.index()]) continue;
+    isGoal_[f.index()] = 1;
+    goal_.push_back(f.value());
+  }
 }
 
 Cost RelaxationHeuristic::lastFactCost(FactId f) const {

@@ -49,6 +49,10 @@ class RelaxationHeuristic : public Heuristic {
   // duplicates are merged) stays while one of them is left in, at that operator's cost. Used by
   // the hybrid planner to drop actions the geometry has found impossible in a state.
   void setExcludedOperators(std::span<const OperatorId> ops);
+  // Facts the following explorations must reach besides the task's goal (an empty span: the
+  // task's goal alone). Used by the hybrid planner for what the geometry found a blocked action
+  // needs first (a door open before the passage behind it).
+  void setExtraGoals(std::span<const FactId> facts);
   // Cost of reaching `f` in the last exploration (kInfiniteCost when unreached or when the
   // exploration stopped before settling it; every fact of the relaxed plan is settled).
   Cost lastFactCost(FactId f) const;
@@ -95,8 +99,9 @@ class RelaxationHeuristic : public Heuristic {
   // Fact -> unary operators having it as a precondition (CSR).
   std::vector<std::uint32_t> triggerBegin_;
   std::vector<std::int32_t> triggers_;
-  std::vector<std::int32_t> goal_;
+  std::vector<std::int32_t> goal_;  // the task's goal, then the extra goals
   std::vector<std::uint8_t> isGoal_;
+  std::size_t taskGoals_ = 0;
 
   // Per-evaluation data, reset lazily: an entry whose stamp is not the current evaluation's
   // reads as "unreached" (facts) or "untouched" (unary operators).

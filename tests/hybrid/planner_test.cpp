@@ -352,6 +352,68 @@ TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
   EXPECT_TRUE(seen) << "no seed in 1..40 left a blocker that adaptation could move";
 }
 
+// Requirements (docs/hybrid.md): in problem 2, forklift-2 carries the flat-box towards its goal
+// and the place there is blocked by the closed door. The hybrid heuristic learns that this place
+// needs (door-open door-1) first: every state where the door is still closed and whose relaxed
+// plan goes through that place is valued higher from then on (the relaxed plan must open the
+// door, or go around through the window), the state that was evaluated included. The symbolic
+// heuristic, which has no geometry, learns nothing.
+TEST(HybridPlanner, ABlockedPlaceTeachesTheHeuristicWhatItNeedsFirst) {
+  static const HybridProblem p = HybridProblem::load(example("problem2.links.yaml"));
+  const std::vector<std::string> prefix = {
+      "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)",
+      "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
+      "forklift-2-with-flat-box-carry)",
+      "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put grasp-placement)"};
+  const auto place = operatorNamed(p, "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
+                                      "forklift-2-at-flat-box flat-box-goal)");
+  bool seen = false;
+  for (std::uint64_t seed = 1; seed <= 20 && !seen; ++seed) {
+    SCOPED_TRACE(seed);
+    PlannerOptions o;
+    o.seed = seed;
+    o.learning = false;
+    o.staticLearning = 40;
+    PlannerOptions symbolic = o;
+    symbolic.heuristic = HeuristicMode::kSymbolic;
+    HybridPlanner hybrid(p, o), plain(p, symbolic);
+    hybrid.start();
+    plain.start();
+    const int door = hybrid.model().objectIndex(*p.world().findRobot("door-1"));
+    ASSERT_GE(door, 0);
+    std::vector<std::size_t> a{0}, b{0};
+    bool ok = true;
+    for (const std::string& name : prefix) {
+      auto na = hybrid.apply(a.back(), operatorNamed(p, name));
+      auto nb = plain.apply(b.back(), operatorNamed(p, name));
+      if (!na || !nb) {
+        ok = false;
+        break;
+      }
+      a.push_back(*na);
+      b.push_back(*nb);
+    }
+    if (!ok || !(hybrid.geoState(a.back()) == plain.geoState(b.back()))) continue;
+    std::vector<int> before;
+    for (std::size_t s : a) before.push_back(hybrid.heuristicOf(s));
+    const auto blocked = evaluationOf(hybrid, a.back(), place);
+    if (blocked.status != HybridPlanner::Evaluation::Status::kBlocked ||
+        std::count(blocked.blockingObjects.begin(), blocked.blockingObjects.end(), door) == 0)
+      continue;
+    seen = true;
+    // The states before the place, the door closed in all of them, are valued higher: their
+    // relaxed plans went through the place and must now open the door or go around it.
+    for (std::size_t i = 0; i < a.size(); ++i) EXPECT_GT(hybrid.heuristicOf(a[i]), before[i]) << "state " << i;
+    // The symbolic heuristic of the same states is what it was: it only leaves out, in the
+    // state where it was found, the action found blocked.
+    std::vector<int> plainBefore;
+    for (std::size_t s : b) plainBefore.push_back(plain.heuristicOf(s));
+    evaluationOf(plain, b.back(), place);
+    for (std::size_t i = 0; i + 1 < b.size(); ++i) EXPECT_EQ(plain.heuristicOf(b[i]), plainBefore[i]) << "state " << i;
+  }
+  EXPECT_TRUE(seen) << "no seed in 1..20 had the place at the goal blocked by the door";
+}
+
 TEST(HybridPlanner, OptionNamesRoundTrip) {
   for (auto m : {HeuristicMode::kHybrid, HeuristicMode::kSymbolic, HeuristicMode::kNone})
     EXPECT_EQ(heuristicModeFromName(toString(m)), m);

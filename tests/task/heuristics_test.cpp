@@ -246,6 +246,40 @@ TEST(Heuristics, ExcludingOneOfTwoDuplicateOperatorsKeepsTheOther) {
   EXPECT_EQ(*h.relaxedPlan(init.view()), std::vector<OperatorId>{cheap});
 }
 
+// Extra goals (the hybrid planner asks for what a blocked action needs first): the relaxed plan
+// reaches them as well as the task's goal, an unreachable one makes the state a dead end, and an
+// empty set brings back the task's goal alone.
+TEST(Heuristics, ExtraGoalsAreReachedWithTheTaskGoalUntilCleared) {
+  Task t;
+  const FactId a = t.addFact(info("a")), g = t.addFact(info("g")), k = t.addFact(info("k")),
+               z = t.addFact(info("z"));
+  const OperatorId toG = t.addOperator("to-g", 1, {a}, {{{}, g, true}});
+  const OperatorId toK = t.addOperator("to-k", 1, {a}, {{{}, k, true}});
+  t.setInitial({a});
+  t.setGoal({g});
+  FFHeuristic h(t, CostType::kUnit);
+  AdditiveHeuristic hadd(t, CostType::kUnit);
+  FactSet init(t, t.initialFacts());
+  EXPECT_EQ(h.evaluate(init.view()), 1);
+  const std::array extra{k, g};  // g is a task goal already: counted once
+  h.setExtraGoals(extra);
+  hadd.setExtraGoals(extra);
+  EXPECT_EQ(h.evaluate(init.view()), 2);
+  EXPECT_EQ(hadd.evaluate(init.view()), 2);
+  EXPECT_EQ(*h.relaxedPlan(init.view()), (std::vector<OperatorId>{toG, toK}));
+  // An extra goal true in the state costs nothing.
+  FactSet withK(t, std::vector<FactId>{a, k});
+  EXPECT_EQ(h.evaluate(withK.view()), 1);
+  const std::array unreachable{z};
+  h.setExtraGoals(unreachable);
+  EXPECT_EQ(h.evaluate(init.view()), kInfiniteCost);
+  h.setExtraGoals({});
+  EXPECT_EQ(h.evaluate(init.view()), 1);
+  EXPECT_EQ(*h.relaxedPlan(init.view()), std::vector<OperatorId>{toG});
+  const std::array bad{FactId(99)};
+  EXPECT_THROW(h.setExtraGoals(bad), std::invalid_argument);
+}
+
 TEST(Heuristics, LargeCostsUseTheHeapBeyondTheBuckets) {
   Task t;
   const FactId a = t.addFact(info("a")), b = t.addFact(info("b")), c = t.addFact(info("c"));
