@@ -291,7 +291,10 @@ int HybridPlanner::heuristic(const std::vector<std::uint64_t>& facts, const GeoS
       ff_.setExcludedOperators(out);
       auto around = ff_.relaxedPlan(view);
       const int hAround = around ? value(*around) : kDead;
-      h = std::max(h, std::min(hNeeds, hAround));
+      // A requirement is a guess from one blocked attempt: when neither plan exists, the state
+      // is not a dead end for it, only dearer (one per action that needs something).
+      const int better = std::min(hNeeds, hAround);
+      h = better < kDead ? std::max(h, better) : h + static_cast<int>(needy.size());
     }
   }
   if (!excluded.empty() || requirementCount_ > 0) ff_.setExcludedOperators({});
