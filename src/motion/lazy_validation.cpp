@@ -110,11 +110,24 @@ std::optional<std::pair<std::size_t, std::size_t>> LazyValidator::checkPath(
 // alone cut every path (a path exists when only that obstacle's verdicts are ignored), each
 // with the first of its blocked nodes or edges on that path.
 void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
-                                       std::span<const Obstacle> obstacles, LazyPathResult& result) const {
+                                       std::span<const Obstacle> obstacles, LazyPathResult& result) {
   // Each obstacle's verdicts, looked up once (the filters run for every node and edge reached).
   std::vector<const SlotVerdicts*> verdicts(obstacles.size(), nullptr);
   for (std::size_t o = 0; o < obstacles.size(); ++o)
     if (auto it = cache_.find(obstacles[o].key); it != cache_.end()) verdicts[o] = &it->second;
+  std::vector<std::uint64_t> query{roadmap_->nodeCount(), roadmap_->edgeCount(), from.size()};
+  for (NodeId n : from) query.push_back(static_cast<std::uint64_t>(n.value()));
+  for (NodeId n : to) query.push_back(static_cast<std::uint64_t>(n.value()));
+  for (std::size_t o = 0; o < obstacles.size(); ++o) {
+    query.push_back(obstacles[o].key);
+    query.push_back(verdicts[o] ? verdicts[o]->size() : 0);
+  }
+  if (auto it = namings_.find(query); it != namings_.end()) {
+    ++stats_.namingHits;
+    result.blockages.insert(result.blockages.end(), it->second.begin(), it->second.end());
+    return;
+  }
+  const std::size_t first = result.blockages.size();
   for (std::size_t skip = 0; skip < obstacles.size(); ++skip) {
     SearchOptions options;
     // Most of these searches fail (the skipped obstacle is not alone in the way) and explore
@@ -147,6 +160,8 @@ void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<c
         }
     if (b.node.valid() || b.edge.valid()) result.blockages.push_back(b);
   }
+  namings_.emplace(std::move(query), std::vector<Blockage>(result.blockages.begin() + static_cast<std::ptrdiff_t>(first),
+                                                           result.blockages.end()));
 }
 
 LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<const NodeId> to,

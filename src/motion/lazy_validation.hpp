@@ -6,6 +6,7 @@
 // has not moved is never checked twice against the same edge, and a search that finds a blocked
 // edge searches again around it (findPath) re-using every verdict so far.
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -42,6 +43,7 @@ struct LazyStats {
   std::uint64_t nodeChecks = 0;   // (node, obstacle) verdicts computed
   std::uint64_t edgeChecks = 0;   // (edge, obstacle) verdicts computed
   std::uint64_t cacheHits = 0;    // verdicts re-used
+  std::uint64_t namingHits = 0;   // blocked-path namings re-used (same query, same verdicts)
 };
 
 struct LazyPathResult {
@@ -93,13 +95,17 @@ class LazyValidator {
     return it != v->end() && !it->second;
   }
   void nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
-                          std::span<const Obstacle> obstacles, LazyPathResult& result) const;
+                          std::span<const Obstacle> obstacles, LazyPathResult& result);
 
   const Roadmap* roadmap_;
   FunctionChecker unused_;  // the validator's own checker; only checkMotionWith is used
   MotionValidator validator_;
   // key -> (slot -> free?)
   std::unordered_map<std::uint64_t, SlotVerdicts> cache_;
+  // nameKnownBlockages by query: the start and goal nodes, the obstacles' keys with the number
+  // of verdicts known for each, and the roadmap's size. Verdicts never change once known and
+  // the roadmap only grows, so the same key gives the same answer.
+  std::map<std::vector<std::uint64_t>, std::vector<Blockage>> namings_;
   LazyStats stats_;
 };
 
