@@ -192,6 +192,20 @@ TEST(MotionLazyValidator, NamesTheObstacleWhoseEarlierVerdictsCutTheWay) {
   EXPECT_TRUE(downNamed);
   EXPECT_FALSE(farNamed);
   EXPECT_NE(third.failure.find("blocked"), std::string::npos) << third.failure;
+  // A fourth time, nothing it depends on has changed: the naming is re-used, the same.
+  const auto hits = lazy.stats().namingHits;
+  LazyPathResult fourth = lazy.findPath(from, to, both);
+  EXPECT_EQ(lazy.stats().namingHits, hits + 1);
+  ASSERT_EQ(fourth.blockages.size(), third.blockages.size());
+  for (std::size_t i = 0; i < third.blockages.size(); ++i) {
+    EXPECT_EQ(fourth.blockages[i].obstacle, third.blockages[i].obstacle);
+    EXPECT_EQ(fourth.blockages[i].node, third.blockages[i].node);
+    EXPECT_EQ(fourth.blockages[i].edge, third.blockages[i].edge);
+  }
+  // Other obstacles (here one fewer) are another query.
+  const std::array two{Obstacle{1, &up, "up"}, Obstacle{3, &down, "down"}};
+  lazy.findPath(from, to, two);
+  EXPECT_EQ(lazy.stats().namingHits, hits + 1);
 }
 
 TEST(MotionLazyValidator, ChecksFreeFormPaths) {
