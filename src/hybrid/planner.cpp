@@ -255,7 +255,7 @@ int HybridPlanner::heuristic(const std::vector<std::uint64_t>& facts, const GeoS
   if (!excluded.empty()) ff_.setExcludedOperators(excluded);
   auto plan = ff_.relaxedPlan(view);
   int h = plan ? value(*plan) : kDead;
-  if (plan && hybrid && requirementCount_ > 0) {
+  if (plan && hybrid && requirementsVersion_ > 0) {
     std::vector<task::FactId> extra;
     std::vector<OperatorId> needy;
     std::optional<std::vector<OperatorId>> withNeeds = plan;
@@ -297,7 +297,7 @@ int HybridPlanner::heuristic(const std::vector<std::uint64_t>& facts, const GeoS
       h = better < kDead ? std::max(h, better) : h + static_cast<int>(needy.size());
     }
   }
-  if (!excluded.empty() || requirementCount_ > 0) ff_.setExcludedOperators({});
+  if (!excluded.empty() || requirementsVersion_ > 0) ff_.setExcludedOperators({});
   return h;
 }
 
@@ -330,7 +330,6 @@ void HybridPlanner::learnRequirements(const State& st, const Option& o) {
     }
     if (std::find(reqs.begin(), reqs.end(), req) != reqs.end()) continue;
     reqs.push_back(req);
-    ++requirementCount_;
     ++requirementsVersion_;
   }
 }
@@ -866,6 +865,11 @@ void HybridPlanner::start() {
   last_ = s;
 }
 
+void HybridPlanner::scoreOption(Option& o) {
+  o.h = heuristic(o.result->facts, o.result->geo);
+  o.hVersion = requirementsVersion_;
+}
+
 void HybridPlanner::evaluateOption(std::size_t s, Option& o) {
   State& st = *states_[s];
   ++stats_.evaluations;
@@ -875,8 +879,7 @@ void HybridPlanner::evaluateOption(std::size_t s, Option& o) {
   o.result = applyGeometric(st.history, st.geo, st.facts, o.op, o.eval, true);
   learnRequirements(st, o);
   if (o.result) {
-    o.h = heuristic(o.result->facts, o.result->geo);
-    o.hVersion = requirementsVersion_;
+    scoreOption(o);
   } else if (o.eval.status == Evaluation::Status::kPending) {
     const ActionGeometry& a = problem_->actions[o.op.index()];
     int e = a.kind == ActionKind::kMotion ? problem_->entityOfObject[static_cast<std::size_t>(a.entity)]
@@ -1074,8 +1077,7 @@ bool HybridPlanner::step() {
       if (variant) {
         o.result = std::move(variant);
         o.eval = ev;
-        o.h = heuristic(o.result->facts, o.result->geo);
-        o.hVersion = requirementsVersion_;
+        scoreOption(o);
       }
     }
   }
@@ -1108,10 +1110,7 @@ bool HybridPlanner::step() {
   };
   for (std::size_t i = 0; i < st.options.size(); ++i) {
     Option& o = st.options[i];
-    if (o.result && o.hVersion != requirementsVersion_) {
-      o.h = heuristic(o.result->facts, o.result->geo);
-      o.hVersion = requirementsVersion_;
-    }
+    if (o.result && o.hVersion != requirementsVersion_) scoreOption(o);
     if (!o.result || o.h >= kDead) continue;
     // An action that leads back to a known state is worth less than one that explores; so is,
     // less so, one that leads to another geometric variant of facts already reached c times

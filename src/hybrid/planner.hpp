@@ -189,6 +189,7 @@ class HybridPlanner {
   int connectivityTerm(const std::vector<std::uint64_t>& facts, const GeoState& geo,
                        const std::vector<task::OperatorId>& relaxed);
   void evaluateOption(std::size_t s, Option& option);
+  void scoreOption(Option& option);  // its result's heuristic, now
   void refineHeuristic(State& state);
   std::optional<Replayed> applyGeometric(const History& history, const GeoState& geo,
                                          const std::vector<std::uint64_t>& facts, task::OperatorId op,
@@ -242,11 +243,10 @@ class HybridPlanner {
   std::map<std::pair<int, std::int32_t>, std::vector<std::pair<std::size_t, std::int32_t>>> pending_;
   std::vector<std::size_t> woken_;
   std::vector<bool> reached_;  // per fact: true in some state
-  // Per operator: what the geometry found it needs first (hybrid heuristic only); the version
-  // counts additions, so that heuristic values computed before one are computed again.
+  // Per operator: what the geometry found it needs first (hybrid heuristic only); their count
+  // is the version that tells heuristic values computed before an addition from those after.
   std::vector<std::vector<Requirement>> requirements_;
-  std::size_t requirementCount_ = 0;
-  std::uint64_t requirementsVersion_ = 0;
+  std::uint64_t requirementsVersion_ = 0;  // requirements learnt so far
   // Per World::objectIds() index: the `on` facts that take it away from where it rests
   // (its positions other than `initial` ones), and the fact that removes it (links effects).
   std::vector<std::vector<task::FactId>> awayFacts_;

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 
 #include "core/error.hpp"
@@ -276,6 +277,25 @@ TEST(HybridPlanner, UnreachableGoalEndsWithinItsLimitAndSaysWhy) {
 // planner re-instantiates the blocker's position (another node of the same symbolic position),
 // replays what followed, and the place goes through. Seeds differ in where the big-box lands, so
 // the test looks for a seed where it blocks and checks the adaptation there.
+// Applies the same actions, by name, in two planners from their initial states; the states
+// reached (the initial one first), or nullopt when one of them cannot apply an action or the
+// two end in different geometric states.
+std::optional<std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> applyBoth(
+    const HybridProblem& p, HybridPlanner& x, HybridPlanner& y, const std::vector<std::string>& names) {
+  x.start();
+  y.start();
+  std::vector<std::size_t> a{0}, b{0};
+  for (const std::string& name : names) {
+    auto na = x.apply(a.back(), operatorNamed(p, name));
+    auto nb = y.apply(b.back(), operatorNamed(p, name));
+    if (!na || !nb) return std::nullopt;
+    a.push_back(*na);
+    b.push_back(*nb);
+  }
+  if (!(x.geoState(a.back()) == y.geoState(b.back()))) return std::nullopt;
+  return std::make_pair(a, b);
+}
+
 TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
   const HybridProblem& p = problem1();
   const std::vector<std::string> prefix = {
@@ -303,22 +323,10 @@ TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
     PlannerOptions fixed = o;
     fixed.adaptBlockers = false;
     HybridPlanner with(p, o), without(p, fixed);
-    with.start();
-    without.start();
-    std::size_t a = 0, b = 0;
-    bool ok = true;
-    for (const std::string& name : prefix) {
-      auto na = with.apply(a, operatorNamed(p, name));
-      auto nb = without.apply(b, operatorNamed(p, name));
-      if (!na || !nb) {
-        ok = false;
-        break;
-      }
-      a = *na;
-      b = *nb;
-    }
     // Up to here both planners took the same steps to the same geometric state.
-    if (!ok || !(with.geoState(a) == without.geoState(b))) continue;
+    const auto reached = applyBoth(p, with, without, prefix);
+    if (!reached) continue;
+    const std::size_t a = reached->first.back(), b = reached->second.back();
     const auto blocked = evaluationOf(without, b, place);
     if (blocked.status != HybridPlanner::Evaluation::Status::kBlocked) continue;
     const int box = without.model().objectIndex(*p.world().findRobot("big-box"));
@@ -377,23 +385,11 @@ TEST(HybridPlanner, ABlockedPlaceTeachesTheHeuristicWhatItNeedsFirst) {
     PlannerOptions symbolic = o;
     symbolic.heuristic = HeuristicMode::kSymbolic;
     HybridPlanner hybrid(p, o), plain(p, symbolic);
-    hybrid.start();
-    plain.start();
+    const auto reached = applyBoth(p, hybrid, plain, prefix);
+    if (!reached) continue;
+    const auto& [a, b] = *reached;
     const int door = hybrid.model().objectIndex(*p.world().findRobot("door-1"));
     ASSERT_GE(door, 0);
-    std::vector<std::size_t> a{0}, b{0};
-    bool ok = true;
-    for (const std::string& name : prefix) {
-      auto na = hybrid.apply(a.back(), operatorNamed(p, name));
-      auto nb = plain.apply(b.back(), operatorNamed(p, name));
-      if (!na || !nb) {
-        ok = false;
-        break;
-      }
-      a.push_back(*na);
-      b.push_back(*nb);
-    }
-    if (!ok || !(hybrid.geoState(a.back()) == plain.geoState(b.back()))) continue;
     std::vector<int> before;
     for (std::size_t s : a) before.push_back(hybrid.heuristicOf(s));
     const auto blocked = evaluationOf(hybrid, a.back(), place);
