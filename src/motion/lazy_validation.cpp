@@ -23,12 +23,18 @@ LazyValidator::LazyValidator(const Roadmap& roadmap, double resolution)
       unused_([](const Config&) { return true; }),
       validator_(roadmap.space(), unused_, resolution) {}
 
+void LazyValidator::SlotVerdicts::put(std::uint32_t slot, bool free) {
+  if (!slots.emplace(slot, free).second || free) return;
+  std::vector<std::uint64_t>& bits = (slot & 0x80000000u) ? blockedEdges : blockedNodes;
+  const std::uint32_t i = slot & 0x7fffffffu;
+  if (bits.size() <= i / 64) bits.resize(i / 64 + 1, 0);
+  bits[i / 64] |= std::uint64_t{1} << (i % 64);
+}
+
 std::optional<bool> LazyValidator::known(std::uint64_t key, std::uint32_t slot) const {
   auto it = cache_.find(key);
   if (it == cache_.end()) return std::nullopt;
-  auto jt = it->second.find(slot);
-  if (jt == it->second.end()) return std::nullopt;
-  return jt->second;
+  return it->second.get(slot);
 }
 
 std::optional<bool> LazyValidator::knownNode(NodeId n, std::uint64_t key) const {
@@ -42,15 +48,15 @@ std::optional<bool> LazyValidator::knownEdge(EdgeId e, std::uint64_t key) const 
 bool LazyValidator::nodeValid(NodeId n, const Obstacle& obstacle) {
   if (!obstacle.checker) throw std::invalid_argument("lazy validation: obstacle without checker");
   const Config& q = roadmap_->config(n);
-  auto& slots = cache_[obstacle.key];
-  if (auto it = slots.find(nodeSlot(n)); it != slots.end()) {
+  auto& verdicts = cache_[obstacle.key];
+  if (auto v = verdicts.get(nodeSlot(n))) {
     ++stats_.cacheHits;
-    return it->second;
+    return *v;
   }
   ++stats_.nodeChecks;
   ++stats_.stateChecks;
   const bool free = obstacle.checker->isValid(q);
-  slots.emplace(nodeSlot(n), free);
+  verdicts.put(nodeSlot(n), free);
   return free;
 }
 
@@ -58,10 +64,9 @@ bool LazyValidator::edgeValid(EdgeId e, const Obstacle& obstacle) {
   if (!obstacle.checker) throw std::invalid_argument("lazy validation: obstacle without checker");
   const RoadmapEdge& edge = roadmap_->edge(e);
   {
-    auto& slots = cache_[obstacle.key];
-    if (auto it = slots.find(edgeSlot(e)); it != slots.end()) {
+    if (auto v = cache_[obstacle.key].get(edgeSlot(e))) {
       ++stats_.cacheHits;
-      return it->second;
+      return *v;
     }
   }
   // An edge is free when both its ends and its interior are.
@@ -72,7 +77,7 @@ bool LazyValidator::edgeValid(EdgeId e, const Obstacle& obstacle) {
     free = validator_.checkMotionWith(*obstacle.checker, roadmap_->config(edge.a), roadmap_->config(edge.b));
     stats_.stateChecks += validator_.stateChecks() - before;
   }
-  cache_[obstacle.key].emplace(edgeSlot(e), free);
+  cache_[obstacle.key].put(edgeSlot(e), free);
   return free;
 }
 

@@ -88,12 +88,25 @@ class LazyValidator {
   static std::uint32_t nodeSlot(NodeId n) { return static_cast<std::uint32_t>(n.value()); }
   static std::uint32_t edgeSlot(EdgeId e) { return static_cast<std::uint32_t>(e.value()) | 0x80000000u; }
   std::optional<bool> known(std::uint64_t key, std::uint32_t slot) const;
-  using SlotVerdicts = std::unordered_map<std::uint32_t, bool>;  // slot -> free?
-  static bool isBlocked(const SlotVerdicts* v, std::uint32_t slot) {
-    if (!v) return false;
-    auto it = v->find(slot);
-    return it != v->end() && !it->second;
-  }
+  // One obstacle's verdicts: slot -> free?, and the blocked slots again as bits (the search
+  // filters ask "blocked?" for every node and edge they reach).
+  struct SlotVerdicts {
+    std::unordered_map<std::uint32_t, bool> slots;
+    std::vector<std::uint64_t> blockedNodes, blockedEdges;
+    std::size_t size() const { return slots.size(); }
+    std::optional<bool> get(std::uint32_t slot) const {
+      auto it = slots.find(slot);
+      if (it == slots.end()) return std::nullopt;
+      return it->second;
+    }
+    void put(std::uint32_t slot, bool free);
+    bool blocked(std::uint32_t slot) const {
+      const std::vector<std::uint64_t>& bits = (slot & 0x80000000u) ? blockedEdges : blockedNodes;
+      const std::uint32_t i = slot & 0x7fffffffu;
+      return i / 64 < bits.size() && ((bits[i / 64] >> (i % 64)) & 1u);
+    }
+  };
+  static bool isBlocked(const SlotVerdicts* v, std::uint32_t slot) { return v && v->blocked(slot); }
   void nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
                           std::span<const Obstacle> obstacles, LazyPathResult& result);
 
