@@ -1138,7 +1138,9 @@ bool HybridPlanner::step() {
       double perCall = lu.calls ? static_cast<double>(lu.checks) / static_cast<double>(lu.calls) : 0.0;
       double cost = 1.0 + 2.0 * (1.0 - rate) + std::min(2.0, perCall / options_.learningChecksScale) +
                     std::min(3.0, 0.02 * static_cast<double>(lu.calls));
-      choices.push_back({-1, cost + (st.h >= kDead ? 50.0 : st.h)});
+      // Valued by the state's heuristic before its blocked actions were left out: learning is
+      // what may open a way around them.
+      choices.push_back({-1, cost + (st.h0 >= kDead ? 50.0 : st.h0)});
     }
   }
   if (choices.empty()) return false;
