@@ -279,6 +279,17 @@ TEST(HybridPlanner, UnreachableGoalEndsWithinItsLimitAndSaysWhy) {
 // planner re-instantiates the blocker's position (another node of the same symbolic position),
 // replays what followed, and the place goes through. Seeds differ in where the big-box lands, so
 // the test looks for a seed where it blocks and checks the adaptation there.
+// Problems 1 and 2 share these actions: forklift-2 takes the flat-box and carries it to a node
+// where it can put it down, then puts it at its goal.
+const std::vector<std::string> kForklift2Carries = {
+    "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)",
+    "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
+    "forklift-2-with-flat-box-carry)",
+    "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put grasp-placement)"};
+const std::string kPlaceFlatBoxAtGoal =
+    "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put forklift-2-at-flat-box "
+    "flat-box-goal)";
+
 // Applies the same actions, by name, in two planners from their initial states; the states
 // reached (the initial one first), or nullopt when one of them cannot apply an action or the
 // two end in different geometric states.
@@ -300,19 +311,15 @@ std::optional<std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> app
 
 TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
   const HybridProblem& p = problem1();
-  const std::vector<std::string> prefix = {
+  std::vector<std::string> prefix = {
       "(goto forklift-1 forklift-1-start forklift-1-at-big-box grasp-placement)",
       "(pick forklift-1 big-box forklift-1-with-big-box forklift-1-at-big-box big-box-start "
       "forklift-1-with-big-box-carry)",
       "(goto forklift-1-with-big-box forklift-1-with-big-box-carry forklift-1-with-big-box-put grasp-placement)",
       "(place forklift-1 big-box forklift-1-with-big-box forklift-1-with-big-box-put forklift-1-at-big-box "
-      "big-box-aside)",
-      "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)",
-      "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
-      "forklift-2-with-flat-box-carry)",
-      "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put grasp-placement)"};
-  const auto place = operatorNamed(p, "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
-                                      "forklift-2-at-flat-box flat-box-goal)");
+      "big-box-aside)"};
+  prefix.insert(prefix.end(), kForklift2Carries.begin(), kForklift2Carries.end());
+  const auto place = operatorNamed(p, kPlaceFlatBoxAtGoal);
   const int bigBox = p.entityNamed("big-box");
   ASSERT_GE(bigBox, 0);
   bool seen = false;
@@ -370,13 +377,8 @@ TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
 // heuristic, which has no geometry, learns nothing.
 TEST(HybridPlanner, ABlockedPlaceTeachesTheHeuristicWhatItNeedsFirst) {
   static const HybridProblem p = HybridProblem::load(example("problem2.links.yaml"));
-  const std::vector<std::string> prefix = {
-      "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)",
-      "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
-      "forklift-2-with-flat-box-carry)",
-      "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put grasp-placement)"};
-  const auto place = operatorNamed(p, "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
-                                      "forklift-2-at-flat-box flat-box-goal)");
+  const std::vector<std::string>& prefix = kForklift2Carries;
+  const auto place = operatorNamed(p, kPlaceFlatBoxAtGoal);
   bool seen = false;
   for (std::uint64_t seed = 1; seed <= 20 && !seen; ++seed) {
     SCOPED_TRACE(seed);
