@@ -165,6 +165,9 @@ void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<c
         }
     if (b.node.valid() || b.edge.valid()) result.blockages.push_back(b);
   }
+  // A cache, not a record: bounded (a long search stuck among blocked motions asks many
+  // different queries), everything is computed again after it is emptied.
+  if (namings_.size() >= kMaxNamings) namings_.clear();
   namings_.emplace(std::move(query), std::vector<Blockage>(result.blockages.begin() + static_cast<std::ptrdiff_t>(first),
                                                            result.blockages.end()));
 }

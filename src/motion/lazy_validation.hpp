@@ -119,6 +119,7 @@ class LazyValidator {
   // of verdicts known for each, and the roadmap's size. Verdicts never change once known and
   // the roadmap only grows, so the same key gives the same answer.
   std::map<std::vector<std::uint64_t>, std::vector<Blockage>> namings_;
+  static constexpr std::size_t kMaxNamings = 2048;
   LazyStats stats_;
 };
 
