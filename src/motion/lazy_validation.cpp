@@ -25,8 +25,8 @@ LazyValidator::LazyValidator(const Roadmap& roadmap, double resolution)
 
 void LazyValidator::SlotVerdicts::put(std::uint32_t slot, bool free) {
   if (!slots.emplace(slot, free).second || free) return;
-  std::vector<std::uint64_t>& bits = (slot & 0x80000000u) ? blockedEdges : blockedNodes;
-  const std::uint32_t i = slot & 0x7fffffffu;
+  std::vector<std::uint64_t>& bits = isEdgeSlot(slot) ? blockedEdges : blockedNodes;
+  const std::uint32_t i = slotIndex(slot);
   if (bits.size() <= i / 64) bits.resize(i / 64 + 1, 0);
   bits[i / 64] |= std::uint64_t{1} << (i % 64);
 }
@@ -114,12 +114,24 @@ std::optional<std::pair<std::size_t, std::size_t>> LazyValidator::checkPath(
 // No path with what earlier searches found blocked: name the obstacles whose earlier verdicts
 // alone cut every path (a path exists when only that obstacle's verdicts are ignored), each
 // with the first of its blocked nodes or edges on that path.
+SearchOptions LazyValidator::avoiding(const std::vector<const SlotVerdicts*>& verdicts, std::size_t skip) {
+  SearchOptions options;
+  options.nodeAllowed = [&verdicts, skip](NodeId n) {
+    for (std::size_t o = 0; o < verdicts.size(); ++o)
+      if (o != skip && isBlocked(verdicts[o], nodeSlot(n))) return false;
+    return true;
+  };
+  options.edgeAllowed = [&verdicts, skip](EdgeId e) {
+    for (std::size_t o = 0; o < verdicts.size(); ++o)
+      if (o != skip && isBlocked(verdicts[o], edgeSlot(e))) return false;
+    return true;
+  };
+  return options;
+}
+
 void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
-                                       std::span<const Obstacle> obstacles, LazyPathResult& result) {
-  // Each obstacle's verdicts, looked up once (the filters run for every node and edge reached).
-  std::vector<const SlotVerdicts*> verdicts(obstacles.size(), nullptr);
-  for (std::size_t o = 0; o < obstacles.size(); ++o)
-    if (auto it = cache_.find(obstacles[o].key); it != cache_.end()) verdicts[o] = &it->second;
+                                       std::span<const Obstacle> obstacles,
+                                       const std::vector<const SlotVerdicts*>& verdicts, LazyPathResult& result) {
   std::vector<std::uint64_t> query{roadmap_->nodeCount(), roadmap_->edgeCount(), from.size()};
   for (NodeId n : from) query.push_back(static_cast<std::uint64_t>(n.value()));
   for (NodeId n : to) query.push_back(static_cast<std::uint64_t>(n.value()));
@@ -134,20 +146,10 @@ void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<c
   }
   const std::size_t first = result.blockages.size();
   for (std::size_t skip = 0; skip < obstacles.size(); ++skip) {
-    SearchOptions options;
+    SearchOptions options = avoiding(verdicts, skip);
     // Most of these searches fail (the skipped obstacle is not alone in the way) and explore
     // the whole component: the A* heuristic would only add its cost.
     options.useHeuristic = false;
-    options.nodeAllowed = [&](NodeId n) {
-      for (std::size_t o = 0; o < obstacles.size(); ++o)
-        if (o != skip && isBlocked(verdicts[o], nodeSlot(n))) return false;
-      return true;
-    };
-    options.edgeAllowed = [&](EdgeId e) {
-      for (std::size_t o = 0; o < obstacles.size(); ++o)
-        if (o != skip && isBlocked(verdicts[o], edgeSlot(e))) return false;
-      return true;
-    };
     std::optional<RoadmapPath> path = shortestPath(*roadmap_, from, to, options);
     if (!path) continue;
     Blockage b;
@@ -180,17 +182,7 @@ LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<c
   std::vector<const SlotVerdicts*> verdicts;
   verdicts.reserve(obstacles.size());
   for (const Obstacle& o : obstacles) verdicts.push_back(&cache_[o.key]);
-  SearchOptions options;
-  options.nodeAllowed = [&](NodeId n) {
-    for (const SlotVerdicts* v : verdicts)
-      if (isBlocked(v, nodeSlot(n))) return false;
-    return true;
-  };
-  options.edgeAllowed = [&](EdgeId e) {
-    for (const SlotVerdicts* v : verdicts)
-      if (isBlocked(v, edgeSlot(e))) return false;
-    return true;
-  };
+  const SearchOptions options = avoiding(verdicts);
   while (true) {
     if (stop(result.searches)) {
       result.stopped = true;
@@ -200,7 +192,7 @@ LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<c
     ++result.searches;
     std::optional<RoadmapPath> candidate = shortestPath(*roadmap_, from, to, options);
     if (!candidate) {
-      if (result.blockages.empty()) nameKnownBlockages(from, to, obstacles, result);
+      if (result.blockages.empty()) nameKnownBlockages(from, to, obstacles, verdicts, result);
       result.failure = result.blockages.empty()
                            ? "the start and goal nodes are not connected in the roadmap"
                            : fmt::format("every roadmap path is blocked ({} blockages found, first: {})",

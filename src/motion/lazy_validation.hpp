@@ -82,11 +82,17 @@ class LazyValidator {
 
   const LazyStats& stats() const { return stats_; }
   // Forgets every verdict about this key (the body's geometry changed under the same key).
-  void forget(std::uint64_t key) { cache_.erase(key); }
+  void forget(std::uint64_t key) {
+    cache_.erase(key);
+    namings_.clear();  // their keys count this body's verdicts, which start again from none
+  }
 
  private:
   static std::uint32_t nodeSlot(NodeId n) { return static_cast<std::uint32_t>(n.value()); }
-  static std::uint32_t edgeSlot(EdgeId e) { return static_cast<std::uint32_t>(e.value()) | 0x80000000u; }
+  static std::uint32_t edgeSlot(EdgeId e) { return static_cast<std::uint32_t>(e.value()) | kEdgeBit; }
+  static constexpr std::uint32_t kEdgeBit = 0x80000000u;
+  static bool isEdgeSlot(std::uint32_t slot) { return (slot & kEdgeBit) != 0; }
+  static std::uint32_t slotIndex(std::uint32_t slot) { return slot & ~kEdgeBit; }
   std::optional<bool> known(std::uint64_t key, std::uint32_t slot) const;
   // One obstacle's verdicts: slot -> free?, and the blocked slots again as bits (the search
   // filters ask "blocked?" for every node and edge they reach).
@@ -101,14 +107,18 @@ class LazyValidator {
     }
     void put(std::uint32_t slot, bool free);
     bool blocked(std::uint32_t slot) const {
-      const std::vector<std::uint64_t>& bits = (slot & 0x80000000u) ? blockedEdges : blockedNodes;
-      const std::uint32_t i = slot & 0x7fffffffu;
+      const std::vector<std::uint64_t>& bits = isEdgeSlot(slot) ? blockedEdges : blockedNodes;
+      const std::uint32_t i = slotIndex(slot);
       return i / 64 < bits.size() && ((bits[i / 64] >> (i % 64)) & 1u);
     }
   };
   static bool isBlocked(const SlotVerdicts* v, std::uint32_t slot) { return v && v->blocked(slot); }
+  // Search filters that refuse what the verdicts know blocked (all but verdicts[skip]).
+  static SearchOptions avoiding(const std::vector<const SlotVerdicts*>& verdicts,
+                                std::size_t skip = static_cast<std::size_t>(-1));
   void nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
-                          std::span<const Obstacle> obstacles, LazyPathResult& result);
+                          std::span<const Obstacle> obstacles, const std::vector<const SlotVerdicts*>& verdicts,
+                          LazyPathResult& result);
 
   const Roadmap* roadmap_;
   FunctionChecker unused_;  // the validator's own checker; only checkMotionWith is used
