@@ -138,7 +138,7 @@ objects:
       - {name: runner-middle, box: {size: [1.0, 0.1, 0.15]}, pose: {xyz: [0, 0, 0.075]}}
       - {name: runner-right,  box: {size: [1.0, 0.1, 0.15]}, pose: {xyz: [0, -0.45, 0.075]}}
       - {name: crate,         box: {size: [1.0, 1.0, 0.8]},  pose: {xyz: [0, 0, 0.55]}}
-    pose: {xyz: [-3.0, 3.0, 0]}      # aside in room A
+    pose: {xyz: [-4.5, 3.2, 0]}      # aside in room A, clear of the door position
     grasps:
       - {name: on-forks, frame: fork, pose: {xyz: [0, 0, -0.15]}}
     placements:
