@@ -28,7 +28,7 @@ struct BenchOptions {
   double timeLimit = 60.0;
   std::string configs = "hybrid-learning,none-learning,hybrid-static,none-static";
   std::string strategy = "auto";
-  std::size_t staticLearning = 30;
+  std::size_t staticLearning = 120;
   std::string csv;
   bool quiet = false;
 };
@@ -174,7 +174,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--strategy", opts->strategy, "learning strategy: plan, uniform or auto")
       ->capture_default_str()
       ->check(CLI::IsMember({"plan", "uniform", "auto"}));
-  cmd->add_option("--static-learning", opts->staticLearning, "learning actions per learning unit for static roadmaps")
+  cmd->add_option("--static-learning", opts->staticLearning, "learning actions per learning unit for static roadmaps (120: roadmaps that hold a "
+                  "solution for the forklift examples on most seeds; 30 often hold none)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   cmd->add_option("--csv", opts->csv, "write one row per run to this file");
