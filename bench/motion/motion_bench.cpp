@@ -4,9 +4,10 @@
 // against raw FCL checks on the same shapes.
 //
 //   motion_bench [--seeds 20] [--time-limit 5] [--csv runs.csv] [--scene narrow] [--verbose]
-//                [--no-rates] [--expand F] [--uniform F] [--sigma S] [--shortcuts N]
-// The last four override our planner's defaults (expansion share of the visibility PRM, share
-// of uniform samples in the bridge-test sampler and its spread, shortcut attempts).
+//                [--no-rates] [--expand F] [--uniform F] [--sigma S] [--shortcuts N] [--cycles K]
+// The last five override our planner's defaults (expansion share of the visibility PRM, share
+// of uniform samples in the bridge-test sampler and its spread, shortcut attempts, the
+// useful-cycle factor, 0 for a tree-like roadmap).
 #include <fmt/core.h>
 #include <fmt/os.h>
 
@@ -36,6 +37,7 @@ double expandFraction = motion::VisibilityOptions{}.expandFraction;
 double uniformFraction = motion::QueryOptions{}.bridgeUniformFraction;
 double bridgeSigma = motion::QueryOptions{}.bridgeSigma;
 std::size_t shortcutAttempts = motion::ShortcutOptions{}.attempts;
+double usefulCycleFactor = motion::GrowerOptions{}.usefulCycleFactor;
 bool rates = true;
 
 struct Row {
@@ -82,6 +84,7 @@ std::pair<Row, Row> runOurs(const Scene& scene, const std::shared_ptr<const moti
   options.bridgeUniformFraction = uniformFraction;
   options.bridgeSigma = bridgeSigma;
   options.shortcutOptions.attempts = shortcutAttempts;
+  options.growerOptions.usefulCycleFactor = usefulCycleFactor;
   const Timer timer;
   const motion::QueryResult r =
       motion::solveQuery(roadmap, validator, scene.start, scene.goal, StopCondition::timeLimit(timeLimit), options);
@@ -186,8 +189,9 @@ int run(int argc, char** argv) {
     else if (a == "--uniform") uniformFraction = std::stod(value());
     else if (a == "--sigma") bridgeSigma = std::stod(value());
     else if (a == "--shortcuts") shortcutAttempts = std::stoul(value());
+    else if (a == "--cycles") usefulCycleFactor = std::stod(value());
     else {
-      fmt::print(stderr, "usage: motion_bench [--seeds N] [--time-limit S] [--csv FILE] [--scene open|cluttered|narrow] [--verbose] [--no-rates] [--expand F] [--uniform F] [--sigma S] [--shortcuts N]\n");
+      fmt::print(stderr, "usage: motion_bench [--seeds N] [--time-limit S] [--csv FILE] [--scene open|cluttered|narrow] [--verbose] [--no-rates] [--expand F] [--uniform F] [--sigma S] [--shortcuts N] [--cycles K]\n");
       return 2;
     }
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <queue>
+#include <unordered_map>
 
 namespace asymov::motion {
 
@@ -90,6 +91,33 @@ std::optional<RoadmapPath> shortestPath(const Roadmap& roadmap, std::span<const 
         parentEdge[nb.node.index()] = nb.edge;
         open.push({cand + heuristic(nb.node), cand, nb.node});
       }
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<double> pathCostWithin(const Roadmap& roadmap, NodeId a, NodeId b, double bound) {
+  if (a == b) return 0.0;
+  if (!roadmap.sameComponent(a, b)) return std::nullopt;
+  // Few nodes lie within the bound: a small map of tentative costs, not a vector per node.
+  std::unordered_map<std::uint32_t, double> cost;
+  using Item = std::pair<double, std::uint32_t>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+  cost[static_cast<std::uint32_t>(a.index())] = 0.0;
+  open.push({0.0, static_cast<std::uint32_t>(a.index())});
+  while (!open.empty()) {
+    const auto [c, i] = open.top();
+    open.pop();
+    if (c > cost[i]) continue;
+    if (i == b.index()) return c;
+    for (const Neighbor& nb : roadmap.neighbors(NodeId(i))) {
+      const double next = c + roadmap.edge(nb.edge).cost;
+      if (next > bound) continue;
+      const auto j = static_cast<std::uint32_t>(nb.node.index());
+      auto it = cost.find(j);
+      if (it != cost.end() && it->second <= next) continue;
+      cost[j] = next;
+      open.push({next, j});
     }
   }
   return std::nullopt;

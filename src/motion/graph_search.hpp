@@ -41,4 +41,9 @@ std::optional<RoadmapPath> shortestPath(const Roadmap& roadmap, std::span<const 
                                         std::span<const NodeId> to, const SearchOptions& options = {},
                                         SearchStats* stats = nullptr);
 
+// The cost of the cheapest path between a and b when it is at most `bound`, nullopt otherwise
+// (none, or dearer): a Dijkstra that stops at the bound, cheap on a sparse roadmap when the bound
+// is a few local paths long. For the growers' useful-cycle rule.
+std::optional<double> pathCostWithin(const Roadmap& roadmap, NodeId a, NodeId b, double bound);
+
 }  // namespace asymov::motion

@@ -1,5 +1,7 @@
 #include "motion/roadmap_grower.hpp"
 
+#include "motion/graph_search.hpp"
+
 #include <fmt/core.h>
 
 #include <stdexcept>
@@ -94,6 +96,11 @@ bool RoadmapGrower::tryConnect(NodeId a, NodeId b, GrowthStats& stats) {
   return true;
 }
 
+bool RoadmapGrower::usefulCycle(NodeId a, NodeId b, double through) const {
+  if (options_.usefulCycleFactor <= 0.0) return false;
+  return !pathCostWithin(*roadmap_, a, b, options_.usefulCycleFactor * through).has_value();
+}
+
 bool RoadmapGrower::certified(const Config& a, const Config& b, GrowthStats& stats) {
   if (!options_.certifier || options_.certifier->certify(a, b)) return true;
   ++stats.uncertified;
@@ -137,6 +144,16 @@ AddResult RoadmapGrower::addConfiguration(const Config& q, std::span<const Label
           ++result.edges;
           break;
         }
+      }
+    }
+    // A way around through the nearest nodes of its own component, where the roadmap's is long.
+    if (options_.usefulCycleFactor > 0.0 && result.edges > 0) {
+      std::size_t tried = 0;
+      for (const auto& near : roadmap_->nearestInComponent(stored, roadmap_->componentOf(n),
+                                                          options_.usefulCycleAttempts + 1)) {
+        if (near.node == n || roadmap_->findEdge(n, near.node).valid()) continue;
+        if (near.distance > options_.maxConnectionDistance || tried++ >= options_.usefulCycleAttempts) break;
+        if (usefulCycle(n, near.node, near.distance) && tryConnect(n, near.node, s)) ++result.edges;
       }
     }
   }

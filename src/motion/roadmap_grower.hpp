@@ -53,6 +53,15 @@ struct GrowerOptions {
   // When set, an edge is added only when its local path is also certified free (certify.hpp):
   // every path of the roadmap is then certified. Not owned.
   SegmentCertifier* certifier = nullptr;
+  // Useful cycles (Nieuwenhuisen and Overmars, ICRA 2004): a new node that sees a node of its own
+  // component is joined to it as well when the roadmap's path between them is more than this
+  // many times longer than the way through the new node (the visibility PRM: a sample that sees
+  // two guards of one component; addConfiguration: its nearest nodes). A tree-like roadmap has
+  // one path between two places, and a movable obstacle on it cuts them apart; the cycles give a
+  // way around. 0: off (trees, as Siméon et al.'s visibility PRM).
+  double usefulCycleFactor = 2.0;
+  // Nodes of the own component tried for such a cycle, per new node or rejected sample.
+  std::size_t usefulCycleAttempts = 2;
 };
 
 struct AddResult {
@@ -100,6 +109,9 @@ class RoadmapGrower {
   bool drawFreeSample(Config& out, GrowthStats& stats);
   // Checks the local path a-b and adds the edge when it is valid (and certified).
   bool tryConnect(NodeId a, NodeId b, GrowthStats& stats);
+  // Whether an edge a-b would make a useful cycle: the roadmap's path between them, if any, is
+  // more than usefulCycleFactor times `through` (the length of the way the edge offers).
+  bool usefulCycle(NodeId a, NodeId b, double through) const;
   // The certification step alone, for a local path already checked valid.
   bool certified(const Config& a, const Config& b, GrowthStats& stats);
   NodeId addNode(const Config& q, NodeRole role, GrowthStats& stats);

@@ -80,7 +80,7 @@ void VisibilityPrm::doStep(GrowthStats& stats) {
     return;
   }
   if (visible_.size() == 1) {
-    ++rejected_;
+    if (!closeCycle(stats)) ++rejected_;
     return;
   }
   // With a certifier, a guard is joined only through a certified local path.
@@ -97,6 +97,32 @@ void VisibilityPrm::doStep(GrowthStats& stats) {
     map.addEdge(connector, guard, space.distance(sample_, map.config(guard)));
     stats.edgesAdded += map.edgeCount() - before;
   }
+}
+
+bool VisibilityPrm::closeCycle(GrowthStats& stats) {
+  if (options().usefulCycleFactor <= 0.0) return false;
+  Roadmap& map = roadmap();
+  const ConfigurationSpace& space = map.space();
+  const auto [comp, g1] = visible_.front();
+  const double d1 = space.distance(sample_, map.config(g1));
+  std::size_t tried = 0;
+  for (const Candidate& c : candidates_) {
+    if (c.guard == g1 || map.componentOf(c.guard) != comp) continue;
+    if (tried++ >= options().usefulCycleAttempts) break;
+    if (!usefulCycle(g1, c.guard, d1 + c.distance)) continue;
+    ++stats.connectionAttempts;
+    if (!validator().checkMotion(sample_, map.config(c.guard))) continue;
+    if (options().certifier && (!certified(sample_, map.config(g1), stats) || !certified(sample_, map.config(c.guard), stats)))
+      continue;
+    const NodeId connector = addNode(sample_, NodeRole::kConnector, stats);
+    for (NodeId g : {g1, c.guard}) {
+      const std::size_t before = map.edgeCount();
+      map.addEdge(connector, g, space.distance(sample_, map.config(g)));
+      stats.edgesAdded += map.edgeCount() - before;
+    }
+    return true;
+  }
+  return false;
 }
 
 }  // namespace asymov::motion

@@ -5,7 +5,8 @@
 // dropped. The roadmap stays small, and the rate of dropped samples estimates how much of the
 // free space is already covered. Nodes added by addConfiguration count as guards. Optionally
 // a share of the samples is drawn around the guards of each component (VisibilityOptions),
-// which finds the way out of a narrow passage once a guard has been placed in it.
+// which finds the way out of a narrow passage once a guard has been placed in it. A sample that
+// sees one component only is still kept when it closes a useful cycle (GrowerOptions).
 #include <string>
 #include <vector>
 
@@ -43,6 +44,9 @@ class VisibilityPrm final : public RoadmapGrower {
   // any other grower).
   void refreshGuards();
   bool drawExpansion(Config& out, GrowthStats& stats);
+  // A sample that sees a single component: joined to two of its guards when the roadmap's path
+  // between them is long (GrowerOptions::usefulCycleFactor). Whether it was.
+  bool closeCycle(GrowthStats& stats);
 
   std::vector<NodeId> guards_;
   std::size_t scannedNodes_ = 0;

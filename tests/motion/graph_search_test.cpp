@@ -49,6 +49,20 @@ TEST(MotionShortestPath, ManhattanOnAGrid) {
   }
 }
 
+TEST(MotionPathCostWithin, TheCheapestCostUpToTheBoundAndNothingBeyond) {
+  Grid g;
+  EXPECT_DOUBLE_EQ(*pathCostWithin(g.map, g.at(0, 0), g.at(0, 0), 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(*pathCostWithin(g.map, g.at(0, 0), g.at(2, 3), 5.0), 5.0);  // exactly at the bound
+  EXPECT_DOUBLE_EQ(*pathCostWithin(g.map, g.at(2, 3), g.at(0, 0), 100.0), 5.0);
+  EXPECT_FALSE(pathCostWithin(g.map, g.at(0, 0), g.at(2, 3), 4.99));
+  // Another component: nothing, whatever the bound.
+  const NodeId alone = g.map.addNode(xy(9, 9));
+  EXPECT_FALSE(pathCostWithin(g.map, g.at(0, 0), alone, 1e9));
+  // A shortcut edge is found when it is cheaper.
+  g.map.addEdge(g.at(0, 0), g.at(2, 3), 1.5);
+  EXPECT_DOUBLE_EQ(*pathCostWithin(g.map, g.at(0, 0), g.at(2, 4), 10.0), 2.5);
+}
+
 TEST(MotionShortestPath, AStarExpandsFewerNodesThanDijkstra) {
   Grid g;
   const std::array from{g.at(0, 0)}, to{g.at(0, 5)};

@@ -128,7 +128,7 @@ TEST(MotionVisibilityPrm, SameSeedSameRoadmapAndPath) {
   EXPECT_EQ(r1.stats.steps, r2.stats.steps);
 }
 
-TEST(MotionVisibilityPrm, GuardsNeverSeeEachOtherAndConnectorsJoinComponents) {
+TEST(MotionVisibilityPrm, GuardsNeverSeeEachOtherAndConnectorsJoinGuards) {
   const DiscWorld world = test::clutteredWorld();
   auto space = world.space();
   Roadmap map(space);
@@ -156,6 +156,51 @@ TEST(MotionVisibilityPrm, GuardsNeverSeeEachOtherAndConnectorsJoinComponents) {
   // The visibility roadmap stays small: most samples are dropped once the room is covered.
   EXPECT_LT(map.nodeCount(), 200u);
   EXPECT_GT(prm.rejectedSamples(), 1000u);
+}
+
+// A pillar in the middle of the room: with useful cycles the roadmap goes round both sides, so
+// when one side is closed (a movable obstacle, as the hybrid planner's lazy validation sees it)
+// the other still joins left and right. Without them the roadmap is a forest, with one path
+// between two nodes, and closing the side it takes cuts them apart.
+TEST(MotionVisibilityPrm, UsefulCyclesGoRoundAnObstacleOnBothSides) {
+  DiscWorld world;
+  world.boxes = {{4, 3.5, 6, 6.5}};
+  for (std::uint64_t seed : {1, 2, 3}) {
+    for (double factor : {0.0, 2.0}) {
+      SCOPED_TRACE(testing::Message() << "seed " << seed << " factor " << factor);
+      auto space = world.space();
+      Roadmap map(space);
+      DiscChecker checker(world, kPadding);
+      MotionValidator validator(*space, checker, kResolution);
+      GrowerOptions o = test::growerOptions(seed);
+      o.usefulCycleFactor = factor;
+      VisibilityPrm prm(map, validator, nullptr, o);
+      const NodeId a = prm.addConfiguration(xy(1, 5)).node, b = prm.addConfiguration(xy(9, 5)).node;
+      prm.grow(StopCondition::stepLimit(3000));
+      ASSERT_TRUE(map.sameComponent(a, b));
+      const std::size_t components = map.componentCount();
+      const std::array from{a}, to{b};
+      const auto first = shortestPath(map, from, to);
+      ASSERT_TRUE(first);
+      bool above = false;
+      for (NodeId n : first->nodes) above = above || map.config(n)[1] > 5.0;
+      // Close the side the first path took (every node beyond y = 5 on that side).
+      SearchOptions closed;
+      closed.nodeAllowed = [&](NodeId n) {
+        const double y = map.config(n)[1];
+        return above ? y <= 5.0 : y >= 5.0;
+      };
+      const auto around = shortestPath(map, from, to, closed);
+      if (factor == 0.0) {
+        EXPECT_EQ(map.edgeCount() + components, map.nodeCount());  // a forest
+        EXPECT_FALSE(around);
+      } else {
+        EXPECT_GT(map.edgeCount() + components, map.nodeCount());
+        ASSERT_TRUE(around);
+        EXPECT_TRUE(test::independentlyFree(world, around->toPath(map), kResolution / 10));
+      }
+    }
+  }
 }
 
 TEST(MotionVisibilityPrm, StepsAreBoundedAndReported) {
@@ -204,6 +249,33 @@ TEST(MotionVisibilityPrm, AddConfigurationRejectsCollisionsAndConnectsToEveryCom
   EXPECT_FALSE(map.sameComponent(ok.node, right));
   EXPECT_TRUE(map.hasLabel(ok.node, l));
   EXPECT_EQ(map.node(ok.node).role, NodeRole::kSpecific);
+}
+
+// addConfiguration closes a useful cycle too: a node below a pillar, joined to the left node of a
+// roadmap that goes over it, is joined to the right node as well (the way through the new node is
+// far shorter than over the top); with cycles off it gets one edge.
+TEST(MotionVisibilityPrm, AddConfigurationJoinsItsOwnComponentWhereTheWayIsLong) {
+  DiscWorld world;
+  world.boxes = {{4, 3.5, 6, 6.5}};
+  for (double factor : {0.0, 2.0}) {
+    SCOPED_TRACE(factor);
+    auto space = world.space();
+    Roadmap map(space);
+    DiscChecker checker(world, kPadding);
+    MotionValidator validator(*space, checker, kResolution);
+    GrowerOptions o = test::growerOptions(1);
+    o.usefulCycleFactor = factor;
+    VisibilityPrm prm(map, validator, nullptr, o);
+    const NodeId left = map.addNode(xy(1, 5)), upLeft = map.addNode(xy(1, 8)), upRight = map.addNode(xy(9, 8)),
+                 right = map.addNode(xy(9, 5));
+    map.addEdge(left, upLeft);
+    map.addEdge(upLeft, upRight);
+    map.addEdge(upRight, right);
+    const AddResult below = prm.addConfiguration(xy(5, 2));
+    ASSERT_TRUE(below.ok());
+    EXPECT_EQ(below.edges, factor > 0.0 ? 2u : 1u);
+    EXPECT_EQ(map.findEdge(below.node, left).valid() && map.findEdge(below.node, right).valid(), factor > 0.0);
+  }
 }
 
 }  // namespace
