@@ -988,22 +988,9 @@ std::size_t HybridPlanner::selectState() {
   return n - 1;
 }
 
-int HybridPlanner::chooseLearning(std::size_t s) {
-  State& st = *states_[s];
-  Strategy strategy = options_.strategy;
-  if (strategy == Strategy::kAuto) {
-    if (uniformLeft_ > 0) {
-      --uniformLeft_;
-      strategy = Strategy::kUniform;
-    } else {
-      strategy = Strategy::kPlan;
-      if (fruitlessPlanLearning_ >= options_.autoSwitchAfter) {
-        fruitlessPlanLearning_ = 0;
-        uniformLeft_ = options_.autoSwitchAfter;
-        strategy = Strategy::kUniform;
-      }
-    }
-  }
+std::vector<int> HybridPlanner::learningCandidates(std::size_t s, Strategy strategy) {
+  if (!states_.at(s)->evaluated) evaluate(s);
+  const State& st = *states_[s];
   std::vector<int> units;
   auto addFor = [&](OperatorId op) {
     const ActionGeometry& a = problem_->actions[op.index()];
@@ -1023,6 +1010,19 @@ int HybridPlanner::chooseLearning(std::size_t s) {
     else if (a.kind == ActionKind::kDecomposition)
       l = model_->learningFor(problem_->entityOfObject[static_cast<std::size_t>(a.composed)],
                               problem_->positionOfObject[static_cast<std::size_t>(a.objectPosition)]);
+    // A robot already in one of the entity's roadmaps (a load held with one grasp) moves in that
+    // one only: its other roadmaps (the other grasps) are no use from this state.
+    const int e = a.kind == ActionKind::kMotion          ? problem_->entityOfObject[static_cast<std::size_t>(a.entity)]
+                  : a.kind == ActionKind::kDecomposition ? problem_->entityOfObject[static_cast<std::size_t>(a.composed)]
+                                                         : -1;
+    if (e >= 0) {
+      const RobotAt at = st.geo.robots[static_cast<std::size_t>(model_->robotIndex(problem_->entity(e).robot))];
+      if (model_->unit(at.unit).entity == e)
+        std::erase_if(l, [&](int u) {
+          const LearningUnit& lu = model_->learningUnits()[static_cast<std::size_t>(u)];
+          return lu.kind == LearningUnit::Kind::kRoadmap && lu.unit != at.unit;
+        });
+    }
     units.insert(units.end(), l.begin(), l.end());
   };
   if (strategy == Strategy::kPlan) {
@@ -1035,6 +1035,25 @@ int HybridPlanner::chooseLearning(std::size_t s) {
     for (std::size_t l = 0; l < model_->learningUnits().size(); ++l) units.push_back(static_cast<int>(l));
   std::sort(units.begin(), units.end());
   units.erase(std::unique(units.begin(), units.end()), units.end());
+  return units;
+}
+
+int HybridPlanner::chooseLearning(std::size_t s) {
+  Strategy strategy = options_.strategy;
+  if (strategy == Strategy::kAuto) {
+    if (uniformLeft_ > 0) {
+      --uniformLeft_;
+      strategy = Strategy::kUniform;
+    } else {
+      strategy = Strategy::kPlan;
+      if (fruitlessPlanLearning_ >= options_.autoSwitchAfter) {
+        fruitlessPlanLearning_ = 0;
+        uniformLeft_ = options_.autoSwitchAfter;
+        strategy = Strategy::kUniform;
+      }
+    }
+  }
+  const std::vector<int> units = learningCandidates(s, strategy);
   if (units.empty()) return -1;
   std::vector<double> w;
   double total = 0.0;

@@ -163,6 +163,9 @@ class HybridPlanner {
   // computed again when the requirements learnt since call for it).
   int heuristicOf(std::size_t s);
   std::size_t goalState() const { return goal_; }
+  // The learning units a learning action of state `s` draws from with `strategy` (plan or
+  // uniform; indices into model().learningUnits()), sorted, without repeats.
+  std::vector<int> learningCandidates(std::size_t s, Strategy strategy);
 
  private:
   struct Step;

@@ -309,6 +309,44 @@ std::optional<std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> app
   return std::make_pair(a, b);
 }
 
+// Learning for a load already held grows the roadmap of the grasp it is held with, not those of
+// the other grasps (they are no use from that state); before the pick, both grasps' roadmaps are
+// candidates of the plan strategy (either grasp may be taken).
+TEST(HybridPlanner, LearningForAHeldLoadGrowsTheRoadmapOfItsGrasp) {
+  const HybridProblem& p = problem1();
+  const int carrier = p.entityNamed("forklift-2-with-flat-box");
+  for (std::uint64_t seed : {1, 2, 3}) {
+    SCOPED_TRACE(seed);
+    PlannerOptions o;
+    o.seed = seed;
+    o.learning = false;
+    o.staticLearning = 10;
+    HybridPlanner planner(p, o);
+    planner.start();
+    const auto at = planner.apply(0, operatorNamed(p, kForklift2Carries[0]));
+    ASSERT_TRUE(at);
+    const auto held = planner.apply(*at, operatorNamed(p, kForklift2Carries[1]));
+    ASSERT_TRUE(held);
+    // The carrier's roadmaps among the candidates of a state.
+    auto carrierRoadmaps = [&](std::size_t s, Strategy strategy) {
+      std::vector<int> out;
+      for (int l : planner.learningCandidates(s, strategy)) {
+        const LearningUnit& lu = planner.model().learningUnits()[static_cast<std::size_t>(l)];
+        if (lu.kind == LearningUnit::Kind::kRoadmap && planner.model().unit(lu.unit).entity == carrier)
+          out.push_back(lu.unit);
+      }
+      return out;
+    };
+    const int unit = planner.geoState(*held).robots[1].unit;
+    ASSERT_EQ(planner.model().unit(unit).entity, carrier);
+    for (Strategy strategy : {Strategy::kPlan, Strategy::kUniform})
+      EXPECT_EQ(carrierRoadmaps(*held, strategy), std::vector<int>{unit}) << toString(strategy);
+    // Before the pick the relaxed plan carries the load too, with either grasp (uniform learning
+    // has no carrier's motion to grow for there: the pick is its only action for the load).
+    EXPECT_EQ(carrierRoadmaps(*at, Strategy::kPlan).size(), 2u);
+  }
+}
+
 TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
   const HybridProblem& p = problem1();
   std::vector<std::string> prefix = {
