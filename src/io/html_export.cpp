@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -125,6 +126,7 @@ double replayDuration(const Replay& replay) {
   double duration = 0.0;
   for (const auto& t : replay.tracks) duration = std::max(duration, t.times.back());
   for (const auto& s : replay.steps) duration = std::max(duration, s.end);
+  for (const auto& a : replay.absences) duration = std::max(duration, std::isfinite(a.to) ? a.to : a.from);
   return duration;
 }
 
@@ -152,7 +154,7 @@ class ReplayReader : JsonFields {
   ReplayReader(const std::string& fileName, const World& world) : JsonFields(fileName), world_(world) {}
 
   ViewContent read(const json& root) {
-    object(root, "the replay file", {"asymov_replay", "title", "tracks", "steps", "roadmaps"});
+    object(root, "the replay file", {"asymov_replay", "title", "tracks", "steps", "absences", "roadmaps"});
     if (!root.contains("asymov_replay")) fail("the replay file needs \"asymov_replay\": 1");
     const json& version = root["asymov_replay"];
     if (!version.is_number_integer() || version.get<int>() != kReplayVersion)
@@ -166,7 +168,8 @@ class ReplayReader : JsonFields {
     for (const json& t : array(root, "tracks", "the replay file"))
       replay.tracks.push_back(track(t));
     for (const json& s : array(root, "steps", "the replay file")) replay.steps.push_back(step(s));
-    if (!replay.tracks.empty() || !replay.steps.empty()) content.replay = std::move(replay);
+    for (const json& a : array(root, "absences", "the replay file")) replay.absences.push_back(absence(a));
+    if (!replay.tracks.empty() || !replay.steps.empty() || !replay.absences.empty()) content.replay = std::move(replay);
     for (const json& r : array(root, "roadmaps", "the replay file"))
       content.roadmaps.push_back(roadmap(r));
     try {
@@ -212,6 +215,17 @@ class ReplayReader : JsonFields {
     return s;
   }
 
+  ReplayAbsence absence(const json& j) {
+    std::string what = "absence " + std::to_string(absences_++);
+    object(j, what, {"robot", "from", "to"});
+    ReplayAbsence a;
+    a.robot = robot(required(j, "robot", what), what + " robot");
+    a.from = number(required(j, "from", what), what + " from");
+    const json& to = required(j, "to", what);
+    a.to = to.is_null() ? std::numeric_limits<double>::infinity() : number(to, what + " to");
+    return a;
+  }
+
   RoadmapView roadmap(const json& j) {
     std::string what = "roadmap " + std::to_string(roadmaps_++);
     object(j, what, {"name", "robot", "nodes", "edges"});
@@ -231,6 +245,7 @@ class ReplayReader : JsonFields {
   const World& world_;
   int tracks_ = 0;
   int steps_ = 0;
+  int absences_ = 0;
   int roadmaps_ = 0;
 };
 
@@ -266,6 +281,14 @@ void validateViewContent(const World& world, const ViewContent& content) {
       for (RobotId r : s.robots) checkRobot(world, r, what);
       if (!std::isfinite(s.start) || !std::isfinite(s.end) || s.start < 0 || s.end < s.start)
         throw std::invalid_argument(what + ": needs 0 <= start <= end");
+    }
+    for (std::size_t k = 0; k < replay.absences.size(); ++k) {
+      const auto& a = replay.absences[k];
+      std::string what = "absence " + std::to_string(k);
+      checkRobot(world, a.robot, what);
+      what += " (" + robotName(world, a.robot) + ")";
+      if (!std::isfinite(a.from) || a.from < 0 || std::isnan(a.to) || a.to < a.from)
+        throw std::invalid_argument(what + ": needs 0 <= from <= to (to may be infinite)");
     }
   }
   for (std::size_t k = 0; k < content.roadmaps.size(); ++k) {
@@ -337,9 +360,15 @@ std::string viewSceneJson(const World& world, const ViewContent& content) {
       steps.push_back(
           {{"label", s.label}, {"robots", std::move(who)}, {"start", s.start}, {"end", s.end}});
     }
+    json absences = json::array();
+    for (const auto& a : replay.absences)
+      absences.push_back({{"robot", a.robot.index()},
+                          {"from", a.from},
+                          {"to", std::isfinite(a.to) ? json(a.to) : json(nullptr)}});
     scene["replay"] = {{"duration", replayDuration(replay)},
                        {"tracks", std::move(tracks)},
-                       {"steps", std::move(steps)}};
+                       {"steps", std::move(steps)},
+                       {"absences", std::move(absences)}};
   } else {
     scene["replay"] = nullptr;
   }

@@ -32,9 +32,18 @@ struct ReplayStep {
   double end = 0.0;
 };
 
+// A time during which an object is not there (a door opened: links `effects`); the page hides
+// it while from <= t < to. `to` may be +infinity (absent to the end).
+struct ReplayAbsence {
+  geometry::RobotId robot;
+  double from = 0.0;
+  double to = 0.0;
+};
+
 struct Replay {
   std::vector<ReplayTrack> tracks;  // robots and objects not listed stay at their initial pose
   std::vector<ReplayStep> steps;
+  std::vector<ReplayAbsence> absences;
 };
 
 // A roadmap drawn as points and segments. Each node is a configuration of `robot`; it is drawn

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -786,6 +787,40 @@ void trackAt(const Track& track, double t, std::vector<double>& q) {
   for (std::size_t k = 0; k < q.size(); ++k) q[k] = track.configs[a][k] + f * (track.configs[b][k] - track.configs[a][k]);
 }
 
+// When each object is absent under `schedule`: its initial state, then per changing step (in
+// time order; an object's changing steps do not overlap) its state during the step and after.
+std::vector<Absence> absencesOf(const Model& m, const std::vector<TimedStep>& schedule) {
+  using K = ObjectState::Kind;
+  std::vector<Absence> out;
+  for (std::size_t o = 0; o < m.objects.size(); ++o) {
+    struct Change {
+      double start, end;
+      K during, after;
+    };
+    std::vector<Change> changes;
+    for (const TimedStep& ts : schedule)
+      for (const StepModel::Change& c : m.steps[ts.step].changes)
+        if (c.object == static_cast<int>(o)) changes.push_back({ts.start, ts.end, c.during.kind, c.after.kind});
+    std::stable_sort(changes.begin(), changes.end(), [](const Change& a, const Change& b) { return a.start < b.start; });
+    std::optional<double> since;
+    if (m.initialObjects[o].kind == K::kAbsent) since = 0.0;
+    auto enter = [&](K kind, double t) {
+      if (since && kind != K::kAbsent) {
+        if (t > *since) out.push_back({m.objects[o], *since, t});
+        since.reset();
+      } else if (!since && kind == K::kAbsent) {
+        since = t;
+      }
+    };
+    for (const Change& c : changes) {
+      enter(c.during, c.start);
+      enter(c.after, c.end);
+    }
+    if (since) out.push_back({m.objects[o], *since, std::numeric_limits<double>::infinity()});
+  }
+  return out;
+}
+
 }  // namespace
 
 double automaticTimeStep(const geo::World& world, const hybrid::Solution& solution, double speed, double resolution) {
@@ -827,6 +862,7 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   out.coordinated = o.coordinate ? coordinatedSchedule(m, world, o, dt, out.notes) : out.sequential;
   for (const TimedStep& ts : out.coordinated) out.makespanCoordinated = std::max(out.makespanCoordinated, ts.end);
   out.tracks = tracksOf(m, out.coordinated, dt);
+  out.absences = absencesOf(m, out.coordinated);
   for (const hybrid::SolutionStep& s : shorter.steps) out.paths.push_back(s.kind == ActionKind::kMotion ? s.path : decltype(s.path){});
   out.check = checkTrajectories(world, shorter, out, dt, o.approach);
   return out;

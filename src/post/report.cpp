@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -210,6 +211,14 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
   }
   doc["trajectories"] = std::move(tracks);
 
+  ojson absences = ojson::array();
+  if (t != nullptr)
+    for (const Absence& a : t->absences)
+      absences.push_back({{"object", world.robot(a.thing).name()},
+                          {"from", rounded(a.from)},
+                          {"to", std::isfinite(a.to) ? ojson(rounded(a.to)) : ojson(nullptr)}});
+  doc["absences"] = std::move(absences);
+
   if (t != nullptr) {
     doc["makespan"] = {{"sequential", rounded(t->makespanSequential)}, {"coordinated", rounded(t->makespanCoordinated)}};
     doc["path_length"] = {{"before", rounded(t->pathLengthBefore)}, {"after", rounded(t->pathLengthAfter)}};
@@ -370,7 +379,9 @@ class ResultReader : io::JsonFields {
     for (const json& t : array(root, "trajectories", "the result")) replay.tracks.push_back(track(t));
     for (const json& s : array(root, "steps", "the result"))
       if (auto step = this->step(s)) replay.steps.push_back(std::move(*step));
-    if (!replay.tracks.empty() || !replay.steps.empty()) out.content.replay = std::move(replay);
+    for (const json& a : array(root, "absences", "the result")) replay.absences.push_back(absence(a));
+    if (!replay.tracks.empty() || !replay.steps.empty() || !replay.absences.empty())
+      out.content.replay = std::move(replay);
     for (const json& r : array(root, "roadmaps", "the result")) out.content.roadmaps.push_back(roadmap(r));
     try {
       io::validateViewContent(world, out.content);
@@ -401,6 +412,17 @@ class ResultReader : io::JsonFields {
     if (!qs.is_array()) fail(what + ": configurations must be an array of configurations");
     for (const json& q : qs) t.configurations.push_back(numbers(q, what + " configuration"));
     return t;
+  }
+
+  io::ReplayAbsence absence(const json& j) {
+    const std::string what = "absences[" + std::to_string(absences_++) + "]";
+    object(j, what);
+    io::ReplayAbsence a;
+    a.robot = robot(required(j, "object", what), what + " object");
+    a.from = number(required(j, "from", what), what + " from");
+    const json& to = required(j, "to", what);
+    a.to = to.is_null() ? std::numeric_limits<double>::infinity() : number(to, what + " to");
+    return a;
   }
 
   // A step without times (a result written without trajectories) is not shown.
@@ -439,6 +461,7 @@ class ResultReader : io::JsonFields {
   int robots_ = 0;
   int tracks_ = 0;
   int steps_ = 0;
+  int absences_ = 0;
   int roadmaps_ = 0;
 };
 
@@ -465,6 +488,7 @@ io::ViewContent viewContentOf(const World& world, const SolveReport& report) {
   if (const Trajectories* t = report.trajectories) {
     io::Replay replay;
     for (const Track& track : t->tracks) replay.tracks.push_back({track.thing, track.times, track.configs});
+    for (const Absence& a : t->absences) replay.absences.push_back({a.thing, a.from, a.to});
     for (const TimedStep& ts : byStep(t->coordinated)) {  // plan order, as in the result file
       const hybrid::SolutionStep& s = r.solution->steps[ts.step];
       io::ReplayStep step;

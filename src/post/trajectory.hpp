@@ -37,6 +37,15 @@ struct FineCheck {
   std::vector<std::string> collisions;  // "t=3.20 s: forklift-1/chassis -- big-box", at most 20
 };
 
+// A time during which an object is not an obstacle (links `effects`: a door opened), by the
+// timing conventions of postprocess.hpp: from the end of the step that removes it to the start
+// of the step that brings it back; `to` is +infinity when nothing brings it back.
+struct Absence {
+  geometry::RobotId thing;
+  double from = 0.0;
+  double to = 0.0;
+};
+
 struct Trajectories {
   std::vector<TimedStep> sequential;   // one per step, one after the other (before coordination)
   std::vector<TimedStep> coordinated;  // one per step, after coordination
@@ -45,6 +54,7 @@ struct Trajectories {
   double pathLengthBefore = 0.0;  // sum of the motions' metric lengths before shortcutting
   double pathLengthAfter = 0.0;   // and after
   std::vector<Track> tracks;      // coordinated; one per robot and object that moves
+  std::vector<Absence> absences;  // coordinated; per object in time order
   // One per step: the path the motion follows (after shortcutting; Robot::variables() layout of
   // the step's robot), empty for the other kinds.
   std::vector<std::vector<std::vector<double>>> paths;

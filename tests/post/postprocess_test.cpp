@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -186,6 +187,11 @@ TEST(PostProcess, AMotionWaitsUntilADoorIsGone) {
   const Trajectories t = postprocess(testWorld(), solution, options);
   expectSound(t, 2);
   EXPECT_NEAR(t.coordinated[1].start, 3.0, 1e-9);
+  // The door is gone from the end of the step that opens it, to the end.
+  ASSERT_EQ(t.absences.size(), 1u);
+  EXPECT_EQ(t.absences[0].thing, *testWorld()->findRobot("door"));
+  EXPECT_NEAR(t.absences[0].from, 3.0, 1e-9);
+  EXPECT_EQ(t.absences[0].to, std::numeric_limits<double>::infinity());
 
   // forklift-2 closes the door again afterwards: no fact and no geometry orders the two door
   // steps, only the object they both change.
@@ -196,6 +202,20 @@ TEST(PostProcess, AMotionWaitsUntilADoorIsGone) {
   const Trajectories closed = postprocess(testWorld(), c.done(), options);
   expectSound(closed, 2);
   EXPECT_NEAR(closed.coordinated[1].start, 3.0, 1e-9);
+  EXPECT_TRUE(closed.absences.empty());  // closed again the moment it is open: never gone
+  // With a pause between them the door is gone for that pause.
+  options.coordinate = false;
+  SolutionBuilder d(testWorld());
+  d.present("door", true);
+  d.symbolic("(open-door forklift-1 door)", "forklift-1", {}, {20}, {}, "door");
+  d.motion("forklift-2", {{2, 3, kPi, 0}}, {2}, {3}, {2});
+  d.symbolic("(close-door forklift-2 door)", "forklift-2", {}, {21}, {}, "", "door");
+  const Trajectories paused = postprocess(testWorld(), d.done(), options);
+  ASSERT_EQ(paused.absences.size(), 1u);
+  EXPECT_NEAR(paused.absences[0].from, paused.coordinated[0].end, 1e-9);
+  EXPECT_NEAR(paused.absences[0].to, paused.coordinated[2].start, 1e-9);
+  EXPECT_GT(paused.absences[0].to, paused.absences[0].from);
+  options.coordinate = true;
 
   // Driving off at once goes through the door: the fine check says so.
   Trajectories broken = t;

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -305,6 +306,57 @@ TEST(ResultJson, ReadsBackAsTheViewContent) {
   // The page can be made from it.
   if (io::viewerAvailable()) {
     EXPECT_NO_THROW(io::viewHtml(*forkliftWorld(), loaded.content));
+  }
+}
+
+// Objects that are gone for a while (a door opened) reach the page by both roads: straight from
+// the trajectories and back from the result file, where "to" is null for "to the end".
+TEST(ResultJson, AbsencesReachTheViewContent) {
+  const Fixture& f = solved();
+  Trajectories t = f.trajectories;
+  const geo::RobotId box = *forkliftWorld()->findRobot("big-box");
+  t.absences = {{box, 1.5, 4.25}, {box, 6.0, std::numeric_limits<double>::infinity()}};
+  SolveReport report = f.report;
+  report.trajectories = &t;
+  const json doc = json::parse(resultJson(*forkliftWorld(), report));
+  ASSERT_TRUE(doc["absences"].is_array());
+  ASSERT_EQ(doc["absences"].size(), 2u);
+  EXPECT_EQ(doc["absences"][0]["object"], "big-box");
+  EXPECT_EQ(doc["absences"][0]["to"], 4.25);
+  EXPECT_TRUE(doc["absences"][1]["to"].is_null());
+
+  const fs::path file = tempDir() / "absences.json";
+  writeResultJson(file, *forkliftWorld(), report);
+  const LoadedResult loaded = readResultFile(file);
+  for (const io::ViewContent& c : {loaded.content, viewContentOf(*forkliftWorld(), report)}) {
+    ASSERT_TRUE(c.replay);
+    ASSERT_EQ(c.replay->absences.size(), 2u);
+    EXPECT_EQ(c.replay->absences[0].robot, box);
+    EXPECT_DOUBLE_EQ(c.replay->absences[0].from, 1.5);
+    EXPECT_DOUBLE_EQ(c.replay->absences[0].to, 4.25);
+    EXPECT_EQ(c.replay->absences[1].to, std::numeric_limits<double>::infinity());
+    const json scene = json::parse(io::viewSceneJson(*forkliftWorld(), c));
+    ASSERT_EQ(scene["replay"]["absences"].size(), 2u);
+    EXPECT_EQ(scene["replay"]["absences"][0]["robot"], box.index());
+    EXPECT_TRUE(scene["replay"]["absences"][1]["to"].is_null());
+  }
+  // A result file written before absences existed reads as none.
+  json old = doc;
+  old.erase("absences");
+  const fs::path older = tempDir() / "older.json";
+  std::ofstream(older) << old.dump();
+  ASSERT_TRUE(readResultFile(older).content.replay);
+  EXPECT_TRUE(readResultFile(older).content.replay->absences.empty());
+  // A bad one is named.
+  json bad = doc;
+  bad["absences"][0]["to"] = 1.0;  // before its from
+  const fs::path wrong = tempDir() / "wrong.json";
+  std::ofstream(wrong) << bad.dump();
+  try {
+    readResultFile(wrong);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("absence 0 (big-box)"), std::string::npos) << e.what();
   }
 }
 

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <sstream>
@@ -186,6 +187,18 @@ TEST(HtmlExport, ReplayFileErrorsSayWhereAndWhat) {
   EXPECT_EQ(ok.title, "t");
   ASSERT_TRUE(ok.replay.has_value());
   EXPECT_EQ(ok.replay->steps.at(0).robots.size(), 2u);
+  // Absences: "to" null is to the end; from after to is refused, naming the absence.
+  io::ViewContent gone = io::parseReplay(
+      R"({"asymov_replay": 1, "absences": [{"robot": "box", "from": 1, "to": null}, {"robot": "box", "from": 0, "to": 0.5}]})",
+      "r.json", forkliftRoom());
+  ASSERT_TRUE(gone.replay.has_value());
+  ASSERT_EQ(gone.replay->absences.size(), 2u);
+  EXPECT_EQ(gone.replay->absences[0].to, std::numeric_limits<double>::infinity());
+  EXPECT_EQ(gone.replay->absences[1].to, 0.5);
+  EXPECT_EQ(replayError(R"({"asymov_replay": 1, "absences": [{"robot": "box", "from": 2, "to": 1}]})"),
+            "r.json: error: absence 0 (box): needs 0 <= from <= to (to may be infinite)");
+  EXPECT_EQ(replayError(R"({"asymov_replay": 1, "absences": [{"robot": "box", "from": 2}]})"),
+            "r.json: error: absence 0: missing \"to\"");
 }
 
 TEST(HtmlExport, PageEmbedsTheSceneAndEscapesWhatWouldEndTheScript) {

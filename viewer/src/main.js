@@ -4,7 +4,7 @@
 import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 
-import { activeSteps, currentActionPerRobot, trackPosesAt, validateReplay } from './replay.js';
+import { absentAt, activeSteps, currentActionPerRobot, trackPosesAt, validateReplay } from './replay.js';
 import { applyPose, buildPath, buildRoadmap, buildWorld, paletteColor } from './scene.js';
 
 const SUPPORTED_VERSION = 1;
@@ -129,6 +129,11 @@ function start() {
       const links = world.robots[track.robot].links;
       for (let i = 0; i < links.length; ++i) applyPose(links[i], poses, i * 7);
     });
+    // Objects that are not there for a while (a door opened) are hidden meanwhile.
+    const absent = absentAt(replay.absences, world.robots.length, time);
+    for (const a of replay.absences || []) {
+      for (const link of world.robots[a.robot].links) link.visible = !absent[a.robot];
+    }
     slider.value = String(time);
     timeLabel.textContent = `${formatTime(time)} / ${formatTime(duration)}`;
     const activeList = activeSteps(replay.steps, time, duration);

@@ -94,6 +94,16 @@ export function currentActionPerRobot(steps, robotCount, t, duration) {
   return current;
 }
 
+// For each robot index, whether it is absent at time t: inside one of `absences`
+// ({robot, from, to}, to null for "to the end"), from <= t < to.
+export function absentAt(absences, robotCount, t) {
+  const absent = new Array(robotCount).fill(false);
+  for (const a of absences || []) {
+    if (a.robot >= 0 && a.robot < robotCount && a.from <= t && (a.to === null || t < a.to)) absent[a.robot] = true;
+  }
+  return absent;
+}
+
 // Checks the replay part of the scene data and throws an Error saying what is wrong.
 export function validateReplay(replay, robots) {
   if (!(replay.duration >= 0)) throw new Error('replay.duration must be a number >= 0');
@@ -116,5 +126,11 @@ export function validateReplay(replay, robots) {
   }
   for (const [k, step] of replay.steps.entries()) {
     if (!(step.end >= step.start)) throw new Error(`replay step ${k} ends before it starts`);
+  }
+  for (const [k, a] of (replay.absences || []).entries()) {
+    if (!robots[a.robot]) throw new Error(`replay absence ${k}: no robot ${a.robot}`);
+    if (!(a.from >= 0) || (a.to !== null && !(a.to >= a.from))) {
+      throw new Error(`replay absence ${k} (${robots[a.robot].name}): needs 0 <= from <= to`);
+    }
   }
 }

@@ -2,7 +2,7 @@
 import assert from 'node:assert/strict';
 import test from 'node:test';
 
-import { activeSteps, currentActionPerRobot, interpolatePose, locate, trackPosesAt, validateReplay } from '../src/replay.js';
+import { absentAt, activeSteps, currentActionPerRobot, interpolatePose, locate, trackPosesAt, validateReplay } from '../src/replay.js';
 
 const close = (a, b, eps = 1e-9) => a.every((v, i) => Math.abs(v - b[i]) < eps);
 
@@ -74,4 +74,17 @@ test('validateReplay says what is wrong', () => {
   assert.throws(() => validateReplay({ ...good, tracks: [{ ...good.tracks[0], times: [1, 0] }] }, robots), /times decrease/);
   assert.throws(() => validateReplay({ ...good, tracks: [{ ...good.tracks[0], poses: [[0], [0]] }] }, robots), /expected 7/);
   assert.throws(() => validateReplay({ ...good, steps: [{ start: 2, end: 1 }] }, robots), /ends before/);
+  validateReplay({ ...good, absences: [{ robot: 0, from: 1, to: null }] }, robots);
+  assert.throws(() => validateReplay({ ...good, absences: [{ robot: 2, from: 1, to: null }] }, robots), /absence 0: no robot 2/);
+  assert.throws(() => validateReplay({ ...good, absences: [{ robot: 0, from: 2, to: 1 }] }, robots), /from <= to/);
+});
+
+test('an object is absent while from <= t < to, to the end when to is null', () => {
+  const absences = [{ robot: 1, from: 2, to: 5 }, { robot: 2, from: 4, to: null }];
+  assert.deepEqual(absentAt(absences, 3, 0), [false, false, false]);
+  assert.deepEqual(absentAt(absences, 3, 2), [false, true, false]);
+  assert.deepEqual(absentAt(absences, 3, 4.5), [false, true, true]);
+  assert.deepEqual(absentAt(absences, 3, 5), [false, false, true]);
+  assert.deepEqual(absentAt(absences, 3, 1e9), [false, false, true]);
+  assert.deepEqual(absentAt(undefined, 2, 1), [false, false]);  // a replay without absences
 });
