@@ -1,12 +1,11 @@
 #include "motion/roadmap_grower.hpp"
 
-#include "motion/graph_search.hpp"
-
 #include <fmt/core.h>
 
 #include <stdexcept>
 
 #include "core/timer.hpp"
+#include "motion/graph_search.hpp"
 
 namespace asymov::motion {
 
