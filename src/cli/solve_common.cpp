@@ -108,7 +108,8 @@ int runSolve(const SolveOptions& o) {
                "{:.3f} s; {} collision checks\n",
                s.setupSeconds, s.staticSeconds, s.searchSeconds, s.learningSeconds, s.reduceSeconds, s.collisionChecks);
     if (r.solution)
-      fmt::print("plan reduction: {} actions found, {} kept (steps dropped whose removal keeps the plan valid)\n",
+      fmt::print("plan reduction: {} actions found, {} kept (steps dropped, and detours of one robot merged, "
+                 "where the plan stays valid)\n",
                  s.planLengthFound, r.plan.size());
     fmt::print("roadmaps:\n");
     for (const auto& m : r.roadmaps)

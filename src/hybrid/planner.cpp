@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <climits>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <numeric>
+#include <stdexcept>
+#include <string>
 
 #include "core/timer.hpp"
 #include "task/state_registry.hpp"
@@ -676,13 +678,21 @@ bool HybridPlanner::reapply(Replayed& cur, const Step& st) {
   return true;
 }
 
-std::optional<HybridPlanner::Replayed> HybridPlanner::replayWithout(const History& history,
-                                                                    std::size_t drop) {
+std::optional<HybridPlanner::Replayed> HybridPlanner::replayWithout(const History& history, std::size_t drop,
+                                                                    std::size_t replace, OperatorId with) {
   Replayed cur;
   cur.facts = states_[0]->facts;
   cur.geo = states_[0]->geo;
   for (std::size_t i = 0; i < history.size(); ++i) {
     if (i == drop) continue;
+    if (i == replace) {
+      if (!task::isApplicable(problem_->task, with, task::StateView(cur.facts))) return std::nullopt;
+      Evaluation ev;
+      auto next = applyGeometric(cur.history, cur.geo, cur.facts, with, ev, false);
+      if (!next) return std::nullopt;
+      cur = std::move(*next);
+      continue;
+    }
     const Step& st = *history[i];
     // A later step that no longer applies (symbolically or geometrically) goes too.
     if (!task::isApplicable(problem_->task, st.op, task::StateView(cur.facts))) continue;
@@ -796,15 +806,59 @@ void HybridPlanner::appendMotion(Replayed& cur, const Step& st, MotionPath path)
 HybridPlanner::Replayed HybridPlanner::reduce(Replayed plan) {
   // Greedy action elimination: drop a step (and what then no longer applies) whenever the rest,
   // replayed and validated again, still reaches the goal.
-  for (std::size_t i = 0; i < plan.history.size();) {
-    auto shorter = replayWithout(plan.history, i);
-    if (shorter && shorter->history.size() < plan.history.size()) {
-      plan = std::move(*shorter);
-      continue;
+  auto eliminate = [&] {
+    bool changed = false;
+    for (std::size_t i = 0; i < plan.history.size();) {
+      auto shorter = replayWithout(plan.history, i);
+      if (shorter && shorter->history.size() < plan.history.size()) {
+        plan = std::move(*shorter);
+        changed = true;
+        continue;
+      }
+      ++i;
     }
-    ++i;
-  }
+    return changed;
+  };
+  // Two motions of one entity in a row (other robots' steps between them allowed), A to B then B
+  // to C, become the motion A to C when the domain has it and the plan, replayed, still reaches
+  // the goal: a detour through B that nothing needed (the elimination alone cannot drop either
+  // motion, the other then no longer applies).
+  auto merge = [&] {
+    for (std::size_t i = 0; i < plan.history.size(); ++i) {
+      const ActionGeometry& a = problem_->actions[plan.history[i]->op.index()];
+      if (a.kind != ActionKind::kMotion) continue;
+      for (std::size_t j = i + 1; j < plan.history.size(); ++j) {
+        const ActionGeometry& b = problem_->actions[plan.history[j]->op.index()];
+        if (b.kind != ActionKind::kMotion || b.entity != a.entity) continue;
+        if (b.from == a.to && b.to != a.from)
+          for (OperatorId m : motionsBetween(a.entity, a.from, b.to))
+            // Where the first motion was, or where the second was (the entity waits at A
+            // meanwhile: out of the others' way, or in it).
+            for (auto [drop, replace] : {std::pair{j, i}, std::pair{i, j}}) {
+              auto merged = replayWithout(plan.history, drop, replace, m);
+              if (merged && merged->history.size() < plan.history.size()) {
+                plan = std::move(*merged);
+                return true;
+              }
+            }
+        break;  // only the entity's next motion
+      }
+    }
+    return false;
+  };
+  eliminate();
+  while (merge()) eliminate();
   return plan;
+}
+
+std::vector<OperatorId> HybridPlanner::motionsBetween(int entity, int from, int to) const {
+  std::vector<OperatorId> out;
+  for (std::size_t k = 0; k < problem_->actions.size(); ++k) {
+    const ActionGeometry& a = problem_->actions[k];
+    if (a.kind == ActionKind::kMotion && a.entity == entity && a.from == from && a.to == to)
+      out.push_back(OperatorId(static_cast<std::int32_t>(k)));
+  }
+  return out;
 }
 
 // ---------------------------------------------------------------- states
@@ -1271,13 +1325,8 @@ PlannerResult HybridPlanner::solve() {
     stats_.planLengthFound = goal.history.size();
     if (options_.reducePlan) {
       Timer t;
-      Replayed found;
-      found.history = goal.history;
-      found.geo = goal.geo;
-      found.facts = goal.facts;
-      Replayed reduced = reduce(std::move(found));
+      result.solution = reducedSolutionOf(goal_);
       stats_.reduceSeconds = t.seconds();
-      result.solution = solutionOf(reduced.history, reduced.geo);
     } else {
       result.solution = solutionOf(goal_);
     }
@@ -1323,6 +1372,17 @@ Snapshot snapshotOf(const GeometricModel& model, const GeoState& g) {
 Solution HybridPlanner::solutionOf(std::size_t s) const {
   const State& st = *states_.at(s);
   return solutionOf(st.history, st.geo);
+}
+
+Solution HybridPlanner::reducedSolutionOf(std::size_t s) {
+  const State& st = *states_.at(s);
+  if (!isGoal(s)) throw std::invalid_argument("reducedSolutionOf: state " + std::to_string(s) + " is not a goal state");
+  Replayed found;
+  found.history = st.history;
+  found.geo = st.geo;
+  found.facts = st.facts;
+  Replayed reduced = reduce(std::move(found));
+  return solutionOf(reduced.history, reduced.geo);
 }
 
 Solution HybridPlanner::solutionOf(const History& history, const GeoState& finalGeo) const {

@@ -157,6 +157,8 @@ class HybridPlanner {
   std::size_t wokenStates() const;
   bool isGoal(std::size_t s) const;
   Solution solutionOf(std::size_t s) const;
+  // The plan reduction (PlannerOptions::reducePlan) of goal state `s`'s history, as solve() does it.
+  Solution reducedSolutionOf(std::size_t s);
   std::vector<std::string> explain() const;
   const GeoState& geoState(std::size_t s) const;
   // The heuristic of state `s` as the search sees it now (refined by its blocked actions,
@@ -219,8 +221,15 @@ class HybridPlanner {
   std::optional<MotionPath> pathAvoiding(const RobotAt& at, std::span<const motion::NodeId> targets,
                                          const GeoState& geo, Blockers* blockers);
   void appendMotion(Replayed& cur, const Step& step, MotionPath path);
-  std::optional<Replayed> replayWithout(const History& history, std::size_t drop);
+  // The history replayed from the initial state without its step `drop` (and without the later
+  // steps that then no longer apply), and with step `replace` (if any) done by operator `with`
+  // instead; nullopt unless it still reaches the goal.
+  std::optional<Replayed> replayWithout(const History& history, std::size_t drop,
+                                        std::size_t replace = static_cast<std::size_t>(-1),
+                                        task::OperatorId with = task::OperatorId());
   Replayed reduce(Replayed plan);
+  // The motion operators that take `entity` from position `from` to `to` (object indices).
+  std::vector<task::OperatorId> motionsBetween(int entity, int from, int to) const;
   Solution solutionOf(const History& history, const GeoState& finalGeo) const;
   std::optional<std::size_t> findState(const std::vector<std::uint64_t>& facts, const GeoState& geo) const;
   std::size_t addState(std::size_t parent, Replayed&& r, task::OperatorId op);

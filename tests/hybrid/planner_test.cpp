@@ -347,6 +347,65 @@ TEST(HybridPlanner, LearningForAHeldLoadGrowsTheRoadmapOfItsGrasp) {
   }
 }
 
+// The plan reduction merges two motions of one robot through a position nothing needed: the
+// window hand-over of problem 1 with forklift-1 going to the big-box first and from there to the
+// flat-box becomes forklift-1 going to the flat-box straight (dropping either motion alone leaves
+// the other inapplicable, so elimination alone keeps the detour).
+TEST(HybridPlanner, PlanReductionMergesADetourThroughAPlaceNothingNeeds) {
+  const HybridProblem& p = problem1();
+  const std::vector<std::string> plan = {
+      "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)",
+      "(goto forklift-1 forklift-1-start forklift-1-at-big-box grasp-placement)",
+      "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
+      "forklift-2-with-flat-box-carry)",
+      "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put grasp-placement)",
+      "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put forklift-2-at-flat-box "
+      "flat-box-on-sill)",
+      "(goto forklift-2 forklift-2-at-flat-box forklift-2-start transit)",
+      "(goto forklift-1 forklift-1-at-big-box forklift-1-at-flat-box grasp-placement)",
+      "(pick forklift-1 flat-box forklift-1-with-flat-box forklift-1-at-flat-box flat-box-on-sill "
+      "forklift-1-with-flat-box-carry)",
+      "(goto forklift-1-with-flat-box forklift-1-with-flat-box-carry forklift-1-with-flat-box-put grasp-placement)",
+      "(place forklift-1 flat-box forklift-1-with-flat-box forklift-1-with-flat-box-put forklift-1-at-flat-box "
+      "flat-box-goal)"};
+  const std::string straight = "(goto forklift-1 forklift-1-start forklift-1-at-flat-box grasp-placement)";
+  bool seen = false;
+  for (std::uint64_t seed = 1; seed <= 10 && !seen; ++seed) {
+    SCOPED_TRACE(seed);
+    PlannerOptions o;
+    o.seed = seed;
+    o.learning = false;
+    o.staticLearning = 60;
+    HybridPlanner planner(p, o);
+    planner.start();
+    std::size_t s = 0;
+    bool applied = true;
+    for (const std::string& name : plan) {
+      auto next = planner.apply(s, operatorNamed(p, name));
+      if (!next) {
+        applied = false;
+        break;
+      }
+      s = *next;
+    }
+    if (!applied) continue;
+    ASSERT_TRUE(planner.isGoal(s));
+    seen = true;
+    const Solution reduced = planner.reducedSolutionOf(s);
+    std::vector<std::string> labels;
+    for (const auto& step : reduced.steps) labels.push_back(step.label);
+    EXPECT_EQ(std::count(labels.begin(), labels.end(), straight), 1) << testing::PrintToString(labels);
+    EXPECT_EQ(std::count(labels.begin(), labels.end(), plan[1]), 0);
+    EXPECT_EQ(std::count(labels.begin(), labels.end(), plan[6]), 0);
+    EXPECT_EQ(labels.size(), plan.size() - 1);
+    std::string text;
+    for (const auto& l : labels) text += l + "\n";
+    auto v = task::validatePlan(*p.linked.domain, *p.linked.problem, task::parsePlan(text, "plan"));
+    EXPECT_TRUE(v.valid) << v.reason;
+  }
+  EXPECT_TRUE(seen) << "no seed in 1..10 could apply the plan with the detour";
+}
+
 TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
   const HybridProblem& p = problem1();
   std::vector<std::string> prefix = {
