@@ -8,7 +8,7 @@
 namespace asymov::motion {
 
 namespace {
-constexpr std::size_t kMaxHeuristicGoals = 64;
+constexpr std::size_t kMaxHeuristicGoals = 16;
 }  // namespace
 
 Path RoadmapPath::toPath(const Roadmap& roadmap) const {
@@ -33,11 +33,15 @@ std::optional<RoadmapPath> shortestPath(const Roadmap& roadmap, std::span<const 
   if (goals.empty()) return std::nullopt;
 
   const ConfigurationSpace& space = roadmap.space();
-  // The heuristic scans the goal set: worth it for small sets only.
+  // The heuristic scans the goal set: worth it for small sets only. Computed once per node (a
+  // node is pushed again each time its cost drops).
   const bool useHeuristic = options.useHeuristic && goals.size() <= kMaxHeuristicGoals;
+  std::vector<double> hOf(useHeuristic ? n : 0, -1.0);
   auto heuristic = [&](NodeId v) {
     if (!useHeuristic) return 0.0;
-    double h = kInf;
+    double& h = hOf[v.index()];
+    if (h >= 0.0) return h;
+    h = kInf;
     for (NodeId g : goals) h = std::min(h, space.distance(roadmap.config(v), roadmap.config(g)));
     return h;
   };

@@ -23,7 +23,7 @@ struct RoadmapPath {
 
 struct SearchOptions {
   // A*: use the metric distance to the goal set as heuristic (Dijkstra when false, or when
-  // there are more than 64 goal nodes).
+  // there are more than 16 goal nodes: scanning them per node costs more than A* saves).
   bool useHeuristic = true;
   // Edges for which this returns false are not used.
   std::function<bool(EdgeId)> edgeAllowed;

@@ -28,9 +28,16 @@ Roadmap::Roadmap(std::shared_ptr<const ConfigurationSpace> space, std::string na
 Roadmap::~Roadmap() = default;
 
 void Roadmap::checkNode(NodeId n, const char* what) const {
-  if (!contains(n))
-    throw std::out_of_range(fmt::format("roadmap '{}': {}: no node {}", name_, what,
-                                        n.valid() ? std::to_string(n.value()) : "(invalid)"));
+  if (!contains(n)) failNoNode(n, what);
+}
+
+void Roadmap::failNoNode(NodeId n, const char* what) const {
+  throw std::out_of_range(fmt::format("roadmap '{}': {}: no node {}", name_, what,
+                                      n.valid() ? std::to_string(n.value()) : "(invalid)"));
+}
+
+void Roadmap::failNoEdge(EdgeId e) const {
+  throw std::out_of_range(fmt::format("roadmap '{}': no edge {}", name_, e.value()));
 }
 
 NodeId Roadmap::addNode(const Config& q, NodeRole role) {
@@ -104,20 +111,6 @@ EdgeId Roadmap::addEdge(NodeId a, NodeId b, double cost) {
   return e;
 }
 
-const RoadmapNode& Roadmap::node(NodeId n) const {
-  checkNode(n, "node");
-  return nodes_[n.index()];
-}
-
-const RoadmapEdge& Roadmap::edge(EdgeId e) const {
-  if (!contains(e)) throw std::out_of_range(fmt::format("roadmap '{}': no edge {}", name_, e.value()));
-  return edges_[e.index()];
-}
-
-std::span<const Neighbor> Roadmap::neighbors(NodeId n) const {
-  checkNode(n, "neighbors");
-  return adjacency_[n.index()];
-}
 
 EdgeId Roadmap::findEdge(NodeId a, NodeId b) const {
   checkNode(a, "findEdge");

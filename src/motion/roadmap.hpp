@@ -90,10 +90,23 @@ class Roadmap {
   std::size_t edgeCount() const { return edges_.size(); }
   bool contains(NodeId n) const { return n.valid() && n.index() < nodes_.size(); }
   bool contains(EdgeId e) const { return e.valid() && e.index() < edges_.size(); }
-  const RoadmapNode& node(NodeId n) const;
+  // Checked (std::out_of_range), inline: the graph searches call these per node and edge.
+  const RoadmapNode& node(NodeId n) const {
+    if (!contains(n)) [[unlikely]]
+      failNoNode(n, "node");
+    return nodes_[n.index()];
+  }
   const Config& config(NodeId n) const { return node(n).config; }
-  const RoadmapEdge& edge(EdgeId e) const;
-  std::span<const Neighbor> neighbors(NodeId n) const;
+  const RoadmapEdge& edge(EdgeId e) const {
+    if (!contains(e)) [[unlikely]]
+      failNoEdge(e);
+    return edges_[e.index()];
+  }
+  std::span<const Neighbor> neighbors(NodeId n) const {
+    if (!contains(n)) [[unlikely]]
+      failNoNode(n, "neighbors");
+    return adjacency_[n.index()];
+  }
   // The edge between a and b, or invalid.
   EdgeId findEdge(NodeId a, NodeId b) const;
 
@@ -141,6 +154,8 @@ class Roadmap {
  private:
   NodeId findRoot(NodeId n) const;
   void checkNode(NodeId n, const char* what) const;
+  [[noreturn]] void failNoNode(NodeId n, const char* what) const;
+  [[noreturn]] void failNoEdge(EdgeId e) const;
 
   std::string name_;
   std::shared_ptr<const ConfigurationSpace> space_;
