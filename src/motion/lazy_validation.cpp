@@ -129,9 +129,9 @@ SearchOptions LazyValidator::avoiding(const std::vector<const SlotVerdicts*>& ve
   return options;
 }
 
-void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
-                                       std::span<const Obstacle> obstacles,
-                                       const std::vector<const SlotVerdicts*>& verdicts, LazyPathResult& result) {
+std::vector<std::uint64_t> LazyValidator::queryKey(std::span<const NodeId> from, std::span<const NodeId> to,
+                                                   std::span<const Obstacle> obstacles,
+                                                   const std::vector<const SlotVerdicts*>& verdicts) const {
   std::vector<std::uint64_t> query{roadmap_->nodeCount(), roadmap_->edgeCount(), from.size()};
   for (NodeId n : from) query.push_back(static_cast<std::uint64_t>(n.value()));
   for (NodeId n : to) query.push_back(static_cast<std::uint64_t>(n.value()));
@@ -139,6 +139,12 @@ void LazyValidator::nameKnownBlockages(std::span<const NodeId> from, std::span<c
     query.push_back(obstacles[o].key);
     query.push_back(verdicts[o] ? verdicts[o]->size() : 0);
   }
+  return query;
+}
+
+void LazyValidator::nameKnownBlockages(std::vector<std::uint64_t> query, std::span<const NodeId> from,
+                                       std::span<const NodeId> to, std::span<const Obstacle> obstacles,
+                                       const std::vector<const SlotVerdicts*>& verdicts, LazyPathResult& result) {
   if (auto it = namings_.find(query); it != namings_.end()) {
     ++stats_.namingHits;
     result.blockages.insert(result.blockages.end(), it->second.begin(), it->second.end());
@@ -183,6 +189,11 @@ LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<c
   verdicts.reserve(obstacles.size());
   for (const Obstacle& o : obstacles) verdicts.push_back(&cache_[o.key]);
   const SearchOptions options = avoiding(verdicts);
+  // The query with the verdicts known now. When it was asked before with as many verdicts and
+  // its first search failed (its blockages were named then), that search fails again: the
+  // verdicts it avoids are the same, and the roadmap has not grown. Skipping it changes no
+  // answer; it saves a search of the whole component.
+  std::vector<std::uint64_t> query = queryKey(from, to, obstacles, verdicts);
   while (true) {
     if (stop(result.searches)) {
       result.stopped = true;
@@ -190,9 +201,11 @@ LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<c
       return result;
     }
     ++result.searches;
-    std::optional<RoadmapPath> candidate = shortestPath(*roadmap_, from, to, options);
+    std::optional<RoadmapPath> candidate;
+    if (result.searches > 1 || !namings_.contains(query)) candidate = shortestPath(*roadmap_, from, to, options);
+    else ++stats_.knownFailures;
     if (!candidate) {
-      if (result.blockages.empty()) nameKnownBlockages(from, to, obstacles, verdicts, result);
+      if (result.blockages.empty()) nameKnownBlockages(std::move(query), from, to, obstacles, verdicts, result);
       result.failure = result.blockages.empty()
                            ? "the start and goal nodes are not connected in the roadmap"
                            : fmt::format("every roadmap path is blocked ({} blockages found, first: {})",

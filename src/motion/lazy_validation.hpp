@@ -44,6 +44,7 @@ struct LazyStats {
   std::uint64_t edgeChecks = 0;   // (edge, obstacle) verdicts computed
   std::uint64_t cacheHits = 0;    // verdicts re-used
   std::uint64_t namingHits = 0;   // blocked-path namings re-used (same query, same verdicts)
+  std::uint64_t knownFailures = 0;  // first searches skipped: the same query failed before
 };
 
 struct LazyPathResult {
@@ -116,9 +117,14 @@ class LazyValidator {
   // Search filters that refuse what the verdicts know blocked (all but verdicts[skip]).
   static SearchOptions avoiding(const std::vector<const SlotVerdicts*>& verdicts,
                                 std::size_t skip = static_cast<std::size_t>(-1));
-  void nameKnownBlockages(std::span<const NodeId> from, std::span<const NodeId> to,
-                          std::span<const Obstacle> obstacles, const std::vector<const SlotVerdicts*>& verdicts,
-                          LazyPathResult& result);
+  // The start and goal nodes, the obstacles' keys with the number of verdicts known for each,
+  // and the roadmap's size: what a search avoiding the known verdicts depends on.
+  std::vector<std::uint64_t> queryKey(std::span<const NodeId> from, std::span<const NodeId> to,
+                                      std::span<const Obstacle> obstacles,
+                                      const std::vector<const SlotVerdicts*>& verdicts) const;
+  void nameKnownBlockages(std::vector<std::uint64_t> query, std::span<const NodeId> from,
+                          std::span<const NodeId> to, std::span<const Obstacle> obstacles,
+                          const std::vector<const SlotVerdicts*>& verdicts, LazyPathResult& result);
 
   const Roadmap* roadmap_;
   FunctionChecker unused_;  // the validator's own checker; only checkMotionWith is used

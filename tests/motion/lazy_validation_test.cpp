@@ -192,10 +192,15 @@ TEST(MotionLazyValidator, NamesTheObstacleWhoseEarlierVerdictsCutTheWay) {
   EXPECT_TRUE(downNamed);
   EXPECT_FALSE(farNamed);
   EXPECT_NE(third.failure.find("blocked"), std::string::npos) << third.failure;
-  // A fourth time, nothing it depends on has changed: the naming is re-used, the same.
+  // A fourth time, nothing it depends on has changed: the naming is re-used, the same, and the
+  // first search, known to fail, is not made again.
   const auto hits = lazy.stats().namingHits;
+  const auto skipped = lazy.stats().knownFailures;
   LazyPathResult fourth = lazy.findPath(from, to, both);
   EXPECT_EQ(lazy.stats().namingHits, hits + 1);
+  EXPECT_EQ(lazy.stats().knownFailures, skipped + 1);
+  EXPECT_EQ(fourth.searches, 1u);
+  EXPECT_EQ(fourth.failure, third.failure);
   ASSERT_EQ(fourth.blockages.size(), third.blockages.size());
   for (std::size_t i = 0; i < third.blockages.size(); ++i) {
     EXPECT_EQ(fourth.blockages[i].obstacle, third.blockages[i].obstacle);
@@ -206,6 +211,11 @@ TEST(MotionLazyValidator, NamesTheObstacleWhoseEarlierVerdictsCutTheWay) {
   const std::array two{Obstacle{1, &up, "up"}, Obstacle{3, &down, "down"}};
   lazy.findPath(from, to, two);
   EXPECT_EQ(lazy.stats().namingHits, hits + 1);
+  EXPECT_EQ(lazy.stats().knownFailures, skipped + 1);
+  // Without `down` the way through n6 is free again: a query that found a path is searched.
+  LazyPathResult open = lazy.findPath(from, to, obstacles);
+  EXPECT_TRUE(open.path);
+  EXPECT_EQ(lazy.stats().knownFailures, skipped + 1);
 }
 
 TEST(MotionLazyValidator, ChecksFreeFormPaths) {
