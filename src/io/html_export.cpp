@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -221,8 +220,7 @@ class ReplayReader : JsonFields {
     ReplayAbsence a;
     a.robot = robot(required(j, "robot", what), what + " robot");
     a.from = number(required(j, "from", what), what + " from");
-    const json& to = required(j, "to", what);
-    a.to = to.is_null() ? std::numeric_limits<double>::infinity() : number(to, what + " to");
+    a.to = numberOrInfinity(required(j, "to", what), what + " to");
     return a;
   }
 

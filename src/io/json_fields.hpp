@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -65,6 +66,10 @@ class JsonFields {
   double number(const json& j, const std::string& what) const {
     if (!j.is_number()) fail(what + " must be a number");
     return j.get<double>();
+  }
+  // A number, or null for +infinity (an interval open at its end).
+  double numberOrInfinity(const json& j, const std::string& what) const {
+    return j.is_null() ? std::numeric_limits<double>::infinity() : number(j, what);
   }
   std::vector<double> numbers(const json& j, const std::string& what) const {
     if (!j.is_array()) fail(what + " must be an array of numbers");

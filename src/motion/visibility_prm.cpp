@@ -91,10 +91,17 @@ void VisibilityPrm::doStep(GrowthStats& stats) {
       return;
     }
   }
+  std::vector<NodeId> guards;
+  for (const auto& v : visible_) guards.push_back(v.second);
+  addConnector(guards, stats);
+}
+
+void VisibilityPrm::addConnector(std::span<const NodeId> guards, GrowthStats& stats) {
+  Roadmap& map = roadmap();
   const NodeId connector = addNode(sample_, NodeRole::kConnector, stats);
-  for (const auto& [comp, guard] : visible_) {
+  for (NodeId g : guards) {
     const std::size_t before = map.edgeCount();
-    map.addEdge(connector, guard, space.distance(sample_, map.config(guard)));
+    map.addEdge(connector, g, map.space().distance(sample_, map.config(g)));
     stats.edgesAdded += map.edgeCount() - before;
   }
 }
@@ -114,12 +121,8 @@ bool VisibilityPrm::closeCycle(GrowthStats& stats) {
     if (!validator().checkMotion(sample_, map.config(c.guard))) continue;
     if (options().certifier && (!certified(sample_, map.config(g1), stats) || !certified(sample_, map.config(c.guard), stats)))
       continue;
-    const NodeId connector = addNode(sample_, NodeRole::kConnector, stats);
-    for (NodeId g : {g1, c.guard}) {
-      const std::size_t before = map.edgeCount();
-      map.addEdge(connector, g, space.distance(sample_, map.config(g)));
-      stats.edgesAdded += map.edgeCount() - before;
-    }
+    const NodeId pair[2] = {g1, c.guard};
+    addConnector(pair, stats);
     return true;
   }
   return false;

@@ -7,6 +7,7 @@
 // a share of the samples is drawn around the guards of each component (VisibilityOptions),
 // which finds the way out of a narrow passage once a guard has been placed in it. A sample that
 // sees one component only is still kept when it closes a useful cycle (GrowerOptions).
+#include <span>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,8 @@ class VisibilityPrm final : public RoadmapGrower {
   // A sample that sees a single component: joined to two of its guards when the roadmap's path
   // between them is long (GrowerOptions::usefulCycleFactor). Whether it was.
   bool closeCycle(GrowthStats& stats);
+  // The current sample as a connector joined to each of `guards`.
+  void addConnector(std::span<const NodeId> guards, GrowthStats& stats);
 
   std::vector<NodeId> guards_;
   std::size_t scannedNodes_ = 0;

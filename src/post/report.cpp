@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
@@ -420,8 +419,7 @@ class ResultReader : io::JsonFields {
     io::ReplayAbsence a;
     a.robot = robot(required(j, "object", what), what + " object");
     a.from = number(required(j, "from", what), what + " from");
-    const json& to = required(j, "to", what);
-    a.to = to.is_null() ? std::numeric_limits<double>::infinity() : number(to, what + " to");
+    a.to = numberOrInfinity(required(j, "to", what), what + " to");
     return a;
   }
 
