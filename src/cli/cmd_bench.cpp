@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -26,9 +27,10 @@ struct BenchOptions {
   std::size_t runs = 20;
   std::uint64_t firstSeed = 1;
   double timeLimit = 60.0;
-  std::string configs = "hybrid-learning,none-learning,hybrid-static,none-static";
+  std::string configs = "hybrid-learning,none-learning,none-learning-uniform,hybrid-static,none-static";
   std::string strategy = "auto";
   std::size_t staticLearning = 120;
+  std::size_t prmSteps = 0;  // 0: the planner's default
   std::string csv;
   bool quiet = false;
 };
@@ -37,6 +39,7 @@ struct Config {
   std::string name;
   hybrid::HeuristicMode heuristic;
   bool learning;
+  std::optional<hybrid::Strategy> strategy;  // else --strategy
 };
 
 struct Run {
@@ -61,15 +64,19 @@ std::vector<Config> parseConfigs(const std::string& text) {
   std::stringstream in(text);
   std::string item;
   while (std::getline(in, item, ',')) {
-    const auto dash = item.find('-');
-    if (dash == std::string::npos) throw CLI::ValidationError("--configs", "'" + item + "': expected HEURISTIC-MODE");
-    auto h = hybrid::heuristicModeFromName(item.substr(0, dash));
-    const std::string mode = item.substr(dash + 1);
-    if (!h || (mode != "learning" && mode != "static"))
+    std::vector<std::string> parts;
+    std::stringstream words(item);
+    for (std::string w; std::getline(words, w, '-');) parts.push_back(w);
+    const auto h = parts.size() >= 2 ? hybrid::heuristicModeFromName(parts[0]) : std::nullopt;
+    const std::string mode = parts.size() >= 2 ? parts[1] : "";
+    std::optional<hybrid::Strategy> strategy;
+    if (parts.size() == 3) strategy = hybrid::strategyFromName(parts[2]);
+    if (!h || (mode != "learning" && mode != "static") || parts.size() > 3 || (parts.size() == 3 && !strategy))
       throw CLI::ValidationError("--configs", "'" + item +
-                                                  "': heuristic hybrid, symbolic or none, then learning or static "
-                                                  "(hybrid-learning, none-static, ...)");
-    out.push_back({item, *h, mode == "learning"});
+                                                  "': heuristic hybrid, symbolic or none, then learning or static, "
+                                                  "then optionally a strategy plan, uniform or auto "
+                                                  "(hybrid-learning, none-static, none-learning-uniform, ...)");
+    out.push_back({item, *h, mode == "learning", strategy});
   }
   if (out.empty()) throw CLI::ValidationError("--configs", "no configuration");
   return out;
@@ -100,7 +107,8 @@ int runBench(const BenchOptions& o) {
       p.seed = o.firstSeed + i;
       p.timeLimit = o.timeLimit;
       p.heuristic = configs[c].heuristic;
-      p.strategy = *hybrid::strategyFromName(o.strategy);
+      p.strategy = configs[c].strategy.value_or(*hybrid::strategyFromName(o.strategy));
+      if (o.prmSteps) p.geometry.prmStepsPerLearning = o.prmSteps;
       p.learning = configs[c].learning;
       p.staticLearning = o.staticLearning;
       hybrid::HybridPlanner planner(problem, p);
@@ -125,13 +133,14 @@ int runBench(const BenchOptions& o) {
     }
   }
   if (terminal) fmt::print(stderr, "\r{:80}\r", "");
-  fmt::print("{}: {} runs per configuration (seeds {}..{}), time limit {} s, strategy {}, static roadmaps: {} "
-             "learning actions per unit\n",
+  fmt::print("{}: {} runs per configuration (seeds {}..{}), time limit {} s, strategy {} (unless a configuration "
+             "names one), static roadmaps: {} learning actions per unit{}\n",
              linksFile.filename().string(), o.runs, o.firstSeed, o.firstSeed + o.runs - 1, o.timeLimit, o.strategy,
-             o.staticLearning);
+             o.staticLearning, o.prmSteps ? fmt::format(", {} PRM steps per learning action", o.prmSteps) : "");
   fmt::print("| configuration | solved | median steps | median time (s) | median plan length | median states | "
              "median learning actions | median roadmap nodes | median collision checks |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|\n");
+  std::vector<double> medianSteps(configs.size(), 0.0);
   for (std::size_t c = 0; c < configs.size(); ++c) {
     std::vector<double> steps, secs, plan, states, learning, nodes, checks;
     std::size_t solved = 0;
@@ -146,12 +155,21 @@ int runBench(const BenchOptions& o) {
       nodes.push_back(static_cast<double>(r.nodes));
       checks.push_back(static_cast<double>(r.checks));
     }
+    medianSteps[c] = median(steps);
     fmt::print("| {} | {}/{} ({:.0f}%) | {:.0f} | {:.3f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} |\n", configs[c].name,
                solved, all[c].size(), 100.0 * static_cast<double>(solved) / static_cast<double>(all[c].size()),
                median(steps), median(secs), median(plan), median(states), median(learning), median(nodes),
                median(checks));
   }
   fmt::print("(medians over the solved runs; time = set-up + static roadmaps + search)\n");
+  // The paper's "gain": median steps without heuristic over median steps with it, for every pair
+  // of configurations in the same mode (learning or static).
+  for (std::size_t c = 0; c < configs.size(); ++c)
+    for (std::size_t n = 0; n < configs.size(); ++n)
+      if (configs[c].heuristic != hybrid::HeuristicMode::kNone && configs[n].heuristic == hybrid::HeuristicMode::kNone &&
+          configs[c].learning == configs[n].learning && medianSteps[c] > 0.0 && medianSteps[n] > 0.0)
+        fmt::print("gain in median steps, {} over {}: {:.2f}x\n", configs[n].name, configs[c].name,
+                   medianSteps[n] / medianSteps[c]);
   return toInt(ExitCode::kSuccess);
 }
 
@@ -168,8 +186,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--seed", opts->firstSeed, "first seed")->capture_default_str();
   cmd->add_option("--time-limit", opts->timeLimit, "seconds of search per run")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--configs", opts->configs,
-                  "comma-separated HEURISTIC-MODE list: heuristic hybrid, symbolic or none; mode learning (roadmaps "
-                  "grown during the search) or static (grown first, no learning in the search)")
+                  "comma-separated HEURISTIC-MODE[-STRATEGY] list: heuristic hybrid, symbolic or none; mode learning "
+                  "(roadmaps grown during the search) or static (grown first, no learning in the search); strategy "
+                  "plan, uniform or auto (default: --strategy), e.g. none-learning-uniform")
       ->capture_default_str();
   cmd->add_option("--strategy", opts->strategy, "learning strategy: plan, uniform or auto")
       ->capture_default_str()
@@ -178,6 +197,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
                   "solution for the forklift examples on most seeds; 30 often hold none)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd->add_option("--prm-steps", opts->prmSteps, "visibility-PRM steps of one learning action (default 20)");
   cmd->add_option("--csv", opts->csv, "write one row per run to this file");
   cmd->add_flag("--quiet,-q", opts->quiet, "no progress on stderr");
   cmd->callback([opts, &exitCode] { exitCode = runBench(*opts); });

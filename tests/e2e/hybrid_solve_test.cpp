@@ -1,6 +1,7 @@
 // asymov solve and asymov bench on the paper's forklift examples, end to end: plans valid for
 // validate-plan, final trajectories collision-free under the independent fine check, the same
 // seed the same result, both kinds of solution across seeds, exit codes and explanations.
+#include <fmt/core.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -139,6 +140,43 @@ TEST(HybridBench, PrintsTheTableAndOneCsvRowPerRun) {
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5);  // header + 2 configurations x 2 runs
   auto bad = runAsymov({"bench", kForklifts + "problem1.links.yaml", "--configs", "fast-learning"});
   EXPECT_EQ(bad.exitCode, 2);
+}
+
+// A configuration may name its learning strategy; its runs are then those of `solve` with that
+// strategy, and the table says the gain of every heuristic configuration over every one without.
+TEST(HybridBench, AConfigurationNamesItsStrategyAndTheGainIsPrinted) {
+  const std::string problem = kForklifts + "problem1-window-closed.links.yaml";
+  const std::string csv = tempDir() + "/bench-strategy.csv";
+  auto r = runAsymov({"bench", problem, "--runs", "1", "--configs", "hybrid-learning,none-learning-uniform", "--time-limit",
+                      "30", "--csv", csv, "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  auto stepsOf = [](const std::string& solveOut) {
+    const auto at = solveOut.find("search: ");
+    return at == std::string::npos ? -1L : std::stol(solveOut.substr(at + 8));
+  };
+  auto stepsIn = [&](const std::string& config) {
+    std::istringstream rows(readFile(csv));
+    for (std::string row; std::getline(rows, row);) {
+      std::vector<std::string> f;
+      std::istringstream fields(row);
+      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+      if (f.size() > 4 && f[1] == config) return std::stol(f[4]);
+    }
+    return -2L;
+  };
+  auto uniform = runAsymov({"solve", problem, "--seed", "1", "--heuristic", "none", "--strategy", "uniform"});
+  auto autoNone = runAsymov({"solve", problem, "--seed", "1", "--heuristic", "none"});
+  auto hybrid = runAsymov({"solve", problem, "--seed", "1"});
+  ASSERT_EQ(uniform.exitCode, 0) << uniform.err;
+  ASSERT_NE(stepsOf(uniform.out), stepsOf(autoNone.out));  // else this test could not tell them apart
+  EXPECT_EQ(stepsIn("none-learning-uniform"), stepsOf(uniform.out));
+  EXPECT_EQ(stepsIn("hybrid-learning"), stepsOf(hybrid.out));
+  const double gain = static_cast<double>(stepsOf(uniform.out)) / static_cast<double>(stepsOf(hybrid.out));
+  EXPECT_TRUE(has(r.out, fmt::format("gain in median steps, none-learning-uniform over hybrid-learning: {:.2f}x", gain)))
+      << r.out;
+  auto bad = runAsymov({"bench", problem, "--configs", "none-learning-greedy"});
+  EXPECT_EQ(bad.exitCode, 2);
+  EXPECT_TRUE(has(bad.err, "none-learning-greedy")) << bad.err;
 }
 
 }  // namespace
