@@ -32,6 +32,11 @@ void addSolveOptions(CLI::App& cmd, SolveOptions& o) {
   cmd.add_option("--resolution", o.resolution, "collision checking step along paths (m)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  cmd.add_option("--fine-resolution", o.fineResolution,
+                 "validation checks the edges of the paths it uses so that no robot point moves more than this "
+                 "between checks (m; 0: at --resolution only, the static world not checked again)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   cmd.add_option("--prm-steps", o.prmSteps, "visibility-PRM steps of one learning action (default 20)");
   cmd.add_option("--connection-distance", o.connectionDistance,
                  "longest local path tried when growing roadmaps, in metric units (default 6)");
@@ -50,6 +55,7 @@ hybrid::PlannerOptions toPlannerOptions(const SolveOptions& o) {
   p.learning = o.staticLearning == 0;
   if (!p.learning) p.staticLearning = o.staticLearning;
   p.geometry.resolution = o.resolution;
+  p.geometry.fineResolution = o.fineResolution;
   p.geometry.certify = o.certify;
   if (o.prmSteps) p.geometry.prmStepsPerLearning = o.prmSteps;
   if (o.connectionDistance > 0) p.geometry.maxConnectionDistance = o.connectionDistance;
@@ -177,6 +183,12 @@ int runSolve(const SolveOptions& o) {
   if (!o.html.empty()) {
     io::writeViewHtml(o.html, problem.world(), post::viewContentOf(problem.world(), report));
     if (!o.quiet) fmt::print("wrote {}\n", o.html);
+  }
+  if (trajectories && !trajectories->check.ok) {
+    fmt::print(stderr,
+               "error: the final trajectories collide (fine check above); the plan is written, but do not execute "
+               "these trajectories\n");
+    return toInt(ExitCode::kTrajectoryCollision);
   }
   switch (r.status) {
     case hybrid::PlannerResult::Status::kSolved: return toInt(ExitCode::kSuccess);

@@ -21,6 +21,7 @@ struct SolveOptions {
   std::string strategy = "auto";
   std::size_t staticLearning = 0;  // > 0: static roadmaps of that many learning actions per unit
   double resolution = 0.02;
+  double fineResolution = 0.01;
   bool certify = false;
   std::size_t prmSteps = 0;        // 0: the planner's default
   double connectionDistance = 0;   // 0: the planner's default

@@ -30,7 +30,8 @@ enum class ExitCode : int {
   kUnsolvable = 10,      // proven unsolvable (search space exhausted or goal relaxed-unreachable)
   kLimitReached = 11,    // no plan within the time or expansion limit
   kPlanInvalid = 12,     // validate-plan: the plan does not solve the problem
-  kInitialCollision = 13 // check: the world's initial state has collisions
+  kInitialCollision = 13, // check: the world's initial state has collisions
+  kTrajectoryCollision = 14  // solve: a plan, but the fine check of its final trajectories found a collision
 };
 
 inline int toInt(ExitCode code) { return static_cast<int>(code); }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -106,6 +107,13 @@ int GeometricModel::addUnit(int entity, int robotIndex, int grasp) {
   u->roadmap = std::make_unique<motion::Roadmap>(u->space, u->name);
   u->grower = std::make_unique<motion::VisibilityPrm>(*u->roadmap, *u->validator, nullptr, grower);
   u->lazy = std::make_unique<motion::LazyValidator>(*u->roadmap, options_.resolution);
+  if (options_.fineResolution > 0.0 && u->kappa > 0.0) {
+    // A key no body's (hash of body id and pose) is expected to take.
+    u->staticFine.key = 0x9e3779b97f4a7c15ull;
+    u->staticFine.checker = u->checker.get();
+    u->staticFine.name = "the static world (checked finely)";
+    u->staticFine.resolution = options_.fineResolution / u->kappa;
+  }
   u->roadmap->addMergeListener([this](motion::ComponentId, motion::ComponentId, motion::ComponentId) { ++version_; });
   u->roadmap->addNodeListener([this](NodeId, motion::ComponentId) { ++version_; });
   units_.push_back(std::move(u));
@@ -459,8 +467,17 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
   std::vector<int> kinds;
   std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds);
   Unit& un = unit(u);
+  // Checked finely (GeometricOptions::fineResolution): the movable obstacles, and the static
+  // world again.
+  constexpr int kStatic = std::numeric_limits<int>::min();
+  if (un.staticFine.checker) {
+    for (motion::Obstacle& o : obstacles) o.resolution = un.staticFine.resolution;
+    obstacles.push_back(un.staticFine);
+    kinds.push_back(kStatic);
+  }
   auto report = [&](const std::string& name, int kind) {
     if (blockers && std::find(blockers->begin(), blockers->end(), name) == blockers->end()) blockers->push_back(name);
+    if (kind == kStatic) return;
     if (kind < 0 && blockingObjects) blockingObjects->push_back(-1 - kind);
     if (kind >= 0 && blockingRobots) blockingRobots->push_back(kind);
   };

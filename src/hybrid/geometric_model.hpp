@@ -45,6 +45,14 @@ struct GeometricOptions {
   // axis, joined by a straight edge (0: none).
   double approachDistance = 1.3;
   std::size_t pathSearches = 100;  // lazy re-searches of one motion validation
+  // Validation checks every edge of a path the search would use, against the movable
+  // obstacles and once more against the static world, so that no point of the robot (or its
+  // load) moves more than this between two checked configurations (metres; the final check of
+  // the trajectories, src/post, samples as finely). Roadmap edges are grown at `resolution` in
+  // the metric, which lets a load far out on the forks cut a wall's corner by a few
+  // centimetres; the static verdicts are kept per edge. 0: movable obstacles at `resolution`,
+  // the static world not checked again.
+  double fineResolution = 0.01;
 };
 
 // Where one world robot is: a node of one of its roadmaps (transit, or the transfer roadmap of
@@ -88,6 +96,8 @@ struct Unit {
   std::unique_ptr<motion::LazyValidator> lazy;
   std::unordered_map<std::uint64_t, std::unique_ptr<motion::BodyObstacle>> bodies;
   double kappa = 0.0;  // motion::displacementBound of this robot in this space (bodies' sweep test)
+  // The static world as an obstacle of lazy validation at GeometricOptions::fineResolution.
+  motion::Obstacle staticFine;
   std::vector<int> nodeGrasp;       // per node: index into GeometricModel::grasps(), or -1
   std::vector<int> graspNodes;      // grasp records with a node in this roadmap
   motion::NodeId initialNode;       // transit roadmaps

@@ -28,6 +28,8 @@ struct Obstacle {
   // Checks the robot at a configuration against this body alone. Not owned.
   ValidityChecker* checker = nullptr;
   std::string name;  // for reports ("box-1 at (2.0, 3.0)")
+  // Edges are checked at this resolution (metric units); 0: the validator's.
+  double resolution = 0.0;
 };
 
 // The first thing found blocked on a path.

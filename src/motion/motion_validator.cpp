@@ -33,8 +33,8 @@ MotionValidator::MotionValidator(const ConfigurationSpace& space, ValidityChecke
   scratch_.resize(space.dimension());
 }
 
-int MotionValidator::stepCount(const Config& a, const Config& b) const {
-  const double steps = std::ceil(space_->distance(a, b) / resolution_);
+int MotionValidator::stepCount(const Config& a, const Config& b, double resolution) const {
+  const double steps = std::ceil(space_->distance(a, b) / resolution);
   if (!(steps >= 1.0)) return 1;
   if (steps > 1e8) throw std::invalid_argument("motion validator: segment too long for the resolution");
   return static_cast<int>(steps);
@@ -50,8 +50,15 @@ bool MotionValidator::checkMotion(const Config& a, const Config& b) {
 }
 
 bool MotionValidator::checkMotionWith(ValidityChecker& checker, const Config& a, const Config& b) {
+  return checkMotionWith(checker, a, b, resolution_);
+}
+
+bool MotionValidator::checkMotionWith(ValidityChecker& checker, const Config& a, const Config& b,
+                                      double resolution) {
+  if (!std::isfinite(resolution) || !(resolution > 0.0))
+    throw std::invalid_argument("motion validator: resolution must be positive");
   ++motionChecks_;
-  const int n = stepCount(a, b);
+  const int n = stepCount(a, b, resolution);
   if (n <= 1) return true;
   if (n > 2 && checker.segmentClear(a, b)) return true;
   const std::vector<int>& order = orderFor(n);

@@ -28,8 +28,10 @@ class MotionValidator {
   ValidityChecker& checker() const { return *checker_; }
   double resolution() const { return resolution_; }
 
-  // Number of steps a segment a-b is cut into (at least 1).
-  int stepCount(const Config& a, const Config& b) const;
+  // Number of steps a segment a-b is cut into (at least 1), at the validator's resolution or
+  // another.
+  int stepCount(const Config& a, const Config& b) const { return stepCount(a, b, resolution_); }
+  int stepCount(const Config& a, const Config& b, double resolution) const;
 
   // One configuration (counted).
   bool isValid(const Config& q);
@@ -37,6 +39,8 @@ class MotionValidator {
   bool checkMotion(const Config& a, const Config& b);
   // The same segment against another checker (a movable obstacle, ...), same resolution.
   bool checkMotionWith(ValidityChecker& checker, const Config& a, const Config& b);
+  // ... at another resolution (metric units; > 0).
+  bool checkMotionWith(ValidityChecker& checker, const Config& a, const Config& b, double resolution);
 
   // Configurations checked so far, through this validator.
   std::uint64_t stateChecks() const { return stateChecks_; }

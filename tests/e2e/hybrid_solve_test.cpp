@@ -129,6 +129,30 @@ TEST(HybridSolve, InputErrorsAreReported) {
   EXPECT_EQ(bad.exitCode, 2);
 }
 
+// Validation checks the paths it uses as finely as the final check of the trajectories: with
+// a coarse roadmap resolution, runs that skip that (--fine-resolution 0) can hand post-processing
+// a path through a wall's corner, which the fine check finds (exit 14, never 0); with it, every
+// run is collision-free.
+TEST(HybridSolve, PathsAreValidatedAsFinelyAsTheFinalCheck) {
+  const std::string problem = kForklifts + "problem1-window-closed.links.yaml";
+  int caught = 0;
+  for (const char* seed : {"1", "2", "3", "4"}) {
+    auto coarse = runAsymov({"solve", problem, "--seed", seed, "--resolution", "0.6", "--fine-resolution", "0"});
+    if (has(coarse.out, "fine check FAILED")) {
+      ++caught;
+      EXPECT_EQ(coarse.exitCode, 14) << coarse.out;
+      EXPECT_TRUE(has(coarse.err, "the final trajectories collide")) << coarse.err;
+    } else {
+      EXPECT_EQ(coarse.exitCode, 0) << coarse.out << coarse.err;
+    }
+    auto fine = runAsymov({"solve", problem, "--seed", seed, "--resolution", "0.6"});
+    EXPECT_EQ(fine.exitCode, 0) << fine.out << fine.err;
+    EXPECT_TRUE(has(fine.out, "fine check collision-free")) << fine.out;
+  }
+  // Else the seeds no longer show the coarse failure and this test proves nothing: pick others.
+  EXPECT_GE(caught, 1);
+}
+
 TEST(HybridBench, PrintsTheTableAndOneCsvRowPerRun) {
   const std::string csv = tempDir() + "/bench.csv";
   auto r = runAsymov({"bench", kForklifts + "problem1-window-closed.links.yaml", "--runs", "2", "--configs",

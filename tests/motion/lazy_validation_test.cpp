@@ -65,6 +65,30 @@ TEST(MotionLazyValidator, CachesVerdictsPerEdgeAndObstacle) {
   EXPECT_FALSE(lazy.knownEdge(e, 42).has_value());
 }
 
+// A strip 2 cm wide across x = 5.25: between the checks of a 2 m edge at resolution 0.5.
+class Strip final : public ValidityChecker {
+ public:
+  bool isValid(const Config& q) override { return std::abs(q[0] - 5.25) > 0.01; }
+};
+
+TEST(MotionLazyValidator, AnObstacleMayAskForAFinerResolution) {
+  Roadmap map{std::make_shared<const ConfigurationSpace>(
+      std::vector<JointSpec>{JointSpec::real("x", 0, 10), JointSpec::real("y", 0, 10)})};
+  const NodeId a = map.addNode(xy(4, 5)), b = map.addNode(xy(6, 5));
+  const EdgeId e = map.addEdge(a, b);
+  Strip strip;
+  LazyValidator lazy(map, 0.5);
+  EXPECT_TRUE(lazy.edgeValid(e, Obstacle{7, &strip, "strip"}));  // 4.5, 5.0, 5.5: all clear
+  const Obstacle fine{8, &strip, "strip, finely", 0.005};
+  EXPECT_FALSE(lazy.edgeValid(e, fine));
+  const std::array from{a}, to{b};
+  const std::array obstacles{fine};
+  EXPECT_FALSE(lazy.findPath(from, to, obstacles).path);
+  // A path of waypoints too.
+  Path p({xy(4, 5), xy(6, 5)});
+  EXPECT_TRUE(lazy.checkPath(p, obstacles).has_value());
+}
+
 TEST(MotionLazyValidator, PathCheckReusesEveryEarlierVerdict) {
   Ring r;
   DiscObstacle a(0.5, 9.5), b(9.5, 0.5);
