@@ -802,13 +802,16 @@ std::vector<Absence> absencesOf(const Model& m, const std::vector<TimedStep>& sc
       for (const StepModel::Change& c : m.steps[ts.step].changes)
         if (c.object == static_cast<int>(o)) changes.push_back({ts.start, ts.end, c.during.kind, c.after.kind});
     std::stable_sort(changes.begin(), changes.end(), [](const Change& a, const Change& b) { return a.start < b.start; });
-    std::optional<double> since;
-    if (m.initialObjects[o].kind == K::kAbsent) since = 0.0;
+    // Absent since `since` while `absent` (a plain pair: GCC 12 warns that an optional's value
+    // may be used uninitialised here).
+    bool absent = m.initialObjects[o].kind == K::kAbsent;
+    double since = 0.0;
     auto enter = [&](K kind, double t) {
-      if (since && kind != K::kAbsent) {
-        if (t > *since) out.push_back({m.objects[o], *since, t});
-        since.reset();
-      } else if (!since && kind == K::kAbsent) {
+      if (absent && kind != K::kAbsent) {
+        if (t > since) out.push_back({m.objects[o], since, t});
+        absent = false;
+      } else if (!absent && kind == K::kAbsent) {
+        absent = true;
         since = t;
       }
     };
@@ -816,7 +819,7 @@ std::vector<Absence> absencesOf(const Model& m, const std::vector<TimedStep>& sc
       enter(c.during, c.start);
       enter(c.after, c.end);
     }
-    if (since) out.push_back({m.objects[o], *since, std::numeric_limits<double>::infinity()});
+    if (absent) out.push_back({m.objects[o], since, std::numeric_limits<double>::infinity()});
   }
   return out;
 }
