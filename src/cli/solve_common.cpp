@@ -40,6 +40,9 @@ void addSolveOptions(CLI::App& cmd, SolveOptions& o) {
   cmd.add_option("--prm-steps", o.prmSteps, "visibility-PRM steps of one learning action (default 20)");
   cmd.add_option("--connection-distance", o.connectionDistance,
                  "longest local path tried when growing roadmaps, in metric units (default 6)");
+  cmd.add_flag("--no-shortcut", o.noShortcut, "post-processing: keep the search's paths (no shortcuts)");
+  cmd.add_flag("--no-coordination", o.noCoordination,
+               "post-processing: the steps one after another (no overlap in time between robots)");
   cmd.add_flag("--certify", o.certify,
                "certify every roadmap edge by clearance as well (about 4x slower; the final trajectories are "
                "re-checked finely either way)");
@@ -126,6 +129,8 @@ int runSolve(const SolveOptions& o) {
   if (r.solution) {
     post::PostprocessOptions post;
     post.seed = o.seed;
+    post.shortcut = !o.noShortcut;
+    post.coordinate = !o.noCoordination;
     Timer postTimer;
     trajectories = post::postprocess(problem.linked.world, *r.solution, post);
     const double postSeconds = postTimer.seconds();
@@ -187,7 +192,8 @@ int runSolve(const SolveOptions& o) {
   if (trajectories && !trajectories->check.ok) {
     fmt::print(stderr,
                "error: the final trajectories collide (fine check above); the plan is written, but do not execute "
-               "these trajectories\n");
+               "these trajectories (--certify proves every roadmap edge free of the static world, at about 4x the "
+               "search time)\n");
     return toInt(ExitCode::kTrajectoryCollision);
   }
   switch (r.status) {

@@ -23,6 +23,7 @@ struct SolveOptions {
   double resolution = 0.02;
   double fineResolution = 0.01;
   bool certify = false;
+  bool noShortcut = false, noCoordination = false;  // post-processing steps left out
   std::size_t prmSteps = 0;        // 0: the planner's default
   double connectionDistance = 0;   // 0: the planner's default
   std::string out;

@@ -153,6 +153,32 @@ TEST(HybridSolve, PathsAreValidatedAsFinelyAsTheFinalCheck) {
   EXPECT_GE(caught, 1);
 }
 
+// Post-processing steps can be left out: no shortcut keeps the path length, no coordination
+// keeps the sequential makespan.
+TEST(HybridSolve, PostProcessingStepsCanBeLeftOut) {
+  const std::string problem = kForklifts + "problem1-window-closed.links.yaml";
+  auto numbers = [](const std::string& out, const std::string& before, const std::string& mid) {
+    const auto a = out.find(before);
+    const auto b = out.find(mid, a);
+    if (a == std::string::npos || b == std::string::npos) return std::pair{-1.0, -2.0};
+    return std::pair{std::stod(out.substr(a + before.size())), std::stod(out.substr(b + mid.size()))};
+  };
+  auto all = runAsymov({"solve", problem, "--seed", "3"});
+  auto plain = runAsymov({"solve", problem, "--seed", "3", "--no-shortcut", "--no-coordination"});
+  ASSERT_EQ(all.exitCode, 0) << all.err;
+  ASSERT_EQ(plain.exitCode, 0) << plain.err;
+  const auto [lenBefore, lenAfter] = numbers(all.out, "path length ", "-> ");
+  EXPECT_LT(lenAfter, lenBefore) << all.out;  // else the flags below would prove nothing
+  const auto [plainBefore, plainAfter] = numbers(plain.out, "path length ", "-> ");
+  EXPECT_DOUBLE_EQ(plainBefore, plainAfter) << plain.out;
+  EXPECT_DOUBLE_EQ(plainBefore, lenBefore);  // the same search
+  const auto [seq, coord] = numbers(all.out, "makespan ", "sequential, ");
+  EXPECT_LT(coord, seq) << all.out;
+  const auto [plainSeq, plainCoord] = numbers(plain.out, "makespan ", "sequential, ");
+  EXPECT_DOUBLE_EQ(plainSeq, plainCoord) << plain.out;
+  EXPECT_TRUE(has(plain.out, "fine check collision-free")) << plain.out;
+}
+
 TEST(HybridBench, PrintsTheTableAndOneCsvRowPerRun) {
   const std::string csv = tempDir() + "/bench.csv";
   auto r = runAsymov({"bench", kForklifts + "problem1-window-closed.links.yaml", "--runs", "2", "--configs",
