@@ -71,6 +71,7 @@ struct RobotEntry {
   std::vector<double> initial;  // initial configuration
   std::vector<Grasp> grasps;    // objects only
   std::vector<Placement> placements;
+  int line = 0;  // where it is defined in WorldDescription::source (0: unknown)
 };
 
 struct WorldDescription {
@@ -113,6 +114,8 @@ class World {
   const std::vector<RobotId>& objectIds() const { return objectIds_; }
 
   const std::vector<double>& initialConfiguration(RobotId id) const { return entry(id).initial; }
+  // The line of the source file where the robot or object is defined (0: unknown).
+  int sourceLine(RobotId id) const { return entry(id).line; }
   std::span<const Grasp> grasps(RobotId object) const { return entry(object).grasps; }
   std::span<const Placement> placements(RobotId object) const { return entry(object).placements; }
   // The attachment frame of `robot` that grasp `grasp` of `object` uses, if the robot can use it.

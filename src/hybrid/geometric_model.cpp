@@ -132,7 +132,7 @@ void GeometricModel::buildUnits() {
     const Config q0 = toConfig(w.initialConfiguration(robots[i]));
     motion::AddResult r = un.grower->addConfiguration(q0);
     if (!r.ok())
-      throw InputError(SourceLocation{w.source(), 0, 0},
+      throw InputError(SourceLocation{w.source(), w.sourceLine(robots[i]), 0},
                        "the initial configuration of robot '" + w.robot(robots[i]).name() + "' is invalid: " + r.failure);
     un.initialNode = r.node;
   }
@@ -169,7 +169,7 @@ void GeometricModel::buildUnits() {
     Eigen::Isometry3d pose = basePose(w.robot(o), w.initialConfiguration(o));
     initialPlacement_[k] = addPlacement(o, pose, -1);
     if (initialPlacement_[k] < 0)
-      throw InputError(SourceLocation{w.source(), 0, 0},
+      throw InputError(SourceLocation{w.source(), w.sourceLine(o), 0},
                        "object '" + w.robot(o).name() + "' collides with the static world where it starts");
   }
   for (std::size_t p = 0; p < problem_->positions.size(); ++p) {

@@ -559,6 +559,7 @@ class Loader {
     }
     Robot robot = build(std::move(r), kinematicsNode);
     RobotEntry entry{std::move(robot), {}, {}, {}};
+    entry.line = doc_.at(n).line;
     entry.initial = readInitial(m.get("initial"), entry.robot);
     d_.robots.push_back(std::move(entry));
   }
@@ -635,6 +636,7 @@ class Loader {
     r.joints.push_back(base);
     Robot robot = build(std::move(r), n);
     RobotEntry entry{std::move(robot), {}, {}, {}};
+    entry.line = doc_.at(n).line;
     entry.initial = entry.robot.configurationForBasePose(initial);
     if (!entry.robot.withinLimits(entry.initial))
       doc_.fail(poseNode, what + ": the initial position is outside the workspace");

@@ -91,6 +91,38 @@ TEST(HybridProblem, AStaticBodyAsEffectObstacleIsUnsupported) {
   }
 }
 
+// An object that starts inside the static world is an input error at its line of the world file.
+TEST(HybridProblem, AnObjectStartingInAWallIsReportedAtItsLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "asymov_hybrid_object_in_wall";
+  std::filesystem::create_directories(dir);
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  std::string world = read(example("world.yaml"));
+  const std::string passage = "pose: {xyz: [0, 2.25, 0]}";
+  ASSERT_NE(world.find(passage), std::string::npos);
+  world.replace(world.find(passage), passage.size(), "pose: {xyz: [0, 0, 0]}");  // inside the wall
+  const std::string defined = "  - name: big-box";
+  const int line = 1 + static_cast<int>(std::count(world.begin(), world.begin() + static_cast<std::ptrdiff_t>(world.find(defined)), '\n'));
+  std::ofstream(dir / "world.yaml") << world;
+  std::string links = read(example("problem1.links.yaml"));
+  auto replace = [&](const std::string& a, const std::string& b) { links.replace(links.find(a), a.size(), b); };
+  replace("domain: domain.pddl", "domain: " + example("domain.pddl"));
+  replace("problem: problem1.pddl", "problem: " + example("problem1.pddl"));
+  const auto file = dir / "p.links.yaml";
+  std::ofstream(file) << links;
+  try {
+    HybridProblem p = HybridProblem::load(file);
+    GeometricModel model(p, {});
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("world.yaml:" + std::to_string(line) + ":"), std::string::npos) << what;
+    EXPECT_NE(what.find("'big-box' collides with the static world"), std::string::npos) << what;
+  }
+}
+
 TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
   const HybridProblem& p = problem1();
   GeometricModel model(p, {});

@@ -125,17 +125,17 @@ TEST(HtmlExport, ContentIsValidatedAgainstTheWorld) {
     }
   };
   io::ViewContent wrongSize;
-  wrongSize.replay = io::Replay{{{forklift(), {0.0}, {{1, 2, 3}}}}, {}};
+  wrongSize.replay = io::Replay{{{forklift(), {0.0}, {{1, 2, 3}}}}, {}, {}};
   expectInvalid(wrongSize, "3 values for forklift-1, which has 4");
   io::ViewContent backwards;
-  backwards.replay = io::Replay{{{forklift(), {1.0, 0.5}, {{0, 0, 0, 0}, {0, 0, 0, 0}}}}, {}};
+  backwards.replay = io::Replay{{{forklift(), {1.0, 0.5}, {{0, 0, 0, 0}, {0, 0, 0, 0}}}}, {}, {}};
   expectInvalid(backwards, "times decrease at keyframe 1");
   io::ViewContent twice;
   twice.replay =
-      io::Replay{{{forklift(), {0.0}, {{0, 0, 0, 0}}}, {forklift(), {0.0}, {{0, 0, 0, 0}}}}, {}};
+      io::Replay{{{forklift(), {0.0}, {{0, 0, 0, 0}}}, {forklift(), {0.0}, {{0, 0, 0, 0}}}}, {}, {}};
   expectInvalid(twice, "a second track");
   io::ViewContent badStep;
-  badStep.replay = io::Replay{{}, {{"x", {forklift()}, 2.0, 1.0}}};
+  badStep.replay = io::Replay{{}, {{"x", {forklift()}, 2.0, 1.0}}, {}};
   expectInvalid(badStep, "start <= end");
   io::ViewContent badEdge;
   badEdge.roadmaps.push_back({"r", forklift(), {{0, 0, 0, 0}}, {{0, 1}}});
