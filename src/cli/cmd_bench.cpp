@@ -163,13 +163,18 @@ int runBench(const BenchOptions& o) {
   }
   fmt::print("(medians over the solved runs; time = set-up + static roadmaps + search)\n");
   // The paper's "gain": median steps without heuristic over median steps with it, for every pair
-  // of configurations in the same mode (learning or static).
+  // of configurations in the same mode (learning or static) whose learning strategies are the
+  // same or, without heuristic, uniform (no help from the task planner at all).
+  const hybrid::Strategy common = *hybrid::strategyFromName(o.strategy);
   for (std::size_t c = 0; c < configs.size(); ++c)
-    for (std::size_t n = 0; n < configs.size(); ++n)
+    for (std::size_t n = 0; n < configs.size(); ++n) {
+      const hybrid::Strategy sc = configs[c].strategy.value_or(common), sn = configs[n].strategy.value_or(common);
       if (configs[c].heuristic != hybrid::HeuristicMode::kNone && configs[n].heuristic == hybrid::HeuristicMode::kNone &&
-          configs[c].learning == configs[n].learning && medianSteps[c] > 0.0 && medianSteps[n] > 0.0)
+          configs[c].learning == configs[n].learning && (sc == sn || sn == hybrid::Strategy::kUniform) &&
+          medianSteps[c] > 0.0 && medianSteps[n] > 0.0)
         fmt::print("gain in median steps, {} over {}: {:.2f}x\n", configs[n].name, configs[c].name,
                    medianSteps[n] / medianSteps[c]);
+    }
   return toInt(ExitCode::kSuccess);
 }
 
