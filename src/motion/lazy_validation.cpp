@@ -75,7 +75,7 @@ bool LazyValidator::edgeValid(EdgeId e, const Obstacle& obstacle) {
     ++stats_.edgeChecks;
     const std::uint64_t before = validator_.stateChecks();
     free = validator_.checkMotionWith(*obstacle.checker, roadmap_->config(edge.a), roadmap_->config(edge.b),
-                                      obstacle.resolution > 0.0 ? obstacle.resolution : validator_.resolution());
+                                      resolutionFor(obstacle));
     stats_.stateChecks += validator_.stateChecks() - before;
   }
   cache_[obstacle.key].put(edgeSlot(e), free);
@@ -105,8 +105,7 @@ std::optional<std::pair<std::size_t, std::size_t>> LazyValidator::checkPath(
   for (std::size_t i = 0; i + 1 < w.size(); ++i)
     for (std::size_t o = 0; o < obstacles.size(); ++o) {
       const std::uint64_t before = validator_.stateChecks();
-      const bool free = validator_.checkMotionWith(
-          *obstacles[o].checker, w[i], w[i + 1], obstacles[o].resolution > 0.0 ? obstacles[o].resolution : validator_.resolution());
+      const bool free = validator_.checkMotionWith(*obstacles[o].checker, w[i], w[i + 1], resolutionFor(obstacles[o]));
       stats_.stateChecks += validator_.stateChecks() - before;
       if (!free) return std::pair{i, o};
     }

@@ -91,6 +91,7 @@ class LazyValidator {
   }
 
  private:
+  double resolutionFor(const Obstacle& o) const { return o.resolution > 0.0 ? o.resolution : validator_.resolution(); }
   static std::uint32_t nodeSlot(NodeId n) { return static_cast<std::uint32_t>(n.value()); }
   static std::uint32_t edgeSlot(EdgeId e) { return static_cast<std::uint32_t>(e.value()) | kEdgeBit; }
   static constexpr std::uint32_t kEdgeBit = 0x80000000u;
