@@ -114,12 +114,18 @@ int runSolve(const SolveOptions& o) {
                s.steps, s.states, s.learningActions, s.usefulLearning, s.actionsApplied, s.evaluations, s.pendingWoken,
                s.blockedMotions, s.adaptations, s.reinstantiations);
     fmt::print("time: set-up {:.3f} s, static roadmaps {:.3f} s, search {:.3f} s (learning {:.3f} s), plan reduction "
-               "{:.3f} s; {} collision checks\n",
+               "and certification {:.3f} s; {} collision checks\n",
                s.setupSeconds, s.staticSeconds, s.searchSeconds, s.learningSeconds, s.reduceSeconds, s.collisionChecks);
     if (r.solution)
       fmt::print("plan reduction: {} actions found, {} kept (steps dropped, and detours of one robot merged, "
-                 "where the plan stays valid)\n",
-                 s.planLengthFound, r.plan.size());
+                 "where the plan stays valid); {}{}\n",
+                 s.planLengthFound, r.plan.size(),
+                 s.planCertified ? "every motion certified free of the static world"
+                                 : "a motion NOT certified free of the static world (the fine check judges it)",
+                 s.certificationReplays || s.rejectedGoals
+                     ? fmt::format(" ({} replays, {} goal states left for an edge that could not be)",
+                                   s.certificationReplays, s.rejectedGoals)
+                     : "");
     fmt::print("roadmaps:\n");
     for (const auto& m : r.roadmaps)
       fmt::print("  {:45} {:5} nodes {:5} edges {:4} components\n", m.name, m.nodes, m.edges, m.components);

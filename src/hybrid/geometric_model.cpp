@@ -512,6 +512,34 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
   return m;
 }
 
+bool GeometricModel::certifyStatic(const MotionPath& path) {
+  Unit& un = unit(path.unit);
+  if (!un.staticFine.checker) return true;
+  if (!un.certifier) {
+    un.clearance = std::make_unique<motion::RobotClearance>(problem_->linked.world, un.robot);
+    motion::CertifierOptions c;
+    c.displacementBound = un.kappa;
+    un.certifier = std::make_unique<motion::SegmentCertifier>(*un.space, *un.clearance, c);
+  }
+  bool all = true;
+  for (std::size_t i = 0; i + 1 < path.nodes.size(); ++i) {
+    const motion::EdgeId e = un.roadmap->findEdge(path.nodes[i], path.nodes[i + 1]);
+    if (!e.valid() || un.certifiedEdges.contains(e.value())) continue;
+    if (un.condemnedEdges.contains(e.value())) {
+      all = false;
+      continue;
+    }
+    if (un.certifier->certify(un.roadmap->config(path.nodes[i]), un.roadmap->config(path.nodes[i + 1]))) {
+      un.certifiedEdges.insert(e.value());
+    } else {
+      un.lazy->condemn(e, un.staticFine.key);
+      un.condemnedEdges.insert(e.value());
+      all = false;
+    }
+  }
+  return all;
+}
+
 bool GeometricModel::configurationFree(int u, NodeId n, const GeoState& s) {
   std::vector<int> kinds;
   std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds);

@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -98,6 +99,7 @@ struct Unit {
   double kappa = 0.0;  // motion::displacementBound of this robot in this space (bodies' sweep test)
   // The static world as an obstacle of lazy validation at GeometricOptions::fineResolution.
   motion::Obstacle staticFine;
+  std::unordered_set<std::int32_t> certifiedEdges, condemnedEdges;  // certifyStatic: proven free, or not
   std::vector<int> nodeGrasp;       // per node: index into GeometricModel::grasps(), or -1
   std::vector<int> graspNodes;      // grasp records with a node in this roadmap
   motion::NodeId initialNode;       // transit roadmaps
@@ -212,6 +214,10 @@ class GeometricModel {
                                       const GeoState& s, std::vector<std::string>* blockers = nullptr,
                                       std::vector<int>* blockingObjects = nullptr,
                                       std::vector<int>* blockingRobots = nullptr, bool* searchLimited = nullptr);
+  // Proves every edge of `path` free of the static world by clearance (motion/certify.hpp; once
+  // per edge). An edge that cannot be proven free is condemned: validation avoids it from now
+  // on. False when one was.
+  bool certifyStatic(const MotionPath& path);
   // Is robot `robotIndex` at node n of u free of the others in s?
   bool configurationFree(int u, motion::NodeId n, const GeoState& s);
   // Is the object of `placement` free of every robot (but `exceptRobot`) and object of s?

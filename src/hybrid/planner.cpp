@@ -1296,6 +1296,8 @@ PlannerResult HybridPlanner::solve() {
   Timer timer;
   double nextProgress = options_.progressSeconds;
   bool solved = goal_ != static_cast<std::size_t>(-1);
+  std::optional<Replayed> plan;
+  while (true) {
   while (!solved) {
     if (timer.seconds() >= options_.timeLimit) {
       result.stopReason = "time limit";
@@ -1312,7 +1314,27 @@ PlannerResult HybridPlanner::solve() {
       options_.progress(p);
     }
   }
-  stats_.searchSeconds = timer.seconds();
+  if (!solved) break;
+  // The plan found, reduced, with every motion proven free of the static world. When one of its
+  // edges is not and no replay avoids it, the search goes on (the edge is condemned: no
+  // validation uses it again), a few times at most.
+  const State& goal = *states_[goal_];
+  stats_.planLengthFound = goal.history.size();
+  plan.emplace();
+  plan->history = goal.history;
+  plan->geo = goal.geo;
+  plan->facts = goal.facts;
+  Timer t;
+  if (options_.reducePlan) plan = reduce(std::move(*plan));
+  const bool proven = certified(*plan);
+  stats_.planCertified = proven;
+  stats_.reduceSeconds += t.seconds();
+  if (proven || stats_.rejectedGoals >= 5) break;
+  ++stats_.rejectedGoals;
+  goal_ = static_cast<std::size_t>(-1);
+  solved = false;
+  }
+  stats_.searchSeconds = timer.seconds() - stats_.reduceSeconds;
   stats_.collisionChecks = model_->collisionChecks();
   result.stats = stats_;
   for (std::size_t u = 0; u < model_->unitCount(); ++u) {
@@ -1321,15 +1343,7 @@ PlannerResult HybridPlanner::solve() {
   }
   if (solved) {
     result.status = PlannerResult::Status::kSolved;
-    const State& goal = *states_[goal_];
-    stats_.planLengthFound = goal.history.size();
-    if (options_.reducePlan) {
-      Timer t;
-      result.solution = reducedSolutionOf(goal_);
-      stats_.reduceSeconds = t.seconds();
-    } else {
-      result.solution = solutionOf(goal_);
-    }
+    result.solution = solutionOf(plan->history, plan->geo);
     stats_.collisionChecks = model_->collisionChecks();
     result.stats = stats_;
     for (const auto& st : result.solution->steps) result.plan.push_back(st.label);
@@ -1372,6 +1386,22 @@ Snapshot snapshotOf(const GeometricModel& model, const GeoState& g) {
 Solution HybridPlanner::solutionOf(std::size_t s) const {
   const State& st = *states_.at(s);
   return solutionOf(st.history, st.geo);
+}
+
+bool HybridPlanner::certified(Replayed& plan) {
+  for (int round = 0;; ++round) {
+    bool all = true;
+    for (const auto& st : plan.history)
+      if (st->kind == ActionKind::kMotion && st->path.nodes.size() >= 2) all = model_->certifyStatic(st->path) && all;
+    if (all) return true;
+    if (round == 3) return false;
+    auto again = replayWithout(plan.history, static_cast<std::size_t>(-1));
+    if (trace_) std::fprintf(stderr, "an edge of the plan is not proven free of the static world: replay %s\n",
+                             again ? "reaches the goal" : "fails, the search goes on");
+    if (!again) return false;
+    ++stats_.certificationReplays;
+    plan = std::move(*again);
+  }
 }
 
 Solution HybridPlanner::reducedSolutionOf(std::size_t s) {

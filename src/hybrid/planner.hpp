@@ -101,6 +101,11 @@ struct PlannerStats {
   double learningSeconds = 0.0;         // within the search
   int initialHeuristic = 0;
   std::size_t planLengthFound = 0;  // before the plan reduction
+  // Replays of the plan after an edge of one of its motions could not be certified free of the
+  // static world (GeometricModel::certifyStatic).
+  std::size_t certificationReplays = 0;
+  std::size_t rejectedGoals = 0;  // goal states left because their plan could not be certified
+  bool planCertified = false;     // every motion of the plan returned proven free of the static world
   double reduceSeconds = 0.0;
 };
 
@@ -228,6 +233,10 @@ class HybridPlanner {
                                         std::size_t replace = static_cast<std::size_t>(-1),
                                         task::OperatorId with = task::OperatorId());
   Replayed reduce(Replayed plan);
+  // Certifies every motion's edges free of the static world; while one cannot be (it is then
+  // condemned), replays the plan (each motion re-planned to its target node), at most three
+  // times. False when the plan still has an edge not proven free (no replay reached the goal).
+  bool certified(Replayed& plan);
   // The motion operators that take `entity` from position `from` to `to` (object indices).
   std::vector<task::OperatorId> motionsBetween(int entity, int from, int to) const;
   Solution solutionOf(const History& history, const GeoState& finalGeo) const;

@@ -25,10 +25,20 @@ LazyValidator::LazyValidator(const Roadmap& roadmap, double resolution)
 
 void LazyValidator::SlotVerdicts::put(std::uint32_t slot, bool free) {
   if (!slots.emplace(slot, free).second || free) return;
+  block(slot);
+}
+
+void LazyValidator::SlotVerdicts::block(std::uint32_t slot) {
+  slots[slot] = false;
   std::vector<std::uint64_t>& bits = isEdgeSlot(slot) ? blockedEdges : blockedNodes;
   const std::uint32_t i = slotIndex(slot);
   if (bits.size() <= i / 64) bits.resize(i / 64 + 1, 0);
   bits[i / 64] |= std::uint64_t{1} << (i % 64);
+}
+
+void LazyValidator::condemn(EdgeId e, std::uint64_t key) {
+  cache_[key].block(edgeSlot(e));
+  namings_.clear();  // they were computed with the edge free
 }
 
 std::optional<bool> LazyValidator::known(std::uint64_t key, std::uint32_t slot) const {

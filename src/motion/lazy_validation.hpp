@@ -84,6 +84,9 @@ class LazyValidator {
                           std::span<const Obstacle> obstacles, const StopCondition& stop = {});
 
   const LazyStats& stats() const { return stats_; }
+  // Edge e is blocked for `key` from now on, whatever was found before (a finer test than this
+  // validator's refuted it).
+  void condemn(EdgeId e, std::uint64_t key);
   // Forgets every verdict about this key (the body's geometry changed under the same key).
   void forget(std::uint64_t key) {
     cache_.erase(key);
@@ -110,6 +113,7 @@ class LazyValidator {
       return it->second;
     }
     void put(std::uint32_t slot, bool free);
+    void block(std::uint32_t slot);
     bool blocked(std::uint32_t slot) const {
       const std::vector<std::uint64_t>& bits = isEdgeSlot(slot) ? blockedEdges : blockedNodes;
       const std::uint32_t i = slotIndex(slot);

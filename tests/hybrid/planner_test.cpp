@@ -123,6 +123,35 @@ TEST(HybridProblem, AnObjectStartingInAWallIsReportedAtItsLine) {
   }
 }
 
+// An edge that cannot be proven free of the static world (one through the middle wall, put in
+// the roadmap by hand) is condemned: validation holds it blocked. A free one is certified.
+TEST(GeometricModel, AnEdgeNotCertifiedFreeIsCondemned) {
+  const HybridProblem& p = problem1();
+  GeometricModel model(p, {});
+  task::FactSet init(p.task, p.task.initialFacts());
+  const GeoState g = model.initialState(init);
+  const int u = model.transitUnit(0);
+  Unit& un = model.unit(u);
+  auto node = [&](double x, double y) {
+    motion::Config q = model.config(u, un.initialNode);
+    q[0] = x;
+    q[1] = y;
+    return un.roadmap->addNode(q);
+  };
+  // Either side of the middle wall (x in [-0.1, 0.1], y in [-1.0, 1.5]; the tines reach 1.9 m
+  // ahead of the base), and a free pair.
+  const motion::NodeId west = node(-3.0, 0.5), east = node(3.0, 0.5), west2 = node(-3.0, -0.5);
+  un.roadmap->addEdge(west, east);
+  un.roadmap->addEdge(west, west2);
+  const std::array<motion::NodeId, 1> toWest2{west2};
+  EXPECT_TRUE(model.certifyStatic(MotionPath{u, {west, west2}, 1.0}));
+  EXPECT_FALSE(model.certifyStatic(MotionPath{u, {west, east}, 6.0}));
+  // Validation sees the verdict, whatever it found before.
+  EXPECT_EQ(un.lazy->knownEdge(un.roadmap->findEdge(west, east), un.staticFine.key), false);
+  EXPECT_NE(un.lazy->knownEdge(un.roadmap->findEdge(west, west2), un.staticFine.key), false);
+  EXPECT_TRUE(model.validPath(u, west, toWest2, g));
+}
+
 TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
   const HybridProblem& p = problem1();
   GeometricModel model(p, {});

@@ -89,6 +89,24 @@ TEST(MotionLazyValidator, AnObstacleMayAskForAFinerResolution) {
   EXPECT_TRUE(lazy.checkPath(p, obstacles).has_value());
 }
 
+TEST(MotionLazyValidator, ACondemnedEdgeIsNotUsedAgain) {
+  Ring r;
+  DiscObstacle far(0.5, 9.5);
+  LazyValidator lazy(r.map, 0.05);
+  const std::array obstacles{Obstacle{5, &far, "far"}};
+  const std::array from{r.n[0]}, to{r.n[1]};
+  auto first = lazy.findPath(from, to, obstacles);
+  ASSERT_TRUE(first.path);
+  EXPECT_EQ(first.path->edges.size(), 1u);  // the direct edge
+  const EdgeId direct = r.map.findEdge(r.n[0], r.n[1]);
+  ASSERT_EQ(lazy.knownEdge(direct, 5), true);
+  lazy.condemn(direct, 5);
+  EXPECT_EQ(lazy.knownEdge(direct, 5), false);
+  auto second = lazy.findPath(from, to, obstacles);
+  ASSERT_TRUE(second.path);
+  EXPECT_EQ(second.path->edges.size(), 7u);  // the long way round the ring
+}
+
 TEST(MotionLazyValidator, PathCheckReusesEveryEarlierVerdict) {
   Ring r;
   DiscObstacle a(0.5, 9.5), b(9.5, 0.5);
