@@ -1296,43 +1296,53 @@ PlannerResult HybridPlanner::solve() {
   Timer timer;
   double nextProgress = options_.progressSeconds;
   bool solved = goal_ != static_cast<std::size_t>(-1);
-  std::optional<Replayed> plan;
+  std::optional<Replayed> plan, first;  // first: the first plan found, should none be proven
+  std::size_t firstFound = 0;
+  // Search until a goal state is reached whose plan, reduced, has every motion proven free of
+  // the static world. When one of its edges is not and no replay avoids it, the search goes on
+  // (the edge is condemned: no validation uses it again), a few times at most.
   while (true) {
-  while (!solved) {
-    if (timer.seconds() >= options_.timeLimit) {
-      result.stopReason = "time limit";
+    while (!solved) {
+      if (timer.seconds() >= options_.timeLimit) {
+        result.stopReason = "time limit";
+        break;
+      }
+      if (options_.stepLimit && stats_.steps >= options_.stepLimit) {
+        result.stopReason = "step limit";
+        break;
+      }
+      solved = step();
+      if (options_.progress && timer.seconds() >= nextProgress) {
+        nextProgress = timer.seconds() + options_.progressSeconds;
+        PlannerOptions::Progress p{timer.seconds(), stats_.steps, states_.size(), model_->totalNodes(), bestHeuristic_};
+        options_.progress(p);
+      }
+    }
+    if (!solved) break;
+    const State& goal = *states_[goal_];
+    stats_.planLengthFound = goal.history.size();
+    plan.emplace();
+    plan->history = goal.history;
+    plan->geo = goal.geo;
+    plan->facts = goal.facts;
+    Timer t;
+    if (options_.reducePlan) plan = reduce(std::move(*plan));
+    const bool proven = certified(*plan);
+    stats_.planCertified = proven;
+    stats_.reduceSeconds += t.seconds();
+    if (proven) break;
+    if (!first) {
+      first = plan;
+      firstFound = stats_.planLengthFound;
+    }
+    if (stats_.rejectedGoals >= 5) {
+      plan = std::move(first);
+      stats_.planLengthFound = firstFound;
       break;
     }
-    if (options_.stepLimit && stats_.steps >= options_.stepLimit) {
-      result.stopReason = "step limit";
-      break;
-    }
-    solved = step();
-    if (options_.progress && timer.seconds() >= nextProgress) {
-      nextProgress = timer.seconds() + options_.progressSeconds;
-      PlannerOptions::Progress p{timer.seconds(), stats_.steps, states_.size(), model_->totalNodes(), bestHeuristic_};
-      options_.progress(p);
-    }
-  }
-  if (!solved) break;
-  // The plan found, reduced, with every motion proven free of the static world. When one of its
-  // edges is not and no replay avoids it, the search goes on (the edge is condemned: no
-  // validation uses it again), a few times at most.
-  const State& goal = *states_[goal_];
-  stats_.planLengthFound = goal.history.size();
-  plan.emplace();
-  plan->history = goal.history;
-  plan->geo = goal.geo;
-  plan->facts = goal.facts;
-  Timer t;
-  if (options_.reducePlan) plan = reduce(std::move(*plan));
-  const bool proven = certified(*plan);
-  stats_.planCertified = proven;
-  stats_.reduceSeconds += t.seconds();
-  if (proven || stats_.rejectedGoals >= 5) break;
-  ++stats_.rejectedGoals;
-  goal_ = static_cast<std::size_t>(-1);
-  solved = false;
+    ++stats_.rejectedGoals;
+    goal_ = static_cast<std::size_t>(-1);
+    solved = false;
   }
   stats_.searchSeconds = timer.seconds() - stats_.reduceSeconds;
   stats_.collisionChecks = model_->collisionChecks();
