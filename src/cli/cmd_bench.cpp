@@ -140,9 +140,9 @@ int runBench(const BenchOptions& o) {
   fmt::print("| configuration | solved | median steps | median time (s) | median plan length | median states | "
              "median learning actions | median roadmap nodes | median collision checks |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|\n");
-  std::vector<double> medianSteps(configs.size(), 0.0);
+  std::vector<double> medianSteps(configs.size(), 0.0), medianFloor(configs.size(), 0.0);
   for (std::size_t c = 0; c < configs.size(); ++c) {
-    std::vector<double> steps, secs, plan, states, learning, nodes, checks;
+    std::vector<double> steps, secs, plan, states, learning, nodes, checks, floor;
     std::size_t solved = 0;
     for (const Run& r : all[c]) {
       if (!r.solved) continue;
@@ -154,8 +154,10 @@ int runBench(const BenchOptions& o) {
       learning.push_back(static_cast<double>(r.learning));
       nodes.push_back(static_cast<double>(r.nodes));
       checks.push_back(static_cast<double>(r.checks));
+      floor.push_back(static_cast<double>(r.learning + r.planLength));
     }
     medianSteps[c] = median(steps);
+    medianFloor[c] = median(floor);
     fmt::print("| {} | {}/{} ({:.0f}%) | {:.0f} | {:.3f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} |\n", configs[c].name,
                solved, all[c].size(), 100.0 * static_cast<double>(solved) / static_cast<double>(all[c].size()),
                median(steps), median(secs), median(plan), median(states), median(learning), median(nodes),
@@ -172,8 +174,14 @@ int runBench(const BenchOptions& o) {
       if (configs[c].heuristic != hybrid::HeuristicMode::kNone && configs[n].heuristic == hybrid::HeuristicMode::kNone &&
           configs[c].learning == configs[n].learning && (sc == sn || sn == hybrid::Strategy::kUniform) &&
           medianSteps[c] > 0.0 && medianSteps[n] > 0.0)
-        fmt::print("gain in median steps, {} over {}: {:.2f}x\n", configs[n].name, configs[c].name,
-                   medianSteps[n] / medianSteps[c]);
+        fmt::print("gain in median steps, {} over {}: {:.2f}x{}\n", configs[n].name, configs[c].name,
+                   medianSteps[n] / medianSteps[c],
+                   // With learning, a run takes at least its learning actions and its plan's
+                   // steps whatever its choices: the gain a perfect choice of actions could reach.
+                   configs[c].learning && medianFloor[c] > 0.0
+                       ? fmt::format(" (at most {:.2f}x with {}'s learning actions and plan steps alone, median {:.0f})",
+                                     medianSteps[n] / medianFloor[c], configs[c].name, medianFloor[c])
+                       : "");
     }
   return toInt(ExitCode::kSuccess);
 }

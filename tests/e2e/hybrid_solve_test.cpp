@@ -214,6 +214,17 @@ TEST(HybridBench, AConfigurationNamesItsStrategyAndTheGainIsPrinted) {
     }
     return -2L;
   };
+  // A run's learning actions plus its plan length (columns 10 and 9).
+  auto floorIn = [&](const std::string& config) {
+    std::istringstream rows(readFile(csv));
+    for (std::string row; std::getline(rows, row);) {
+      std::vector<std::string> f;
+      std::istringstream fields(row);
+      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
+      if (f.size() > 9 && f[1] == config) return std::stol(f[9]) + std::stol(f[8]);
+    }
+    return -2L;
+  };
   auto uniform = runAsymov({"solve", problem, "--seed", "1", "--heuristic", "none", "--strategy", "uniform"});
   auto autoNone = runAsymov({"solve", problem, "--seed", "1", "--heuristic", "none"});
   auto hybrid = runAsymov({"solve", problem, "--seed", "1"});
@@ -223,6 +234,13 @@ TEST(HybridBench, AConfigurationNamesItsStrategyAndTheGainIsPrinted) {
   EXPECT_EQ(stepsIn("hybrid-learning"), stepsOf(hybrid.out));
   const double gain = static_cast<double>(stepsOf(uniform.out)) / static_cast<double>(stepsOf(hybrid.out));
   EXPECT_TRUE(has(r.out, fmt::format("gain in median steps, none-learning-uniform over hybrid-learning: {:.2f}x", gain)))
+      << r.out;
+  // The cap: the same steps without heuristic over the heuristic run's learning and plan steps.
+  const double cap = static_cast<double>(stepsOf(uniform.out)) / static_cast<double>(floorIn("hybrid-learning"));
+  EXPECT_GT(cap, gain);
+  EXPECT_TRUE(has(r.out, fmt::format("(at most {:.2f}x with hybrid-learning's learning actions and plan steps alone, "
+                                     "median {}",
+                                     cap, floorIn("hybrid-learning"))))
       << r.out;
   auto bad = runAsymov({"bench", problem, "--configs", "none-learning-greedy"});
   EXPECT_EQ(bad.exitCode, 2);
