@@ -123,8 +123,9 @@ int runSolve(const SolveOptions& o) {
                  s.planCertified ? "every motion certified free of the static world"
                                  : "a motion NOT certified free of the static world (the fine check judges it)",
                  s.certificationReplays || s.rejectedGoals
-                     ? fmt::format(" ({} replays, {} goal states left for an edge that could not be)",
-                                   s.certificationReplays, s.rejectedGoals)
+                     ? fmt::format(" ({} replays, {} goal states left for an edge that could not be, {} states "
+                                   "left whose histories cross such an edge)",
+                                   s.certificationReplays, s.rejectedGoals, s.leftStates)
                      : "");
     fmt::print("roadmaps:\n");
     for (const auto& m : r.roadmaps)

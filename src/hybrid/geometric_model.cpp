@@ -532,12 +532,27 @@ bool GeometricModel::certifyStatic(const MotionPath& path) {
     if (un.certifier->certify(un.roadmap->config(path.nodes[i]), un.roadmap->config(path.nodes[i + 1]))) {
       un.certifiedEdges.insert(e.value());
     } else {
-      un.lazy->condemn(e, un.staticFine.key);
-      un.condemnedEdges.insert(e.value());
+      condemn(path.unit, e);
       all = false;
     }
   }
   return all;
+}
+
+void GeometricModel::condemn(int u, motion::EdgeId e) {
+  Unit& un = unit(u);
+  un.lazy->condemn(e, un.staticFine.key);
+  un.condemnedEdges.insert(e.value());
+}
+
+bool GeometricModel::crossesCondemned(const MotionPath& path) const {
+  const Unit& un = unit(path.unit);
+  if (un.condemnedEdges.empty()) return false;
+  for (std::size_t i = 0; i + 1 < path.nodes.size(); ++i) {
+    const motion::EdgeId e = un.roadmap->findEdge(path.nodes[i], path.nodes[i + 1]);
+    if (e.valid() && un.condemnedEdges.contains(e.value())) return true;
+  }
+  return false;
 }
 
 bool GeometricModel::configurationFree(int u, NodeId n, const GeoState& s) {

@@ -218,6 +218,11 @@ class GeometricModel {
   // per edge). An edge that cannot be proven free is condemned: validation avoids it from now
   // on. False when one was.
   bool certifyStatic(const MotionPath& path);
+  // Condemns edge e of unit u: validation holds it blocked from now on (certifyStatic does it to
+  // an edge it cannot prove free).
+  void condemn(int u, motion::EdgeId e);
+  // Does `path` cross an edge condemned so far?
+  bool crossesCondemned(const MotionPath& path) const;
   // Is robot `robotIndex` at node n of u free of the others in s?
   bool configurationFree(int u, motion::NodeId n, const GeoState& s);
   // Is the object of `placement` free of every robot (but `exceptRobot`) and object of s?

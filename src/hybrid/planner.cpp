@@ -94,6 +94,7 @@ struct HybridPlanner::State {
   std::vector<OperatorId> excluded;  // the actions the refined heuristic leaves out
   std::uint64_t hVersion = 0;         // requirementsVersion_ when h0 and h were computed
   bool evaluated = false;
+  bool left = false;  // its history crosses a condemned edge (leaveCondemned)
   std::vector<Option> options;
 };
 
@@ -877,6 +878,19 @@ std::size_t HybridPlanner::addState(std::size_t parent, Replayed&& r, OperatorId
   for (std::size_t s : bucket)
     if (states_[s]->facts == r.facts && states_[s]->geo == r.geo) {
       ++stats_.duplicates;
+      State& old = *states_[s];
+      if (old.left && !crossesCondemned(r.history)) {
+        // Reached again by a history that avoids the condemned edges: back in the search.
+        old.left = false;
+        old.history = std::move(r.history);
+        old.parent = parent;
+        old.evaluated = false;
+        old.options.clear();
+        old.excluded.clear();
+        old.h = old.h0 = heuristic(old.facts, old.geo);
+        old.hVersion = requirementsVersion_;
+        if (isGoal(s) && goal_ == static_cast<std::size_t>(-1)) goal_ = s;
+      }
       return s;
     }
   auto st = std::make_unique<State>();
@@ -1011,14 +1025,14 @@ std::optional<std::size_t> HybridPlanner::apply(std::size_t s, OperatorId op) {
 }
 
 std::size_t HybridPlanner::selectState() {
-  if (rng_.bernoulli(options_.lastStateProbability)) return last_;
+  if (rng_.bernoulli(options_.lastStateProbability) && !states_[last_]->left) return last_;
   // A state whose pending action a merge put back.
   while (!woken_.empty() && rng_.bernoulli(0.5)) {
     std::size_t s = woken_.back();
     woken_.pop_back();
     bool any = false;
     for (const Option& o : states_[s]->options) any = any || o.woken;
-    if (!any) continue;
+    if (!any || states_[s]->left) continue;
     evaluate(s);
     for (const Option& o : states_[s]->options)
       if (o.result) return s;
@@ -1029,17 +1043,20 @@ std::size_t HybridPlanner::selectState() {
   for (const auto& st : states_) best = std::min(best, st->h);
   std::vector<double> w(n);
   double total = 0.0;
+  std::size_t lastIn = 0;  // the initial state is never left (its history is empty)
   for (std::size_t i = 0; i < n; ++i) {
     double d = states_[i]->h >= kDead ? 50.0 : states_[i]->h - best;
-    w[i] = std::exp(-d) + 0.02;
+    w[i] = states_[i]->left ? 0.0 : std::exp(-d) + 0.02;
+    if (!states_[i]->left) lastIn = i;
     total += w[i];
   }
   double x = rng_.uniform(0.0, total);
   for (std::size_t i = 0; i < n; ++i) {
+    if (w[i] == 0.0) continue;
     x -= w[i];
     if (x <= 0) return i;
   }
-  return n - 1;
+  return lastIn;
 }
 
 std::vector<int> HybridPlanner::learningCandidates(std::size_t s, Strategy strategy) {
@@ -1342,6 +1359,7 @@ PlannerResult HybridPlanner::solve() {
     }
     ++stats_.rejectedGoals;
     goal_ = static_cast<std::size_t>(-1);
+    leaveCondemned();
     solved = false;
   }
   stats_.searchSeconds = timer.seconds() - stats_.reduceSeconds;
@@ -1396,6 +1414,39 @@ Snapshot snapshotOf(const GeometricModel& model, const GeoState& g) {
 Solution HybridPlanner::solutionOf(std::size_t s) const {
   const State& st = *states_.at(s);
   return solutionOf(st.history, st.geo);
+}
+
+bool HybridPlanner::crossesCondemned(const History& history) const {
+  for (const auto& st : history)
+    if (st->kind == ActionKind::kMotion && model_->crossesCondemned(st->path)) return true;
+  return false;
+}
+
+void HybridPlanner::leaveCondemned() {
+  for (auto& st : states_)
+    if (!st->left && crossesCondemned(st->history)) {
+      st->left = true;
+      ++stats_.leftStates;
+    }
+  for (auto& st : states_) {
+    if (st->left) continue;
+    for (Option& o : st->options)
+      if (o.result && crossesCondemned(o.result->history)) {
+        o.result.reset();
+        o.evaluated = false;
+      }
+  }
+  if (goal_ != static_cast<std::size_t>(-1) && states_[goal_]->left) goal_ = static_cast<std::size_t>(-1);
+  while (states_[last_]->left) last_ = states_[last_]->parent;
+}
+
+bool HybridPlanner::isLeft(std::size_t s) const { return states_.at(s)->left; }
+
+std::vector<MotionPath> HybridPlanner::motionsOf(std::size_t s) const {
+  std::vector<MotionPath> out;
+  for (const auto& st : states_.at(s)->history)
+    if (st->kind == ActionKind::kMotion) out.push_back(st->path);
+  return out;
 }
 
 bool HybridPlanner::certified(Replayed& plan) {

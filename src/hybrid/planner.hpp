@@ -105,6 +105,7 @@ struct PlannerStats {
   // static world (GeometricModel::certifyStatic).
   std::size_t certificationReplays = 0;
   std::size_t rejectedGoals = 0;  // goal states left because their plan could not be certified
+  std::size_t leftStates = 0;     // states left because their histories cross a condemned edge
   bool planCertified = false;     // every motion of the plan returned proven free of the static world
   double reduceSeconds = 0.0;
 };
@@ -170,6 +171,16 @@ class HybridPlanner {
   // computed again when the requirements learnt since call for it).
   int heuristicOf(std::size_t s);
   std::size_t goalState() const { return goal_; }
+  // After edges were condemned (GeometricModel::condemn): the states whose histories cross one
+  // are left (never selected again, unless reached again by a history that avoids them), the
+  // actions whose results cross one are evaluated again, and a goal state among the left ones is
+  // no longer the goal. solve() calls it when it leaves a goal state whose plan could not be
+  // certified.
+  void leaveCondemned();
+  // Was state `s` left by leaveCondemned (and not reached again since)?
+  bool isLeft(std::size_t s) const;
+  // The motions of state `s`'s history, in order.
+  std::vector<MotionPath> motionsOf(std::size_t s) const;
   // The learning units a learning action of state `s` draws from with `strategy` (plan or
   // uniform; indices into model().learningUnits()), sorted, without repeats.
   std::vector<int> learningCandidates(std::size_t s, Strategy strategy);
@@ -237,6 +248,7 @@ class HybridPlanner {
   // condemned), replays the plan (each motion re-planned to its target node), at most three
   // times. False when the plan still has an edge not proven free (no replay reached the goal).
   bool certified(Replayed& plan);
+  bool crossesCondemned(const History& history) const;
   // The motion operators that take `entity` from position `from` to `to` (object indices).
   std::vector<task::OperatorId> motionsBetween(int entity, int from, int to) const;
   Solution solutionOf(const History& history, const GeoState& finalGeo) const;

@@ -185,6 +185,50 @@ TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
   EXPECT_FALSE(model.nodeSatisfies(model.transitUnit(1), any.transitNode, start, g));
 }
 
+// A goal state whose plan crosses an edge later condemned (as certification does to an edge it
+// cannot prove free) is left, with every state whose history crosses it; the search goes on and
+// reaches a goal whose motions avoid it.
+TEST(HybridPlanner, StatesThroughACondemnedEdgeAreLeft) {
+  const HybridProblem& p = problem1();
+  PlannerOptions o;
+  o.seed = 2;
+  HybridPlanner planner(p, o);
+  bool solved = false;
+  for (int i = 0; i < 20000 && !solved; ++i) solved = planner.step();
+  ASSERT_TRUE(solved);
+  const std::size_t goal = planner.goalState();
+  // The middle edge of the goal's longest motion.
+  std::optional<MotionPath> longest;
+  for (const MotionPath& m : planner.motionsOf(goal))
+    if (!longest || m.nodes.size() > longest->nodes.size()) longest = m;
+  ASSERT_TRUE(longest && longest->nodes.size() >= 2);
+  const std::size_t mid = (longest->nodes.size() - 2) / 2;
+  GeometricModel& model = planner.model();
+  const motion::EdgeId edge = model.unit(longest->unit).roadmap->findEdge(longest->nodes[mid], longest->nodes[mid + 1]);
+  ASSERT_TRUE(edge.valid());
+  model.condemn(longest->unit, edge);
+  EXPECT_TRUE(model.crossesCondemned(*longest));
+  planner.leaveCondemned();
+  EXPECT_TRUE(planner.isLeft(goal));
+  EXPECT_EQ(planner.goalState(), static_cast<std::size_t>(-1));
+  auto crosses = [&](std::size_t s) {
+    for (const MotionPath& m : planner.motionsOf(s))
+      if (model.crossesCondemned(m)) return true;
+    return false;
+  };
+  std::size_t left = 0;
+  for (std::size_t s = 0; s < planner.stateCount(); ++s) {
+    EXPECT_EQ(planner.isLeft(s), crosses(s)) << "state " << s;
+    left += planner.isLeft(s) ? 1 : 0;
+  }
+  EXPECT_EQ(planner.stats().leftStates, left);
+  solved = false;
+  for (int i = 0; i < 20000 && !solved; ++i) solved = planner.step();
+  ASSERT_TRUE(solved);
+  EXPECT_FALSE(planner.isLeft(planner.goalState()));
+  EXPECT_FALSE(crosses(planner.goalState()));
+}
+
 TEST(HybridPlanner, PendingActionIsRetriedWhenItsComponentMerges) {
   const HybridProblem& p = problem1();
   PlannerOptions o;
