@@ -1040,7 +1040,8 @@ std::size_t HybridPlanner::selectState() {
   // An earlier state of the front, by heuristic (softmin with a floor).
   const std::size_t n = states_.size();
   int best = kDead;
-  for (const auto& st : states_) best = std::min(best, st->h);
+  for (const auto& st : states_)
+    if (!st->left) best = std::min(best, st->h);
   std::vector<double> w(n);
   double total = 0.0;
   std::size_t lastIn = 0;  // the initial state is never left (its history is empty)
