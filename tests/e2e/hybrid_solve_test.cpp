@@ -204,26 +204,22 @@ TEST(HybridBench, AConfigurationNamesItsStrategyAndTheGainIsPrinted) {
     const auto at = solveOut.find("search: ");
     return at == std::string::npos ? -1L : std::stol(solveOut.substr(at + 8));
   };
-  auto stepsIn = [&](const std::string& config) {
+  // The CSV row of a configuration's run, split at commas.
+  auto rowOf = [&](const std::string& config) {
     std::istringstream rows(readFile(csv));
     for (std::string row; std::getline(rows, row);) {
       std::vector<std::string> f;
       std::istringstream fields(row);
       for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-      if (f.size() > 4 && f[1] == config) return std::stol(f[4]);
+      if (f.size() > 9 && f[1] == config) return f;
     }
-    return -2L;
+    return std::vector<std::string>(10, "-2");
   };
+  auto stepsIn = [&](const std::string& config) { return std::stol(rowOf(config)[4]); };
   // A run's learning actions plus its plan length (columns 10 and 9).
   auto floorIn = [&](const std::string& config) {
-    std::istringstream rows(readFile(csv));
-    for (std::string row; std::getline(rows, row);) {
-      std::vector<std::string> f;
-      std::istringstream fields(row);
-      for (std::string x; std::getline(fields, x, ',');) f.push_back(x);
-      if (f.size() > 9 && f[1] == config) return std::stol(f[9]) + std::stol(f[8]);
-    }
-    return -2L;
+    const auto f = rowOf(config);
+    return std::stol(f[9]) + std::stol(f[8]);
   };
   auto uniform = runAsymov({"solve", problem, "--seed", "1", "--heuristic", "none", "--strategy", "uniform"});
   auto autoNone = runAsymov({"solve", problem, "--seed", "1", "--heuristic", "none"});
