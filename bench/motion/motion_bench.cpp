@@ -90,13 +90,21 @@ std::pair<Row, Row> runOurs(const Scene& scene, const std::shared_ptr<const moti
       motion::solveQuery(roadmap, validator, scene.start, scene.goal, StopCondition::timeLimit(timeLimit), options);
   Row row{scene.name, kOursShortcut, seed, r.solved, timer.seconds(), validator.stateChecks(), r.pathLength, false};
   if (verbose)
-    fmt::print("  ours {} seed {}: {} in {:.3f}s, {} steps, {:.1f}% free, {} nodes, {} edges, {} components, "
-               "{} checks, {} certifier queries ({} in growth), {} uncertified, shortcut {:.2f} -> {:.2f} m, growth {:.4f}s\n",
-               scene.name, seed, r.solved ? "solved" : r.failure, row.seconds, r.growth.steps,
-               100 * r.growth.samplingSuccessRate(), r.nodes, r.edges, r.components, validator.stateChecks(),
-               certifier.queries(), r.growth.clearanceQueries, r.growth.uncertified, r.roadmapPathLength, r.pathLength, r.growth.seconds);
-  Row raw{scene.name, kOurs, seed, r.solved, r.solved ? r.pathSeconds : row.seconds,
-          validator.stateChecks() - r.shortcut.stateChecks, r.roadmapPathLength, false};
+    fmt::print(
+        "  ours {} seed {}: {} in {:.3f}s, {} steps, {:.1f}% free, {} nodes, {} edges, {} components, "
+        "{} checks, {} certifier queries ({} in growth), {} uncertified, shortcut {:.2f} -> {:.2f} m, growth {:.4f}s\n",
+        scene.name, seed, r.solved ? "solved" : r.failure, row.seconds, r.growth.steps,
+        100 * r.growth.samplingSuccessRate(), r.nodes, r.edges, r.components, validator.stateChecks(),
+        certifier.queries(), r.growth.clearanceQueries, r.growth.uncertified, r.roadmapPathLength, r.pathLength,
+        r.growth.seconds);
+  Row raw{scene.name,
+          kOurs,
+          seed,
+          r.solved,
+          r.solved ? r.pathSeconds : row.seconds,
+          validator.stateChecks() - r.shortcut.stateChecks,
+          r.roadmapPathLength,
+          false};
   if (r.solved) {
     row.recheckOk = recheck(scene, *space, r.path);
     raw.recheckOk = recheck(scene, *space, r.roadmapPath.toPath(roadmap));
@@ -159,8 +167,10 @@ void collisionRates(const Scene& scene) {
     poses.push_back(p);
   }
   const RawRate raw = rawFclRate(scene, poses, repeats);
-  fmt::print("\nCollision checks per second, scene '{}', {} configurations of {} random segments "
-             "({:.0f}% colliding):\n", scene.name, poses.size(), segments.size(), 100 * raw.collidingFraction);
+  fmt::print(
+      "\nCollision checks per second, scene '{}', {} configurations of {} random segments "
+      "({:.0f}% colliding):\n",
+      scene.name, poses.size(), segments.size(), 100 * raw.collidingFraction);
   fmt::print("  our local-planner loop (interpolate + FK + geometry layer FCL): {:>10.0f} /s\n", ours);
   fmt::print("  raw FCL, same shapes, same configurations (broadphase + box):   {:>10.0f} /s\n", raw.checksPerSecond);
   fmt::print("  ratio ours / raw: {:.2f}  (target >= 0.5)\n", ours / raw.checksPerSecond);
@@ -179,19 +189,32 @@ int run(int argc, char** argv) {
       }
       return argv[++i];
     };
-    if (a == "--seeds") seeds = std::stoi(value());
-    else if (a == "--time-limit") timeLimit = std::stod(value());
-    else if (a == "--csv") csvPath = value();
-    else if (a == "--scene") only = value();
-    else if (a == "--verbose") verbose = true;
-    else if (a == "--no-rates") rates = false;
-    else if (a == "--expand") expandFraction = std::stod(value());
-    else if (a == "--uniform") uniformFraction = std::stod(value());
-    else if (a == "--sigma") bridgeSigma = std::stod(value());
-    else if (a == "--shortcuts") shortcutAttempts = std::stoul(value());
-    else if (a == "--cycles") usefulCycleFactor = std::stod(value());
+    if (a == "--seeds")
+      seeds = std::stoi(value());
+    else if (a == "--time-limit")
+      timeLimit = std::stod(value());
+    else if (a == "--csv")
+      csvPath = value();
+    else if (a == "--scene")
+      only = value();
+    else if (a == "--verbose")
+      verbose = true;
+    else if (a == "--no-rates")
+      rates = false;
+    else if (a == "--expand")
+      expandFraction = std::stod(value());
+    else if (a == "--uniform")
+      uniformFraction = std::stod(value());
+    else if (a == "--sigma")
+      bridgeSigma = std::stod(value());
+    else if (a == "--shortcuts")
+      shortcutAttempts = std::stoul(value());
+    else if (a == "--cycles")
+      usefulCycleFactor = std::stod(value());
     else {
-      fmt::print(stderr, "usage: motion_bench [--seeds N] [--time-limit S] [--csv FILE] [--scene open|cluttered|narrow] [--verbose] [--no-rates] [--expand F] [--uniform F] [--sigma S] [--shortcuts N] [--cycles K]\n");
+      fmt::print(stderr,
+                 "usage: motion_bench [--seeds N] [--time-limit S] [--csv FILE] [--scene open|cluttered|narrow] "
+                 "[--verbose] [--no-rates] [--expand F] [--uniform F] [--sigma S] [--shortcuts N] [--cycles K]\n");
       return 2;
     }
   }
@@ -209,18 +232,21 @@ int run(int argc, char** argv) {
       rows.push_back(raw);
       rows.push_back(shortcut);
       rows.push_back(runBaseline(OmplPlanner::kPrm, scene, *space, checker, static_cast<std::uint64_t>(s), timeLimit));
-      rows.push_back(runBaseline(OmplPlanner::kRrtConnect, scene, *space, checker, static_cast<std::uint64_t>(s), timeLimit));
+      rows.push_back(
+          runBaseline(OmplPlanner::kRrtConnect, scene, *space, checker, static_cast<std::uint64_t>(s), timeLimit));
     }
   }
   if (!csvPath.empty()) {
     auto out = fmt::output_file(csvPath);
     out.print("scene,planner,seed,solved,seconds,state_checks,path_length,recheck_ok\n");
     for (const Row& r : rows)
-      out.print("{},{},{},{},{:.6f},{},{:.4f},{}\n", r.scene, r.planner, r.seed, r.solved ? 1 : 0, r.seconds,
-                r.checks, r.length, r.recheckOk ? 1 : 0);
+      out.print("{},{},{},{},{:.6f},{},{:.4f},{}\n", r.scene, r.planner, r.seed, r.solved ? 1 : 0, r.seconds, r.checks,
+                r.length, r.recheckOk ? 1 : 0);
   }
-  fmt::print("Rover 0.6 x 0.4 m, SE(2), checking resolution {} m, time limit {} s, {} seeds; "
-             "failures count as the time limit in the medians.\n\n", kResolution, timeLimit, seeds);
+  fmt::print(
+      "Rover 0.6 x 0.4 m, SE(2), checking resolution {} m, time limit {} s, {} seeds; "
+      "failures count as the time limit in the medians.\n\n",
+      kResolution, timeLimit, seeds);
   fmt::print("{:<10} {:<22} {:>8} {:>12} {:>14} {:>12} {:>10}\n", "scene", "planner", "success", "median time",
              "median checks", "med. length", "re-check");
   for (const std::string name : {"open", "cluttered", "narrow"})
@@ -242,9 +268,11 @@ int run(int argc, char** argv) {
       fmt::print("{:<10} {:<22} {:>7.0f}% {:>11.4f}s {:>14.0f} {:>11.2f}m {:>5}/{:<4}\n", name, planner,
                  100.0 * solved / total, median(times), median(checks), median(lengths), recheckOk, solved);
     }
-  fmt::print("(ours: time to a certified roadmap path; ours + shortcut: including shortcutting. OMPL: "
-             "solve() without simplification.\n re-check: solved paths that pass a check at {} m with a fresh "
-             "checker)\n", kResolution / 10);
+  fmt::print(
+      "(ours: time to a certified roadmap path; ours + shortcut: including shortcutting. OMPL: "
+      "solve() without simplification.\n re-check: solved paths that pass a check at {} m with a fresh "
+      "checker)\n",
+      kResolution / 10);
   if (rates) collisionRates(makeScene("cluttered"));
   return 0;
 }

@@ -32,9 +32,7 @@ class ForwardingSpace final : public ob::RealVectorStateSpace {
     }
     setBounds(b);
   }
-  double distance(const ob::State* a, const ob::State* b) const override {
-    return space_->distance(view(a), view(b));
-  }
+  double distance(const ob::State* a, const ob::State* b) const override { return space_->distance(view(a), view(b)); }
   void interpolate(const ob::State* from, const ob::State* to, double t, ob::State* out) const override {
     scratch_.resize(space_->dimension());
     space_->interpolate(view(from), view(to), t, scratch_);
@@ -64,18 +62,15 @@ class ForwardingSpace final : public ob::RealVectorStateSpace {
 
 }  // namespace
 
-const char* toString(OmplPlanner planner) {
-  return planner == OmplPlanner::kPrm ? "OMPL PRM" : "OMPL RRTConnect";
-}
+const char* toString(OmplPlanner planner) { return planner == OmplPlanner::kPrm ? "OMPL PRM" : "OMPL RRTConnect"; }
 
 void seedOmpl(std::uint32_t seed) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
   ompl::RNG::setSeed(seed);
 }
 
-PlannerRun runOmpl(OmplPlanner planner, const motion::ConfigurationSpace& space,
-                   motion::ValidityChecker& checker, double resolution, const motion::Config& start,
-                   const motion::Config& goal, double timeLimit) {
+PlannerRun runOmpl(OmplPlanner planner, const motion::ConfigurationSpace& space, motion::ValidityChecker& checker,
+                   double resolution, const motion::Config& start, const motion::Config& goal, double timeLimit) {
   auto ompSpace = std::make_shared<ForwardingSpace>(space, resolution);
   og::SimpleSetup setup(ompSpace);
   std::uint64_t checks = 0;

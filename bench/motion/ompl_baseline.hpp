@@ -25,8 +25,7 @@ struct PlannerRun {
 // Fixes OMPL's global seed; call once, before any OMPL object (our GNAT included) is created.
 void seedOmpl(std::uint32_t seed);
 
-PlannerRun runOmpl(OmplPlanner planner, const motion::ConfigurationSpace& space,
-                   motion::ValidityChecker& checker, double resolution, const motion::Config& start,
-                   const motion::Config& goal, double timeLimit);
+PlannerRun runOmpl(OmplPlanner planner, const motion::ConfigurationSpace& space, motion::ValidityChecker& checker,
+                   double resolution, const motion::Config& start, const motion::Config& goal, double timeLimit);
 
 }  // namespace asymov::bench

@@ -2,9 +2,9 @@
 // (heuristic on or off, learning during the search or static roadmaps grown first) runs on seeds
 // first..first+N-1; the table gives success rate, median search steps, median time and more, and
 // --csv writes one row per run.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <fstream>
@@ -101,8 +101,8 @@ int runBench(const BenchOptions& o) {
   for (std::size_t c = 0; c < configs.size(); ++c) {
     for (std::size_t i = 0; i < o.runs; ++i) {
       if (terminal)
-        fmt::print(stderr, "\r{:7.1f} s  run {}/{}  {} seed {}        ", wall.seconds(), done + 1, total, configs[c].name,
-                   o.firstSeed + i);
+        fmt::print(stderr, "\r{:7.1f} s  run {}/{}  {} seed {}        ", wall.seconds(), done + 1, total,
+                   configs[c].name, o.firstSeed + i);
       hybrid::PlannerOptions p;
       p.seed = o.firstSeed + i;
       p.timeLimit = o.timeLimit;
@@ -133,12 +133,14 @@ int runBench(const BenchOptions& o) {
     }
   }
   if (terminal) fmt::print(stderr, "\r{:80}\r", "");
-  fmt::print("{}: {} runs per configuration (seeds {}..{}), time limit {} s, strategy {} (unless a configuration "
-             "names one), static roadmaps: {} learning actions per unit{}\n",
-             linksFile.filename().string(), o.runs, o.firstSeed, o.firstSeed + o.runs - 1, o.timeLimit, o.strategy,
-             o.staticLearning, o.prmSteps ? fmt::format(", {} PRM steps per learning action", o.prmSteps) : "");
-  fmt::print("| configuration | solved | median steps | median time (s) | median plan length | median states | "
-             "median learning actions | median roadmap nodes | median collision checks |\n");
+  fmt::print(
+      "{}: {} runs per configuration (seeds {}..{}), time limit {} s, strategy {} (unless a configuration "
+      "names one), static roadmaps: {} learning actions per unit{}\n",
+      linksFile.filename().string(), o.runs, o.firstSeed, o.firstSeed + o.runs - 1, o.timeLimit, o.strategy,
+      o.staticLearning, o.prmSteps ? fmt::format(", {} PRM steps per learning action", o.prmSteps) : "");
+  fmt::print(
+      "| configuration | solved | median steps | median time (s) | median plan length | median states | "
+      "median learning actions | median roadmap nodes | median collision checks |\n");
   fmt::print("|---|---|---|---|---|---|---|---|---|\n");
   std::vector<double> medianSteps(configs.size(), 0.0), medianFloor(configs.size(), 0.0);
   for (std::size_t c = 0; c < configs.size(); ++c) {
@@ -158,10 +160,10 @@ int runBench(const BenchOptions& o) {
     }
     medianSteps[c] = median(steps);
     medianFloor[c] = median(floor);
-    fmt::print("| {} | {}/{} ({:.0f}%) | {:.0f} | {:.3f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} |\n", configs[c].name,
-               solved, all[c].size(), 100.0 * static_cast<double>(solved) / static_cast<double>(all[c].size()),
-               median(steps), median(secs), median(plan), median(states), median(learning), median(nodes),
-               median(checks));
+    fmt::print("| {} | {}/{} ({:.0f}%) | {:.0f} | {:.3f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} | {:.0f} |\n",
+               configs[c].name, solved, all[c].size(),
+               100.0 * static_cast<double>(solved) / static_cast<double>(all[c].size()), median(steps), median(secs),
+               median(plan), median(states), median(learning), median(nodes), median(checks));
   }
   fmt::print("(medians over the solved runs; time = set-up + static roadmaps + search)\n");
   // The paper's "gain": median steps without heuristic over median steps with it, for every pair
@@ -171,17 +173,18 @@ int runBench(const BenchOptions& o) {
   for (std::size_t c = 0; c < configs.size(); ++c)
     for (std::size_t n = 0; n < configs.size(); ++n) {
       const hybrid::Strategy sc = configs[c].strategy.value_or(common), sn = configs[n].strategy.value_or(common);
-      if (configs[c].heuristic != hybrid::HeuristicMode::kNone && configs[n].heuristic == hybrid::HeuristicMode::kNone &&
-          configs[c].learning == configs[n].learning && (sc == sn || sn == hybrid::Strategy::kUniform) &&
-          medianSteps[c] > 0.0 && medianSteps[n] > 0.0)
-        fmt::print("gain in median steps, {} over {}: {:.2f}x{}\n", configs[n].name, configs[c].name,
-                   medianSteps[n] / medianSteps[c],
-                   // With learning, a run takes at least its learning actions and its plan's
-                   // steps whatever its choices: the gain a perfect choice of actions could reach.
-                   configs[c].learning && medianFloor[c] > 0.0
-                       ? fmt::format(" (at most {:.2f}x with {}'s learning actions and plan steps alone, median {:.0f})",
-                                     medianSteps[n] / medianFloor[c], configs[c].name, medianFloor[c])
-                       : "");
+      if (configs[c].heuristic != hybrid::HeuristicMode::kNone &&
+          configs[n].heuristic == hybrid::HeuristicMode::kNone && configs[c].learning == configs[n].learning &&
+          (sc == sn || sn == hybrid::Strategy::kUniform) && medianSteps[c] > 0.0 && medianSteps[n] > 0.0)
+        fmt::print(
+            "gain in median steps, {} over {}: {:.2f}x{}\n", configs[n].name, configs[c].name,
+            medianSteps[n] / medianSteps[c],
+            // With learning, a run takes at least its learning actions and its plan's
+            // steps whatever its choices: the gain a perfect choice of actions could reach.
+            configs[c].learning && medianFloor[c] > 0.0
+                ? fmt::format(" (at most {:.2f}x with {}'s learning actions and plan steps alone, median {:.0f})",
+                              medianSteps[n] / medianFloor[c], configs[c].name, medianFloor[c])
+                : "");
     }
   return toInt(ExitCode::kSuccess);
 }
@@ -197,7 +200,9 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("problem", opts->problem, "links file (docs/links-format.md), or a folder holding one")->required();
   cmd->add_option("--runs", opts->runs, "seeds per configuration")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--seed", opts->firstSeed, "first seed")->capture_default_str();
-  cmd->add_option("--time-limit", opts->timeLimit, "seconds of search per run")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd->add_option("--time-limit", opts->timeLimit, "seconds of search per run")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--configs", opts->configs,
                   "comma-separated HEURISTIC-MODE[-STRATEGY] list: heuristic hybrid, symbolic or none; mode learning "
                   "(roadmaps grown during the search) or static (grown first, no learning in the search); strategy "
@@ -206,7 +211,8 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--strategy", opts->strategy, "learning strategy: plan, uniform or auto")
       ->capture_default_str()
       ->check(CLI::IsMember({"plan", "uniform", "auto"}));
-  cmd->add_option("--static-learning", opts->staticLearning, "learning actions per learning unit for static roadmaps (120: roadmaps that hold a "
+  cmd->add_option("--static-learning", opts->staticLearning,
+                  "learning actions per learning unit for static roadmaps (120: roadmaps that hold a "
                   "solution for the forklift examples on most seeds; 30 often hold none)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);

@@ -1,11 +1,11 @@
 // asymov bench-pddl DIR: runs the classical planner on every instance below DIR, each run in its
 // own child process (so that peak memory is the run's own and a crash cannot stop the bench),
 // prints a table and writes one CSV row per run.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -14,8 +14,8 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "core/error.hpp"
 #include "cli/search_options.hpp"
+#include "core/error.hpp"
 #include "task/pipeline.hpp"
 
 namespace asymov::cli {
@@ -51,8 +51,9 @@ std::vector<Instance> findInstances(const std::string& root) {
       if (f.path().extension() == ".pddl" && f.path().filename() != "domain.pddl") problems.push_back(f.path());
     std::sort(problems.begin(), problems.end());
     for (const auto& p : problems)
-      out.push_back({fs::relative(d, root).string() == "." ? p.stem().string()
-                                                           : fs::relative(d, root).string() + "/" + p.filename().string(),
+      out.push_back({fs::relative(d, root).string() == "."
+                         ? p.stem().string()
+                         : fs::relative(d, root).string() + "/" + p.filename().string(),
                      domain.string(), p.string()});
   }
   if (out.empty()) throw InputError({root, 0, 0}, "no folder with a domain.pddl below this directory");
@@ -84,8 +85,8 @@ RunRow runInChild(const Instance& inst, const task::PipelineOptions& options) {
                            : r.status == task::PipelineStatus::kUnsolvable ? "unsolvable"
                                                                            : "limit";
       line = fmt::format("{} {} {} {} {} {:.6f} {:.6f} {:.6f}\n", status,
-                         r.status == task::PipelineStatus::kSolved ? r.cost : -1, r.facts, r.operators,
-                         r.expanded, r.parseSeconds, r.groundSeconds, r.searchSeconds);
+                         r.status == task::PipelineStatus::kSolved ? r.cost : -1, r.facts, r.operators, r.expanded,
+                         r.parseSeconds, r.groundSeconds, r.searchSeconds);
     } catch (const InputError&) {
       line = "input-error -1 0 0 0 0 0 0\n";
     }
@@ -134,10 +135,11 @@ void addBenchPddlCommand(CLI::App& app, int& exitCode) {
     const task::PipelineOptions options = toPipelineOptions(opts->search);
     std::ofstream csv(opts->csv);
     if (!csv) throw InputError({opts->csv, 0, 0}, "cannot write the CSV file");
-    csv << "instance,run,search,heuristic,status,cost,facts,operators,expansions,parse_s,ground_s,search_s,total_s,peak_rss_mb\n";
+    csv << "instance,run,search,heuristic,status,cost,facts,operators,expansions,parse_s,ground_s,search_s,total_s,"
+           "peak_rss_mb\n";
 
-    fmt::print("{:<46} {:>7} {:>8} {:>6} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8}\n", "instance", "facts", "ops",
-               "cost", "expanded", "parse", "ground", "search", "total", "rss MB");
+    fmt::print("{:<46} {:>7} {:>8} {:>6} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8}\n", "instance", "facts", "ops", "cost",
+               "expanded", "parse", "ground", "search", "total", "rss MB");
     std::vector<double> totals;
     double worstTotal = 0, worstRss = 0;
     int solved = 0;
@@ -146,8 +148,8 @@ void addBenchPddlCommand(CLI::App& app, int& exitCode) {
       for (int run = 0; run < opts->repeat; ++run) {
         RunRow row = runInChild(inst, options);
         csv << fmt::format("{},{},{},{},{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f}\n", inst.name, run,
-                           opts->search.search, opts->search.heuristic, row.status, row.cost, row.facts,
-                           row.operators, row.expanded, row.parse, row.ground, row.search, row.total(), row.peakMb);
+                           opts->search.search, opts->search.heuristic, row.status, row.cost, row.facts, row.operators,
+                           row.expanded, row.parse, row.ground, row.search, row.total(), row.peakMb);
         rows.push_back(row);
       }
       auto med = [&](auto field) {
@@ -165,10 +167,9 @@ void addBenchPddlCommand(CLI::App& app, int& exitCode) {
       worstTotal = std::max(worstTotal, total);
       worstRss = std::max(worstRss, rss);
       fmt::print("{:<46} {:>7} {:>8} {:>6} {:>9} {:>8.4f} {:>8.4f} {:>8.4f} {:>8.4f} {:>8.1f}{}\n", inst.name,
-                 first.facts, first.operators, allSolved ? std::to_string(first.cost) : first.status,
-                 first.expanded, med([](const RunRow& r) { return r.parse; }),
-                 med([](const RunRow& r) { return r.ground; }), med([](const RunRow& r) { return r.search; }),
-                 total, rss, allSolved ? "" : "  <- " + first.status);
+                 first.facts, first.operators, allSolved ? std::to_string(first.cost) : first.status, first.expanded,
+                 med([](const RunRow& r) { return r.parse; }), med([](const RunRow& r) { return r.ground; }),
+                 med([](const RunRow& r) { return r.search; }), total, rss, allSolved ? "" : "  <- " + first.status);
       std::fflush(stdout);
     }
     fmt::print("\nsolved {}/{}; total time median {:.4f} s, max {:.4f} s; peak RSS max {:.1f} MB\n", solved,

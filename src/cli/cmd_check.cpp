@@ -1,6 +1,6 @@
 // asymov check WORLD: load a world file and report what collides in its initial state.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <string>
 
@@ -35,19 +35,19 @@ void printSummary(const geometry::World& world) {
   }
   for (auto id : world.objectIds()) {
     const auto& o = world.robot(id);
-    fmt::print("  object {}: {} base, {}, {}, {}\n", o.name(),
-               geometry::jointTypeName(o.joints()[0].type), plural(o.shapes().size(), "shape"),
-               plural(world.grasps(id).size(), "grasp"), plural(world.placements(id).size(), "placement"));
+    fmt::print("  object {}: {} base, {}, {}, {}\n", o.name(), geometry::jointTypeName(o.joints()[0].type),
+               plural(o.shapes().size(), "shape"), plural(world.grasps(id).size(), "grasp"),
+               plural(world.placements(id).size(), "placement"));
   }
 }
 
 void addCheckCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<CheckOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "check",
-      "Load a world file and report what collides in its initial state: robots and objects "
-      "against the static world, against each other, and self-collisions.\n"
-      "Exit codes: 0 nothing collides, 13 something collides, 3 input error.");
+  CLI::App* cmd =
+      app.add_subcommand("check",
+                         "Load a world file and report what collides in its initial state: robots and objects "
+                         "against the static world, against each other, and self-collisions.\n"
+                         "Exit codes: 0 nothing collides, 13 something collides, 3 input error.");
   cmd->add_option("world", opts->world, "world file (YAML, docs/world-format.md)")->required();
   cmd->add_flag("--quiet,-q", opts->quiet, "print the collisions only");
   cmd->callback([opts, &exitCode] {

@@ -1,6 +1,6 @@
 // asymov motion WORLD --robot R --from Q --to Q: answer one motion query and print the path.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <memory>
 #include <optional>
@@ -118,13 +118,14 @@ int runMotion(const MotionOptions& o) {
 
   if (!o.quiet)
     fmt::print("motion: {} in '{}', {}{}, seed {}, resolution {} m, time limit {} s\n", robot.describe(*world),
-               world->name(), motion::toString(options.grower), o.noCertify ? "" : ", certified", o.seed,
-               o.resolution, o.timeLimit);
+               world->name(), motion::toString(options.grower), o.noCertify ? "" : ", certified", o.seed, o.resolution,
+               o.timeLimit);
   if (!o.quiet)
-    fmt::print("roadmap: {} nodes, {} edges, {} components; {} steps, sampling success {:.1f}%, {} collision "
-               "checks, {} clearance queries\n",
-               r.nodes, r.edges, r.components, r.growth.steps, 100.0 * r.growth.samplingSuccessRate(),
-               validator.stateChecks(), certifier.queries());
+    fmt::print(
+        "roadmap: {} nodes, {} edges, {} components; {} steps, sampling success {:.1f}%, {} collision "
+        "checks, {} clearance queries\n",
+        r.nodes, r.edges, r.components, r.growth.steps, 100.0 * r.growth.samplingSuccessRate(), validator.stateChecks(),
+        certifier.queries());
   if (!r.solved) {
     fmt::print("no path: {}\n", r.failure);
     return toInt(ExitCode::kLimitReached);
@@ -136,7 +137,8 @@ int runMotion(const MotionOptions& o) {
   fmt::print("path ({}):\n", header);
   for (std::size_t i = 0; i < r.path.size(); ++i) {
     std::string line;
-    for (int k = 0; k < space->dimension(); ++k) line += fmt::format("{}{:.4f}", k ? " " : "", r.path.waypoints()[i][k]);
+    for (int k = 0; k < space->dimension(); ++k)
+      line += fmt::format("{}{:.4f}", k ? " " : "", r.path.waypoints()[i][k]);
     fmt::print("  {:3}: {}\n", i, line);
   }
   return toInt(ExitCode::kSuccess);

@@ -1,12 +1,12 @@
 // asymov plan DOMAIN PROBLEM: the classical planner on its own.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include <fstream>
 
 #include "cli/commands.hpp"
-#include "core/error.hpp"
 #include "cli/search_options.hpp"
+#include "core/error.hpp"
 #include "task/pipeline.hpp"
 
 namespace asymov::cli {
@@ -28,13 +28,13 @@ void printStatistics(const task::PipelineResult& r) {
 
 void addPlanCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "plan",
-      "Solve a PDDL planning problem with the symbolic layer alone. Prints the plan in the IPC "
-      "format (one (action arg ...) a line, then '; cost = N (unit cost|general cost)') followed "
-      "by statistics as ';' comment lines, so that the output is itself a valid plan file.\n"
-      "Exit codes: 0 solved, 10 proven unsolvable, 11 no plan within the limit, 3 input error, "
-      "4 unsupported PDDL feature.");
+  CLI::App* cmd =
+      app.add_subcommand("plan",
+                         "Solve a PDDL planning problem with the symbolic layer alone. Prints the plan in the IPC "
+                         "format (one (action arg ...) a line, then '; cost = N (unit cost|general cost)') followed "
+                         "by statistics as ';' comment lines, so that the output is itself a valid plan file.\n"
+                         "Exit codes: 0 solved, 10 proven unsolvable, 11 no plan within the limit, 3 input error, "
+                         "4 unsupported PDDL feature.");
   cmd->add_option("domain", opts->domain, "PDDL domain file")->required();
   cmd->add_option("problem", opts->problem, "PDDL problem file")->required();
   cmd->add_option("--plan-file", opts->planFile, "also write the plan (without statistics) to this file");

@@ -1,6 +1,6 @@
 // asymov validate-plan DOMAIN PROBLEM PLAN: our own plan validator.
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
 #include "core/error.hpp"
@@ -16,11 +16,11 @@ struct ValidateOptions {
 
 void addValidatePlanCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<ValidateOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "validate-plan",
-      "Check a plan against a PDDL domain and problem: applies it step by step and says which "
-      "step fails and why, or that the goal does not hold at the end, or the plan's cost.\n"
-      "Exit code 0 when valid, 12 when invalid, 3 on an input error.");
+  CLI::App* cmd =
+      app.add_subcommand("validate-plan",
+                         "Check a plan against a PDDL domain and problem: applies it step by step and says which "
+                         "step fails and why, or that the goal does not hold at the end, or the plan's cost.\n"
+                         "Exit code 0 when valid, 12 when invalid, 3 on an input error.");
   cmd->add_option("domain", opts->domain, "PDDL domain file")->required();
   cmd->add_option("problem", opts->problem, "PDDL problem file")->required();
   cmd->add_option("plan", opts->plan, "plan file, one (action arg ...) a line")->required();

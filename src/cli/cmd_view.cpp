@@ -26,19 +26,17 @@ struct ViewOptions {
 
 void addViewCommand(CLI::App& app, int& exitCode) {
   auto opts = std::make_shared<ViewOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "view",
-      "Write one self-contained HTML page (no network needed, opens from file://) that shows a "
-      "world in 3D; with --replay, also the timed motions, plan steps and roadmaps of an "
-      "asymov_replay file (docs/viewer.md). Given a result file of `asymov solve` "
-      "(result.json, docs/result-format.md) instead of a world, shows that result in its world.\n"
-      "Exit codes: 0 written, 2 bad command line, 3 input error, 4 a result of a newer format.");
-  cmd->add_option("world", opts->world,
-                  "world file (YAML, docs/world-format.md) or result file (result.json)")
+  CLI::App* cmd =
+      app.add_subcommand("view",
+                         "Write one self-contained HTML page (no network needed, opens from file://) that shows a "
+                         "world in 3D; with --replay, also the timed motions, plan steps and roadmaps of an "
+                         "asymov_replay file (docs/viewer.md). Given a result file of `asymov solve` "
+                         "(result.json, docs/result-format.md) instead of a world, shows that result in its world.\n"
+                         "Exit codes: 0 written, 2 bad command line, 3 input error, 4 a result of a newer format.");
+  cmd->add_option("world", opts->world, "world file (YAML, docs/world-format.md) or result file (result.json)")
       ->required();
   cmd->add_option("-o,--output", opts->output, "the HTML file to write")->required();
-  cmd->add_option("--replay", opts->replay,
-                  "motions to replay (asymov_replay JSON, docs/viewer.md)");
+  cmd->add_option("--replay", opts->replay, "motions to replay (asymov_replay JSON, docs/viewer.md)");
   cmd->add_option("--title", opts->title, "title of the page (default: the world's name)");
   cmd->callback([opts, &exitCode] {
     std::shared_ptr<const geometry::World> world;

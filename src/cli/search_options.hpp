@@ -16,7 +16,7 @@ struct SearchOptions {
   std::string costType = "auto";
   double weight = 5.0;
   bool noPreferred = false;
-  double timeLimit = 0;           // 0 = none
+  double timeLimit = 0;                   // 0 = none
   unsigned long long expansionLimit = 0;  // 0 = none
 };
 

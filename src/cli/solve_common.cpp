@@ -1,8 +1,8 @@
 #include "cli/solve_common.hpp"
 
-#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <unistd.h>
+#include <CLI/CLI.hpp>
 
 #include <fstream>
 
@@ -18,9 +18,12 @@ namespace asymov::cli {
 void addSolveOptions(CLI::App& cmd, SolveOptions& o) {
   cmd.add_option("problem", o.problem, "links file (docs/links-format.md), or a folder holding one")->required();
   cmd.add_option("--seed", o.seed, "random seed (same seed, same plan)")->capture_default_str();
-  cmd.add_option("--time-limit", o.timeLimit, "seconds of search at most")->capture_default_str()->check(CLI::PositiveNumber);
+  cmd.add_option("--time-limit", o.timeLimit, "seconds of search at most")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd.add_option("--step-limit", o.stepLimit, "search steps at most (0: no limit)")->capture_default_str();
-  cmd.add_option("--heuristic", o.heuristic, "hybrid (relaxed plan + roadmap connectivity), symbolic (relaxed plan) or none")
+  cmd.add_option("--heuristic", o.heuristic,
+                 "hybrid (relaxed plan + roadmap connectivity), symbolic (relaxed plan) or none")
       ->capture_default_str()
       ->check(CLI::IsMember({"hybrid", "symbolic", "none"}));
   cmd.add_option("--strategy", o.strategy, "learning strategy: plan, uniform or auto (docs/hybrid.md)")
@@ -79,9 +82,9 @@ std::filesystem::path findLinksFile(const std::string& problem) {
     std::sort(found.begin(), found.end());
     std::string names;
     for (const auto& f : found) names += " " + f.filename().string();
-    throw InputError(SourceLocation{problem, 0, 0},
-                     found.empty() ? "no *.links.yaml file in this folder"
-                                   : "several links files in this folder; name one:" + names);
+    throw InputError(SourceLocation{problem, 0, 0}, found.empty()
+                                                        ? "no *.links.yaml file in this folder"
+                                                        : "several links files in this folder; name one:" + names);
   }
   if (!fs::is_regular_file(p, ec)) throw InputError(SourceLocation{problem, 0, 0}, "no such file or folder");
   return p;
@@ -94,8 +97,8 @@ int runSolve(const SolveOptions& o) {
   const bool terminal = !o.quiet && isatty(STDERR_FILENO);
   if (terminal) {
     options.progress = [](const hybrid::PlannerOptions::Progress& p) {
-      fmt::print(stderr, "\r{:7.2f} s  {:6} steps  front {:5} states  {:6} roadmap nodes  best h {:3}   ", p.seconds, p.steps,
-                 p.states, p.nodes, p.bestHeuristic);
+      fmt::print(stderr, "\r{:7.2f} s  {:6} steps  front {:5} states  {:6} roadmap nodes  best h {:3}   ", p.seconds,
+                 p.steps, p.states, p.nodes, p.bestHeuristic);
     };
   }
   hybrid::HybridPlanner planner(problem, options);
@@ -109,24 +112,27 @@ int runSolve(const SolveOptions& o) {
     for (const auto& line : r.plan) fmt::print("  {}\n", line);
   }
   if (!o.quiet) {
-    fmt::print("search: {} steps, {} states, {} learning actions ({} useful), {} actions applied, {} evaluations, "
-               "{} pending re-tried after a merge, {} blocked motions, {} adaptations, {} re-instantiations\n",
-               s.steps, s.states, s.learningActions, s.usefulLearning, s.actionsApplied, s.evaluations, s.pendingWoken,
-               s.blockedMotions, s.adaptations, s.reinstantiations);
-    fmt::print("time: set-up {:.3f} s, static roadmaps {:.3f} s, search {:.3f} s (learning {:.3f} s), plan reduction "
-               "and certification {:.3f} s; {} collision checks\n",
-               s.setupSeconds, s.staticSeconds, s.searchSeconds, s.learningSeconds, s.reduceSeconds, s.collisionChecks);
+    fmt::print(
+        "search: {} steps, {} states, {} learning actions ({} useful), {} actions applied, {} evaluations, "
+        "{} pending re-tried after a merge, {} blocked motions, {} adaptations, {} re-instantiations\n",
+        s.steps, s.states, s.learningActions, s.usefulLearning, s.actionsApplied, s.evaluations, s.pendingWoken,
+        s.blockedMotions, s.adaptations, s.reinstantiations);
+    fmt::print(
+        "time: set-up {:.3f} s, static roadmaps {:.3f} s, search {:.3f} s (learning {:.3f} s), plan reduction "
+        "and certification {:.3f} s; {} collision checks\n",
+        s.setupSeconds, s.staticSeconds, s.searchSeconds, s.learningSeconds, s.reduceSeconds, s.collisionChecks);
     if (r.solution)
-      fmt::print("plan reduction: {} actions found, {} kept (steps dropped, and detours of one robot merged, "
-                 "where the plan stays valid); {}{}\n",
-                 s.planLengthFound, r.plan.size(),
-                 s.planCertified ? "every motion certified free of the static world"
-                                 : "a motion NOT certified free of the static world (the fine check judges it)",
-                 s.certificationReplays || s.rejectedGoals
-                     ? fmt::format(" ({} replays, {} goal states left for an edge that could not be, {} states "
-                                   "left whose histories cross such an edge)",
-                                   s.certificationReplays, s.rejectedGoals, s.leftStates)
-                     : "");
+      fmt::print(
+          "plan reduction: {} actions found, {} kept (steps dropped, and detours of one robot merged, "
+          "where the plan stays valid); {}{}\n",
+          s.planLengthFound, r.plan.size(),
+          s.planCertified ? "every motion certified free of the static world"
+                          : "a motion NOT certified free of the static world (the fine check judges it)",
+          s.certificationReplays || s.rejectedGoals
+              ? fmt::format(" ({} replays, {} goal states left for an edge that could not be, {} states "
+                            "left whose histories cross such an edge)",
+                            s.certificationReplays, s.rejectedGoals, s.leftStates)
+              : "");
     fmt::print("roadmaps:\n");
     for (const auto& m : r.roadmaps)
       fmt::print("  {:45} {:5} nodes {:5} edges {:4} components\n", m.name, m.nodes, m.edges, m.components);
@@ -142,10 +148,11 @@ int runSolve(const SolveOptions& o) {
     trajectories = post::postprocess(problem.linked.world, *r.solution, post);
     const double postSeconds = postTimer.seconds();
     const auto& t = *trajectories;
-    fmt::print("trajectories: path length {:.2f} -> {:.2f} after shortcuts; makespan {:.1f} s sequential, {:.1f} s "
-               "coordinated; fine check {} ({} samples every {:.4f} s)\n",
-               t.pathLengthBefore, t.pathLengthAfter, t.makespanSequential, t.makespanCoordinated,
-               t.check.ok ? "collision-free" : "FAILED", t.check.samples, t.check.timeStep);
+    fmt::print(
+        "trajectories: path length {:.2f} -> {:.2f} after shortcuts; makespan {:.1f} s sequential, {:.1f} s "
+        "coordinated; fine check {} ({} samples every {:.4f} s)\n",
+        t.pathLengthBefore, t.pathLengthAfter, t.makespanSequential, t.makespanCoordinated,
+        t.check.ok ? "collision-free" : "FAILED", t.check.samples, t.check.timeStep);
     for (const auto& c : t.check.collisions) fmt::print("  collision: {}\n", c);
     for (const auto& n : t.notes) fmt::print("  note: {}\n", n);
     if (!o.quiet) fmt::print("time: post-processing {:.3f} s\n", postSeconds);
@@ -190,7 +197,8 @@ int runSolve(const SolveOptions& o) {
       if (!f) throw InputError(SourceLocation{(dir / "plan.txt").string(), 0, 0}, "cannot write the plan");
     }
     post::writeResultJson(dir / "result.json", problem.world(), report);
-    if (!o.quiet) fmt::print("wrote {}{}\n", r.solution ? (dir / "plan.txt").string() + ", " : "", (dir / "result.json").string());
+    if (!o.quiet)
+      fmt::print("wrote {}{}\n", r.solution ? (dir / "plan.txt").string() + ", " : "", (dir / "result.json").string());
   }
   if (!o.html.empty()) {
     io::writeViewHtml(o.html, problem.world(), post::viewContentOf(problem.world(), report));

@@ -24,8 +24,8 @@ struct SolveOptions {
   double fineResolution = 0.01;
   bool certify = false;
   bool noShortcut = false, noCoordination = false;  // post-processing steps left out
-  std::size_t prmSteps = 0;        // 0: the planner's default
-  double connectionDistance = 0;   // 0: the planner's default
+  std::size_t prmSteps = 0;                         // 0: the planner's default
+  double connectionDistance = 0;                    // 0: the planner's default
   std::string out;
   std::string html;
   bool quiet = false;

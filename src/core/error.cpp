@@ -11,8 +11,7 @@ std::string SourceLocation::str() const {
   return out;
 }
 
-static std::string formatInputError(const SourceLocation& where, const std::string& message,
-                                    bool unsupported) {
+static std::string formatInputError(const SourceLocation& where, const std::string& message, bool unsupported) {
   std::string prefix = where.str();
   if (!prefix.empty()) prefix += ": ";
   return prefix + (unsupported ? "unsupported: " : "error: ") + message;

@@ -22,15 +22,15 @@ struct SourceLocation {
 
 // Exit codes of the asymov program (documented in docs/exit-codes.md).
 enum class ExitCode : int {
-  kSuccess = 0,          // solved, plan valid, world loaded without problem
-  kInternalError = 1,    // a bug: please report it
-  kUsageError = 2,       // bad command line
-  kInputError = 3,       // a file is missing, malformed or inconsistent
-  kUnsupported = 4,      // the input uses a language feature asymov does not support
-  kUnsolvable = 10,      // proven unsolvable (search space exhausted or goal relaxed-unreachable)
-  kLimitReached = 11,    // no plan within the time or expansion limit
-  kPlanInvalid = 12,     // validate-plan: the plan does not solve the problem
-  kInitialCollision = 13, // check: the world's initial state has collisions
+  kSuccess = 0,              // solved, plan valid, world loaded without problem
+  kInternalError = 1,        // a bug: please report it
+  kUsageError = 2,           // bad command line
+  kInputError = 3,           // a file is missing, malformed or inconsistent
+  kUnsupported = 4,          // the input uses a language feature asymov does not support
+  kUnsolvable = 10,          // proven unsolvable (search space exhausted or goal relaxed-unreachable)
+  kLimitReached = 11,        // no plan within the time or expansion limit
+  kPlanInvalid = 12,         // validate-plan: the plan does not solve the problem
+  kInitialCollision = 13,    // check: the world's initial state has collisions
   kTrajectoryCollision = 14  // solve: a plan, but the fine check of its final trajectories found a collision
 };
 

@@ -22,9 +22,8 @@ StopCondition StopCondition::timeLimit(double seconds) {
   if (!(seconds < 1e9)) {
     p->deadline = std::chrono::steady_clock::time_point::max();
   } else {
-    p->deadline = std::chrono::steady_clock::now() +
-                  std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                      std::chrono::duration<double>(seconds < 0 ? 0 : seconds));
+    p->deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                         std::chrono::duration<double>(seconds < 0 ? 0 : seconds));
   }
   p->reason = "time limit";
   c.parts_.push_back(std::move(p));

@@ -31,7 +31,5 @@ class StrongId {
 
 template <typename Tag, typename Rep>
 struct std::hash<asymov::StrongId<Tag, Rep>> {
-  std::size_t operator()(asymov::StrongId<Tag, Rep> id) const noexcept {
-    return std::hash<Rep>()(id.value());
-  }
+  std::size_t operator()(asymov::StrongId<Tag, Rep> id) const noexcept { return std::hash<Rep>()(id.value()); }
 };

@@ -49,8 +49,7 @@ const char* categoryName(PairCategory category) {
 
 PairCategory category(const CollisionPair& pair) {
   using Kind = CollisionPart::Kind;
-  if (pair.self || (pair.a.kind != Kind::kStatic && pair.a.kind == pair.b.kind &&
-                    pair.a.owner == pair.b.owner))
+  if (pair.self || (pair.a.kind != Kind::kStatic && pair.a.kind == pair.b.kind && pair.a.owner == pair.b.owner))
     return PairCategory::kSelf;
   Kind a = pair.a.kind;
   Kind b = pair.b.kind;
@@ -70,8 +69,8 @@ void CollisionReport::add(const CollisionPair& pair) {
 std::vector<std::string> CollisionReport::describe(const World& world) const {
   std::vector<std::string> lines;
   for (const auto& p : pairs)
-    lines.push_back(std::string(categoryName(category(p))) + ": " +
-                    geometry::describe(world, p.a) + " -- " + geometry::describe(world, p.b));
+    lines.push_back(std::string(categoryName(category(p))) + ": " + geometry::describe(world, p.a) + " -- " +
+                    geometry::describe(world, p.b));
   return lines;
 }
 
@@ -84,7 +83,8 @@ void ObstacleSet::add(const ComposedRobot& robot, std::span<const double> q) {
   const RobotId id = robot.robot();
   if (!id.valid() || id.value() < 0 || id.value() >= world_->robotCount())
     throw std::invalid_argument("ObstacleSet::add: invalid robot id");
-  if (contains(id)) throw std::invalid_argument("ObstacleSet::add: '" + world_->robot(id).name() + "' is already in the set");
+  if (contains(id))
+    throw std::invalid_argument("ObstacleSet::add: '" + world_->robot(id).name() + "' is already in the set");
   for (const auto& a : robot.attachments())
     if (contains(a.object))
       throw std::invalid_argument("ObstacleSet::add: '" + world_->robot(a.object).name() + "' is already in the set");
@@ -102,8 +102,7 @@ void ObstacleSet::addObject(RobotId object, const Eigen::Isometry3d& pose) {
   if (!object.valid() || object.value() < 0 || object.value() >= world_->robotCount())
     throw std::invalid_argument("ObstacleSet::addObject: invalid id");
   const Robot& r = world_->robot(object);
-  if (r.linkCount() != 1)
-    throw std::invalid_argument("ObstacleSet::addObject: '" + r.name() + "' has several links");
+  if (r.linkCount() != 1) throw std::invalid_argument("ObstacleSet::addObject: '" + r.name() + "' has several links");
   if (contains(object)) throw std::invalid_argument("ObstacleSet::addObject: '" + r.name() + "' is already in the set");
   addPosedRobot(object, std::span<const Eigen::Isometry3d>(&pose, 1));
 }
@@ -149,9 +148,7 @@ namespace {
 
 using Object = fcl::CollisionObjectd;
 
-const CollisionPart& tagOf(const Object* o) {
-  return *static_cast<const CollisionPart*>(o->getUserData());
-}
+const CollisionPart& tagOf(const Object* o) { return *static_cast<const CollisionPart*>(o->getUserData()); }
 
 // World bounds of a box (centre, half sizes) fixed in a frame at `pose`: the centre moves, the
 // half sizes spread by |R| (transformBounds, without building the local box).
@@ -229,7 +226,7 @@ struct CollisionChecker::Impl {
   // percent).
   static constexpr std::size_t kFlatStaticLimit = 256;
   std::vector<Eigen::AlignedBox3d> staticBounds;  // world AABB of each static object
-  std::vector<std::size_t> staticCandidates;     // scratch: statics overlapping the mover
+  std::vector<std::size_t> staticCandidates;      // scratch: statics overlapping the mover
   std::vector<RobotSlot> robots;
   std::vector<MoverShape> mover;
   Eigen::AlignedBox3d moverBounds;
@@ -256,8 +253,7 @@ struct CollisionChecker::Impl {
         object->setTransform(pose);
         object->computeAABB();  // for the tree (distance queries, large worlds)
         staticBounds.push_back(transformBounds(kindBounds(statics[b].shapes[s].kind), pose));
-        staticTags.push_back(CollisionPart{CollisionPart::Kind::kStatic, static_cast<int>(b), 0,
-                                           static_cast<int>(s)});
+        staticTags.push_back(CollisionPart{CollisionPart::Kind::kStatic, static_cast<int>(b), 0, static_cast<int>(s)});
         object->setUserData(&staticTags.back());
         staticObjects.push_back(std::move(object));
       }
@@ -323,8 +319,8 @@ struct CollisionChecker::Impl {
   // The world bounds of shape s where it is now.
   const Eigen::AlignedBox3d& boundsOf(RobotSlot& slot, std::size_t s) {
     if (slot.boundsAt[s] != stamp) {
-      slot.bounds[s] = turnedBounds(slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])],
-                                    slot.linkCentres[s], slot.linkHalves[s]);
+      slot.bounds[s] = turnedBounds(slot.linkPoses[static_cast<std::size_t>(slot.shapeLinks[s])], slot.linkCentres[s],
+                                    slot.linkHalves[s]);
       slot.boundsAt[s] = stamp;
     }
     return slot.bounds[s];
@@ -470,8 +466,7 @@ struct CollisionChecker::Impl {
       // The object's base link is the load frame; shapes of other links (none for objects) are
       // kept conservatively.
       const bool onBase = object.shapes()[ls].link == 0;
-      const Eigen::AlignedBox3d box =
-          transformBounds(shapeBounds(object.shape(static_cast<int>(ls))), toLoad);
+      const Eigen::AlignedBox3d box = transformBounds(shapeBounds(object.shape(static_cast<int>(ls))), toLoad);
       for (std::size_t s = 0; s < holderShapes.size(); ++s) {
         const int link = holderShapes[s].link;
         if (link == frame.link ||
@@ -550,8 +545,7 @@ struct CollisionChecker::Impl {
         if (!result.isCollision()) continue;
         collided = true;
         if (!report) return true;
-        const CollisionPart& other =
-            robots[part.robot.index()].tags[static_cast<std::size_t>(part.shape)];
+        const CollisionPart& other = robots[part.robot.index()].tags[static_cast<std::size_t>(part.shape)];
         report->add(CollisionPair{tagOf(posed(s)), other, false});
       }
     }
@@ -604,8 +598,7 @@ bool CollisionChecker::collidesWithStatic(const ComposedRobot& robot, std::span<
   return impl_->staticCollision(report);
 }
 
-bool CollisionChecker::selfCollides(const ComposedRobot& robot, std::span<const double> q,
-                                    CollisionReport* report) {
+bool CollisionChecker::selfCollides(const ComposedRobot& robot, std::span<const double> q, CollisionReport* report) {
   ++impl_->stats.checks;
   impl_->poseMover(robot, q);
   return impl_->selfCollision(robot, report);
@@ -619,8 +612,7 @@ bool CollisionChecker::collidesWithObstacles(const ComposedRobot& robot, std::sp
   return impl_->obstacleCollision(obstacles, report);
 }
 
-bool CollisionChecker::inCollision(const ComposedRobot& robot, std::span<const double> q,
-                                   CollisionReport* report) {
+bool CollisionChecker::inCollision(const ComposedRobot& robot, std::span<const double> q, CollisionReport* report) {
   ++impl_->stats.checks;
   impl_->poseMover(robot, q);
   bool self = impl_->selfCollision(robot, report);
@@ -628,8 +620,8 @@ bool CollisionChecker::inCollision(const ComposedRobot& robot, std::span<const d
   return impl_->staticCollision(report) || self;
 }
 
-bool CollisionChecker::inCollision(const ComposedRobot& robot, std::span<const double> q,
-                                   const ObstacleSet& obstacles, CollisionReport* report) {
+bool CollisionChecker::inCollision(const ComposedRobot& robot, std::span<const double> q, const ObstacleSet& obstacles,
+                                   CollisionReport* report) {
   impl_->checkObstacles(robot, obstacles);
   ++impl_->stats.checks;
   impl_->poseMover(robot, q);
@@ -675,9 +667,8 @@ CollisionReport CollisionChecker::checkState(const WorldState& state) {
   const World& w = *impl_->world;
   if (state.configurations.size() != static_cast<std::size_t>(w.robotCount()))
     throw std::invalid_argument("CollisionChecker::checkState: the state has " +
-                                std::to_string(state.configurations.size()) +
-                                " configurations for " + std::to_string(w.robotCount()) +
-                                " robots and objects");
+                                std::to_string(state.configurations.size()) + " configurations for " +
+                                std::to_string(w.robotCount()) + " robots and objects");
   CollisionReport report;
   for (int i = 0; i < w.robotCount(); ++i) {
     const auto& qi = state.configurations[static_cast<std::size_t>(i)];

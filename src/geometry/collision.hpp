@@ -47,7 +47,7 @@ struct CollisionPart {
 std::string describe(const World& world, const CollisionPart& part);
 
 enum class PairCategory : std::uint8_t {
-  kSelf,          // two parts of the same (composed) robot, including a robot and its load
+  kSelf,  // two parts of the same (composed) robot, including a robot and its load
   kRobotStatic,
   kRobotRobot,
   kRobotObject,
@@ -100,8 +100,8 @@ struct CheckStats {
 class ObstacleSet {
  public:
   struct Part {
-    RobotId robot;  // the robot or object the shape belongs to
-    int shape = 0;  // flat shape index within that robot (Robot::shapes())
+    RobotId robot;                                           // the robot or object the shape belongs to
+    int shape = 0;                                           // flat shape index within that robot (Robot::shapes())
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // world pose of the shape
     Eigen::AlignedBox3d bounds;                              // world bounds of the shape
   };
@@ -146,22 +146,19 @@ class CollisionChecker {
   const std::shared_ptr<const World>& worldPointer() const;
 
   // The (composed) robot at q against the static bodies that collide (StaticBody::collides).
-  bool collidesWithStatic(const ComposedRobot& robot, std::span<const double> q,
-                          CollisionReport* report = nullptr);
+  bool collidesWithStatic(const ComposedRobot& robot, std::span<const double> q, CollisionReport* report = nullptr);
   // Link against link (adjacent links and allowed pairs excluded), loads against the holder
   // (except the attachment link and the frame's touch links) and loads against each other.
-  bool selfCollides(const ComposedRobot& robot, std::span<const double> q,
-                    CollisionReport* report = nullptr);
+  bool selfCollides(const ComposedRobot& robot, std::span<const double> q, CollisionReport* report = nullptr);
   // Against the robots and objects of `obstacles` (which must not contain the robot or its
   // loads).
-  bool collidesWithObstacles(const ComposedRobot& robot, std::span<const double> q,
-                             const ObstacleSet& obstacles, CollisionReport* report = nullptr);
+  bool collidesWithObstacles(const ComposedRobot& robot, std::span<const double> q, const ObstacleSet& obstacles,
+                             CollisionReport* report = nullptr);
   // Self-collision and the static world: the validity of a roadmap node, the robot being alone.
-  bool inCollision(const ComposedRobot& robot, std::span<const double> q,
-                   CollisionReport* report = nullptr);
+  bool inCollision(const ComposedRobot& robot, std::span<const double> q, CollisionReport* report = nullptr);
   // Self-collision, the static world and the obstacles.
-  bool inCollision(const ComposedRobot& robot, std::span<const double> q,
-                   const ObstacleSet& obstacles, CollisionReport* report = nullptr);
+  bool inCollision(const ComposedRobot& robot, std::span<const double> q, const ObstacleSet& obstacles,
+                   CollisionReport* report = nullptr);
 
   // World bounds of the (composed) robot at q: the union of its links' and loads' bounds (each
   // link's shapes bounded in the link frame, then turned). Not counted as a check.
@@ -169,10 +166,9 @@ class CollisionChecker {
 
   // Smallest distance between the (composed) robot at q and the colliding static bodies, 0 when
   // they touch, infinity when there are none. Self-distance is not included.
-  double distanceToStatic(const ComposedRobot& robot, std::span<const double> q,
-                          DistanceReport* closest = nullptr);
-  double distanceToObstacles(const ComposedRobot& robot, std::span<const double> q,
-                             const ObstacleSet& obstacles, DistanceReport* closest = nullptr);
+  double distanceToStatic(const ComposedRobot& robot, std::span<const double> q, DistanceReport* closest = nullptr);
+  double distanceToObstacles(const ComposedRobot& robot, std::span<const double> q, const ObstacleSet& obstacles,
+                             DistanceReport* closest = nullptr);
 
   // Every collision among the things present in `state`: self-collisions, each robot or object
   // against the static world, and each pair of robots and objects.

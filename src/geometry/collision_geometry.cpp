@@ -17,8 +17,7 @@ class Builder {
   FclGeometry make(const ShapeKind& kind) {
     if (const auto* b = std::get_if<Box>(&kind))
       return std::make_shared<fcl::Boxd>(b->size.x(), b->size.y(), b->size.z());
-    if (const auto* c = std::get_if<Cylinder>(&kind))
-      return std::make_shared<fcl::Cylinderd>(c->radius, c->length);
+    if (const auto* c = std::get_if<Cylinder>(&kind)) return std::make_shared<fcl::Cylinderd>(c->radius, c->length);
     if (const auto* s = std::get_if<Sphere>(&kind)) return std::make_shared<fcl::Sphered>(s->radius);
     const auto& mesh = std::get<Mesh>(kind).mesh;
     // Meshes shared between shapes (two robots of one model) share their bounding volume tree.

@@ -6,19 +6,14 @@
 namespace asymov::geometry {
 
 bool ComposedRobot::holds(RobotId object) const {
-  return std::any_of(attachments_.begin(), attachments_.end(),
-                     [&](const Attachment& a) { return a.object == object; });
+  return std::any_of(attachments_.begin(), attachments_.end(), [&](const Attachment& a) { return a.object == object; });
 }
 
 ComposedRobot ComposedRobot::with(const World& world, int frame, RobotId object,
                                   const Eigen::Isometry3d& frameToObject) const {
-  auto fail = [&](const std::string& text) {
-    throw std::invalid_argument("cannot compose: " + text);
-  };
-  if (!robot_.valid() || robot_.value() < 0 || robot_.value() >= world.robotCount())
-    fail("no valid holder robot");
-  if (!object.valid() || object.value() < 0 || object.value() >= world.robotCount())
-    fail("no valid object");
+  auto fail = [&](const std::string& text) { throw std::invalid_argument("cannot compose: " + text); };
+  if (!robot_.valid() || robot_.value() < 0 || robot_.value() >= world.robotCount()) fail("no valid holder robot");
+  if (!object.valid() || object.value() < 0 || object.value() >= world.robotCount()) fail("no valid object");
   const Robot& holder = world.robot(robot_);
   const Robot& load = world.robot(object);
   if (!load.isObject()) fail("'" + load.name() + "' is a robot, not an object");
@@ -38,19 +33,17 @@ ComposedRobot ComposedRobot::with(const World& world, std::string_view frame, Ro
     throw std::invalid_argument("cannot compose: no valid holder robot");
   auto index = world.robot(robot_).findFrame(frame);
   if (!index)
-    throw std::invalid_argument("cannot compose: '" + world.robot(robot_).name() +
-                                "' has no attachment frame '" + std::string(frame) + "'");
+    throw std::invalid_argument("cannot compose: '" + world.robot(robot_).name() + "' has no attachment frame '" +
+                                std::string(frame) + "'");
   return with(world, *index, object, frameToObject);
 }
 
 ComposedRobot ComposedRobot::withGrasp(const World& world, RobotId object, int grasp) const {
   auto frame = world.graspFrame(robot_, object, grasp);
   if (!frame)
-    throw std::invalid_argument("cannot compose: '" + world.robot(robot_).name() +
-                                "' cannot use grasp " + std::to_string(grasp) + " of '" +
-                                world.robot(object).name() + "'");
-  return with(world, *frame, object,
-              world.grasps(object)[static_cast<std::size_t>(grasp)].frameToObject);
+    throw std::invalid_argument("cannot compose: '" + world.robot(robot_).name() + "' cannot use grasp " +
+                                std::to_string(grasp) + " of '" + world.robot(object).name() + "'");
+  return with(world, *frame, object, world.grasps(object)[static_cast<std::size_t>(grasp)].frameToObject);
 }
 
 Eigen::Isometry3d ComposedRobot::loadPose(const World& world, std::size_t attachment,

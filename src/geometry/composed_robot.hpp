@@ -24,8 +24,7 @@ struct Attachment {
   int frame = 0;  // attachment frame of the holder robot
   Eigen::Isometry3d frameToObject = Eigen::Isometry3d::Identity();
   friend bool operator==(const Attachment& a, const Attachment& b) {
-    return a.object == b.object && a.frame == b.frame &&
-           a.frameToObject.matrix() == b.frameToObject.matrix();
+    return a.object == b.object && a.frame == b.frame && a.frameToObject.matrix() == b.frameToObject.matrix();
   }
 };
 
@@ -45,8 +44,7 @@ class ComposedRobot {
   // This composition with one more load: `object` held at `frameToObject` in the holder's
   // attachment frame `frame`. Throws std::invalid_argument when `object` is not an object of
   // `world`, is already held, or the frame does not exist.
-  ComposedRobot with(const World& world, int frame, RobotId object,
-                     const Eigen::Isometry3d& frameToObject) const;
+  ComposedRobot with(const World& world, int frame, RobotId object, const Eigen::Isometry3d& frameToObject) const;
   ComposedRobot with(const World& world, std::string_view frame, RobotId object,
                      const Eigen::Isometry3d& frameToObject) const;
   // With grasp number `grasp` of `object` (World::grasps); throws when the robot lacks its frame.

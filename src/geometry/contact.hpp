@@ -18,8 +18,8 @@
 namespace asymov::geometry {
 
 struct ApproachRule {
-  double radius = 1.5;   // metres between the frame's position and the grasp's
-  double maxAngle = 0.2; // radians between their orientations
+  double radius = 1.5;    // metres between the frame's position and the grasp's
+  double maxAngle = 0.2;  // radians between their orientations
 };
 
 // The links of `robot` allowed to touch `object` resting at `objectPose`, for the robot's link

@@ -82,8 +82,7 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
     if (link.name.empty()) fail(rn, "link " + std::to_string(i) + " has no name");
     if (!names.insert(link.name).second) fail(rn, "two links are named '" + link.name + "'");
     for (std::size_t s = 0; s < link.shapes.size(); ++s)
-      validateShape(link.shapes[s], "robot '" + rn + "', link '" + link.name + "', shape " +
-                                        std::to_string(s));
+      validateShape(link.shapes[s], "robot '" + rn + "', link '" + link.name + "', shape " + std::to_string(s));
   }
 
   names.clear();
@@ -99,8 +98,7 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
     if (joint.parent < -1 || joint.parent >= nLinks) fail(rn, what + " has no valid parent link");
     if (joint.parent == joint.child) fail(rn, what + " joins a link to itself");
     if (parentJoint_[static_cast<std::size_t>(joint.child)] != -1)
-      fail(rn, "link '" + d_.links[static_cast<std::size_t>(joint.child)].name +
-                   "' is the child of two joints");
+      fail(rn, "link '" + d_.links[static_cast<std::size_t>(joint.child)].name + "' is the child of two joints");
     parentJoint_[static_cast<std::size_t>(joint.child)] = static_cast<int>(j);
     if (joint.parent == -1)
       rootJoints.push_back(static_cast<int>(j));
@@ -122,13 +120,11 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
         fail(rn, what + " has limits with lower > upper or not finite");
   }
   if (rootJoints.size() != 1)
-    fail(rn, "needs exactly one joint whose parent is the world, has " +
-                 std::to_string(rootJoints.size()));
+    fail(rn, "needs exactly one joint whose parent is the world, has " + std::to_string(rootJoints.size()));
   baseJoint_ = rootJoints.front();
   for (int l = 0; l < nLinks; ++l)
     if (parentJoint_[static_cast<std::size_t>(l)] == -1)
-      fail(rn, "link '" + d_.links[static_cast<std::size_t>(l)].name +
-                   "' is not the child of any joint");
+      fail(rn, "link '" + d_.links[static_cast<std::size_t>(l)].name + "' is not the child of any joint");
 
   // Parents before children; links not reached from the world are on a cycle.
   for (const Joint& joint : d_.joints)
@@ -145,8 +141,7 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
     const Joint& joint = d_.joints[j];
     firstVariable_.push_back(static_cast<int>(variables_.size()));
     auto add = [&](const std::string& suffix, VariableKind kind, double lo, double hi) {
-      variables_.push_back(
-          Variable{suffix.empty() ? joint.name : joint.name + "." + suffix, kind, lo, hi});
+      variables_.push_back(Variable{suffix.empty() ? joint.name : joint.name + "." + suffix, kind, lo, hi});
     };
     const auto& lim = joint.limits;
     switch (joint.type) {
@@ -164,9 +159,7 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
         add("pitch", VariableKind::kAngle, -kPi / 2, kPi / 2);
         add("yaw", VariableKind::kWrappingAngle, -kPi, kPi);
         break;
-      case JointType::kPrismatic:
-        add("", VariableKind::kLinear, lim[0].first, lim[0].second);
-        break;
+      case JointType::kPrismatic: add("", VariableKind::kLinear, lim[0].first, lim[0].second); break;
       case JointType::kRevolute:
         if (lim.empty())
           add("", VariableKind::kWrappingAngle, -kPi, kPi);
@@ -179,27 +172,21 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
   names.clear();
   for (auto& frame : d_.frames) {
     if (frame.name.empty()) fail(rn, "an attachment frame has no name");
-    if (!names.insert(frame.name).second)
-      fail(rn, "two attachment frames are named '" + frame.name + "'");
-    if (frame.link < 0 || frame.link >= nLinks)
-      fail(rn, "attachment frame '" + frame.name + "' is on no valid link");
+    if (!names.insert(frame.name).second) fail(rn, "two attachment frames are named '" + frame.name + "'");
+    if (frame.link < 0 || frame.link >= nLinks) fail(rn, "attachment frame '" + frame.name + "' is on no valid link");
     for (int t : frame.touchLinks)
-      if (t < 0 || t >= nLinks)
-        fail(rn, "attachment frame '" + frame.name + "' names an invalid touch link");
-    if (!frame.pose.matrix().allFinite())
-      fail(rn, "attachment frame '" + frame.name + "' has a non-finite pose");
+      if (t < 0 || t >= nLinks) fail(rn, "attachment frame '" + frame.name + "' names an invalid touch link");
+    if (!frame.pose.matrix().allFinite()) fail(rn, "attachment frame '" + frame.name + "' has a non-finite pose");
   }
   for (auto& [a, b] : d_.allowedCollisions) {
-    if (a < 0 || a >= nLinks || b < 0 || b >= nLinks)
-      fail(rn, "an allowed collision pair names an invalid link");
+    if (a < 0 || a >= nLinks || b < 0 || b >= nLinks) fail(rn, "an allowed collision pair names an invalid link");
     if (a > b) std::swap(a, b);
   }
 
   for (int l = 0; l < nLinks; ++l) {
     int first = static_cast<int>(shapes_.size());
     const auto& link = d_.links[static_cast<std::size_t>(l)];
-    for (std::size_t s = 0; s < link.shapes.size(); ++s)
-      shapes_.push_back(RobotShapeRef{l, static_cast<int>(s)});
+    for (std::size_t s = 0; s < link.shapes.size(); ++s) shapes_.push_back(RobotShapeRef{l, static_cast<int>(s)});
     linkShapes_.emplace_back(first, static_cast<int>(shapes_.size()));
   }
   for (int a = 0; a < nLinks; ++a) {
@@ -207,8 +194,7 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
     for (int b = a + 1; b < nLinks; ++b) {
       if (d_.links[static_cast<std::size_t>(b)].shapes.empty() || adjacent(a, b)) continue;
       auto pair = std::make_pair(a, b);
-      if (std::find(d_.allowedCollisions.begin(), d_.allowedCollisions.end(), pair) !=
-          d_.allowedCollisions.end())
+      if (std::find(d_.allowedCollisions.begin(), d_.allowedCollisions.end(), pair) != d_.allowedCollisions.end())
         continue;
       selfPairs_.push_back(pair);
     }
@@ -248,15 +234,14 @@ std::optional<Eigen::AlignedBox3d> Robot::sweptBounds(int a, int b, const Eigen:
     Eigen::Vector3d direction;
     double lower, upper;
   };
-  auto relative = [&](const std::vector<int>& up, Eigen::Isometry3d& pose,
-                      std::vector<Segment>& segments) {
+  auto relative = [&](const std::vector<int>& up, Eigen::Isometry3d& pose, std::vector<Segment>& segments) {
     pose.setIdentity();
     const auto top = std::find(up.begin(), up.end(), ancestor);
     for (auto it = std::make_reverse_iterator(top); it != up.rend(); ++it) {
       const Joint& joint = d_.joints[static_cast<std::size_t>(parentJoint(*it))];
       if (joint.type == JointType::kPrismatic)
-        segments.push_back(Segment{pose.linear() * joint.origin.linear() * joint.axis,
-                                   joint.limits[0].first, joint.limits[0].second});
+        segments.push_back(
+            Segment{pose.linear() * joint.origin.linear() * joint.axis, joint.limits[0].first, joint.limits[0].second});
       else if (joint.type != JointType::kFixed)
         return false;
       pose = pose * joint.origin;
@@ -308,25 +293,21 @@ bool Robot::withinLimits(std::span<const double> q, double tolerance) const {
   for (std::size_t i = 0; i < q.size(); ++i) {
     if (!std::isfinite(q[i])) return false;
     if (variables_[i].kind == VariableKind::kWrappingAngle) continue;
-    if (q[i] < variables_[i].lower - tolerance || q[i] > variables_[i].upper + tolerance)
-      return false;
+    if (q[i] < variables_[i].lower - tolerance || q[i] > variables_[i].upper + tolerance) return false;
   }
   return true;
 }
 
 std::vector<double> Robot::neutralConfiguration() const {
   std::vector<double> q(variables_.size(), 0.0);
-  for (std::size_t i = 0; i < q.size(); ++i)
-    q[i] = std::clamp(0.0, variables_[i].lower, variables_[i].upper);
+  for (std::size_t i = 0; i < q.size(); ++i) q[i] = std::clamp(0.0, variables_[i].lower, variables_[i].upper);
   return q;
 }
 
-void Robot::forwardKinematics(std::span<const double> q,
-                              std::span<Eigen::Isometry3d> linkPoses) const {
+void Robot::forwardKinematics(std::span<const double> q, std::span<Eigen::Isometry3d> linkPoses) const {
   if (q.size() != variables_.size())
-    throw std::invalid_argument("robot '" + d_.name + "': configuration has " +
-                                std::to_string(q.size()) + " values, expected " +
-                                std::to_string(variables_.size()));
+    throw std::invalid_argument("robot '" + d_.name + "': configuration has " + std::to_string(q.size()) +
+                                " values, expected " + std::to_string(variables_.size()));
   if (linkPoses.size() != d_.links.size())
     throw std::invalid_argument("robot '" + d_.name + "': link pose buffer has the wrong size");
   for (int j : jointOrder_) {
@@ -346,9 +327,7 @@ void Robot::forwardKinematics(std::span<const double> q,
       }
     }
     switch (joint.type) {
-      case JointType::kFixed:
-        out = *frame;
-        break;
+      case JointType::kFixed: out = *frame; break;
       case JointType::kPrismatic:
         out = *frame;
         out.translation().noalias() += frame->linear() * (joint.axis * v[0]);
@@ -372,9 +351,7 @@ void Robot::forwardKinematics(std::span<const double> q,
         break;
       }
       case JointType::kFree:
-      case JointType::kRevolute:
-        composeRigid(*frame, jointMotion(joint, v), out);
-        break;
+      case JointType::kRevolute: composeRigid(*frame, jointMotion(joint, v), out); break;
     }
   }
 }
@@ -401,8 +378,7 @@ const Shape& Robot::shape(int flatIndex) const {
   return d_.links[static_cast<std::size_t>(ref.link)].shapes[static_cast<std::size_t>(ref.shape)];
 }
 
-std::vector<double> Robot::configurationForBasePose(const Eigen::Isometry3d& pose,
-                                                    double tolerance) const {
+std::vector<double> Robot::configurationForBasePose(const Eigen::Isometry3d& pose, double tolerance) const {
   const Joint& base = d_.joints[static_cast<std::size_t>(baseJoint_)];
   if (base.type != JointType::kPlanar && base.type != JointType::kFree)
     fail(d_.name, "its base joint is neither planar nor free");

@@ -57,8 +57,8 @@ struct Variable {
 struct Joint {
   std::string name;
   JointType type = JointType::kFixed;
-  int parent = -1;  // link index, -1 for the world
-  int child = 0;    // link index
+  int parent = -1;                                           // link index, -1 for the world
+  int child = 0;                                             // link index
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // joint frame in the parent frame
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();           // unit; prismatic and revolute
   // Limits, one (lower, upper) pair per value. Planar: x, y (yaw always wraps). Free: x, y, z
@@ -123,9 +123,7 @@ class Robot {
   std::vector<double> neutralConfiguration() const;
 
   std::span<const AttachmentFrame> frames() const { return d_.frames; }
-  const AttachmentFrame& frame(int index) const {
-    return d_.frames.at(static_cast<std::size_t>(index));
-  }
+  const AttachmentFrame& frame(int index) const { return d_.frames.at(static_cast<std::size_t>(index)); }
   std::optional<int> findFrame(std::string_view name) const;
 
   // World poses of all links for configuration q (q.size() == variableCount(),
@@ -140,9 +138,7 @@ class Robot {
   std::span<const RobotShapeRef> shapes() const { return shapes_; }
   const Shape& shape(int flatIndex) const;
   // Flat shape indices [first, last) of link `link`.
-  std::pair<int, int> linkShapeRange(int link) const {
-    return linkShapes_.at(static_cast<std::size_t>(link));
-  }
+  std::pair<int, int> linkShapeRange(int link) const { return linkShapes_.at(static_cast<std::size_t>(link)); }
   // Link pairs (a < b) tested for self-collision: both have shapes, neither is the parent of the
   // other through a joint, and the pair is not in allowedCollisions.
   std::span<const std::pair<int, int>> selfCollisionPairs() const { return selfPairs_; }
@@ -163,8 +159,7 @@ class Robot {
   // (a movable object): the configuration that puts the base link at `pose`. Throws
   // std::invalid_argument for other robots, or when a planar base cannot reach the pose
   // (the pose leaves the plane of the joint).
-  std::vector<double> configurationForBasePose(const Eigen::Isometry3d& pose,
-                                               double tolerance = 1e-6) const;
+  std::vector<double> configurationForBasePose(const Eigen::Isometry3d& pose, double tolerance = 1e-6) const;
 
   const RobotDescription& description() const { return d_; }
 
@@ -173,7 +168,7 @@ class Robot {
   std::vector<Variable> variables_;
   std::vector<int> firstVariable_;
   std::vector<int> parentJoint_;
-  std::vector<int> jointOrder_;  // joints sorted so that parents come before children
+  std::vector<int> jointOrder_;         // joints sorted so that parents come before children
   std::vector<char> originIsIdentity_;  // per joint: origin exactly the identity
   std::vector<RobotShapeRef> shapes_;
   std::vector<std::pair<int, int>> linkShapes_;

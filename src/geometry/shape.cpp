@@ -47,9 +47,7 @@ void validateShape(const Shape& shape, const std::string& what) {
 
 Eigen::AlignedBox3d kindBounds(const ShapeKind& kind) {
   return std::visit(Overloaded{
-                        [](const Box& b) {
-                          return Eigen::AlignedBox3d(-0.5 * b.size, 0.5 * b.size);
-                        },
+                        [](const Box& b) { return Eigen::AlignedBox3d(-0.5 * b.size, 0.5 * b.size); },
                         [](const Cylinder& c) {
                           Eigen::Vector3d h(c.radius, c.radius, 0.5 * c.length);
                           return Eigen::AlignedBox3d(-h, h);
@@ -68,9 +66,7 @@ Eigen::AlignedBox3d kindBounds(const ShapeKind& kind) {
                     kind);
 }
 
-Eigen::AlignedBox3d shapeBounds(const Shape& shape) {
-  return transformBounds(kindBounds(shape.kind), shape.pose);
-}
+Eigen::AlignedBox3d shapeBounds(const Shape& shape) { return transformBounds(kindBounds(shape.kind), shape.pose); }
 
 Eigen::AlignedBox3d transformBounds(const Eigen::AlignedBox3d& box, const Eigen::Isometry3d& pose) {
   if (box.isEmpty()) return box;
@@ -80,10 +76,8 @@ Eigen::AlignedBox3d transformBounds(const Eigen::AlignedBox3d& box, const Eigen:
 }
 
 const char* kindName(const ShapeKind& kind) {
-  return std::visit(Overloaded{[](const Box&) { return "box"; },
-                               [](const Cylinder&) { return "cylinder"; },
-                               [](const Sphere&) { return "sphere"; },
-                               [](const Mesh&) { return "mesh"; }},
+  return std::visit(Overloaded{[](const Box&) { return "box"; }, [](const Cylinder&) { return "cylinder"; },
+                               [](const Sphere&) { return "sphere"; }, [](const Mesh&) { return "mesh"; }},
                     kind);
 }
 

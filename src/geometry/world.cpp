@@ -9,8 +9,8 @@
 
 namespace asymov::geometry {
 
-Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& placement, double u,
-                              double v, double yaw) {
+Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& placement, double u, double v,
+                              double yaw) {
   Eigen::Isometry3d shift = planarPose(u, v, yaw);
   return surface.pose * shift * placement.offset;
 }
@@ -58,11 +58,8 @@ World::World(WorldDescription description) : d_(std::move(description)) {
         for (const RobotEntry& other : d_.robots)
           if (other.robot.controlled() && other.robot.findFrame(g.frame)) found = true;
       }
-      if (!found)
-        fail("object '" + name + "': grasp '" + g.name + "' uses frame '" + g.frame +
-             "' that no robot has");
-      if (!g.frameToObject.matrix().allFinite())
-        fail("object '" + name + "': grasp '" + g.name + "' is not finite");
+      if (!found) fail("object '" + name + "': grasp '" + g.name + "' uses frame '" + g.frame + "' that no robot has");
+      if (!g.frameToObject.matrix().allFinite()) fail("object '" + name + "': grasp '" + g.name + "' is not finite");
     }
     for (const Placement& p : e.placements) {
       if (p.surfaces.empty()) fail("object '" + name + "': a placement has no surface");
@@ -94,8 +91,7 @@ std::optional<RobotId> World::findRobot(std::string_view name) const {
 
 std::optional<int> World::graspFrame(RobotId robot, RobotId object, int grasp) const {
   auto gs = grasps(object);
-  if (grasp < 0 || static_cast<std::size_t>(grasp) >= gs.size())
-    throw std::out_of_range("grasp index out of range");
+  if (grasp < 0 || static_cast<std::size_t>(grasp) >= gs.size()) throw std::out_of_range("grasp index out of range");
   const Grasp& g = gs[static_cast<std::size_t>(grasp)];
   if (g.robot.valid() && g.robot != robot) return std::nullopt;
   return this->robot(robot).findFrame(g.frame);

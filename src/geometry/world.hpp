@@ -57,8 +57,8 @@ struct Placement {
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
 };
 
-Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& placement, double u,
-                              double v, double yaw);
+Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& placement, double u, double v,
+                              double yaw);
 
 // Where every robot and object is: one configuration per RobotId; an empty vector means the
 // robot or object is absent (not checked).

@@ -61,7 +61,8 @@ std::vector<ActionGeometry> classifyActions(const task::Task& task, const pddl::
       const task::EffectView effect = task.effect(op, e);
       const auto& fact = task.fact(effect.fact);
       if (onPredicate < 0 || fact.predicate != onPredicate || fact.negated) continue;
-      if (!effect.conditions.empty()) fail("changes an `on` fact under a condition; the hybrid planner needs unconditional `on` effects");
+      if (!effect.conditions.empty())
+        fail("changes an `on` fact under a condition; the hybrid planner needs unconditional `on` effects");
       (effect.isAdd ? added : deleted).push_back({fact.arguments.at(0), fact.arguments.at(1)});
     }
     ActionGeometry& g = out[static_cast<std::size_t>(o)];

@@ -19,7 +19,9 @@ using K = io::PositionSpec::Kind;
 namespace {
 
 std::vector<double> toStd(const Config& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
-Config toConfig(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size())); }
+Config toConfig(const std::vector<double>& v) {
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
+}
 
 Eigen::Isometry3d basePose(const geo::Robot& robot, const std::vector<double>& q) {
   auto poses = robot.linkPoses(q);
@@ -89,8 +91,8 @@ int GeometricModel::addUnit(int entity, int robotIndex, int grasp) {
   }
   // Every roadmap of one robot uses the transit space (the same metric), so that path lengths
   // compare across roadmaps.
-  u->space = grasp >= 0 ? unit(transit_[static_cast<std::size_t>(robotIndex)]).space
-                        : motion::robotSpace(world(), u->robot);
+  u->space =
+      grasp >= 0 ? unit(transit_[static_cast<std::size_t>(robotIndex)]).space : motion::robotSpace(world(), u->robot);
   u->checker = std::make_unique<motion::RobotChecker>(worldPtr, u->robot);
   u->validator = std::make_unique<motion::MotionValidator>(*u->space, *u->checker, options_.resolution);
   u->kappa = motion::displacementBound(world(), u->robot, *u->space);
@@ -132,8 +134,9 @@ void GeometricModel::buildUnits() {
     const Config q0 = toConfig(w.initialConfiguration(robots[i]));
     motion::AddResult r = un.grower->addConfiguration(q0);
     if (!r.ok())
-      throw InputError(SourceLocation{w.source(), w.sourceLine(robots[i]), 0},
-                       "the initial configuration of robot '" + w.robot(robots[i]).name() + "' is invalid: " + r.failure);
+      throw InputError(
+          SourceLocation{w.source(), w.sourceLine(robots[i]), 0},
+          "the initial configuration of robot '" + w.robot(robots[i]).name() + "' is invalid: " + r.failure);
     un.initialNode = r.node;
   }
   samplers_.resize(problem_->entities.size());
@@ -145,8 +148,8 @@ void GeometricModel::buildUnits() {
     motion::GraspPlacementOptions o;
     o.grasps = c.grasps;
     try {
-      samplers_[e] = std::make_unique<motion::GraspPlacementSampler>(problem_->linked.world, c.robot, c.load,
-                                                                     unit(transit_[static_cast<std::size_t>(ri)]).space, o);
+      samplers_[e] = std::make_unique<motion::GraspPlacementSampler>(
+          problem_->linked.world, c.robot, c.load, unit(transit_[static_cast<std::size_t>(ri)]).space, o);
     } catch (const std::invalid_argument&) {
       samplers_[e].reset();  // this robot cannot hold the object anywhere: no grasp∩placement
     }
@@ -415,7 +418,9 @@ motion::ValidityChecker* GeometricModel::obstacleFor(Unit& un, const geo::Compos
   key = motion::obstacleKey(other, v);
   auto it = un.bodies.find(key);
   if (it == un.bodies.end()) {
-    it = un.bodies.emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot, other, v)).first;
+    it = un.bodies
+             .emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot, other, v))
+             .first;
     it->second->setSweepTest(*un.space, un.kappa);
   }
   name = it->second->name();
@@ -428,8 +433,10 @@ motion::ValidityChecker* GeometricModel::objectObstacleFor(Unit& un, int placeme
   key = motion::obstacleKey(rec.object, rec.pose);
   auto it = un.bodies.find(key);
   if (it == un.bodies.end()) {
-    it = un.bodies.emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot,
-                                                                      rec.object, rec.pose, options_.approach)).first;
+    it = un.bodies
+             .emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot, rec.object,
+                                                                  rec.pose, options_.approach))
+             .first;
     it->second->setSweepTest(*un.space, un.kappa);
   }
   name = it->second->name();
@@ -461,8 +468,8 @@ std::vector<motion::Obstacle> GeometricModel::obstaclesFor(int u, const GeoState
 
 std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::span<const NodeId> targets,
                                                     const GeoState& s, std::vector<std::string>* blockers,
-                                                    std::vector<int>* blockingObjects,
-                                                    std::vector<int>* blockingRobots, bool* searchLimited) {
+                                                    std::vector<int>* blockingObjects, std::vector<int>* blockingRobots,
+                                                    bool* searchLimited) {
   if (searchLimited) *searchLimited = false;
   std::vector<int> kinds;
   std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds);

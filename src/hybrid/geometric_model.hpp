@@ -22,15 +22,15 @@
 #include "hybrid/problem.hpp"
 #include "motion/grasp_sampler.hpp"
 #include "motion/lazy_validation.hpp"
-#include "motion/robot_adapter.hpp"
 #include "motion/roadmap.hpp"
+#include "motion/robot_adapter.hpp"
 #include "motion/visibility_prm.hpp"
 #include "task/state_registry.hpp"
 
 namespace asymov::hybrid {
 
 struct GeometricOptions {
-  double resolution = 0.02;        // local-planner resolution (metric units)
+  double resolution = 0.02;  // local-planner resolution (metric units)
   // Roadmap edges also certified free by clearance (motion/certify.hpp): about 4x slower; off by
   // default, the final trajectories being re-checked finely and independently (src/post).
   bool certify = false;
@@ -81,10 +81,10 @@ struct GeoState {
 
 // A roadmap of one (composed) robot.
 struct Unit {
-  std::string name;        // "forklift-1/transit", "forklift-1-with-flat-box/transfer/end-a"
-  int entity = -1;         // the robot or composition entity
-  int robotIndex = -1;     // index into World::robotIds()
-  int grasp = -1;          // transfer roadmaps: the grasp
+  std::string name;          // "forklift-1/transit", "forklift-1-with-flat-box/transfer/end-a"
+  int entity = -1;           // the robot or composition entity
+  int robotIndex = -1;       // index into World::robotIds()
+  int grasp = -1;            // transfer roadmaps: the grasp
   geometry::RobotId object;  // transfer roadmaps: the load
   geometry::ComposedRobot robot;
   std::shared_ptr<const motion::ConfigurationSpace> space;
@@ -100,10 +100,10 @@ struct Unit {
   // The static world as an obstacle of lazy validation at GeometricOptions::fineResolution.
   motion::Obstacle staticFine;
   std::unordered_set<std::int32_t> certifiedEdges, condemnedEdges;  // certifyStatic: proven free, or not
-  std::vector<int> nodeGrasp;       // per node: index into GeometricModel::grasps(), or -1
-  std::vector<int> graspNodes;      // grasp records with a node in this roadmap
-  motion::NodeId initialNode;       // transit roadmaps
-  motion::GrowthStats growth;       // every learning action on it
+  std::vector<int> nodeGrasp;   // per node: index into GeometricModel::grasps(), or -1
+  std::vector<int> graspNodes;  // grasp records with a node in this roadmap
+  motion::NodeId initialNode;   // transit roadmaps
+  motion::GrowthStats growth;   // every learning action on it
   // Per node, filled on first use: the base's planar pose (x, y, yaw) for `region` positions
   // (nodes never move once added).
   mutable std::vector<Eigen::Vector3d> nodeBase;
@@ -138,9 +138,9 @@ struct LearningUnit {
   enum class Kind { kRoadmap, kRegion, kGraspPlacement };
   Kind kind = Kind::kRoadmap;
   std::string name;
-  int unit = -1;        // kRoadmap, kRegion: the roadmap
-  int position = -1;    // kRegion: the robot position; kGraspPlacement: the object's position
-  int composition = -1; // kGraspPlacement: the composition entity
+  int unit = -1;         // kRoadmap, kRegion: the roadmap
+  int position = -1;     // kRegion: the robot position; kGraspPlacement: the object's position
+  int composition = -1;  // kGraspPlacement: the composition entity
   std::uint64_t calls = 0;
   std::uint64_t useful = 0;  // calls that added a node with a new component, a merge or a grasp
   double seconds = 0.0;
@@ -256,8 +256,8 @@ class GeometricModel {
   void addApproach(Unit& transit, motion::NodeId node, const motion::Config& q, geometry::RobotId object, int grasp);
   bool learnRegion(LearningUnit& lu, LearningOutcome& out);
   bool learnGraspPlacement(LearningUnit& lu, LearningOutcome& out);
-  motion::ValidityChecker* obstacleFor(Unit& unit, const geometry::ComposedRobot& other,
-                                       const motion::Config& q, std::uint64_t& key, std::string& name);
+  motion::ValidityChecker* obstacleFor(Unit& unit, const geometry::ComposedRobot& other, const motion::Config& q,
+                                       std::uint64_t& key, std::string& name);
   motion::ValidityChecker* objectObstacleFor(Unit& unit, int placement, std::uint64_t& key, std::string& name);
   std::vector<motion::Obstacle> obstaclesFor(int u, const GeoState& s, std::vector<int>& kinds);
 
@@ -265,13 +265,13 @@ class GeometricModel {
   GeometricOptions options_;
   Rng rng_;
   std::vector<std::unique_ptr<Unit>> units_;
-  std::vector<int> transit_;  // per robot index
+  std::vector<int> transit_;                     // per robot index
   std::map<std::pair<int, int>, int> transfer_;  // (composition entity, grasp) -> unit
   std::vector<PlacementRecord> placements_;
   std::vector<GraspRecord> grasps_;
   std::vector<LearningUnit> learning_;
   std::vector<std::unique_ptr<motion::GraspPlacementSampler>> samplers_;  // per composition entity (or null)
-  std::vector<int> initialPlacement_;  // per object index
+  std::vector<int> initialPlacement_;                                     // per object index
   geometry::CollisionChecker objectChecker_;
   std::uint64_t version_ = 0;
   std::uint64_t objectChecks_ = 0;

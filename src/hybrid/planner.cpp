@@ -89,10 +89,10 @@ struct HybridPlanner::State {
   GeoState geo;
   History history;
   std::size_t parent = 0;
-  int h = 0;       // the heuristic, refined once the state's actions are evaluated
-  int h0 = 0;      // the heuristic before its actions were evaluated
+  int h = 0;                         // the heuristic, refined once the state's actions are evaluated
+  int h0 = 0;                        // the heuristic before its actions were evaluated
   std::vector<OperatorId> excluded;  // the actions the refined heuristic leaves out
-  std::uint64_t hVersion = 0;         // requirementsVersion_ when h0 and h were computed
+  std::uint64_t hVersion = 0;        // requirementsVersion_ when h0 and h were computed
   bool evaluated = false;
   bool left = false;  // its history crosses a condemned edge (leaveCondemned)
   std::vector<Option> options;
@@ -113,7 +113,8 @@ std::uint64_t factsHash(const std::vector<std::uint64_t>& facts) {
 
 std::uint64_t hashOf(const std::vector<std::uint64_t>& facts, const GeoState& g) {
   std::uint64_t h = factsHash(facts);
-  for (const auto& r : g.robots) h = mix(mix(h, static_cast<std::uint64_t>(r.unit)), static_cast<std::uint64_t>(r.node.value()));
+  for (const auto& r : g.robots)
+    h = mix(mix(h, static_cast<std::uint64_t>(r.unit)), static_cast<std::uint64_t>(r.node.value()));
   for (const auto& o : g.objects)
     h = mix(mix(mix(h, static_cast<std::uint64_t>(o.placement + 7)), static_cast<std::uint64_t>(o.holder + 7)),
             static_cast<std::uint64_t>(o.grasp + 7));
@@ -339,8 +340,7 @@ void HybridPlanner::learnRequirements(const State& st, const Option& o) {
 
 // ---------------------------------------------------------------- applying actions
 
-std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const History& history,
-                                                                     const GeoState& geo,
+std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const History& history, const GeoState& geo,
                                                                      const std::vector<std::uint64_t>& facts,
                                                                      OperatorId op, Evaluation& eval, bool adapt) {
   const task::Task& task = problem_->task;
@@ -423,9 +423,10 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const Histo
       if (!path) path = model_->validPath(at.unit, at.node, targets, geo, &names, &objects, &robots, &searchLimited);
       if (!path && adapt && options_.adaptBlockers) {
         // Adaptation (§5.4): re-instantiate the position of what blocks.
-        auto done = adaptBlockers(history, geo, objects, robots, [&](const Replayed& w, Evaluation& ev) {
-          return applyGeometric(w.history, w.geo, w.facts, op, ev, false);
-        }, eval);
+        auto done = adaptBlockers(
+            history, geo, objects, robots,
+            [&](const Replayed& w, Evaluation& ev) { return applyGeometric(w.history, w.geo, w.facts, op, ev, false); },
+            eval);
         if (done) return done;
       }
       if (!path) {
@@ -540,8 +541,9 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const Histo
         // Pending on a merge when no node of the position is reachable yet; blocked when some
         // are but none could be reached without collision.
         eval.status = noCandidate ? Evaluation::Status::kPending : Evaluation::Status::kBlocked;
-        eval.why = un.name + (noCandidate ? ": no node reachable where the object can be left at "
-                                          : ": every node tried where the object can be left at ") +
+        eval.why = un.name +
+                   (noCandidate ? ": no node reachable where the object can be left at "
+                                : ": every node tried where the object can be left at ") +
                    problem_->position(po).links->name + (noCandidate ? "" : " is blocked");
         if (!noCandidate) {
           // What stands in the way may be re-instantiated itself (§5.4), then the carrier's
@@ -553,11 +555,14 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const Histo
             for (int j : blockers.objects)
               if (std::find(objects.begin(), objects.end(), j) == objects.end()) objects.push_back(j);
             Evaluation ev;
-            auto done = adaptBlockers(history, geo, objects, robots, [&](const Replayed& w, Evaluation& e2) {
-              auto re3 = reinstantiate(w.history, r, accept);
-              if (!re3) return std::optional<Replayed>();
-              return applyGeometric(re3->history, re3->geo, re3->facts, op, e2, false);
-            }, ev);
+            auto done = adaptBlockers(
+                history, geo, objects, robots,
+                [&](const Replayed& w, Evaluation& e2) {
+                  auto re3 = reinstantiate(w.history, r, accept);
+                  if (!re3) return std::optional<Replayed>();
+                  return applyGeometric(re3->history, re3->geo, re3->facts, op, e2, false);
+                },
+                ev);
             if (done) {
               ++stats_.reinstantiations;
               eval = ev;
@@ -585,9 +590,8 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::applyGeometric(const Histo
 // followed, and tries the action again with `retry`. The first success is returned, with its
 // evaluation in `eval`.
 std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
-    const History& history, const GeoState& geo, const std::vector<int>& objects,
-    const std::vector<int>& robots, const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry,
-    Evaluation& eval) {
+    const History& history, const GeoState& geo, const std::vector<int>& objects, const std::vector<int>& robots,
+    const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry, Evaluation& eval) {
   auto retried = [&](const Replayed& adapted) -> std::optional<Replayed> {
     Evaluation ev;
     auto done = retry(adapted, ev);
@@ -640,8 +644,8 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::adaptBlockers(
 }
 
 // Replays history[k..] with step k's motion ending at `target`.
-std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const History& history, std::size_t k,
-                                                                 NodeId target, Blockers* blockers) {
+std::optional<HybridPlanner::Replayed> HybridPlanner::replayFrom(const History& history, std::size_t k, NodeId target,
+                                                                 Blockers* blockers) {
   Replayed cur = prefixOf(history, k);
   {
     const Step& st = *history[k];
@@ -703,9 +707,9 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::replayWithout(const Histor
   return cur;
 }
 
-std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
-    const History& history, int robotIndex, const std::function<bool(int, NodeId)>& accept,
-    bool* noCandidate, Blockers* blockers) {
+std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(const History& history, int robotIndex,
+                                                                    const std::function<bool(int, NodeId)>& accept,
+                                                                    bool* noCandidate, Blockers* blockers) {
   if (noCandidate) *noCandidate = true;
   // The last motion of the robot (what it did since, a place or a pick, is replayed and
   // validated again after it).
@@ -730,8 +734,7 @@ std::optional<HybridPlanner::Replayed> HybridPlanner::reinstantiate(
   std::vector<std::pair<double, NodeId>> byDistance;
   byDistance.reserve(candidates.size());
   for (NodeId n : candidates) byDistance.emplace_back(space.distance(from, model_->config(start.unit, n)), n);
-  std::sort(byDistance.begin(), byDistance.end(),
-            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::sort(byDistance.begin(), byDistance.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   for (std::size_t i = 0; i < candidates.size(); ++i) candidates[i] = byDistance[i].second;
   std::vector<NodeId> tries;
   for (std::size_t i = 0; i < candidates.size() && tries.size() < options_.adaptationAlternatives; ++i) {
@@ -784,7 +787,7 @@ HybridPlanner::Replayed HybridPlanner::prefixOf(const History& history, std::siz
 
 // A valid path for the robot at `at` to one of `targets`; what blocked it goes to `blockers`.
 std::optional<MotionPath> HybridPlanner::pathAvoiding(const RobotAt& at, std::span<const NodeId> targets,
-                                                       const GeoState& geo, Blockers* blockers) {
+                                                      const GeoState& geo, Blockers* blockers) {
   return blockers ? model_->validPath(at.unit, at.node, targets, geo, &blockers->names, &blockers->objects,
                                       &blockers->robots)
                   : model_->validPath(at.unit, at.node, targets, geo);
@@ -864,7 +867,8 @@ std::vector<OperatorId> HybridPlanner::motionsBetween(int entity, int from, int 
 
 // ---------------------------------------------------------------- states
 
-std::optional<std::size_t> HybridPlanner::findState(const std::vector<std::uint64_t>& facts, const GeoState& geo) const {
+std::optional<std::size_t> HybridPlanner::findState(const std::vector<std::uint64_t>& facts,
+                                                    const GeoState& geo) const {
   auto it = index_.find(hashOf(facts, geo));
   if (it == index_.end()) return std::nullopt;
   for (std::size_t s : it->second)
@@ -1072,21 +1076,22 @@ std::vector<int> HybridPlanner::learningCandidates(std::size_t s, Strategy strat
       const int p = problem_->positionOfObject[static_cast<std::size_t>(a.to)];
       l = model_->learningFor(e, p);
       // A composition going where it can leave its load: the placements of the load.
-      if (problem_->position(p).links->at.kind == K::kGraspPlacement && problem_->entity(e).kind == io::EntityKind::kComposition)
+      if (problem_->position(p).links->at.kind == K::kGraspPlacement &&
+          problem_->entity(e).kind == io::EntityKind::kComposition)
         for (std::size_t q = 0; q < problem_->positions.size(); ++q)
           if (problem_->entity(problem_->positions[q].entity).robot == problem_->entity(e).load) {
             auto more = model_->learningFor(e, static_cast<int>(q));
             l.insert(l.end(), more.begin(), more.end());
           }
-    }
-    else if (a.kind == ActionKind::kDecomposition)
+    } else if (a.kind == ActionKind::kDecomposition)
       l = model_->learningFor(problem_->entityOfObject[static_cast<std::size_t>(a.composed)],
                               problem_->positionOfObject[static_cast<std::size_t>(a.objectPosition)]);
     // A robot already in one of the entity's roadmaps (a load held with one grasp) moves in that
     // one only: its other roadmaps (the other grasps) are no use from this state.
-    const int e = a.kind == ActionKind::kMotion          ? problem_->entityOfObject[static_cast<std::size_t>(a.entity)]
-                  : a.kind == ActionKind::kDecomposition ? problem_->entityOfObject[static_cast<std::size_t>(a.composed)]
-                                                         : -1;
+    const int e = a.kind == ActionKind::kMotion ? problem_->entityOfObject[static_cast<std::size_t>(a.entity)]
+                  : a.kind == ActionKind::kDecomposition
+                      ? problem_->entityOfObject[static_cast<std::size_t>(a.composed)]
+                      : -1;
     if (e >= 0) {
       const RobotAt at = st.geo.robots[static_cast<std::size_t>(model_->robotIndex(problem_->entity(e).robot))];
       if (model_->unit(at.unit).entity == e)
@@ -1190,11 +1195,13 @@ bool HybridPlanner::step() {
   auto clears = [&](OperatorId op) -> bool {
     const ActionGeometry& a = problem_->actions[op.index()];
     if (a.kind == ActionKind::kMotion) {
-      const int r = model_->robotIndex(problem_->entity(problem_->entityOfObject[static_cast<std::size_t>(a.entity)]).robot);
+      const int r =
+          model_->robotIndex(problem_->entity(problem_->entityOfObject[static_cast<std::size_t>(a.entity)]).robot);
       return blockingRobot[static_cast<std::size_t>(r)];
     }
     if (a.kind == ActionKind::kComposition) {
-      const int k = model_->objectIndex(problem_->entity(problem_->entityOfObject[static_cast<std::size_t>(a.object)]).robot);
+      const int k =
+          model_->objectIndex(problem_->entity(problem_->entityOfObject[static_cast<std::size_t>(a.object)]).robot);
       return k >= 0 && blockingObject[static_cast<std::size_t>(k)];
     }
     return false;
@@ -1274,7 +1281,8 @@ bool HybridPlanner::step() {
       std::fprintf(stderr, "step %llu state %zu h %d: learn %s\n", (unsigned long long)stats_.steps, s, st.h,
                    model_->learningUnits()[static_cast<std::size_t>(learning)].name.c_str());
     else
-      std::fprintf(stderr, "step %llu state %zu h %d: %s (cost %.2f, h' %d)\n", (unsigned long long)stats_.steps, s, st.h,
+      std::fprintf(stderr, "step %llu state %zu h %d: %s (cost %.2f, h' %d)\n", (unsigned long long)stats_.steps, s,
+                   st.h,
                    problem_->task.operatorName(st.options[static_cast<std::size_t>(choices[pick].option)].op).c_str(),
                    st.options[static_cast<std::size_t>(choices[pick].option)].eval.cost,
                    st.options[static_cast<std::size_t>(choices[pick].option)].h);
@@ -1306,7 +1314,8 @@ PlannerResult HybridPlanner::solve() {
   if (!problem_->goalReachable) {
     result.status = PlannerResult::Status::kUnsolvable;
     result.stopReason = "the goal is unreachable even without geometry";
-    for (const auto& g : problem_->unreachableGoals) result.explanation.push_back("goal " + g + " is unreachable symbolically");
+    for (const auto& g : problem_->unreachableGoals)
+      result.explanation.push_back("goal " + g + " is unreachable symbolically");
     result.stats = stats_;
     return result;
   }
@@ -1368,7 +1377,8 @@ PlannerResult HybridPlanner::solve() {
   result.stats = stats_;
   for (std::size_t u = 0; u < model_->unitCount(); ++u) {
     const Unit& un = model_->unit(static_cast<int>(u));
-    result.roadmaps.push_back({un.name, un.roadmap->nodeCount(), un.roadmap->edgeCount(), un.roadmap->componentCount()});
+    result.roadmaps.push_back(
+        {un.name, un.roadmap->nodeCount(), un.roadmap->edgeCount(), un.roadmap->componentCount()});
   }
   if (solved) {
     result.status = PlannerResult::Status::kSolved;
@@ -1458,8 +1468,9 @@ bool HybridPlanner::certified(Replayed& plan) {
     if (all) return true;
     if (round == 3) return false;
     auto again = replayWithout(plan.history, static_cast<std::size_t>(-1));
-    if (trace_) std::fprintf(stderr, "an edge of the plan is not proven free of the static world: replay %s\n",
-                             again ? "reaches the goal" : "fails, the search goes on");
+    if (trace_)
+      std::fprintf(stderr, "an edge of the plan is not proven free of the static world: replay %s\n",
+                   again ? "reaches the goal" : "fails, the search goes on");
     if (!again) return false;
     ++stats_.certificationReplays;
     plan = std::move(*again);
@@ -1526,8 +1537,10 @@ std::vector<std::string> HybridPlanner::explain() const {
     if (v.size() > 5) v.resize(5);
     return v;
   };
-  for (const auto& [n, why] : top(disconnections_)) out.push_back("disconnected: " + why + " (" + std::to_string(n) + " times)");
-  for (const auto& [n, who] : top(blockers_)) out.push_back("motions blocked by " + who + " (" + std::to_string(n) + " times)");
+  for (const auto& [n, why] : top(disconnections_))
+    out.push_back("disconnected: " + why + " (" + std::to_string(n) + " times)");
+  for (const auto& [n, who] : top(blockers_))
+    out.push_back("motions blocked by " + who + " (" + std::to_string(n) + " times)");
   return out;
 }
 

@@ -37,18 +37,18 @@ std::optional<Strategy> strategyFromName(const std::string& name);
 
 struct PlannerOptions {
   std::uint64_t seed = 1;
-  double timeLimit = 60.0;       // seconds of search (after set-up)
-  std::uint64_t stepLimit = 0;   // search steps; 0: none
+  double timeLimit = 60.0;      // seconds of search (after set-up)
+  std::uint64_t stepLimit = 0;  // search steps; 0: none
   HeuristicMode heuristic = HeuristicMode::kHybrid;
   Strategy strategy = Strategy::kAuto;
   // false: static roadmaps (grown first by staticLearning learning actions per learning unit,
   // then no learning during the search), as the paper measured its table.
   bool learning = true;
   std::size_t staticLearning = 10;
-  double lastStateProbability = 0.85;  // select the last state reached
-  double temperature = 0.5;            // of the softmin over cost + heuristic
-  double randomFloor = 0.05;           // every option keeps at least this share / options
-  double costScale = 10.0;             // a motion costs 1 + length / costScale
+  double lastStateProbability = 0.85;      // select the last state reached
+  double temperature = 0.5;                // of the softmin over cost + heuristic
+  double randomFloor = 0.05;               // every option keeps at least this share / options
+  double costScale = 10.0;                 // a motion costs 1 + length / costScale
   std::size_t adaptationAlternatives = 6;  // nodes tried when re-instantiating a position
   // Validation and adaptation (§5.4): a motion or a place blocked by another robot or object
   // re-instantiates that robot's or object's position and tries again. Off: blocked stays
@@ -65,7 +65,8 @@ struct PlannerOptions {
   // After the search: drop every step whose removal (with what then no longer applies) keeps the
   // plan valid, symbolically and geometrically (the rest replayed and validated again).
   bool reducePlan = true;
-  double learningChecksScale = 20000.0;  // collision checks per learning action worth 1 of cost             // added to an action that leads to a known state
+  double learningChecksScale = 20000.0;  // collision checks per learning action worth 1 of cost             // added to
+                                         // an action that leads to a known state
   // auto strategy: after this many learning actions of `plan` without a new applicable
   // action, `uniform` for as many.
   std::size_t autoSwitchAfter = 12;
@@ -83,22 +84,22 @@ struct PlannerOptions {
 };
 
 struct PlannerStats {
-  std::uint64_t steps = 0;              // search steps (one selection and one choice each)
-  std::size_t states = 0;               // hybrid states created
+  std::uint64_t steps = 0;  // search steps (one selection and one choice each)
+  std::size_t states = 0;   // hybrid states created
   std::uint64_t learningActions = 0;
-  std::uint64_t usefulLearning = 0;     // learning actions that added a node, a merge or a placement
+  std::uint64_t usefulLearning = 0;  // learning actions that added a node, a merge or a placement
   std::uint64_t actionsApplied = 0;
-  std::uint64_t evaluations = 0;        // (state, action) evaluations
-  std::uint64_t pendingWoken = 0;       // pending actions put back by a component merge
-  std::uint64_t blockedMotions = 0;     // motions blocked by other robots or objects
-  std::uint64_t adaptations = 0;        // motions made possible by re-instantiating another's position
-  std::uint64_t reinstantiations = 0;   // progressive instantiations (place or pick)
+  std::uint64_t evaluations = 0;       // (state, action) evaluations
+  std::uint64_t pendingWoken = 0;      // pending actions put back by a component merge
+  std::uint64_t blockedMotions = 0;    // motions blocked by other robots or objects
+  std::uint64_t adaptations = 0;       // motions made possible by re-instantiating another's position
+  std::uint64_t reinstantiations = 0;  // progressive instantiations (place or pick)
   std::uint64_t duplicates = 0;
   std::uint64_t collisionChecks = 0;
   double setupSeconds = 0.0;
-  double staticSeconds = 0.0;           // growing static roadmaps
+  double staticSeconds = 0.0;  // growing static roadmaps
   double searchSeconds = 0.0;
-  double learningSeconds = 0.0;         // within the search
+  double learningSeconds = 0.0;  // within the search
   int initialHeuristic = 0;
   std::size_t planLengthFound = 0;  // before the plan reduction
   // Replays of the plan after an edge of one of its motions could not be certified free of the
@@ -213,8 +214,8 @@ class HybridPlanner {
   void scoreOption(Option& option);  // its result's heuristic, now
   void refineHeuristic(State& state);
   std::optional<Replayed> applyGeometric(const History& history, const GeoState& geo,
-                                         const std::vector<std::uint64_t>& facts, task::OperatorId op,
-                                         Evaluation& eval, bool adapt);
+                                         const std::vector<std::uint64_t>& facts, task::OperatorId op, Evaluation& eval,
+                                         bool adapt);
   // What stood in the way of a re-instantiated motion (names for the explanation, indices for
   // the clearing bonus).
   struct Blockers {
@@ -226,10 +227,9 @@ class HybridPlanner {
   std::optional<Replayed> reinstantiate(const History& history, int robotIndex,
                                         const std::function<bool(int unit, motion::NodeId)>& accept,
                                         bool* noCandidate = nullptr, Blockers* blockers = nullptr);
-  std::optional<Replayed> adaptBlockers(const History& history, const GeoState& geo,
-                                        const std::vector<int>& objects, const std::vector<int>& robots,
-                                        const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry,
-                                        Evaluation& eval);
+  std::optional<Replayed> adaptBlockers(
+      const History& history, const GeoState& geo, const std::vector<int>& objects, const std::vector<int>& robots,
+      const std::function<std::optional<Replayed>(const Replayed&, Evaluation&)>& retry, Evaluation& eval);
   std::optional<Replayed> replayMovedLast(const History& history, std::size_t k,
                                           std::span<const motion::NodeId> targets, Blockers* blockers);
   bool reapply(Replayed& cur, const Step& step);

@@ -47,7 +47,8 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
       info.load = c->objectId;
       info.grasps = c->grasps;
     }
-    if (info.object >= 0) hp.entityOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.entities.size());
+    if (info.object >= 0)
+      hp.entityOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.entities.size());
     hp.entities.push_back(std::move(info));
   }
   // Compositions the links declare but the entity list does not hold (validateLinks adds them;
@@ -61,7 +62,8 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
     info.robot = c.robotId;
     info.load = c.objectId;
     info.grasps = c.grasps;
-    if (info.object >= 0) hp.entityOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.entities.size());
+    if (info.object >= 0)
+      hp.entityOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.entities.size());
     hp.entities.push_back(std::move(info));
   }
   for (const io::LinksPosition& p : links.positions) {
@@ -70,7 +72,8 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
     info.entity = hp.entityNamed(p.entity);
     info.links = &p;
     if (info.entity < 0) throw InputError(p.where, "position '" + p.name + "' names unknown entity '" + p.entity + "'");
-    if (info.object >= 0) hp.positionOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.positions.size());
+    if (info.object >= 0)
+      hp.positionOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.positions.size());
     hp.positions.push_back(info);
   }
 
@@ -89,9 +92,10 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
     EffectInfo info;
     info.links = &e;
     if (!e.object) {
-      throw InputError(e.where, std::string("the obstacle '") + e.obstacle +
-                                    "' of a geometric effect is a static body; only objects of the world can be "
-                                    "switched on and off (declare it under `objects` in the world file)",
+      throw InputError(e.where,
+                       std::string("the obstacle '") + e.obstacle +
+                           "' of a geometric effect is a static body; only objects of the world can be "
+                           "switched on and off (declare it under `objects` in the world file)",
                        /*unsupported=*/true);
     }
     info.object = *e.object;

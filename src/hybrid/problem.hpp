@@ -54,10 +54,10 @@ class HybridProblem {
 
   io::LinkedProblem linked;
   task::Task task;
-  bool goalReachable = true;               // in the delete relaxation of the task
+  bool goalReachable = true;  // in the delete relaxation of the task
   std::vector<std::string> unreachableGoals;
-  std::vector<ActionGeometry> actions;     // one per operator
-  std::vector<Composition> compositions;   // by task object index
+  std::vector<ActionGeometry> actions;    // one per operator
+  std::vector<Composition> compositions;  // by task object index
   std::vector<EntityInfo> entities;
   std::vector<PositionInfo> positions;
   std::vector<EffectInfo> effects;

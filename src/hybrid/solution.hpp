@@ -20,8 +20,8 @@ struct ObjectWhere {
   geometry::RobotId object;
   bool present = true;  // false: not an obstacle now (an open door); never false when held
   bool held = false;
-  geometry::RobotId holder;  // when held
-  int grasp = -1;            // when held: index into World::grasps(object)
+  geometry::RobotId holder;                                // when held
+  int grasp = -1;                                          // when held: index into World::grasps(object)
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // when resting
 };
 
@@ -38,8 +38,8 @@ struct Snapshot {
 };
 
 struct SolutionStep {
-  std::string label;    // the grounded action, "(goto forklift-1 a b transit)"
-  int op = -1;          // operator index in the Task
+  std::string label;  // the grounded action, "(goto forklift-1 a b transit)"
+  int op = -1;        // operator index in the Task
   ActionKind kind = ActionKind::kSymbolic;
   // The world robot that acts (motion, composition, decomposition); invalid for a symbolic
   // action. For a symbolic action whose arguments name a robot, `robot` is that robot (it

@@ -103,9 +103,8 @@ class SceneWriter {
       json indices = json::array();
       for (const auto& t : mesh.triangles)
         for (int i : t) indices.push_back(i);
-      meshes_.push_back({{"source", mesh.source},
-                         {"positions", std::move(positions)},
-                         {"indices", std::move(indices)}});
+      meshes_.push_back(
+          {{"source", mesh.source}, {"positions", std::move(positions)}, {"indices", std::move(indices)}});
     }
     return it->second;
   }
@@ -136,13 +135,11 @@ void checkRobot(const World& world, RobotId id, const std::string& what) {
     throw std::invalid_argument(what + ": no such robot or object");
 }
 
-void checkConfiguration(const World& world, RobotId id, const std::vector<double>& q,
-                        const std::string& what) {
+void checkConfiguration(const World& world, RobotId id, const std::vector<double>& q, const std::string& what) {
   const auto& robot = world.robot(id);
   if (static_cast<int>(q.size()) != robot.variableCount())
-    throw std::invalid_argument(what + ": " + std::to_string(q.size()) + " values for " +
-                                robot.name() + ", which has " +
-                                std::to_string(robot.variableCount()));
+    throw std::invalid_argument(what + ": " + std::to_string(q.size()) + " values for " + robot.name() +
+                                ", which has " + std::to_string(robot.variableCount()));
   for (double v : q)
     if (!std::isfinite(v)) throw std::invalid_argument(what + ": a value is not finite");
 }
@@ -157,20 +154,17 @@ class ReplayReader : JsonFields {
     if (!root.contains("asymov_replay")) fail("the replay file needs \"asymov_replay\": 1");
     const json& version = root["asymov_replay"];
     if (!version.is_number_integer() || version.get<int>() != kReplayVersion)
-      throw InputError({file_},
-                       "asymov_replay version " + version.dump() + "; this asymov reads " +
-                           std::to_string(kReplayVersion),
-                       true);
+      throw InputError(
+          {file_}, "asymov_replay version " + version.dump() + "; this asymov reads " + std::to_string(kReplayVersion),
+          true);
     ViewContent content;
     if (root.contains("title")) content.title = string(root["title"], "title");
     Replay replay;
-    for (const json& t : array(root, "tracks", "the replay file"))
-      replay.tracks.push_back(track(t));
+    for (const json& t : array(root, "tracks", "the replay file")) replay.tracks.push_back(track(t));
     for (const json& s : array(root, "steps", "the replay file")) replay.steps.push_back(step(s));
     for (const json& a : array(root, "absences", "the replay file")) replay.absences.push_back(absence(a));
     if (!replay.tracks.empty() || !replay.steps.empty() || !replay.absences.empty()) content.replay = std::move(replay);
-    for (const json& r : array(root, "roadmaps", "the replay file"))
-      content.roadmaps.push_back(roadmap(r));
+    for (const json& r : array(root, "roadmaps", "the replay file")) content.roadmaps.push_back(roadmap(r));
     try {
       validateViewContent(world_, content);
     } catch (const std::invalid_argument& e) {
@@ -180,8 +174,7 @@ class ReplayReader : JsonFields {
   }
 
  private:
-  void object(const json& j, const std::string& what,
-              std::initializer_list<const char*> keys) const {
+  void object(const json& j, const std::string& what, std::initializer_list<const char*> keys) const {
     if (!j.is_object()) fail(what + " must be a JSON object");
     for (const auto& [key, value] : j.items()) {
       if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; }))
@@ -269,8 +262,7 @@ void validateViewContent(const World& world, const ViewContent& content) {
           throw std::invalid_argument(what + ": times are finite and >= 0");
         if (i > 0 && t.times[i] < t.times[i - 1])
           throw std::invalid_argument(what + ": times decrease at keyframe " + std::to_string(i));
-        checkConfiguration(world, t.robot, t.configurations[i],
-                           what + " keyframe " + std::to_string(i));
+        checkConfiguration(world, t.robot, t.configurations[i], what + " keyframe " + std::to_string(i));
       }
     }
     for (std::size_t k = 0; k < replay.steps.size(); ++k) {
@@ -296,10 +288,9 @@ void validateViewContent(const World& world, const ViewContent& content) {
     for (std::size_t i = 0; i < r.nodes.size(); ++i)
       checkConfiguration(world, r.robot, r.nodes[i], what + " node " + std::to_string(i));
     for (const auto& [a, b] : r.edges) {
-      if (a < 0 || b < 0 || a >= static_cast<int>(r.nodes.size()) ||
-          b >= static_cast<int>(r.nodes.size()))
-        throw std::invalid_argument(what + ": edge [" + std::to_string(a) + ", " +
-                                    std::to_string(b) + "] names a node that does not exist");
+      if (a < 0 || b < 0 || a >= static_cast<int>(r.nodes.size()) || b >= static_cast<int>(r.nodes.size()))
+        throw std::invalid_argument(what + ": edge [" + std::to_string(a) + ", " + std::to_string(b) +
+                                    "] names a node that does not exist");
     }
   }
 }
@@ -312,11 +303,11 @@ std::string viewSceneJson(const World& world, const ViewContent& content) {
   scene["version"] = kSceneVersion;
   scene["title"] = content.title.empty() ? world.name() : content.title;
   const auto& ws = world.workspace();
-  scene["world"] = {{"name", world.name()},
-                    {"source", world.source()},
-                    {"workspace",
-                     {{"min", {ws.min().x(), ws.min().y(), ws.min().z()}},
-                      {"max", {ws.max().x(), ws.max().y(), ws.max().z()}}}}};
+  scene["world"] = {
+      {"name", world.name()},
+      {"source", world.source()},
+      {"workspace",
+       {{"min", {ws.min().x(), ws.min().y(), ws.min().z()}}, {"max", {ws.max().x(), ws.max().y(), ws.max().z()}}}}};
 
   json statics = json::array();
   for (const auto& body : world.staticBodies()) {
@@ -348,21 +339,18 @@ std::string viewSceneJson(const World& world, const ViewContent& content) {
       const auto& robot = world.robot(t.robot);
       json poses = json::array();
       for (const auto& q : t.configurations) poses.push_back(linkPosesJson(robot, q));
-      tracks.push_back(
-          {{"robot", t.robot.index()}, {"times", t.times}, {"poses", std::move(poses)}});
+      tracks.push_back({{"robot", t.robot.index()}, {"times", t.times}, {"poses", std::move(poses)}});
     }
     json steps = json::array();
     for (const auto& s : replay.steps) {
       json who = json::array();
       for (RobotId r : s.robots) who.push_back(r.index());
-      steps.push_back(
-          {{"label", s.label}, {"robots", std::move(who)}, {"start", s.start}, {"end", s.end}});
+      steps.push_back({{"label", s.label}, {"robots", std::move(who)}, {"start", s.start}, {"end", s.end}});
     }
     json absences = json::array();
     for (const auto& a : replay.absences)
-      absences.push_back({{"robot", a.robot.index()},
-                          {"from", a.from},
-                          {"to", std::isfinite(a.to) ? json(a.to) : json(nullptr)}});
+      absences.push_back(
+          {{"robot", a.robot.index()}, {"from", a.from}, {"to", std::isfinite(a.to) ? json(a.to) : json(nullptr)}});
     scene["replay"] = {{"duration", replayDuration(replay)},
                        {"tracks", std::move(tracks)},
                        {"steps", std::move(steps)},
@@ -384,10 +372,8 @@ std::string viewSceneJson(const World& world, const ViewContent& content) {
       edges.push_back(a);
       edges.push_back(b);
     }
-    roadmaps.push_back({{"name", r.name},
-                        {"robot", r.robot.index()},
-                        {"nodes", std::move(nodes)},
-                        {"edges", std::move(edges)}});
+    roadmaps.push_back(
+        {{"name", r.name}, {"robot", r.robot.index()}, {"nodes", std::move(nodes)}, {"edges", std::move(edges)}});
   }
   scene["roadmaps"] = std::move(roadmaps);
   scene["meshes"] = writer.meshes();
@@ -403,8 +389,7 @@ std::string viewHtml(const World& world, const ViewContent& content) {
         "this asymov was built without the viewer page: node and npm were not found when it was "
         "configured (install them, see scripts/packages.txt, and configure again)");
   std::size_t at = page.find(kScenePlaceholder);
-  if (at == std::string_view::npos)
-    throw std::logic_error("the bundled viewer page has no scene placeholder");
+  if (at == std::string_view::npos) throw std::logic_error("the bundled viewer page has no scene placeholder");
   std::string data = viewSceneJson(world, content);
   // Inside <script>, "</script" or "<!--" would change how the page is parsed; '<' only occurs
   // inside JSON strings, where \u003c means the same character.
@@ -424,8 +409,7 @@ std::string viewHtml(const World& world, const ViewContent& content) {
   return html;
 }
 
-void writeViewHtml(const std::filesystem::path& file, const World& world,
-                   const ViewContent& content) {
+void writeViewHtml(const std::filesystem::path& file, const World& world, const ViewContent& content) {
   std::string html = viewHtml(world, content);
   std::ofstream out(file, std::ios::binary | std::ios::trunc);
   if (!out) throw InputError({file.string()}, "cannot open the file for writing");

@@ -74,14 +74,12 @@ std::string viewSceneJson(const geometry::World& world, const ViewContent& conte
 std::string viewHtml(const geometry::World& world, const ViewContent& content = {});
 
 // Writes viewHtml(world, content) to `file`; throws asymov::InputError when it cannot.
-void writeViewHtml(const std::filesystem::path& file, const geometry::World& world,
-                   const ViewContent& content = {});
+void writeViewHtml(const std::filesystem::path& file, const geometry::World& world, const ViewContent& content = {});
 
 // Reads an asymov_replay JSON file (docs/viewer.md) for `world`; every problem throws
 // asymov::InputError naming the file and what is wrong.
 ViewContent readReplayFile(const std::filesystem::path& file, const geometry::World& world);
-ViewContent parseReplay(const std::string& text, const std::string& fileName,
-                        const geometry::World& world);
+ViewContent parseReplay(const std::string& text, const std::string& fileName, const geometry::World& world);
 
 // True when the page template was bundled into this program.
 bool viewerAvailable();

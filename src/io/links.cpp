@@ -34,8 +34,7 @@ const char* roadTypeName(RoadType road) {
 }
 
 std::optional<RoadType> roadTypeFromName(const std::string& name) {
-  for (RoadType r : {RoadType::kTransit, RoadType::kTransfer, RoadType::kGraspPlacement,
-                     RoadType::kPlacement})
+  for (RoadType r : {RoadType::kTransit, RoadType::kTransfer, RoadType::kGraspPlacement, RoadType::kPlacement})
     if (name == roadTypeName(r)) return r;
   return std::nullopt;
 }

@@ -39,17 +39,17 @@ enum class EntityKind { kRobot, kObject, kComposition };
 
 // A PDDL object of type robot or obj, and what it is in the world.
 struct LinksEntity {
-  std::string name;       // PDDL object
+  std::string name;  // PDDL object
   EntityKind kind = EntityKind::kRobot;
-  std::string worldName;  // the world robot or object; for a composition, its robot's name
+  std::string worldName;    // the world robot or object; for a composition, its robot's name
   geometry::RobotId world;  // the robot or object (for a composition: its robot)
   SourceLocation where;     // the `entities` entry, or the composition; the file when implicit
 };
 
 // The paper's (compose ?robot ?object ?composition).
 struct LinksComposition {
-  std::string name;    // PDDL object naming the composed robot
-  std::string robot;   // PDDL names
+  std::string name;   // PDDL object naming the composed robot
+  std::string robot;  // PDDL names
   std::string object;
   std::vector<std::string> graspNames;  // as written; empty: every grasp the robot can use
   geometry::RobotId robotId;            // resolved
@@ -83,15 +83,15 @@ struct PositionSpec {
                      // it rests in a stable placement, optionally on `surfaces` / in `region`
   };
   Kind kind = Kind::kAny;
-  std::vector<double> configuration;  // kConfiguration: full, in the robot's variable order
+  std::vector<double> configuration;                       // kConfiguration: full, in the robot's variable order
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // kPose, world frame
   double tolerance = 0.0;                                  // kPose
-  std::optional<PlanarRegion> region;  // kRegion (always); kGraspPlacement (optional): of the
-                                       // object's frame there, of the entity's base for kRegion
-  std::vector<std::string> surfaceNames;  // "body/surface" or "body" (all its surfaces)
-  std::vector<int> surfaces;  // resolved indices into World::surfaces(); empty: any
-  std::string object;         // kGraspPlacement: PDDL name of the object held
-  geometry::RobotId objectId;  // resolved
+  std::optional<PlanarRegion> region;                      // kRegion (always); kGraspPlacement (optional): of the
+                                                           // object's frame there, of the entity's base for kRegion
+  std::vector<std::string> surfaceNames;                   // "body/surface" or "body" (all its surfaces)
+  std::vector<int> surfaces;                               // resolved indices into World::surfaces(); empty: any
+  std::string object;                                      // kGraspPlacement: PDDL name of the object held
+  geometry::RobotId objectId;                              // resolved
   // kConfiguration as written: joint name -> its values (validateLinks fills `configuration`).
   struct JointValues {
     std::string joint;
@@ -117,8 +117,8 @@ struct LinksPosition {
 struct LinksEffect {
   std::string predicate;
   std::vector<std::string> arguments;
-  std::string obstacle;  // a static body or an object of the world
-  std::optional<geometry::BodyId> staticBody;   // resolved: one of the two
+  std::string obstacle;                        // a static body or an object of the world
+  std::optional<geometry::BodyId> staticBody;  // resolved: one of the two
   std::optional<geometry::RobotId> object;
   bool presentWhile = false;
   SourceLocation where;
@@ -128,11 +128,11 @@ struct LinksEffect {
 struct Links {
   std::string file;  // the links file, for messages
   int version = 1;
-  std::filesystem::path world;  // absolute or relative to the current directory (resolved
-  std::filesystem::path domain; // against the links file's folder on reading)
+  std::filesystem::path world;   // absolute or relative to the current directory (resolved
+  std::filesystem::path domain;  // against the links file's folder on reading)
   std::filesystem::path problem;
   SourceLocation worldWhere, domainWhere, problemWhere;  // their keys' values in the file
-  std::vector<LinksEntity> entities;  // explicit entries; validateLinks adds the implicit ones
+  std::vector<LinksEntity> entities;                     // explicit entries; validateLinks adds the implicit ones
   std::vector<LinksComposition> compositions;
   std::vector<LinksPosition> positions;
   std::vector<LinksEffect> effects;

@@ -18,8 +18,7 @@ using yaml::Document;
 using yaml::Map;
 
 std::string lowerCase(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 
@@ -34,13 +33,11 @@ class Reader {
     Links links;
     links.file = doc_.file();
     Map top(doc_, doc_.root(), "links file",
-            {"asymov_links", "world", "domain", "problem", "entities", "compositions", "positions",
-             "effects"});
+            {"asymov_links", "world", "domain", "problem", "entities", "compositions", "positions", "effects"});
     YAML::Node version = top.require("asymov_links");
     double v = doc_.number(version, "asymov_links");
     if (v != 1.0)
-      throw InputError(doc_.at(version),
-                       "links format version " + version.Scalar() + " (this asymov reads 1)", true);
+      throw InputError(doc_.at(version), "links format version " + version.Scalar() + " (this asymov reads 1)", true);
     links.world = path(top.require("world"), "world");
     links.domain = path(top.require("domain"), "domain");
     links.problem = path(top.require("problem"), "problem");
@@ -52,15 +49,12 @@ class Reader {
       links.compositions.push_back(composition(n, links));
     for (const auto& n : doc_.sequence(top.get("positions"), "positions", true))
       links.positions.push_back(position(n, links));
-    for (const auto& n : doc_.sequence(top.get("effects"), "effects", true))
-      links.effects.push_back(effect(n));
+    for (const auto& n : doc_.sequence(top.get("effects"), "effects", true)) links.effects.push_back(effect(n));
     return links;
   }
 
  private:
-  std::string name(const YAML::Node& n, const std::string& what) const {
-    return lowerCase(doc_.string(n, what));
-  }
+  std::string name(const YAML::Node& n, const std::string& what) const { return lowerCase(doc_.string(n, what)); }
 
   std::filesystem::path path(const YAML::Node& n, const std::string& what) const {
     std::filesystem::path p = doc_.string(n, what + " file");
@@ -71,8 +65,7 @@ class Reader {
   void readEntities(const YAML::Node& n, Links& links) const {
     if (n.IsNull()) return;
     if (!n.IsMap())
-      doc_.fail(n, "expected a map from PDDL objects to world names for entities, got " +
-                       Document::kindOf(n));
+      doc_.fail(n, "expected a map from PDDL objects to world names for entities, got " + Document::kindOf(n));
     std::set<std::string> seen;
     for (const auto& kv : n) {
       LinksEntity e;
@@ -89,8 +82,7 @@ class Reader {
     LinksComposition c;
     c.name = name(m.require("name"), "composition name");
     c.where = doc_.at(m.keyNode("name"));
-    if (links.findComposition(c.name))
-      doc_.fail(m.get("name"), "duplicate composition '" + c.name + "'");
+    if (links.findComposition(c.name)) doc_.fail(m.get("name"), "duplicate composition '" + c.name + "'");
     c.robot = name(m.require("robot"), "composition robot");
     c.object = name(m.require("object"), "composition object");
     for (const auto& g : doc_.sequence(m.get("grasps"), "grasps", true))
@@ -107,8 +99,7 @@ class Reader {
     auto hi = doc_.numbers(m.require("max"), "region max [x, y]", 2);
     r.min = {lo[0], lo[1]};
     r.max = {hi[0], hi[1]};
-    if (r.min.x() > r.max.x() || r.min.y() > r.max.y())
-      doc_.fail(n, "empty region: min must not exceed max");
+    if (r.min.x() > r.max.x() || r.min.y() > r.max.y()) doc_.fail(n, "empty region: min must not exceed max");
     if (m.has("yaw")) {
       auto y = doc_.numbers(m.get("yaw"), "region yaw [lo, hi]", 2);
       r.yaw = std::make_pair(y[0], y[1]);
@@ -122,8 +113,7 @@ class Reader {
       out.push_back(doc_.string(n, "a support surface"));
       return out;
     }
-    for (const auto& s : doc_.sequence(n, "on (support surfaces)"))
-      out.push_back(doc_.string(s, "a support surface"));
+    for (const auto& s : doc_.sequence(n, "on (support surfaces)")) out.push_back(doc_.string(s, "a support surface"));
     if (out.empty()) doc_.fail(n, "empty list of support surfaces");
     return out;
   }
@@ -132,20 +122,20 @@ class Reader {
     PositionSpec s;
     if (n.IsScalar()) {
       std::string word = n.Scalar();
-      if (word == "initial") s.kind = PositionSpec::Kind::kInitial;
-      else if (word == "any") s.kind = PositionSpec::Kind::kAny;
+      if (word == "initial")
+        s.kind = PositionSpec::Kind::kInitial;
+      else if (word == "any")
+        s.kind = PositionSpec::Kind::kAny;
       else
         doc_.fail(n, "unknown position '" + word +
                          "': expected initial, any, or a map with configuration, pose, region, "
                          "on or grasp-placement");
       return s;
     }
-    Map m(doc_, n, "position `at`",
-          {"configuration", "pose", "tolerance", "region", "on", "grasp-placement"});
+    Map m(doc_, n, "position `at`", {"configuration", "pose", "tolerance", "region", "on", "grasp-placement"});
     int kinds = m.has("configuration") + m.has("pose") + m.has("grasp-placement") +
                 (m.has("region") && !m.has("grasp-placement"));
-    if (kinds > 1)
-      doc_.fail(n, "`at` takes one of configuration, pose, region, grasp-placement");
+    if (kinds > 1) doc_.fail(n, "`at` takes one of configuration, pose, region, grasp-placement");
     if (m.has("tolerance") && !m.has("pose")) doc_.fail(m.keyNode("tolerance"), "tolerance without pose");
     if (m.has("on") && (m.has("configuration") || m.has("pose")))
       doc_.fail(m.keyNode("on"), "`on` goes with region, grasp-placement or alone");
@@ -154,8 +144,7 @@ class Reader {
       s.kind = PositionSpec::Kind::kConfiguration;
       YAML::Node c = m.get("configuration");
       if (!c.IsMap() || c.size() == 0)
-        doc_.fail(c, "expected a map from joint names to values for configuration, got " +
-                         Document::kindOf(c));
+        doc_.fail(c, "expected a map from joint names to values for configuration, got " + Document::kindOf(c));
       for (const auto& kv : c) {
         PositionSpec::JointValues j;
         j.joint = doc_.string(kv.first, "a joint name");
@@ -212,8 +201,8 @@ class Reader {
     YAML::Node road = m.require("road");
     auto r = roadTypeFromName(lowerCase(doc_.string(road, "road type")));
     if (!r)
-      doc_.fail(road, "unknown road type '" + road.Scalar() +
-                          "': expected transit, transfer, grasp-placement or placement");
+      doc_.fail(road,
+                "unknown road type '" + road.Scalar() + "': expected transit, transfer, grasp-placement or placement");
     p.road = *r;
     p.atWhere = p.where;
     if (m.has("at")) {
@@ -250,15 +239,13 @@ class Reader {
       }
       if (!word.empty()) words.push_back(std::move(word)), word.clear();
     }
-    if (!open || !closed || words.empty())
-      doc_.fail(f, "expected one ground atom such as (door-open door-1) for fact");
+    if (!open || !closed || words.empty()) doc_.fail(f, "expected one ground atom such as (door-open door-1) for fact");
     for (const auto& w : words)
       if (w.front() == '?') doc_.fail(f, "the fact must be ground: '" + w + "' is a variable");
     e.predicate = words.front();
     e.arguments.assign(words.begin() + 1, words.end());
     e.obstacle = doc_.string(m.require("obstacle"), "obstacle");
-    e.presentWhile = m.has("present-while") ? doc_.boolean(m.get("present-while"), "present-while")
-                                            : false;
+    e.presentWhile = m.has("present-while") ? doc_.boolean(m.get("present-while"), "present-while") : false;
     return e;
   }
 
@@ -269,9 +256,7 @@ class Reader {
 // ---------------------------------------------------------------------------------------------
 // Validation
 
-[[noreturn]] void fail(const SourceLocation& where, const std::string& message) {
-  throw InputError(where, message);
-}
+[[noreturn]] void fail(const SourceLocation& where, const std::string& message) { throw InputError(where, message); }
 
 std::string fmtNumber(double v) {
   char buf[32];
@@ -281,8 +266,8 @@ std::string fmtNumber(double v) {
 
 class Validator {
  public:
-  Validator(Links& links, const std::shared_ptr<const geometry::World>& world,
-            const pddl::Domain& domain, const pddl::Problem& problem)
+  Validator(Links& links, const std::shared_ptr<const geometry::World>& world, const pddl::Domain& domain,
+            const pddl::Problem& problem)
       : links_(links), world_(world), domain_(domain), problem_(problem), checker_(world) {}
 
   void run() {
@@ -306,27 +291,25 @@ class Validator {
       std::size_t arity;
       bool required;
     };
-    for (const Fixed& f : {Fixed{"on", 2, true}, Fixed{"belongs-to", 3, true},
-                           Fixed{"compose", 3, true}, Fixed{"is-specific-pos", 2, false},
-                           Fixed{"path", 2, false}, Fixed{"connection", 2, false}}) {
+    for (const Fixed& f :
+         {Fixed{"on", 2, true}, Fixed{"belongs-to", 3, true}, Fixed{"compose", 3, true},
+          Fixed{"is-specific-pos", 2, false}, Fixed{"path", 2, false}, Fixed{"connection", 2, false}}) {
       const auto* p = domain_.findPredicate(f.name);
       if (!p) {
         if (f.required)
-          fail(domain_.where, std::string("the domain does not declare the fixed predicate (") +
-                                  f.name + "), which the links need");
+          fail(domain_.where,
+               std::string("the domain does not declare the fixed predicate (") + f.name + "), which the links need");
         continue;
       }
       if (p->parameters.size() != f.arity)
-        fail(p->where, std::string("the fixed predicate ") + f.name + " takes " +
-                           std::to_string(f.arity) + " arguments, not " +
-                           std::to_string(p->parameters.size()));
+        fail(p->where, std::string("the fixed predicate ") + f.name + " takes " + std::to_string(f.arity) +
+                           " arguments, not " + std::to_string(p->parameters.size()));
     }
     for (const char* t : {"robot", "obj", "position"})
       if (!hasType(t))
         fail(domain_.where, std::string("the domain does not declare the type ") + t +
                                 " (robot, obj - robot, position are the links' types)");
-    if (!domain_.isSubtype("obj", "robot"))
-      fail(domain_.where, "the type obj must be a subtype of robot");
+    if (!domain_.isSubtype("obj", "robot")) fail(domain_.where, "the type obj must be a subtype of robot");
   }
 
   bool hasType(const std::string& t) const {
@@ -356,8 +339,7 @@ class Validator {
     for (auto& e : links_.entities) {
       const auto* o = object(e.name);
       if (!o || !ofType(*o, "robot"))
-        fail(e.where, "entity '" + e.name +
-                          "' is not a PDDL object of type robot or obj in the domain or problem");
+        fail(e.where, "entity '" + e.name + "' is not a PDDL object of type robot or obj in the domain or problem");
       if (links_.findComposition(e.name))
         fail(e.where, "'" + e.name + "' is a composition; compositions are not mapped in entities");
       bindWorld(e, *o, e.where);
@@ -379,17 +361,15 @@ class Validator {
     bool isObj = ofType(o, "obj");
     if (!id) {
       bool isStatic = world().findStatic(e.worldName).has_value();
-      fail(where, std::string("PDDL ") + (isObj ? "obj" : "robot") + " '" + e.name +
-                      "' has no " + (isObj ? "object" : "robot") + " named '" + e.worldName +
-                      "' in the world " + world().source() +
+      fail(where, std::string("PDDL ") + (isObj ? "obj" : "robot") + " '" + e.name + "' has no " +
+                      (isObj ? "object" : "robot") + " named '" + e.worldName + "' in the world " + world().source() +
                       (isStatic ? " (that is a static body)" : "") +
                       (where.file == links_.file ? "" : "; map it in the links file's entities"));
     }
     bool worldObject = world().robot(*id).isObject();
     if (isObj != worldObject)
-      fail(where, std::string("PDDL ") + (isObj ? "obj" : "robot") + " '" + e.name +
-                      "' is mapped to the world " + (worldObject ? "object" : "robot") + " '" +
-                      e.worldName + "'");
+      fail(where, std::string("PDDL ") + (isObj ? "obj" : "robot") + " '" + e.name + "' is mapped to the world " +
+                      (worldObject ? "object" : "robot") + " '" + e.worldName + "'");
     e.kind = isObj ? EntityKind::kObject : EntityKind::kRobot;
     e.world = *id;
   }
@@ -398,8 +378,7 @@ class Validator {
     for (auto& c : links_.compositions) {
       const auto* o = object(c.name);
       if (!o || !ofType(*o, "robot") || ofType(*o, "obj"))
-        fail(c.where, "composition '" + c.name +
-                          "' is not a PDDL object of type robot in the domain or problem");
+        fail(c.where, "composition '" + c.name + "' is not a PDDL object of type robot in the domain or problem");
       const LinksEntity* r = links_.findEntity(c.robot);
       if (!r || r->kind != EntityKind::kRobot)
         fail(c.where, "composition '" + c.name + "': '" + c.robot +
@@ -417,20 +396,19 @@ class Validator {
         for (int g = 0; g < static_cast<int>(grasps.size()); ++g)
           if (usable(g)) c.grasps.push_back(g);
         if (c.grasps.empty())
-          fail(c.where, "composition '" + c.name + "': robot '" + r->worldName +
-                            "' can use none of the grasps of '" + b->worldName + "'");
+          fail(c.where, "composition '" + c.name + "': robot '" + r->worldName + "' can use none of the grasps of '" +
+                            b->worldName + "'");
       } else {
         for (const auto& gn : c.graspNames) {
           int found = -1;
           for (int g = 0; g < static_cast<int>(grasps.size()); ++g)
             if (grasps[static_cast<std::size_t>(g)].name == gn) found = g;
           if (found < 0)
-            fail(c.where, "composition '" + c.name + "': object '" + b->worldName +
-                              "' has no grasp named '" + gn + "'");
+            fail(c.where,
+                 "composition '" + c.name + "': object '" + b->worldName + "' has no grasp named '" + gn + "'");
           if (!usable(found))
-            fail(c.where, "composition '" + c.name + "': robot '" + r->worldName +
-                              "' cannot use grasp '" + gn + "' (it has no attachment frame '" +
-                              grasps[static_cast<std::size_t>(found)].frame + "')");
+            fail(c.where, "composition '" + c.name + "': robot '" + r->worldName + "' cannot use grasp '" + gn +
+                              "' (it has no attachment frame '" + grasps[static_cast<std::size_t>(found)].frame + "')");
           c.grasps.push_back(found);
         }
       }
@@ -455,8 +433,7 @@ class Validator {
       }
       auto body = world().findStatic(s);
       if (!body)
-        fail(p.atWhere, "position '" + p.name + "': no support surface or static body '" + s +
-                            "' in the world");
+        fail(p.atWhere, "position '" + p.name + "': no support surface or static body '" + s + "' in the world");
       bool any = false;
       for (int i = 0; i < static_cast<int>(world().surfaces().size()); ++i)
         if (world().surfaces()[static_cast<std::size_t>(i)].body == *body) {
@@ -477,23 +454,22 @@ class Validator {
     if (e.kind != EntityKind::kComposition) return {geometry::ComposedRobot(e.world)};
     const LinksComposition* c = links_.findComposition(e.name);
     std::vector<geometry::ComposedRobot> out;
-    for (int g : c->grasps)
-      out.push_back(geometry::ComposedRobot(c->robotId).withGrasp(world(), c->objectId, g));
+    for (int g : c->grasps) out.push_back(geometry::ComposedRobot(c->robotId).withGrasp(world(), c->objectId, g));
     return out;
   }
 
   void resolvePosition(LinksPosition& p) {
     const LinksEntity* e = links_.findEntity(p.entity);
     if (!e)
-      fail(p.where, "position '" + p.name + "': unknown entity '" + p.entity +
-                        "' (not a PDDL robot, obj or composition)");
+      fail(p.where,
+           "position '" + p.name + "': unknown entity '" + p.entity + "' (not a PDDL robot, obj or composition)");
     using K = PositionSpec::Kind;
     const char* kindWord = e->kind == EntityKind::kRobot    ? "robot"
                            : e->kind == EntityKind::kObject ? "object"
                                                             : "composition";
     auto roadMismatch = [&](const char* expected) {
-      fail(p.where, "position '" + p.name + "': road " + roadTypeName(p.road) + " does not fit " +
-                        kindWord + " '" + p.entity + "' (" + expected + ")");
+      fail(p.where, "position '" + p.name + "': road " + roadTypeName(p.road) + " does not fit " + kindWord + " '" +
+                        p.entity + "' (" + expected + ")");
     };
     switch (p.road) {
       case RoadType::kTransit:
@@ -504,11 +480,10 @@ class Validator {
           roadMismatch("transfer is for a composition, a robot holding an object");
         break;
       case RoadType::kGraspPlacement:
-        if (e->kind == EntityKind::kObject)
-          roadMismatch("grasp-placement is for a robot or a composition");
+        if (e->kind == EntityKind::kObject) roadMismatch("grasp-placement is for a robot or a composition");
         if (p.at.kind != K::kGraspPlacement)
-          fail(p.atWhere, "position '" + p.name +
-                              "': a grasp-placement position needs `at: {grasp-placement: OBJECT}`");
+          fail(p.atWhere,
+               "position '" + p.name + "': a grasp-placement position needs `at: {grasp-placement: OBJECT}`");
         break;
       case RoadType::kPlacement:
         if (e->kind != EntityKind::kObject) roadMismatch("placement is for an object resting");
@@ -516,8 +491,7 @@ class Validator {
     }
     const auto& robot = world().robot(e->world);
     auto bad = [&](const std::string& what) { fail(p.atWhere, "position '" + p.name + "': " + what); };
-    if (!p.at.surfaceNames.empty() && p.road != RoadType::kPlacement &&
-        p.at.kind != K::kGraspPlacement)
+    if (!p.at.surfaceNames.empty() && p.road != RoadType::kPlacement && p.at.kind != K::kGraspPlacement)
       bad("`on` (support surfaces) is for object placements and grasp-placement positions");
     p.at.surfaces = resolveSurfaces(p);
     switch (p.at.kind) {
@@ -525,32 +499,32 @@ class Validator {
         if (e->kind == EntityKind::kComposition)
           bad("a composition has no initial configuration (the world starts with nothing held)");
         break;
-      case K::kAny:
-        break;
+      case K::kAny: break;
       case K::kConfiguration: {
-        if (e->kind == EntityKind::kObject)
-          bad("an object's position is a pose or a region, not a configuration");
+        if (e->kind == EntityKind::kObject) bad("an object's position is a pose or a region, not a configuration");
         std::vector<double> q(static_cast<std::size_t>(robot.variableCount()), 0.0);
         std::vector<bool> given(robot.joints().size(), false);
         for (const auto& jv : p.at.joints) {
           auto j = robot.findJoint(jv.joint);
-          if (!j) fail(jv.where, "position '" + p.name + "': robot '" + robot.name() + "' has no joint '" + jv.joint + "'");
+          if (!j)
+            fail(jv.where, "position '" + p.name + "': robot '" + robot.name() + "' has no joint '" + jv.joint + "'");
           const auto& joint = robot.joints()[static_cast<std::size_t>(*j)];
           auto n = static_cast<std::size_t>(geometry::jointVariableCount(joint.type));
           if (n == 0) fail(jv.where, "position '" + p.name + "': joint '" + jv.joint + "' is fixed");
           if (jv.values.size() != n)
-            fail(jv.where, "position '" + p.name + "': joint '" + jv.joint + "' takes " +
-                               std::to_string(n) + " values, got " + std::to_string(jv.values.size()));
+            fail(jv.where, "position '" + p.name + "': joint '" + jv.joint + "' takes " + std::to_string(n) +
+                               " values, got " + std::to_string(jv.values.size()));
           given[static_cast<std::size_t>(*j)] = true;
           for (std::size_t k = 0; k < n; ++k) {
             auto idx = static_cast<std::size_t>(robot.firstVariable(*j)) + k;
             const auto& var = robot.variables()[idx];
             double v = jv.values[k];
-            if (var.kind == geometry::VariableKind::kWrappingAngle) v = geometry::wrapAngle(v);
+            if (var.kind == geometry::VariableKind::kWrappingAngle)
+              v = geometry::wrapAngle(v);
             else if (v < var.lower - 1e-9 || v > var.upper + 1e-9)
-              fail(jv.where, "position '" + p.name + "': value " + fmtNumber(v) + " of '" +
-                                 var.name + "' is outside its limits [" + fmtNumber(var.lower) +
-                                 ", " + fmtNumber(var.upper) + "]");
+              fail(jv.where, "position '" + p.name + "': value " + fmtNumber(v) + " of '" + var.name +
+                                 "' is outside its limits [" + fmtNumber(var.lower) + ", " + fmtNumber(var.upper) +
+                                 "]");
             q[idx] = v;
           }
         }
@@ -619,8 +593,7 @@ class Validator {
           for (int s : p.at.surfaces) {
             bool placeable = false;
             for (const auto& pl : world().placements(o->world))
-              if (std::find(pl.surfaces.begin(), pl.surfaces.end(), s) != pl.surfaces.end())
-                placeable = true;
+              if (std::find(pl.surfaces.begin(), pl.surfaces.end(), s) != pl.surfaces.end()) placeable = true;
             if (!placeable)
               bad("object '" + o->worldName + "' has no placement on surface '" +
                   world().surfaces()[static_cast<std::size_t>(s)].name + "'");
@@ -633,8 +606,7 @@ class Validator {
       for (int s : p.at.surfaces) {
         bool placeable = false;
         for (const auto& pl : world().placements(e->world))
-          if (std::find(pl.surfaces.begin(), pl.surfaces.end(), s) != pl.surfaces.end())
-            placeable = true;
+          if (std::find(pl.surfaces.begin(), pl.surfaces.end(), s) != pl.surfaces.end()) placeable = true;
         if (!placeable)
           bad("object '" + e->worldName + "' has no placement on surface '" +
               world().surfaces()[static_cast<std::size_t>(s)].name + "'");
@@ -667,13 +639,11 @@ class Validator {
     const auto& robot = world().robot(e.world);
     switch (p.at.kind) {
       case K::kInitial:
-      case K::kAny:
-        return true;
+      case K::kAny: return true;
       case K::kConfiguration:
         for (std::size_t i = 0; i < q0.size(); ++i) {
           double d = q0[i] - p.at.configuration[i];
-          if (robot.variables()[i].kind == geometry::VariableKind::kWrappingAngle)
-            d = geometry::wrapAngle(d);
+          if (robot.variables()[i].kind == geometry::VariableKind::kWrappingAngle) d = geometry::wrapAngle(d);
           if (std::abs(d) > 1e-6) return false;
         }
         return true;
@@ -687,8 +657,7 @@ class Validator {
         Eigen::Vector3d xyyaw = basePlanar(robot, q0);
         return p.at.region->contains(xyyaw.x(), xyyaw.y(), xyyaw.z());
       }
-      case K::kGraspPlacement:
-        return false;
+      case K::kGraspPlacement: return false;
     }
     return false;
   }
@@ -701,20 +670,17 @@ class Validator {
       auto arg = [&](std::size_t i) { return a.arguments[i].name; };
       if (a.predicate == "belongs-to") {
         const LinksPosition* p = links_.findPosition(arg(0));
-        if (!p)
-          fail(a.where, str(a) + ": position '" + arg(0) + "' is not in the links file " + links_.file);
+        if (!p) fail(a.where, str(a) + ": position '" + arg(0) + "' is not in the links file " + links_.file);
         if (p->entity != arg(1) || roadTypeName(p->road) != arg(2))
-          fail(a.where, str(a) + " contradicts the links file, where position '" + p->name +
-                            "' belongs to " + p->entity + " on road " + roadTypeName(p->road) +
-                            " (" + p->where.str() + ")");
+          fail(a.where, str(a) + " contradicts the links file, where position '" + p->name + "' belongs to " +
+                            p->entity + " on road " + roadTypeName(p->road) + " (" + p->where.str() + ")");
         belongs.emplace(arg(0), arg(1), arg(2));
       } else if (a.predicate == "compose") {
         const LinksComposition* c = links_.findComposition(arg(2));
-        if (!c)
-          fail(a.where, str(a) + ": '" + arg(2) + "' is not a composition of the links file " + links_.file);
+        if (!c) fail(a.where, str(a) + ": '" + arg(2) + "' is not a composition of the links file " + links_.file);
         if (c->robot != arg(0) || c->object != arg(1))
-          fail(a.where, str(a) + " contradicts the links file, where '" + c->name + "' is " +
-                            c->robot + " holding " + c->object + " (" + c->where.str() + ")");
+          fail(a.where, str(a) + " contradicts the links file, where '" + c->name + "' is " + c->robot + " holding " +
+                            c->object + " (" + c->where.str() + ")");
         compose.emplace(arg(0), arg(1), arg(2));
       } else if (a.predicate == "is-specific-pos") {
         const LinksPosition* p = links_.findPosition(arg(0));
@@ -729,32 +695,32 @@ class Validator {
         const LinksPosition* p = links_.findPosition(arg(1));
         if (!p) fail(a.where, str(a) + ": position '" + arg(1) + "' is not in the links file");
         if (p->entity != arg(0))
-          fail(a.where, str(a) + ": position '" + p->name + "' belongs to " + p->entity +
-                            ", not " + arg(0) + " (" + p->where.str() + ")");
+          fail(a.where, str(a) + ": position '" + p->name + "' belongs to " + p->entity + ", not " + arg(0) + " (" +
+                            p->where.str() + ")");
         const LinksEntity* e = links_.findEntity(arg(0));
         if (e->kind == EntityKind::kComposition)
-          fail(a.where, str(a) + ": the world starts with nothing held, so a composition cannot "
-                                 "be somewhere initially");
+          fail(a.where, str(a) +
+                            ": the world starts with nothing held, so a composition cannot "
+                            "be somewhere initially");
         if (!entitiesOn.insert(arg(0)).second)
           fail(a.where, str(a) + ": " + arg(0) + " is already somewhere else initially");
         if (!containsInitial(*e, *p))
           fail(a.where, str(a) + ": the initial configuration of '" + e->worldName +
-                            "' in the world is not in position '" + p->name + "' (" +
-                            p->where.str() + ")");
+                            "' in the world is not in position '" + p->name + "' (" + p->where.str() + ")");
       }
     }
     for (const auto& p : links_.positions) {
       if (!belongs.count({p.name, p.entity, roadTypeName(p.road)}))
-        fail(p.where, "position '" + p.name + "': the problem lacks the fact (belongs-to " + p.name +
-                          " " + p.entity + " " + roadTypeName(p.road) + ")");
+        fail(p.where, "position '" + p.name + "': the problem lacks the fact (belongs-to " + p.name + " " + p.entity +
+                          " " + roadTypeName(p.road) + ")");
       if (p.at.kind == PositionSpec::Kind::kInitial && !initialPositions.count(p.name))
         fail(p.where, "position '" + p.name + "' is `at: initial`, but the problem lacks the fact (is-specific-pos " +
                           p.name + " init)");
     }
     for (const auto& c : links_.compositions)
       if (!compose.count({c.robot, c.object, c.name}))
-        fail(c.where, "composition '" + c.name + "': the problem lacks the fact (compose " + c.robot +
-                          " " + c.object + " " + c.name + ")");
+        fail(c.where, "composition '" + c.name + "': the problem lacks the fact (compose " + c.robot + " " + c.object +
+                          " " + c.name + ")");
     checkGoal(problem_.goal);
   }
 
@@ -764,8 +730,8 @@ class Validator {
       if (a.arguments[0].isVariable || a.arguments[1].isVariable) return;
       const LinksPosition* p = links_.findPosition(a.arguments[1].name);
       if (p && p->entity != a.arguments[0].name)
-        fail(a.where, "goal " + str(a) + ": position '" + p->name + "' belongs to " + p->entity +
-                          " (" + p->where.str() + ")");
+        fail(a.where,
+             "goal " + str(a) + ": position '" + p->name + "' belongs to " + p->entity + " (" + p->where.str() + ")");
     }
     for (const auto& child : c.children) checkGoal(child);
   }
@@ -804,14 +770,13 @@ Links loadLinks(const std::filesystem::path& file) {
   return Reader(doc, file.parent_path()).read();
 }
 
-Links loadLinksFromString(const std::string& text, const std::string& fileName,
-                          const std::filesystem::path& baseDir) {
+Links loadLinksFromString(const std::string& text, const std::string& fileName, const std::filesystem::path& baseDir) {
   Document doc = Document::fromString(text, fileName);
   return Reader(doc, baseDir).read();
 }
 
-void validateLinks(Links& links, const std::shared_ptr<const geometry::World>& world,
-                   const pddl::Domain& domain, const pddl::Problem& problem) {
+void validateLinks(Links& links, const std::shared_ptr<const geometry::World>& world, const pddl::Domain& domain,
+                   const pddl::Problem& problem) {
   Validator(links, world, domain, problem).run();
 }
 
@@ -828,8 +793,7 @@ LinkedProblem loadLinkedProblem(const std::filesystem::path& linksFile) {
   exists(out.links.problem, out.links.problemWhere, "problem");
   out.world = loadWorld(out.links.world);
   auto domain = std::make_shared<pddl::Domain>(pddl::parseDomainFile(out.links.domain.string()));
-  out.problem = std::make_shared<pddl::Problem>(
-      pddl::parseProblemFile(out.links.problem.string(), *domain));
+  out.problem = std::make_shared<pddl::Problem>(pddl::parseProblemFile(out.links.problem.string(), *domain));
   out.domain = domain;
   validateLinks(out.links, out.world, *out.domain, *out.problem);
   return out;

@@ -25,8 +25,8 @@ Links loadLinksFromString(const std::string& text, const std::string& fileName,
 // Checks the links against the world and the PDDL, resolves every name to its world id, and adds
 // the implicit entities (a PDDL robot or obj not listed under `entities` stands for the world
 // robot or object of the same name). Throws InputError on the first inconsistency.
-void validateLinks(Links& links, const std::shared_ptr<const geometry::World>& world,
-                   const pddl::Domain& domain, const pddl::Problem& problem);
+void validateLinks(Links& links, const std::shared_ptr<const geometry::World>& world, const pddl::Domain& domain,
+                   const pddl::Problem& problem);
 
 // Everything a hybrid problem needs, loaded and checked.
 struct LinkedProblem {

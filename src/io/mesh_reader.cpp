@@ -124,14 +124,12 @@ TriangleMesh parseAsciiStl(std::string_view text, const std::string& name) {
     } else if (key == "vertex") {
       expect(State::kLoop, "vertex outside 'outer loop'");
       Eigen::Vector3d v;
-      if (w.size() != 4 || !parseDouble(w[1], v.x()) || !parseDouble(w[2], v.y()) ||
-          !parseDouble(w[3], v.z()))
+      if (w.size() != 4 || !parseDouble(w[1], v.x()) || !parseDouble(w[2], v.y()) || !parseDouble(w[3], v.z()))
         fail(name, line, "expected three numbers after 'vertex'");
       loop.push_back(builder.vertex(v));
     } else if (key == "endloop") {
       expect(State::kLoop, "endloop without 'outer loop'");
-      if (loop.size() != 3)
-        fail(name, line, "a facet needs 3 vertices, this one has " + std::to_string(loop.size()));
+      if (loop.size() != 3) fail(name, line, "a facet needs 3 vertices, this one has " + std::to_string(loop.size()));
       builder.triangle(loop[0], loop[1], loop[2]);
       state = State::kFacet;
     } else if (key == "endfacet") {
@@ -157,8 +155,9 @@ TriangleMesh parseBinaryStl(std::string_view bytes, const std::string& name) {
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
   const std::uint64_t count = readU32(data + 80);
   if (bytes.size() != 84 + 50 * count)
-    fail(name, 0, "binary STL: the file has " + std::to_string(bytes.size()) + " bytes but its " +
-                      std::to_string(count) + " triangles need " + std::to_string(84 + 50 * count));
+    fail(name, 0,
+         "binary STL: the file has " + std::to_string(bytes.size()) + " bytes but its " + std::to_string(count) +
+             " triangles need " + std::to_string(84 + 50 * count));
   MeshBuilder builder(name);
   for (std::uint64_t t = 0; t < count; ++t) {
     const unsigned char* facet = data + 84 + 50 * t + 12;  // skip the normal
@@ -166,8 +165,7 @@ TriangleMesh parseBinaryStl(std::string_view bytes, const std::string& name) {
     for (int k = 0; k < 3; ++k) {
       Eigen::Vector3d v;
       for (int c = 0; c < 3; ++c) v[c] = std::bit_cast<float>(readU32(facet + 12 * k + 4 * c));
-      if (!v.allFinite())
-        fail(name, 0, "binary STL: triangle " + std::to_string(t) + " has a non-finite vertex");
+      if (!v.allFinite()) fail(name, 0, "binary STL: triangle " + std::to_string(t) + " has a non-finite vertex");
       idx[k] = builder.vertex(v);
     }
     builder.triangle(idx[0], idx[1], idx[2]);
@@ -209,13 +207,12 @@ TriangleMesh parseObj(std::string_view text, const std::string& name) {
       for (std::size_t i = 1; i < w.size(); ++i) {
         std::string_view ref = w[i].substr(0, w[i].find('/'));
         long n = 0;
-        if (!parseInt(ref, n) || n == 0)
-          fail(name, line, "bad vertex reference '" + std::string(w[i]) + "'");
+        if (!parseInt(ref, n) || n == 0) fail(name, line, "bad vertex reference '" + std::string(w[i]) + "'");
         long count = static_cast<long>(remap.size());
         long index = n > 0 ? n - 1 : count + n;  // negative: relative to the last vertex
         if (index < 0 || index >= count)
-          fail(name, line, "vertex " + std::to_string(n) + " is not defined (" +
-                               std::to_string(count) + " vertices so far)");
+          fail(name, line,
+               "vertex " + std::to_string(n) + " is not defined (" + std::to_string(count) + " vertices so far)");
         face.push_back(remap[static_cast<std::size_t>(index)]);
       }
       for (std::size_t i = 2; i < face.size(); ++i) builder.triangle(face[0], face[i - 1], face[i]);

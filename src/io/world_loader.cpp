@@ -37,8 +37,7 @@ class Loader {
     const YAML::Node& root = doc_.root();
     if (!root.IsDefined() || root.IsNull()) doc_.fail(root, "the world file is empty");
     Map top(doc_, root, "the world file",
-            {"asymov_world", "name", "units", "workspace", "frames", "models", "static", "robots",
-             "objects"});
+            {"asymov_world", "name", "units", "workspace", "frames", "models", "static", "robots", "objects"});
     readVersion(top.require("asymov_world"));
     d_.source = doc_.file();
     if (top.has("name")) d_.name = doc_.string(top.get("name"), "the world name");
@@ -73,30 +72,33 @@ class Loader {
     Map m(doc_, n, "units", {"length", "angle"});
     if (m.has("length")) {
       std::string u = doc_.string(m.get("length"), "the length unit");
-      if (u == "m") lengthScale_ = 1.0;
-      else if (u == "cm") lengthScale_ = 0.01;
-      else if (u == "mm") lengthScale_ = 0.001;
-      else doc_.fail(m.get("length"), "unknown length unit '" + u + "'; expected m, cm or mm");
+      if (u == "m")
+        lengthScale_ = 1.0;
+      else if (u == "cm")
+        lengthScale_ = 0.01;
+      else if (u == "mm")
+        lengthScale_ = 0.001;
+      else
+        doc_.fail(m.get("length"), "unknown length unit '" + u + "'; expected m, cm or mm");
     }
     if (m.has("angle")) {
       std::string u = doc_.string(m.get("angle"), "the angle unit");
-      if (u == "rad") angleScale_ = 1.0;
-      else if (u == "deg") angleScale_ = std::numbers::pi / 180.0;
-      else doc_.fail(m.get("angle"), "unknown angle unit '" + u + "'; expected rad or deg");
+      if (u == "rad")
+        angleScale_ = 1.0;
+      else if (u == "deg")
+        angleScale_ = std::numbers::pi / 180.0;
+      else
+        doc_.fail(m.get("angle"), "unknown angle unit '" + u + "'; expected rad or deg");
     }
   }
 
-  double length(const YAML::Node& n, const std::string& what) const {
-    return doc_.number(n, what) * lengthScale_;
-  }
+  double length(const YAML::Node& n, const std::string& what) const { return doc_.number(n, what) * lengthScale_; }
   double positiveLength(const YAML::Node& n, const std::string& what) const {
     double v = doc_.number(n, what);
     if (v <= 0) doc_.fail(n, what + " must be positive, got " + num(v));
     return v * lengthScale_;
   }
-  double angle(const YAML::Node& n, const std::string& what) const {
-    return doc_.number(n, what) * angleScale_;
-  }
+  double angle(const YAML::Node& n, const std::string& what) const { return doc_.number(n, what) * angleScale_; }
   Eigen::Vector3d lengths3(const YAML::Node& n, const std::string& what) const {
     auto v = doc_.numbers(n, what, 3);
     return Eigen::Vector3d(v[0], v[1], v[2]) * lengthScale_;
@@ -133,7 +135,7 @@ class Loader {
         int v = 0;
         for (std::size_t i = at; i < at + 2; ++i) {
           char ch = s[i];
-          int d = ch >= '0' && ch <= '9' ? ch - '0'
+          int d = ch >= '0' && ch <= '9'   ? ch - '0'
                   : ch >= 'a' && ch <= 'f' ? ch - 'a' + 10
                   : ch >= 'A' && ch <= 'F' ? ch - 'A' + 10
                                            : -1;
@@ -151,8 +153,7 @@ class Loader {
       return c;
     }
     if (!n.IsSequence() || (n.size() != 3 && n.size() != 4))
-      doc_.fail(n, "expected a colour: [r, g, b], [r, g, b, a] (0 to 1) or \"#rrggbb\", got " +
-                       Document::kindOf(n));
+      doc_.fail(n, "expected a colour: [r, g, b], [r, g, b, a] (0 to 1) or \"#rrggbb\", got " + Document::kindOf(n));
     float parts[4] = {0, 0, 0, 1};
     for (std::size_t i = 0; i < n.size(); ++i) {
       double v = doc_.number(n[i], "a colour component");
@@ -168,8 +169,7 @@ class Loader {
                           : Map(doc_, n, what, {"xyz", "rpy", "quat"});
     Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
     if (m.has("xyz")) out.translation() = lengths3(m.get("xyz"), what + " xyz");
-    if (m.has("rpy") && m.has("quat"))
-      doc_.fail(m.keyNode("quat"), what + ": give either rpy or quat, not both");
+    if (m.has("rpy") && m.has("quat")) doc_.fail(m.keyNode("quat"), what + ": give either rpy or quat, not both");
     if (m.has("rpy")) {
       auto r = doc_.numbers(m.get("rpy"), what + " rpy", 3);
       out.linear() = rotationFromRpy(r[0] * angleScale_, r[1] * angleScale_, r[2] * angleScale_);
@@ -185,8 +185,9 @@ class Loader {
       std::string frame = doc_.string(r, what + " relative_to");
       auto it = frames_.find(frame);
       if (it == frames_.end())
-        doc_.fail(r, "unknown frame '" + frame + "' in relative_to; use 'world', a frame, a static "
-                     "body or a support surface ('body/surface') declared before this point");
+        doc_.fail(r, "unknown frame '" + frame +
+                         "' in relative_to; use 'world', a frame, a static "
+                         "body or a support surface ('body/surface') declared before this point");
       out = it->second * out;
     }
     return out;
@@ -236,8 +237,7 @@ class Loader {
     int kinds = 0;
     for (const char* k : {"box", "cylinder", "sphere", "mesh"}) kinds += m.has(k) ? 1 : 0;
     if (kinds != 1)
-      doc_.fail(n, what + " needs exactly one of box, cylinder, sphere, mesh (has " +
-                       std::to_string(kinds) + ")");
+      doc_.fail(n, what + " needs exactly one of box, cylinder, sphere, mesh (has " + std::to_string(kinds) + ")");
     if (m.has("box")) {
       Map b(doc_, m.get("box"), "box", {"size"});
       const YAML::Node& size = b.require("size");
@@ -263,8 +263,7 @@ class Loader {
 
   std::vector<Shape> shapes(const YAML::Node& n, const std::string& what, const Color& c) {
     std::vector<Shape> out;
-    for (const auto& item : doc_.sequence(n, what + " shapes", true))
-      out.push_back(shape(item, "shape of " + what, c));
+    for (const auto& item : doc_.sequence(n, what + " shapes", true)) out.push_back(shape(item, "shape of " + what, c));
     return out;
   }
 
@@ -276,8 +275,7 @@ class Loader {
     Eigen::Vector3d hi = lengths3(m.require("max"), "workspace max");
     for (int i = 0; i < 3; ++i)
       if (!(lo[i] < hi[i]))
-        doc_.fail(n, "workspace: min must be below max on every axis (axis " +
-                         std::string(1, "xyz"[i]) + ")");
+        doc_.fail(n, "workspace: min must be below max on every axis (axis " + std::string(1, "xyz"[i]) + ")");
     d_.workspace = Eigen::AlignedBox3d(lo, hi);
   }
 
@@ -344,13 +342,11 @@ class Loader {
       if (r.links[i].name == s) return static_cast<int>(i);
     std::string list;
     for (const auto& l : r.links) list += (list.empty() ? "" : ", ") + l.name;
-    doc_.fail(n, what + " names link '" + s + "' which robot '" + r.name +
-                     "' does not have (its links: " + list + ")");
+    doc_.fail(n, what + " names link '" + s + "' which robot '" + r.name + "' does not have (its links: " + list + ")");
   }
 
   // links, joints, frames, allowed_collisions of a robot (from the robot or its model).
-  void readKinematics(const Map& m, RobotDescription& r, const Color& robotColor,
-                      std::vector<YAML::Node>& jointNodes) {
+  void readKinematics(const Map& m, RobotDescription& r, const Color& robotColor, std::vector<YAML::Node>& jointNodes) {
     for (const auto& ln : doc_.sequence(m.require("links"), "links")) {
       Map lm(doc_, ln, "link", {"name", "shapes", "color"});
       const YAML::Node& lnName = lm.require("name");
@@ -379,18 +375,26 @@ class Loader {
       const std::string what = "joint '" + joint.name + "'";
       const YAML::Node& typeNode = jm.require("type");
       std::string type = doc_.string(typeNode, what + " type");
-      if (type == "fixed") joint.type = JointType::kFixed;
-      else if (type == "planar") joint.type = JointType::kPlanar;
-      else if (type == "free") joint.type = JointType::kFree;
-      else if (type == "prismatic") joint.type = JointType::kPrismatic;
-      else if (type == "revolute") joint.type = JointType::kRevolute;
-      else doc_.fail(typeNode, "unknown joint type '" + type + "'; expected fixed, planar, free, prismatic or revolute");
+      if (type == "fixed")
+        joint.type = JointType::kFixed;
+      else if (type == "planar")
+        joint.type = JointType::kPlanar;
+      else if (type == "free")
+        joint.type = JointType::kFree;
+      else if (type == "prismatic")
+        joint.type = JointType::kPrismatic;
+      else if (type == "revolute")
+        joint.type = JointType::kRevolute;
+      else
+        doc_.fail(typeNode, "unknown joint type '" + type + "'; expected fixed, planar, free, prismatic or revolute");
 
       const YAML::Node& parentNode = jm.require("parent");
       if (doc_.string(parentNode, what + " parent") == "world") {
         if (worldJoint)
-          doc_.fail(parentNode, "robot '" + r.name + "' has two joints whose parent is world (the "
-                                "other is at line " + std::to_string(doc_.at(*worldJoint).line) + ")");
+          doc_.fail(parentNode, "robot '" + r.name +
+                                    "' has two joints whose parent is world (the "
+                                    "other is at line " +
+                                    std::to_string(doc_.at(*worldJoint).line) + ")");
         worldJoint = &jn;
         joint.parent = -1;
       } else {
@@ -398,7 +402,9 @@ class Loader {
       }
       const YAML::Node& childNode = jm.require("child");
       joint.child = linkIndex(r, childNode, what + " child");
-      if (joint.child == joint.parent) doc_.fail(childNode, what + " joins link '" + r.links[static_cast<std::size_t>(joint.child)].name + "' to itself");
+      if (joint.child == joint.parent)
+        doc_.fail(childNode,
+                  what + " joins link '" + r.links[static_cast<std::size_t>(joint.child)].name + "' to itself");
       int& previous = parentOf[static_cast<std::size_t>(joint.child)];
       if (previous != -2)
         doc_.fail(childNode, "link '" + r.links[static_cast<std::size_t>(joint.child)].name +
@@ -419,8 +425,7 @@ class Loader {
       r.joints.push_back(joint);
       jointNodes.push_back(jn);
     }
-    if (!worldJoint)
-      doc_.fail(m.keyNode("joints"), "robot '" + r.name + "' needs one joint whose parent is world");
+    if (!worldJoint) doc_.fail(m.keyNode("joints"), "robot '" + r.name + "' needs one joint whose parent is world");
     for (std::size_t l = 0; l < r.links.size(); ++l)
       if (parentOf[l] == -2)
         doc_.fail(linkNodes_[linkNodes_.size() - r.links.size() + l],
@@ -456,9 +461,7 @@ class Loader {
       case JointType::kFixed:
         if (jm.has("limits")) doc_.fail(jm.keyNode("limits"), what + ": a fixed joint has no limits");
         break;
-      case JointType::kPrismatic:
-        joint.limits.push_back(lengthRange(jm.require("limits"), what + " limits"));
-        break;
+      case JointType::kPrismatic: joint.limits.push_back(lengthRange(jm.require("limits"), what + " limits")); break;
       case JointType::kRevolute:
         if (jm.has("limits")) joint.limits.push_back(angleRange(n, what + " limits"));
         break;
@@ -467,13 +470,11 @@ class Loader {
         const bool free = joint.type == JointType::kFree;
         for (int i = 0; i < (free ? 3 : 2); ++i) joint.limits.emplace_back(ws.min()[i], ws.max()[i]);
         if (!jm.has("limits")) break;
-        Map lm = free ? Map(doc_, n, what + " limits", {"x", "y", "z"})
-                      : Map(doc_, n, what + " limits", {"x", "y"});
+        Map lm = free ? Map(doc_, n, what + " limits", {"x", "y", "z"}) : Map(doc_, n, what + " limits", {"x", "y"});
         const char* axes[] = {"x", "y", "z"};
         for (int i = 0; i < (free ? 3 : 2); ++i)
           if (lm.has(axes[i]))
-            joint.limits[static_cast<std::size_t>(i)] =
-                lengthRange(lm.get(axes[i]), what + " limits " + axes[i]);
+            joint.limits[static_cast<std::size_t>(i)] = lengthRange(lm.get(axes[i]), what + " limits " + axes[i]);
         break;
       }
     }
@@ -483,8 +484,7 @@ class Loader {
   std::vector<double> readInitial(const YAML::Node& n, const Robot& robot) const {
     std::vector<double> q = robot.neutralConfiguration();
     if (!n.IsDefined() || n.IsNull()) return q;
-    if (!n.IsMap())
-      doc_.fail(n, "expected a map from joint names to values for initial, got " + Document::kindOf(n));
+    if (!n.IsMap()) doc_.fail(n, "expected a map from joint names to values for initial, got " + Document::kindOf(n));
     std::vector<std::string> seen;
     for (const auto& kv : n) {
       std::string jointName = doc_.string(kv.first, "a joint name in initial");
@@ -503,8 +503,8 @@ class Loader {
         if (!kv.second.IsSequence() || kv.second.size() != static_cast<std::size_t>(count))
           doc_.fail(kv.second, "joint '" + jointName + "' (" + jointTypeName(joint.type) + ") takes " +
                                    std::to_string(count) + " values " +
-                                   (count == 3 ? "[x, y, yaw]" : "[x, y, z, roll, pitch, yaw]") +
-                                   ", got " + Document::kindOf(kv.second));
+                                   (count == 3 ? "[x, y, yaw]" : "[x, y, z, roll, pitch, yaw]") + ", got " +
+                                   Document::kindOf(kv.second));
         for (const auto& v : kv.second) values.push_back(v);
       }
       const int first = robot.firstVariable(*j);
@@ -533,8 +533,7 @@ class Loader {
   }
 
   void readRobot(const YAML::Node& n) {
-    Map m(doc_, n, "robot",
-          {"name", "model", "links", "joints", "frames", "allowed_collisions", "color", "initial"});
+    Map m(doc_, n, "robot", {"name", "model", "links", "joints", "frames", "allowed_collisions", "color", "initial"});
     const YAML::Node& nameNode = m.require("name");
     RobotDescription r;
     r.name = name(nameNode, "robot name");
@@ -545,8 +544,7 @@ class Loader {
     YAML::Node kinematicsNode = n;
     if (m.has("model")) {
       for (const char* k : {"links", "joints", "frames", "allowed_collisions"})
-        if (m.has(k))
-          doc_.fail(m.keyNode(k), std::string("'") + k + "' cannot be combined with 'model'");
+        if (m.has(k)) doc_.fail(m.keyNode(k), std::string("'") + k + "' cannot be combined with 'model'");
       const YAML::Node& modelNode = m.get("model");
       std::string model = doc_.string(modelNode, "robot model");
       auto it = models_.find(model);
@@ -618,8 +616,10 @@ class Loader {
     base.type = JointType::kFree;
     if (m.has("base")) {
       std::string b = doc_.string(m.get("base"), what + " base");
-      if (b == "planar") base.type = JointType::kPlanar;
-      else if (b != "free") doc_.fail(m.get("base"), "unknown object base '" + b + "'; expected free or planar");
+      if (b == "planar")
+        base.type = JointType::kPlanar;
+      else if (b != "free")
+        doc_.fail(m.get("base"), "unknown object base '" + b + "'; expected free or planar");
     }
     const Eigen::AlignedBox3d& ws = d_.workspace;
     for (int i = 0; i < (base.type == JointType::kFree ? 3 : 2); ++i)
@@ -644,8 +644,7 @@ class Loader {
     for (const auto& gn : doc_.sequence(m.get("grasps"), what + " grasps", true)) {
       Map gm(doc_, gn, "grasp", {"name", "frame", "pose"});
       Grasp g;
-      g.name = gm.has("name") ? name(gm.get("name"), "grasp name")
-                              : "grasp-" + std::to_string(entry.grasps.size());
+      g.name = gm.has("name") ? name(gm.get("name"), "grasp name") : "grasp-" + std::to_string(entry.grasps.size());
       for (const auto& other : entry.grasps)
         if (other.name == g.name) doc_.fail(gm.get("name"), what + " has two grasps named '" + g.name + "'");
       const YAML::Node& frameNode = gm.require("frame");
@@ -720,8 +719,7 @@ std::shared_ptr<const geometry::World> loadWorld(const std::filesystem::path& fi
   return loadDocument(doc, file.parent_path());
 }
 
-std::shared_ptr<const geometry::World> loadWorldFromString(const std::string& text,
-                                                           const std::string& fileName,
+std::shared_ptr<const geometry::World> loadWorldFromString(const std::string& text, const std::string& fileName,
                                                            const std::filesystem::path& baseDir) {
   auto doc = yaml::Document::fromString(text, fileName);
   return loadDocument(doc, baseDir);

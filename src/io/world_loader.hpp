@@ -13,8 +13,7 @@ namespace asymov::io {
 std::shared_ptr<const geometry::World> loadWorld(const std::filesystem::path& file);
 
 // From a string: `fileName` is used in messages, relative mesh paths are resolved in `baseDir`.
-std::shared_ptr<const geometry::World> loadWorldFromString(const std::string& text,
-                                                           const std::string& fileName,
+std::shared_ptr<const geometry::World> loadWorldFromString(const std::string& text, const std::string& fileName,
                                                            const std::filesystem::path& baseDir = {});
 
 }  // namespace asymov::io

@@ -17,8 +17,7 @@ SourceLocation locate(const std::string& file, const YAML::Mark& mark) {
 }
 
 std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return s;
 }
 }  // namespace
@@ -35,8 +34,7 @@ Document Document::fromString(const std::string& text, std::string file) {
 
 Document Document::fromFile(const std::filesystem::path& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw InputError(SourceLocation{path.string()}, "file not found");
+  if (!std::filesystem::exists(path, ec)) throw InputError(SourceLocation{path.string()}, "file not found");
   if (std::filesystem::is_directory(path, ec))
     throw InputError(SourceLocation{path.string()}, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
@@ -51,9 +49,7 @@ SourceLocation Document::at(const YAML::Node& node) const {
   return locate(file_, node.Mark());
 }
 
-void Document::fail(const YAML::Node& node, const std::string& message) const {
-  throw InputError(at(node), message);
-}
+void Document::fail(const YAML::Node& node, const std::string& message) const { throw InputError(at(node), message); }
 
 std::string Document::kindOf(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "nothing";
@@ -69,8 +65,7 @@ std::string Document::string(const YAML::Node& node, const std::string& what) co
 }
 
 double Document::number(const YAML::Node& node, const std::string& what) const {
-  if (!node.IsDefined() || !node.IsScalar())
-    fail(node, "expected a number for " + what + ", got " + kindOf(node));
+  if (!node.IsDefined() || !node.IsScalar()) fail(node, "expected a number for " + what + ", got " + kindOf(node));
   std::string_view text = node.Scalar();
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);
   double value = 0.0;
@@ -89,30 +84,24 @@ bool Document::boolean(const YAML::Node& node, const std::string& what) const {
   fail(node, "expected true or false for " + what + ", got " + kindOf(node));
 }
 
-std::vector<YAML::Node> Document::sequence(const YAML::Node& node, const std::string& what,
-                                           bool allowNull) const {
+std::vector<YAML::Node> Document::sequence(const YAML::Node& node, const std::string& what, bool allowNull) const {
   std::vector<YAML::Node> out;
   if (allowNull && (!node.IsDefined() || node.IsNull())) return out;
-  if (!node.IsDefined() || !node.IsSequence())
-    fail(node, "expected a list for " + what + ", got " + kindOf(node));
+  if (!node.IsDefined() || !node.IsSequence()) fail(node, "expected a list for " + what + ", got " + kindOf(node));
   for (const auto& item : node) out.push_back(item);
   return out;
 }
 
-std::vector<double> Document::numbers(const YAML::Node& node, const std::string& what,
-                                      std::size_t count) const {
+std::vector<double> Document::numbers(const YAML::Node& node, const std::string& what, std::size_t count) const {
   if (!node.IsDefined() || !node.IsSequence() || node.size() != count)
     fail(node, "expected a list of " + std::to_string(count) + " numbers for " + what + ", got " +
-                   (node.IsDefined() && node.IsSequence()
-                        ? "a list of " + std::to_string(node.size())
-                        : kindOf(node)));
+                   (node.IsDefined() && node.IsSequence() ? "a list of " + std::to_string(node.size()) : kindOf(node)));
   std::vector<double> out;
   for (std::size_t i = 0; i < count; ++i) out.push_back(number(node[i], what));
   return out;
 }
 
-Map::Map(const Document& doc, const YAML::Node& node, std::string what,
-         std::initializer_list<std::string_view> allowed)
+Map::Map(const Document& doc, const YAML::Node& node, std::string what, std::initializer_list<std::string_view> allowed)
     : doc_(&doc), node_(node), what_(std::move(what)) {
   if (!node.IsDefined() || !node.IsMap())
     doc.fail(node, "expected a map for " + what_ + ", got " + Document::kindOf(node));

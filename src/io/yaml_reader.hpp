@@ -38,11 +38,9 @@ class Document {
   double number(const YAML::Node& node, const std::string& what) const;  // finite
   bool boolean(const YAML::Node& node, const std::string& what) const;   // true or false
   // A sequence (an empty one for a null node when allowNull).
-  std::vector<YAML::Node> sequence(const YAML::Node& node, const std::string& what,
-                                   bool allowNull = false) const;
+  std::vector<YAML::Node> sequence(const YAML::Node& node, const std::string& what, bool allowNull = false) const;
   // A sequence of exactly `count` numbers.
-  std::vector<double> numbers(const YAML::Node& node, const std::string& what,
-                              std::size_t count) const;
+  std::vector<double> numbers(const YAML::Node& node, const std::string& what, std::size_t count) const;
   // "a map", "a list", "a number or name", "nothing".
   static std::string kindOf(const YAML::Node& node);
 
@@ -56,8 +54,7 @@ class Document {
 class Map {
  public:
   // Fails unless `node` is a map whose keys are all in `allowed`.
-  Map(const Document& doc, const YAML::Node& node, std::string what,
-      std::initializer_list<std::string_view> allowed);
+  Map(const Document& doc, const YAML::Node& node, std::string what, std::initializer_list<std::string_view> allowed);
 
   bool has(std::string_view key) const;
   // The value, or a null-typed invalid node when absent (check with has()).

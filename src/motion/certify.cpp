@@ -11,8 +11,7 @@ SegmentCertifier::SegmentCertifier(const ConfigurationSpace& space, ClearanceFun
     : space_(&space), clearance_(&clearance), options_(options) {
   if (!(options_.displacementBound > 0.0) || !std::isfinite(options_.displacementBound))
     throw std::invalid_argument("segment certifier: displacementBound must be positive");
-  if (!(options_.minClearance > 0.0))
-    throw std::invalid_argument("segment certifier: minClearance must be positive");
+  if (!(options_.minClearance > 0.0)) throw std::invalid_argument("segment certifier: minClearance must be positive");
 }
 
 double SegmentCertifier::clearanceOf(const Config& q) {

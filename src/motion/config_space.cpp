@@ -17,8 +17,7 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 void checkInterval(const std::string& name, Interval r) {
   if (!std::isfinite(r.lower) || !std::isfinite(r.upper) || !(r.lower < r.upper))
     throw std::invalid_argument(
-        fmt::format("joint '{}': bounds [{}, {}] are not a finite non-empty interval", name,
-                    r.lower, r.upper));
+        fmt::format("joint '{}': bounds [{}, {}] are not a finite non-empty interval", name, r.lower, r.upper));
 }
 
 void checkWeight(const std::string& name, double w) {
@@ -57,8 +56,7 @@ JointSpec JointSpec::angle(std::string name, double weight) {
   return j;
 }
 
-JointSpec JointSpec::planar(std::string name, Interval x, Interval y, double weight,
-                            double angleWeight) {
+JointSpec JointSpec::planar(std::string name, Interval x, Interval y, double weight, double angleWeight) {
   JointSpec j;
   j.kind = JointKind::kPlanar;
   j.name = std::move(name);
@@ -78,9 +76,7 @@ ConfigurationSpace::ConfigurationSpace(std::vector<JointSpec> joints) : joints_(
         checkInterval(j.name, j.bounds);
         coords_.push_back({j.name, false, j.bounds.lower, j.bounds.upper, j.weight});
         break;
-      case JointKind::kAngle:
-        coords_.push_back({j.name, true, -kPi, kPi, j.weight});
-        break;
+      case JointKind::kAngle: coords_.push_back({j.name, true, -kPi, kPi, j.weight}); break;
       case JointKind::kPlanar:
         checkInterval(j.name + ".x", j.bounds);
         checkInterval(j.name + ".y", j.yBounds);
@@ -94,8 +90,7 @@ ConfigurationSpace::ConfigurationSpace(std::vector<JointSpec> joints) : joints_(
   for (std::size_t i = 0; i < coords_.size(); ++i)
     for (std::size_t k = i + 1; k < coords_.size(); ++k)
       if (coords_[i].name == coords_[k].name)
-        throw std::invalid_argument(
-            fmt::format("configuration space: coordinate '{}' appears twice", coords_[i].name));
+        throw std::invalid_argument(fmt::format("configuration space: coordinate '{}' appears twice", coords_[i].name));
   double sq = 0.0;
   for (const Coordinate& c : coords_) {
     const double range = c.angle ? kPi : c.upper - c.lower;
@@ -187,15 +182,14 @@ void ConfigurationSpace::enforceBounds(Config& q) const {
 
 void ConfigurationSpace::checkConfig(const Config& q, const std::string& what) const {
   if (q.size() != dimension())
-    throw std::invalid_argument(fmt::format("{}: {} values given, the space has {} coordinates",
-                                            what, q.size(), dimension()));
+    throw std::invalid_argument(
+        fmt::format("{}: {} values given, the space has {} coordinates", what, q.size(), dimension()));
   for (int i = 0; i < dimension(); ++i) {
     const Coordinate& c = coords_[i];
-    if (!std::isfinite(q[i]))
-      throw std::invalid_argument(fmt::format("{}: {} is not finite", what, c.name));
+    if (!std::isfinite(q[i])) throw std::invalid_argument(fmt::format("{}: {} is not finite", what, c.name));
     if (!c.angle && (q[i] < c.lower || q[i] > c.upper))
-      throw std::invalid_argument(fmt::format("{}: {} = {} is outside its bounds [{}, {}]", what,
-                                              c.name, q[i], c.lower, c.upper));
+      throw std::invalid_argument(
+          fmt::format("{}: {} = {} is outside its bounds [{}, {}]", what, c.name, q[i], c.lower, c.upper));
   }
 }
 
@@ -224,14 +218,13 @@ Config ConfigurationSpace::parse(const std::string& text) const {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used != s.size() || s.empty())
-      throw std::invalid_argument(fmt::format("'{}' is not a number", s));
+    if (used != s.size() || s.empty()) throw std::invalid_argument(fmt::format("'{}' is not a number", s));
     return v;
   };
   if (!named) {
     if (static_cast<int>(tokens.size()) != dimension())
-      throw std::invalid_argument(fmt::format("'{}': {} values given, the space has {} ({})", text,
-                                              tokens.size(), dimension(), format(Config::Zero(dimension()))));
+      throw std::invalid_argument(fmt::format("'{}': {} values given, the space has {} ({})", text, tokens.size(),
+                                              dimension(), format(Config::Zero(dimension()))));
     for (int i = 0; i < dimension(); ++i) q[i] = toNumber(tokens[i]);
     return q;
   }

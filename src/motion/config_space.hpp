@@ -39,15 +39,14 @@ struct Interval {
 struct JointSpec {
   JointKind kind = JointKind::kReal;
   std::string name;
-  Interval bounds;            // real: the coordinate's range; planar: x range
-  Interval yBounds;           // planar: y range
-  double weight = 1.0;        // real and angle: metric weight; planar: weight of x and y
-  double angleWeight = 1.0;   // planar: metric weight of yaw (metres per radian)
+  Interval bounds;           // real: the coordinate's range; planar: x range
+  Interval yBounds;          // planar: y range
+  double weight = 1.0;       // real and angle: metric weight; planar: weight of x and y
+  double angleWeight = 1.0;  // planar: metric weight of yaw (metres per radian)
 
   static JointSpec real(std::string name, double lower, double upper, double weight = 1.0);
   static JointSpec angle(std::string name, double weight = 1.0);
-  static JointSpec planar(std::string name, Interval x, Interval y, double weight = 1.0,
-                          double angleWeight = 1.0);
+  static JointSpec planar(std::string name, Interval x, Interval y, double weight = 1.0, double angleWeight = 1.0);
 };
 
 // Normalises an angle into [-pi, pi).

@@ -18,8 +18,7 @@ Path RoadmapPath::toPath(const Roadmap& roadmap) const {
 }
 
 std::optional<RoadmapPath> shortestPath(const Roadmap& roadmap, std::span<const NodeId> from,
-                                        std::span<const NodeId> to, const SearchOptions& options,
-                                        SearchStats* stats) {
+                                        std::span<const NodeId> to, const SearchOptions& options, SearchStats* stats) {
   const std::size_t n = roadmap.nodeCount();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<char> isGoal(n, 0);

@@ -62,14 +62,13 @@ bool PlanarLiftIk::applicable(const geo::Robot& robot, int frame) {
 
 PlanarLiftIk::PlanarLiftIk(const geo::Robot& robot, int frame) : robot_(&robot), frame_(frame) {
   if (!applicable(robot, frame))
-    throw std::invalid_argument(fmt::format(
-        "robot '{}': closed-form IK needs a planar base and one vertical prismatic lift", robot.name()));
+    throw std::invalid_argument(
+        fmt::format("robot '{}': closed-form IK needs a planar base and one vertical prismatic lift", robot.name()));
   xIndex_ = robot.firstVariable(robot.baseJoint());
   liftIndex_ = robot.firstVariable(liftJoint(robot));
   baseOrigin_ = robot.joints()[static_cast<std::size_t>(robot.baseJoint())].origin;
   frameAtZero_ = frameInBase(robot, frame, liftIndex_, 0.0, baseOrigin_);
-  liftDirection_ = frameInBase(robot, frame, liftIndex_, 1.0, baseOrigin_).translation() -
-                   frameAtZero_.translation();
+  liftDirection_ = frameInBase(robot, frame, liftIndex_, 1.0, baseOrigin_).translation() - frameAtZero_.translation();
 }
 
 std::optional<Config> PlanarLiftIk::solve(const Pose& target, double tolerance) const {
@@ -113,7 +112,8 @@ GraspPlacementSampler::GraspPlacementSampler(std::shared_ptr<const geo::World> w
     for (int s : placements[p].surfaces)
       if (allowed(options_.surfaces, s)) choices_.push_back({static_cast<int>(p), s});
   if (choices_.empty())
-    throw std::invalid_argument(fmt::format("grasp∩placement sampler: object '{}' has no placement on the allowed surfaces", o.name()));
+    throw std::invalid_argument(
+        fmt::format("grasp∩placement sampler: object '{}' has no placement on the allowed surfaces", o.name()));
   const auto grasps = world_->grasps(object);
   for (std::size_t g = 0; g < grasps.size(); ++g) {
     if (!allowed(options_.grasps, static_cast<int>(g))) continue;
@@ -129,7 +129,8 @@ GraspPlacementSampler::GraspPlacementSampler(std::shared_ptr<const geo::World> w
     grasps_.push_back(std::move(solver));
   }
   if (grasps_.empty())
-    throw std::invalid_argument(fmt::format("grasp∩placement sampler: robot '{}' can use no grasp of '{}'", r.name(), o.name()));
+    throw std::invalid_argument(
+        fmt::format("grasp∩placement sampler: robot '{}' can use no grasp of '{}'", r.name(), o.name()));
 }
 
 std::string GraspPlacementSampler::name() const {
@@ -160,8 +161,7 @@ std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& r
   return s;
 }
 
-std::optional<Config> GraspPlacementSampler::solve(const GraspSolver& solver, const Pose& objectPose,
-                                                   Rng& rng) const {
+std::optional<Config> GraspPlacementSampler::solve(const GraspSolver& solver, const Pose& objectPose, Rng& rng) const {
   const geo::Grasp& grasp = world_->grasps(object_)[static_cast<std::size_t>(solver.grasp)];
   const Pose target = objectPose * grasp.frameToObject.inverse();
   Config q;
@@ -170,8 +170,8 @@ std::optional<Config> GraspPlacementSampler::solve(const GraspSolver& solver, co
     if (!closed) return std::nullopt;
     q = std::move(*closed);
   } else {
-    IkResult r = solveIkWithRestarts(*solver.model, *space_, target, space_->sample(rng), rng,
-                                     options_.ikRestarts, options_.ik);
+    IkResult r =
+        solveIkWithRestarts(*solver.model, *space_, target, space_->sample(rng), rng, options_.ikRestarts, options_.ik);
     if (!r.converged) return std::nullopt;
     q = std::move(r.q);
   }

@@ -72,9 +72,8 @@ class GraspPlacementSampler final : public Sampler {
  public:
   // `space` is the robot's (robotSpace). Throws std::invalid_argument when the object has no
   // placement on the allowed surfaces or no grasp this robot can use.
-  GraspPlacementSampler(std::shared_ptr<const geometry::World> world, geometry::RobotId robot,
-                        geometry::RobotId object, std::shared_ptr<const ConfigurationSpace> space,
-                        GraspPlacementOptions options = {});
+  GraspPlacementSampler(std::shared_ptr<const geometry::World> world, geometry::RobotId robot, geometry::RobotId object,
+                        std::shared_ptr<const ConfigurationSpace> space, GraspPlacementOptions options = {});
 
   bool sample(Rng& rng, Config& out) override;
   std::string name() const override;

@@ -33,10 +33,9 @@ Vector6 poseError(const Pose& target, const Pose& current) {
   return e;
 }
 
-IkResult solveIk(const KinematicModel& model, const ConfigurationSpace& space, const Pose& target,
-                 const Config& start, const IkOptions& options) {
-  if (start.size() != space.dimension())
-    throw std::invalid_argument("IK: start configuration has the wrong size");
+IkResult solveIk(const KinematicModel& model, const ConfigurationSpace& space, const Pose& target, const Config& start,
+                 const IkOptions& options) {
+  if (start.size() != space.dimension()) throw std::invalid_argument("IK: start configuration has the wrong size");
   if (!(options.damping >= 0.0) || options.maxIterations < 0 || !(options.maxStep > 0.0))
     throw std::invalid_argument("IK: damping must be >= 0, maxIterations >= 0 and maxStep > 0");
   const Vector6 w = options.taskWeights;
@@ -68,9 +67,8 @@ IkResult solveIk(const KinematicModel& model, const ConfigurationSpace& space, c
   }
 }
 
-IkResult solveIkWithRestarts(const KinematicModel& model, const ConfigurationSpace& space,
-                             const Pose& target, const Config& start, Rng& rng, int restarts,
-                             const IkOptions& options) {
+IkResult solveIkWithRestarts(const KinematicModel& model, const ConfigurationSpace& space, const Pose& target,
+                             const Config& start, Rng& rng, int restarts, const IkOptions& options) {
   IkResult best = solveIk(model, space, target, start, options);
   for (int i = 0; i < restarts && !best.converged; ++i) {
     IkResult r = solveIk(model, space, target, space.sample(rng), options);
@@ -80,8 +78,8 @@ IkResult solveIkWithRestarts(const KinematicModel& model, const ConfigurationSpa
   return best;
 }
 
-PoseTargetSampler::PoseTargetSampler(const ConfigurationSpace& space, const KinematicModel& model,
-                                     TargetFn targets, IkOptions options, int restarts, std::string name)
+PoseTargetSampler::PoseTargetSampler(const ConfigurationSpace& space, const KinematicModel& model, TargetFn targets,
+                                     IkOptions options, int restarts, std::string name)
     : space_(&space),
       model_(&model),
       targets_(std::move(targets)),

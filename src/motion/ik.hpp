@@ -34,19 +34,19 @@ class KinematicModel {
 };
 
 struct IkOptions {
-  double damping = 0.05;              // lambda
+  double damping = 0.05;  // lambda
   int maxIterations = 300;
-  double positionTolerance = 1e-4;    // metres
-  double orientationTolerance = 1e-3; // radians
+  double positionTolerance = 1e-4;     // metres
+  double orientationTolerance = 1e-3;  // radians
   Vector6 taskWeights = Vector6::Ones();
-  double maxStep = 0.3;               // largest coordinate change per iteration
+  double maxStep = 0.3;  // largest coordinate change per iteration
 };
 
 struct IkResult {
   Config q;
   bool converged = false;
   int iterations = 0;
-  double positionError = 0.0;     // weighted directions only
+  double positionError = 0.0;  // weighted directions only
   double orientationError = 0.0;
 };
 
@@ -55,13 +55,12 @@ struct IkResult {
 Vector6 poseError(const Pose& target, const Pose& current);
 
 // Iterates from `start`, keeping the configuration within the space's bounds.
-IkResult solveIk(const KinematicModel& model, const ConfigurationSpace& space, const Pose& target,
-                 const Config& start, const IkOptions& options = {});
+IkResult solveIk(const KinematicModel& model, const ConfigurationSpace& space, const Pose& target, const Config& start,
+                 const IkOptions& options = {});
 // Starts from `start`, then from up to `restarts` uniform random configurations, until one
 // converges; returns the converged result or the best one.
-IkResult solveIkWithRestarts(const KinematicModel& model, const ConfigurationSpace& space,
-                             const Pose& target, const Config& start, Rng& rng, int restarts,
-                             const IkOptions& options = {});
+IkResult solveIkWithRestarts(const KinematicModel& model, const ConfigurationSpace& space, const Pose& target,
+                             const Config& start, Rng& rng, int restarts, const IkOptions& options = {});
 
 // A constrained sampler: draws a target pose (e.g. a placement of the object on a support
 // composed with a grasp from its grasp set), then solves IK for it from a random start. It

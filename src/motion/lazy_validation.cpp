@@ -11,11 +11,10 @@ std::string Blockage::describe(const Roadmap& roadmap, std::span<const Obstacle>
                               ? obstacles[obstacle].name
                               : fmt::format("obstacle {}", obstacle);
   if (node.valid())
-    return fmt::format("node {} ({}) collides with {}", node.value(),
-                       roadmap.space().format(roadmap.config(node)), who);
+    return fmt::format("node {} ({}) collides with {}", node.value(), roadmap.space().format(roadmap.config(node)),
+                       who);
   const RoadmapEdge& e = roadmap.edge(edge);
-  return fmt::format("edge {} (node {} to node {}) is blocked by {}", edge.value(), e.a.value(),
-                     e.b.value(), who);
+  return fmt::format("edge {} (node {} to node {}) is blocked by {}", edge.value(), e.a.value(), e.b.value(), who);
 }
 
 LazyValidator::LazyValidator(const Roadmap& roadmap, double resolution)
@@ -47,13 +46,9 @@ std::optional<bool> LazyValidator::known(std::uint64_t key, std::uint32_t slot) 
   return it->second.get(slot);
 }
 
-std::optional<bool> LazyValidator::knownNode(NodeId n, std::uint64_t key) const {
-  return known(key, nodeSlot(n));
-}
+std::optional<bool> LazyValidator::knownNode(NodeId n, std::uint64_t key) const { return known(key, nodeSlot(n)); }
 
-std::optional<bool> LazyValidator::knownEdge(EdgeId e, std::uint64_t key) const {
-  return known(key, edgeSlot(e));
-}
+std::optional<bool> LazyValidator::knownEdge(EdgeId e, std::uint64_t key) const { return known(key, edgeSlot(e)); }
 
 bool LazyValidator::nodeValid(NodeId n, const Obstacle& obstacle) {
   if (!obstacle.checker) throw std::invalid_argument("lazy validation: obstacle without checker");
@@ -92,8 +87,7 @@ bool LazyValidator::edgeValid(EdgeId e, const Obstacle& obstacle) {
   return free;
 }
 
-std::optional<Blockage> LazyValidator::checkPath(const RoadmapPath& path,
-                                                 std::span<const Obstacle> obstacles) {
+std::optional<Blockage> LazyValidator::checkPath(const RoadmapPath& path, std::span<const Obstacle> obstacles) {
   // Nodes first: one check each, and a blocked node rules out two edges.
   for (NodeId n : path.nodes)
     for (std::size_t o = 0; o < obstacles.size(); ++o)
@@ -104,8 +98,8 @@ std::optional<Blockage> LazyValidator::checkPath(const RoadmapPath& path,
   return std::nullopt;
 }
 
-std::optional<std::pair<std::size_t, std::size_t>> LazyValidator::checkPath(
-    const Path& path, std::span<const Obstacle> obstacles) {
+std::optional<std::pair<std::size_t, std::size_t>> LazyValidator::checkPath(const Path& path,
+                                                                            std::span<const Obstacle> obstacles) {
   const auto& w = path.waypoints();
   for (std::size_t i = 0; i < w.size(); ++i)
     for (std::size_t o = 0; o < obstacles.size(); ++o) {
@@ -187,8 +181,9 @@ void LazyValidator::nameKnownBlockages(std::vector<std::uint64_t> query, std::sp
   // A cache, not a record: bounded (a long search stuck among blocked motions asks many
   // different queries), everything is computed again after it is emptied.
   if (namings_.size() >= kMaxNamings) namings_.clear();
-  namings_.emplace(std::move(query), std::vector<Blockage>(result.blockages.begin() + static_cast<std::ptrdiff_t>(first),
-                                                           result.blockages.end()));
+  namings_.emplace(
+      std::move(query),
+      std::vector<Blockage>(result.blockages.begin() + static_cast<std::ptrdiff_t>(first), result.blockages.end()));
 }
 
 LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<const NodeId> to,
@@ -213,15 +208,17 @@ LazyPathResult LazyValidator::findPath(std::span<const NodeId> from, std::span<c
     }
     ++result.searches;
     std::optional<RoadmapPath> candidate;
-    if (result.searches > 1 || !namings_.contains(query)) candidate = shortestPath(*roadmap_, from, to, options);
-    else ++stats_.knownFailures;
+    if (result.searches > 1 || !namings_.contains(query))
+      candidate = shortestPath(*roadmap_, from, to, options);
+    else
+      ++stats_.knownFailures;
     if (!candidate) {
       if (result.blockages.empty()) nameKnownBlockages(std::move(query), from, to, obstacles, verdicts, result);
-      result.failure = result.blockages.empty()
-                           ? "the start and goal nodes are not connected in the roadmap"
-                           : fmt::format("every roadmap path is blocked ({} blockages found, first: {})",
-                                         result.blockages.size(),
-                                         result.blockages.front().describe(*roadmap_, obstacles));
+      result.failure =
+          result.blockages.empty()
+              ? "the start and goal nodes are not connected in the roadmap"
+              : fmt::format("every roadmap path is blocked ({} blockages found, first: {})", result.blockages.size(),
+                            result.blockages.front().describe(*roadmap_, obstacles));
       return result;
     }
     std::optional<Blockage> blocked = checkPath(*candidate, obstacles);

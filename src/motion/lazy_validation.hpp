@@ -34,27 +34,27 @@ struct Obstacle {
 
 // The first thing found blocked on a path.
 struct Blockage {
-  std::size_t obstacle = 0;   // index into the obstacle list given
-  NodeId node;                // the blocked node, or invalid
-  EdgeId edge;                // the blocked edge, or invalid
+  std::size_t obstacle = 0;  // index into the obstacle list given
+  NodeId node;               // the blocked node, or invalid
+  EdgeId edge;               // the blocked edge, or invalid
   std::string describe(const Roadmap& roadmap, std::span<const Obstacle> obstacles) const;
 };
 
 struct LazyStats {
-  std::uint64_t stateChecks = 0;  // configurations checked against obstacles
-  std::uint64_t nodeChecks = 0;   // (node, obstacle) verdicts computed
-  std::uint64_t edgeChecks = 0;   // (edge, obstacle) verdicts computed
-  std::uint64_t cacheHits = 0;    // verdicts re-used
-  std::uint64_t namingHits = 0;   // blocked-path namings re-used (same query, same verdicts)
+  std::uint64_t stateChecks = 0;    // configurations checked against obstacles
+  std::uint64_t nodeChecks = 0;     // (node, obstacle) verdicts computed
+  std::uint64_t edgeChecks = 0;     // (edge, obstacle) verdicts computed
+  std::uint64_t cacheHits = 0;      // verdicts re-used
+  std::uint64_t namingHits = 0;     // blocked-path namings re-used (same query, same verdicts)
   std::uint64_t knownFailures = 0;  // first searches skipped: the same query failed before
 };
 
 struct LazyPathResult {
   std::optional<RoadmapPath> path;  // valid against every obstacle
-  std::size_t searches = 0;          // graph searches made
-  std::vector<Blockage> blockages;   // what was found blocked on the way
-  std::string failure;               // when no path: why
-  bool stopped = false;              // no path because the stop condition ended the search
+  std::size_t searches = 0;         // graph searches made
+  std::vector<Blockage> blockages;  // what was found blocked on the way
+  std::string failure;              // when no path: why
+  bool stopped = false;             // no path because the stop condition ended the search
 };
 
 class LazyValidator {
@@ -74,14 +74,13 @@ class LazyValidator {
   std::optional<Blockage> checkPath(const RoadmapPath& path, std::span<const Obstacle> obstacles);
   // A path of any waypoints (a shortcut path), not cached: index of the first blocked segment
   // (waypoint i to i + 1, or the waypoint itself) and the obstacle, or nullopt.
-  std::optional<std::pair<std::size_t, std::size_t>> checkPath(const Path& path,
-                                                               std::span<const Obstacle> obstacles);
+  std::optional<std::pair<std::size_t, std::size_t>> checkPath(const Path& path, std::span<const Obstacle> obstacles);
 
   // The cheapest roadmap path from `from` to `to` that is free of the obstacles: search, check
   // lazily, exclude what is blocked, search again, until a path checks free, the sets are
   // disconnected, or `stop` says so (polled with the number of searches).
-  LazyPathResult findPath(std::span<const NodeId> from, std::span<const NodeId> to,
-                          std::span<const Obstacle> obstacles, const StopCondition& stop = {});
+  LazyPathResult findPath(std::span<const NodeId> from, std::span<const NodeId> to, std::span<const Obstacle> obstacles,
+                          const StopCondition& stop = {});
 
   const LazyStats& stats() const { return stats_; }
   // Edge e is blocked for `key` from now on, whatever was found before (a finer test than this
@@ -129,9 +128,9 @@ class LazyValidator {
   std::vector<std::uint64_t> queryKey(std::span<const NodeId> from, std::span<const NodeId> to,
                                       std::span<const Obstacle> obstacles,
                                       const std::vector<const SlotVerdicts*>& verdicts) const;
-  void nameKnownBlockages(std::vector<std::uint64_t> query, std::span<const NodeId> from,
-                          std::span<const NodeId> to, std::span<const Obstacle> obstacles,
-                          const std::vector<const SlotVerdicts*>& verdicts, LazyPathResult& result);
+  void nameKnownBlockages(std::vector<std::uint64_t> query, std::span<const NodeId> from, std::span<const NodeId> to,
+                          std::span<const Obstacle> obstacles, const std::vector<const SlotVerdicts*>& verdicts,
+                          LazyPathResult& result);
 
   const Roadmap* roadmap_;
   FunctionChecker unused_;  // the validator's own checker; only checkMotionWith is used

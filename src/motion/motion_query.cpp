@@ -29,8 +29,7 @@ const char* toString(GrowerKind kind) {
   return "?";
 }
 
-std::unique_ptr<RoadmapGrower> makeGrower(Roadmap& roadmap, MotionValidator& validator,
-                                          const QueryOptions& options) {
+std::unique_ptr<RoadmapGrower> makeGrower(Roadmap& roadmap, MotionValidator& validator, const QueryOptions& options) {
   GrowerOptions g = options.growerOptions;
   g.seed = derivedSeed(options.seed, 0);
   if (options.certifier) g.certifier = options.certifier;
@@ -43,8 +42,8 @@ std::unique_ptr<RoadmapGrower> makeGrower(Roadmap& roadmap, MotionValidator& val
   return std::make_unique<VisibilityPrm>(roadmap, validator, std::move(sampler), std::move(g), options.visibility);
 }
 
-QueryResult solveQuery(Roadmap& roadmap, MotionValidator& validator, const Config& from,
-                       const Config& to, const StopCondition& stop, const QueryOptions& options) {
+QueryResult solveQuery(Roadmap& roadmap, MotionValidator& validator, const Config& from, const Config& to,
+                       const StopCondition& stop, const QueryOptions& options) {
   const Timer timer;
   QueryResult result;
   const std::size_t initialEdges = roadmap.edgeCount();
@@ -74,8 +73,10 @@ QueryResult solveQuery(Roadmap& roadmap, MotionValidator& validator, const Confi
     // A configuration alone is certified when its clearance is at least the minimum.
     for (const auto& [what, q] : {std::pair{"start", &from}, std::pair{"goal", &to}})
       if (!options.certifier->certify(*q, *q)) {
-        result.failure = fmt::format("{} configuration is closer than {} m to an obstacle: no path from it can be "
-                                     "certified", what, options.certifier->options().minClearance);
+        result.failure = fmt::format(
+            "{} configuration is closer than {} m to an obstacle: no path from it can be "
+            "certified",
+            what, options.certifier->options().minClearance);
         return finish();
       }
   }
@@ -100,7 +101,8 @@ QueryResult solveQuery(Roadmap& roadmap, MotionValidator& validator, const Confi
         auto it = certified.find(e.value());
         if (it == certified.end()) {
           const RoadmapEdge& edge = roadmap.edge(e);
-          it = certified.emplace(e.value(), options.certifier->certify(roadmap.config(edge.a), roadmap.config(edge.b))).first;
+          it = certified.emplace(e.value(), options.certifier->certify(roadmap.config(edge.a), roadmap.config(edge.b)))
+                   .first;
           if (!it->second) ++result.uncertifiedEdges;
         }
         if (!it->second) {
@@ -126,19 +128,21 @@ QueryResult solveQuery(Roadmap& roadmap, MotionValidator& validator, const Confi
       "solved");
   const GrowthStats growth = grower->grow(found | stop);
   if (!roadmap.sameComponent(s, g)) {
-    result.failure = fmt::format("{}: start and goal still in different components after {} steps "
-                                 "({} nodes, {} components, sampling success {:.1f}%)",
-                                 growth.stopReason, growth.steps, roadmap.nodeCount(),
-                                 roadmap.componentCount(), 100.0 * growth.samplingSuccessRate());
+    result.failure = fmt::format(
+        "{}: start and goal still in different components after {} steps "
+        "({} nodes, {} components, sampling success {:.1f}%)",
+        growth.stopReason, growth.steps, roadmap.nodeCount(), roadmap.componentCount(),
+        100.0 * growth.samplingSuccessRate());
     return finish();
   }
   if (!options.certifier) {
     rp = shortestPath(roadmap, fromSet, toSet);
     if (!rp) throw std::logic_error("solveQuery: start and goal share a component but no path was found");
   } else if (!rp) {
-    result.failure = fmt::format("{}: start and goal are connected but no certified path was found after {} "
-                                 "steps ({} roadmap edges could not be certified)",
-                                 growth.stopReason, growth.steps, result.uncertifiedEdges);
+    result.failure = fmt::format(
+        "{}: start and goal are connected but no certified path was found after {} "
+        "steps ({} roadmap edges could not be certified)",
+        growth.stopReason, growth.steps, result.uncertifiedEdges);
     return finish();
   }
   result.roadmapPath = *rp;

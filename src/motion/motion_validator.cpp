@@ -25,8 +25,7 @@ std::vector<int> bisectionOrder(int n) {
   return order;
 }
 
-MotionValidator::MotionValidator(const ConfigurationSpace& space, ValidityChecker& checker,
-                                 double resolution)
+MotionValidator::MotionValidator(const ConfigurationSpace& space, ValidityChecker& checker, double resolution)
     : space_(&space), checker_(&checker), resolution_(resolution) {
   if (!std::isfinite(resolution) || !(resolution > 0.0))
     throw std::invalid_argument("motion validator: resolution must be positive");
@@ -45,16 +44,13 @@ bool MotionValidator::isValid(const Config& q) {
   return checker_->isValid(q);
 }
 
-bool MotionValidator::checkMotion(const Config& a, const Config& b) {
-  return checkMotionWith(*checker_, a, b);
-}
+bool MotionValidator::checkMotion(const Config& a, const Config& b) { return checkMotionWith(*checker_, a, b); }
 
 bool MotionValidator::checkMotionWith(ValidityChecker& checker, const Config& a, const Config& b) {
   return checkMotionWith(checker, a, b, resolution_);
 }
 
-bool MotionValidator::checkMotionWith(ValidityChecker& checker, const Config& a, const Config& b,
-                                      double resolution) {
+bool MotionValidator::checkMotionWith(ValidityChecker& checker, const Config& a, const Config& b, double resolution) {
   if (!std::isfinite(resolution) || !(resolution > 0.0))
     throw std::invalid_argument("motion validator: resolution must be positive");
   ++motionChecks_;

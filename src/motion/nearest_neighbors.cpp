@@ -54,8 +54,7 @@ void NearestNeighborIndex::add(std::int32_t item) {
 
 std::size_t NearestNeighborIndex::size() const { return impl_->items.size(); }
 
-std::vector<NearestNeighborIndex::Hit> NearestNeighborIndex::nearestK(const Config& q,
-                                                                      std::size_t k) const {
+std::vector<NearestNeighborIndex::Hit> NearestNeighborIndex::nearestK(const Config& q, std::size_t k) const {
   if (k == 0 || impl_->items.empty()) return {};
   if (impl_->items.size() < kLinearScanBelow) {
     std::vector<Hit> hits = impl_->finish(q, impl_->items);
@@ -73,8 +72,7 @@ std::vector<NearestNeighborIndex::Hit> NearestNeighborIndex::nearestK(const Conf
   return hits;
 }
 
-std::vector<NearestNeighborIndex::Hit> NearestNeighborIndex::withinRadius(const Config& q,
-                                                                          double radius) const {
+std::vector<NearestNeighborIndex::Hit> NearestNeighborIndex::withinRadius(const Config& q, double radius) const {
   if (impl_->items.empty()) return {};
   std::vector<std::int32_t> found;
   if (impl_->items.size() < kLinearScanBelow) {

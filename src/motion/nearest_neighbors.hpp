@@ -19,8 +19,7 @@ class NearestNeighborIndex {
   };
   // `configOf(item)` returns the configuration of an item added to the index; it must stay
   // valid (the roadmap's node storage).
-  NearestNeighborIndex(const ConfigurationSpace& space,
-                       std::function<const Config&(std::int32_t)> configOf);
+  NearestNeighborIndex(const ConfigurationSpace& space, std::function<const Config&(std::int32_t)> configOf);
   ~NearestNeighborIndex();
   NearestNeighborIndex(const NearestNeighborIndex&) = delete;
   NearestNeighborIndex& operator=(const NearestNeighborIndex&) = delete;

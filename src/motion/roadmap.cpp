@@ -21,8 +21,8 @@ const char* toString(NodeRole role) {
 Roadmap::Roadmap(std::shared_ptr<const ConfigurationSpace> space, std::string name)
     : name_(std::move(name)), space_(std::move(space)) {
   if (!space_) throw std::invalid_argument("roadmap: no configuration space");
-  index_ = std::make_unique<NearestNeighborIndex>(
-      *space_, [this](std::int32_t i) -> const Config& { return nodes_[i].config; });
+  index_ = std::make_unique<NearestNeighborIndex>(*space_,
+                                                  [this](std::int32_t i) -> const Config& { return nodes_[i].config; });
 }
 
 Roadmap::~Roadmap() = default;
@@ -32,8 +32,8 @@ void Roadmap::checkNode(NodeId n, const char* what) const {
 }
 
 void Roadmap::failNoNode(NodeId n, const char* what) const {
-  throw std::out_of_range(fmt::format("roadmap '{}': {}: no node {}", name_, what,
-                                      n.valid() ? std::to_string(n.value()) : "(invalid)"));
+  throw std::out_of_range(
+      fmt::format("roadmap '{}': {}: no node {}", name_, what, n.valid() ? std::to_string(n.value()) : "(invalid)"));
 }
 
 void Roadmap::failNoEdge(EdgeId e) const {
@@ -72,7 +72,8 @@ EdgeId Roadmap::addEdge(NodeId a, NodeId b, double cost) {
   checkNode(b, "addEdge");
   if (a == b) throw std::invalid_argument(fmt::format("roadmap '{}': self loop on node {}", name_, a.value()));
   if (!std::isfinite(cost) || cost < 0.0)
-    throw std::invalid_argument(fmt::format("roadmap '{}': edge cost {} is not a finite non-negative number", name_, cost));
+    throw std::invalid_argument(
+        fmt::format("roadmap '{}': edge cost {} is not a finite non-negative number", name_, cost));
   if (EdgeId existing = findEdge(a, b); existing.valid()) return existing;
   const EdgeId e(static_cast<std::int32_t>(edges_.size()));
   edges_.push_back({a, b, cost});
@@ -110,7 +111,6 @@ EdgeId Roadmap::addEdge(NodeId a, NodeId b, double cost) {
     if (mergeListeners_[i].second) mergeListeners_[i].second(ca, cb, merged);
   return e;
 }
-
 
 EdgeId Roadmap::findEdge(NodeId a, NodeId b) const {
   checkNode(a, "findEdge");
@@ -230,8 +230,7 @@ std::vector<Roadmap::NearNode> Roadmap::nodesWithin(const Config& q, double radi
   return out;
 }
 
-std::vector<Roadmap::NearNode> Roadmap::nearestInComponent(const Config& q, ComponentId c,
-                                                           std::size_t count) const {
+std::vector<Roadmap::NearNode> Roadmap::nearestInComponent(const Config& q, ComponentId c, std::size_t count) const {
   std::vector<NearNode> all;
   for (NodeId n : componentNodes(c)) all.push_back({n, space_->distance(q, nodes_[n.index()].config)});
   auto less = [](const NearNode& a, const NearNode& b) {

@@ -31,8 +31,8 @@ GrowthStats& GrowthStats::operator+=(const GrowthStats& o) {
   return *this;
 }
 
-RoadmapGrower::RoadmapGrower(Roadmap& roadmap, MotionValidator& validator,
-                             std::unique_ptr<Sampler> sampler, GrowerOptions options)
+RoadmapGrower::RoadmapGrower(Roadmap& roadmap, MotionValidator& validator, std::unique_ptr<Sampler> sampler,
+                             GrowerOptions options)
     : roadmap_(&roadmap),
       validator_(&validator),
       sampler_(std::move(sampler)),
@@ -148,8 +148,8 @@ AddResult RoadmapGrower::addConfiguration(const Config& q, std::span<const Label
     // A way around through the nearest nodes of its own component, where the roadmap's is long.
     if (options_.usefulCycleFactor > 0.0 && result.edges > 0) {
       std::size_t tried = 0;
-      for (const auto& near : roadmap_->nearestInComponent(stored, roadmap_->componentOf(n),
-                                                          options_.usefulCycleAttempts + 1)) {
+      for (const auto& near :
+           roadmap_->nearestInComponent(stored, roadmap_->componentOf(n), options_.usefulCycleAttempts + 1)) {
         if (near.node == n || roadmap_->findEdge(n, near.node).valid()) continue;
         if (near.distance > options_.maxConnectionDistance || tried++ >= options_.usefulCycleAttempts) break;
         if (usefulCycle(n, near.node, near.distance) && tryConnect(n, near.node, s)) ++result.edges;

@@ -23,8 +23,8 @@
 namespace asymov::motion {
 
 struct GrowthStats {
-  std::uint64_t steps = 0;               // sampling iterations
-  std::uint64_t samplesFree = 0;         // candidates that were collision-free
+  std::uint64_t steps = 0;        // sampling iterations
+  std::uint64_t samplesFree = 0;  // candidates that were collision-free
   std::uint64_t nodesAdded = 0;
   std::uint64_t edgesAdded = 0;
   std::uint64_t connectionAttempts = 0;  // local paths checked
@@ -32,7 +32,7 @@ struct GrowthStats {
   std::uint64_t uncertified = 0;         // valid local paths dropped because not certified
   std::uint64_t clearanceQueries = 0;    // clearance (distance) queries of the certifier
   double seconds = 0.0;
-  std::string stopReason;                // of the last grow() call
+  std::string stopReason;  // of the last grow() call
 
   // Fraction of steps that gave a collision-free configuration (0 when no step was made).
   double samplingSuccessRate() const;
@@ -65,9 +65,9 @@ struct GrowerOptions {
 };
 
 struct AddResult {
-  NodeId node;               // invalid when the configuration was rejected
-  std::size_t edges = 0;     // edges made to other nodes
-  std::string failure;       // why it was rejected: "out of bounds: ...", "in collision"
+  NodeId node;            // invalid when the configuration was rejected
+  std::size_t edges = 0;  // edges made to other nodes
+  std::string failure;    // why it was rejected: "out of bounds: ...", "in collision"
   bool ok() const { return node.valid(); }
 };
 
@@ -75,8 +75,7 @@ class RoadmapGrower {
  public:
   // `sampler` may be null: uniform sampling over the space. Keeps references to roadmap and
   // validator, which must use the same space.
-  RoadmapGrower(Roadmap& roadmap, MotionValidator& validator, std::unique_ptr<Sampler> sampler,
-                GrowerOptions options);
+  RoadmapGrower(Roadmap& roadmap, MotionValidator& validator, std::unique_ptr<Sampler> sampler, GrowerOptions options);
   virtual ~RoadmapGrower() = default;
   RoadmapGrower(const RoadmapGrower&) = delete;
   RoadmapGrower& operator=(const RoadmapGrower&) = delete;

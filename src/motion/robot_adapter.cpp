@@ -114,8 +114,7 @@ std::vector<double> automaticAngleWeights(const geo::World& world, const geo::Co
       case geo::JointType::kFree:
         for (int k = 3; k < 6; ++k) weights[static_cast<std::size_t>(first + k)] = radiusFromOrigin();
         break;
-      default:
-        break;
+      default: break;
     }
   }
   return weights;
@@ -137,12 +136,8 @@ std::shared_ptr<const ConfigurationSpace> robotSpace(const geo::World& world, co
       case geo::VariableKind::kLinear:
         joints.push_back(JointSpec::real(v.name, v.lower, v.upper, options.linearWeight));
         break;
-      case geo::VariableKind::kAngle:
-        joints.push_back(JointSpec::real(v.name, v.lower, v.upper, angleWeight));
-        break;
-      case geo::VariableKind::kWrappingAngle:
-        joints.push_back(JointSpec::angle(v.name, angleWeight));
-        break;
+      case geo::VariableKind::kAngle: joints.push_back(JointSpec::real(v.name, v.lower, v.upper, angleWeight)); break;
+      case geo::VariableKind::kWrappingAngle: joints.push_back(JointSpec::angle(v.name, angleWeight)); break;
     }
   }
   return std::make_shared<const ConfigurationSpace>(std::move(joints));
@@ -177,7 +172,8 @@ std::vector<std::string> RobotChecker::explain(const Config& q) {
     const double d = checker_.distanceToStatic(robot_, values, &closest);
     if (d < clearance_)
       lines.push_back(fmt::format("closer than the clearance {} m: {} -- {} ({:.4f} m)", clearance_,
-                                  geo::describe(checker_.world(), closest.a), geo::describe(checker_.world(), closest.b), d));
+                                  geo::describe(checker_.world(), closest.a),
+                                  geo::describe(checker_.world(), closest.b), d));
   }
   return lines;
 }
@@ -215,8 +211,7 @@ double travel(const geo::Joint& joint) {
         t += m * m;
       }
       return std::sqrt(t);
-    default:
-      return 0.0;
+    default: return 0.0;
   }
 }
 }  // namespace
@@ -228,14 +223,17 @@ double displacementBound(const geo::World& world, const geo::ComposedRobot& robo
   const std::size_t links = static_cast<std::size_t>(r.linkCount());
   // How far from its own frame origin a point of each link (or of a load it holds) can be.
   std::vector<double> own(links, 0.0);
-  for (std::size_t l = 0; l < links; ++l) own[l] = cornerNorm(r.link(static_cast<int>(l)), Eigen::Isometry3d::Identity());
+  for (std::size_t l = 0; l < links; ++l)
+    own[l] = cornerNorm(r.link(static_cast<int>(l)), Eigen::Isometry3d::Identity());
   for (const geo::Attachment& a : robot.attachments()) {
     const geo::AttachmentFrame& frame = r.frame(a.frame);
     const geo::Robot& object = world.robot(a.object);
     const std::vector<Eigen::Isometry3d> poses = object.linkPoses(object.neutralConfiguration());
     for (int l = 0; l < object.linkCount(); ++l) {
-      const Eigen::Isometry3d inLink = frame.pose * a.frameToObject * poses.front().inverse() * poses[static_cast<std::size_t>(l)];
-      own[static_cast<std::size_t>(frame.link)] = std::max(own[static_cast<std::size_t>(frame.link)], cornerNorm(object.link(l), inLink));
+      const Eigen::Isometry3d inLink =
+          frame.pose * a.frameToObject * poses.front().inverse() * poses[static_cast<std::size_t>(l)];
+      own[static_cast<std::size_t>(frame.link)] =
+          std::max(own[static_cast<std::size_t>(frame.link)], cornerNorm(object.link(l), inLink));
     }
   }
   // reach[l]: the farthest point moved with link l, from l's frame origin, over all
@@ -255,12 +253,8 @@ double displacementBound(const geo::World& world, const geo::ComposedRobot& robo
     const double childReach = reach[static_cast<std::size_t>(j.child)];
     auto w = [&](int k) { return space.coordinateWeight(first + k); };
     switch (j.type) {
-      case geo::JointType::kPrismatic:
-        sum += 1.0 / (w(0) * w(0));
-        break;
-      case geo::JointType::kRevolute:
-        sum += (childReach / w(0)) * (childReach / w(0));
-        break;
+      case geo::JointType::kPrismatic: sum += 1.0 / (w(0) * w(0)); break;
+      case geo::JointType::kRevolute: sum += (childReach / w(0)) * (childReach / w(0)); break;
       case geo::JointType::kPlanar: {
         const double c = 1.0 / std::min(w(0), w(1));
         sum += c * c + (childReach / w(2)) * (childReach / w(2));
@@ -272,8 +266,7 @@ double displacementBound(const geo::World& world, const geo::ComposedRobot& robo
         for (int k = 3; k < 6; ++k) sum += (childReach / w(k)) * (childReach / w(k));
         break;
       }
-      case geo::JointType::kFixed:
-        break;
+      case geo::JointType::kFixed: break;
     }
   }
   return std::max(std::sqrt(sum), 1e-9);
@@ -301,8 +294,8 @@ std::uint64_t obstacleKey(geo::RobotId object, const Eigen::Isometry3d& pose) {
   return h.value();
 }
 
-BodyObstacle::BodyObstacle(geo::CollisionChecker& checker, geo::ComposedRobot robot,
-                           const geo::ComposedRobot& other, std::span<const double> otherConfig)
+BodyObstacle::BodyObstacle(geo::CollisionChecker& checker, geo::ComposedRobot robot, const geo::ComposedRobot& other,
+                           std::span<const double> otherConfig)
     : checker_(&checker), robot_(std::move(robot)), set_(checker.world()) {
   set_.add(other, otherConfig);
   key_ = obstacleKey(other, otherConfig);

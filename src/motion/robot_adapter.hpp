@@ -38,8 +38,7 @@ struct RobotSpaceOptions {
 // One coordinate per configuration value of the robot, same order and names ("base.x", ...):
 // lengths and bounded angles are real coordinates, continuous angles wrap. Throws
 // std::invalid_argument for a robot without configuration values.
-std::shared_ptr<const ConfigurationSpace> robotSpace(const geometry::World& world,
-                                                     const geometry::ComposedRobot& robot,
+std::shared_ptr<const ConfigurationSpace> robotSpace(const geometry::World& world, const geometry::ComposedRobot& robot,
                                                      const RobotSpaceOptions& options = {});
 
 // The angle weights robotSpace would choose (one per configuration value; 0 for lengths).
@@ -51,8 +50,7 @@ std::vector<double> automaticAngleWeights(const geometry::World& world, const ge
 // use it to certify paths against a finer re-check).
 class RobotChecker final : public ValidityChecker {
  public:
-  RobotChecker(std::shared_ptr<const geometry::World> world, geometry::ComposedRobot robot,
-               double clearance = 0.0);
+  RobotChecker(std::shared_ptr<const geometry::World> world, geometry::ComposedRobot robot, double clearance = 0.0);
 
   bool isValid(const Config& q) override;
 
@@ -104,13 +102,13 @@ std::uint64_t obstacleKey(geometry::RobotId object, const Eigen::Isometry3d& pos
 // must outlive it (share the robot's own CollisionChecker).
 class BodyObstacle final : public ValidityChecker {
  public:
-  BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot,
-               const geometry::ComposedRobot& other, std::span<const double> otherConfig);
-  BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot,
-               geometry::RobotId object, const Eigen::Isometry3d& pose);
+  BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot, const geometry::ComposedRobot& other,
+               std::span<const double> otherConfig);
+  BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot, geometry::RobotId object,
+               const Eigen::Isometry3d& pose);
   // An object at a pose that the robot's forks may touch near its grasps (geometry/contact.hpp).
-  BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot,
-               geometry::RobotId object, const Eigen::Isometry3d& pose, const geometry::ApproachRule& approach);
+  BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot, geometry::RobotId object,
+               const Eigen::Isometry3d& pose, const geometry::ApproachRule& approach);
 
   bool isValid(const Config& q) override;
   // With a sweep test set (setSweepTest): true when the robot's bounds, at k + 1 evenly spaced

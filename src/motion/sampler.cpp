@@ -10,8 +10,8 @@ bool UniformSampler::sample(Rng& rng, Config& out) {
   return true;
 }
 
-BridgeTestSampler::BridgeTestSampler(const ConfigurationSpace& space, MotionValidator& validator,
-                                     double sigma, double uniformFraction)
+BridgeTestSampler::BridgeTestSampler(const ConfigurationSpace& space, MotionValidator& validator, double sigma,
+                                     double uniformFraction)
     : space_(&space), validator_(&validator), sigma_(sigma), uniformFraction_(uniformFraction) {
   if (!std::isfinite(sigma) || !(sigma > 0.0))
     throw std::invalid_argument("bridge-test sampler: sigma must be positive");

@@ -21,16 +21,16 @@ std::size_t segmentAt(const std::vector<double>& s, double t) {
   return std::min(i, s.size() - 2);
 }
 
-Config pointAt(const ConfigurationSpace& space, const std::vector<Config>& w,
-               const std::vector<double>& s, std::size_t seg, double t) {
+Config pointAt(const ConfigurationSpace& space, const std::vector<Config>& w, const std::vector<double>& s,
+               std::size_t seg, double t) {
   const double len = s[seg + 1] - s[seg];
   const double f = len > 0.0 ? std::clamp((t - s[seg]) / len, 0.0, 1.0) : 0.0;
   return space.interpolate(w[seg], w[seg + 1], f);
 }
 }  // namespace
 
-Path shortcutPath(const Path& path, MotionValidator& validator, Rng& rng,
-                  const ShortcutOptions& options, const StopCondition& stop, ShortcutStats* stats) {
+Path shortcutPath(const Path& path, MotionValidator& validator, Rng& rng, const ShortcutOptions& options,
+                  const StopCondition& stop, ShortcutStats* stats) {
   const ConfigurationSpace& space = validator.space();
   const std::uint64_t checksBefore = validator.stateChecks();
   ShortcutStats local;

@@ -16,8 +16,8 @@
 namespace asymov::motion {
 
 struct ShortcutOptions {
-  std::size_t attempts = 200;         // random shortcut attempts
-  bool dropWaypoints = true;          // the final greedy pass
+  std::size_t attempts = 200;  // random shortcut attempts
+  bool dropWaypoints = true;   // the final greedy pass
   // When set, a new segment must also be certified free (certify.hpp), so that a path that was
   // certified stays certified. Not owned.
   SegmentCertifier* certifier = nullptr;
@@ -32,8 +32,7 @@ struct ShortcutStats {
 };
 
 // `stop` is polled with the number of attempts made.
-Path shortcutPath(const Path& path, MotionValidator& validator, Rng& rng,
-                  const ShortcutOptions& options = {}, const StopCondition& stop = {},
-                  ShortcutStats* stats = nullptr);
+Path shortcutPath(const Path& path, MotionValidator& validator, Rng& rng, const ShortcutOptions& options = {},
+                  const StopCondition& stop = {}, ShortcutStats* stats = nullptr);
 
 }  // namespace asymov::motion

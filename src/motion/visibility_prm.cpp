@@ -5,14 +5,12 @@
 
 namespace asymov::motion {
 
-VisibilityPrm::VisibilityPrm(Roadmap& roadmap, MotionValidator& validator,
-                             std::unique_ptr<Sampler> sampler, GrowerOptions options,
-                             VisibilityOptions visibility)
+VisibilityPrm::VisibilityPrm(Roadmap& roadmap, MotionValidator& validator, std::unique_ptr<Sampler> sampler,
+                             GrowerOptions options, VisibilityOptions visibility)
     : RoadmapGrower(roadmap, validator, std::move(sampler), std::move(options)), visibility_(visibility) {
   if (!(visibility_.expandFraction >= 0.0 && visibility_.expandFraction <= 1.0))
     throw std::invalid_argument("visibility PRM: expandFraction must be in [0, 1]");
-  if (!(visibility_.expandSigma > 0.0))
-    throw std::invalid_argument("visibility PRM: expandSigma must be positive");
+  if (!(visibility_.expandSigma > 0.0)) throw std::invalid_argument("visibility PRM: expandSigma must be positive");
 }
 
 bool VisibilityPrm::drawExpansion(Config& out, GrowthStats& stats) {
@@ -47,8 +45,8 @@ void VisibilityPrm::refreshGuards() {
 
 void VisibilityPrm::doStep(GrowthStats& stats) {
   refreshGuards();
-  const bool expand = visibility_.expandFraction > 0.0 && !sampler().constrained() &&
-                      rng().bernoulli(visibility_.expandFraction);
+  const bool expand =
+      visibility_.expandFraction > 0.0 && !sampler().constrained() && rng().bernoulli(visibility_.expandFraction);
   if (!(expand ? drawExpansion(sample_, stats) : drawFreeSample(sample_, stats))) return;
   Roadmap& map = roadmap();
   const ConfigurationSpace& space = map.space();
@@ -68,8 +66,7 @@ void VisibilityPrm::doStep(GrowthStats& stats) {
   visible_.clear();
   for (const Candidate& c : candidates_) {
     const ComponentId comp = map.componentOf(c.guard);
-    const bool seen = std::any_of(visible_.begin(), visible_.end(),
-                                  [&](const auto& v) { return v.first == comp; });
+    const bool seen = std::any_of(visible_.begin(), visible_.end(), [&](const auto& v) { return v.first == comp; });
     if (seen) continue;
     ++stats.connectionAttempts;
     if (validator().checkMotion(sample_, map.config(c.guard))) visible_.emplace_back(comp, c.guard);
@@ -119,7 +116,8 @@ bool VisibilityPrm::closeCycle(GrowthStats& stats) {
     if (!usefulCycle(g1, c.guard, d1 + c.distance)) continue;
     ++stats.connectionAttempts;
     if (!validator().checkMotion(sample_, map.config(c.guard))) continue;
-    if (options().certifier && (!certified(sample_, map.config(g1), stats) || !certified(sample_, map.config(c.guard), stats)))
+    if (options().certifier &&
+        (!certified(sample_, map.config(g1), stats) || !certified(sample_, map.config(c.guard), stats)))
       continue;
     const NodeId pair[2] = {g1, c.guard};
     addConnector(pair, stats);

@@ -35,7 +35,10 @@ class VisibilityPrm final : public RoadmapGrower {
   // Samples dropped because they saw a single component, since construction.
   std::uint64_t rejectedSamples() const { return rejected_; }
   // The guards, in creation order.
-  const std::vector<NodeId>& guards() { refreshGuards(); return guards_; }
+  const std::vector<NodeId>& guards() {
+    refreshGuards();
+    return guards_;
+  }
 
  protected:
   void doStep(GrowthStats& stats) override;

@@ -6,14 +6,11 @@ namespace asymov::pddl {
 
 namespace {
 
-bool isSpace(char c) {
-  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
-}
+bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v'; }
 
 }  // namespace
 
-TokenList::TokenList(std::string_view text, std::string file)
-    : file_(std::move(file)), text_(text) {
+TokenList::TokenList(std::string_view text, std::string file) : file_(std::move(file)), text_(text) {
   for (char& c : text_)
     if (c >= 'A' && c <= 'Z') c = static_cast<char>(c - 'A' + 'a');
 
@@ -38,16 +35,15 @@ TokenList::TokenList(std::string_view text, std::string file)
     } else if (c == '(') {
       Token t{Token::Kind::kOpen, std::string_view(text_).substr(i, 1), line, column(i), 0};
       if (static_cast<int>(open.size()) >= kMaxNesting)
-        throw InputError({file_, t.line, t.column}, "expressions nested too deeply (more than " +
-                                                        std::to_string(kMaxNesting) + " levels)");
+        throw InputError({file_, t.line, t.column},
+                         "expressions nested too deeply (more than " + std::to_string(kMaxNesting) + " levels)");
       open.push_back(tokens_.size());
       tokens_.push_back(t);
       ++i;
     } else if (c == ')') {
       Token t{Token::Kind::kClose, std::string_view(text_).substr(i, 1), line, column(i), 0};
       if (open.empty())
-        throw InputError({file_, t.line, t.column},
-                         "unbalanced parentheses: this ')' has no matching '('");
+        throw InputError({file_, t.line, t.column}, "unbalanced parentheses: this ')' has no matching '('");
       t.match = open.back();
       tokens_[open.back()].match = tokens_.size();
       open.pop_back();
@@ -55,10 +51,8 @@ TokenList::TokenList(std::string_view text, std::string file)
       ++i;
     } else {
       const std::size_t start = i;
-      while (i < n && !isSpace(text_[i]) && text_[i] != '(' && text_[i] != ')' && text_[i] != ';')
-        ++i;
-      tokens_.push_back({Token::Kind::kWord, std::string_view(text_).substr(start, i - start), line,
-                         column(start), 0});
+      while (i < n && !isSpace(text_[i]) && text_[i] != '(' && text_[i] != ')' && text_[i] != ';') ++i;
+      tokens_.push_back({Token::Kind::kWord, std::string_view(text_).substr(start, i - start), line, column(start), 0});
     }
   }
   if (!open.empty()) {

@@ -80,8 +80,7 @@ const std::vector<std::string>& impliedRequirements(std::string_view r) {
                                                 "existential-preconditions",
                                                 "universal-preconditions",
                                                 "conditional-effects"};
-  static const std::vector<std::string> kQuantified = {"existential-preconditions",
-                                                       "universal-preconditions"};
+  static const std::vector<std::string> kQuantified = {"existential-preconditions", "universal-preconditions"};
   if (r == "adl") return kAdl;
   if (r == "quantified-preconditions") return kQuantified;
   return kNone;
@@ -153,10 +152,8 @@ class Symbols {
     for (std::size_t i = 0; i < domain_.types.size(); ++i) addType(domain_.types[i].name);
     for (const auto& decl : domain_.types)
       for (const auto& p : decl.parents) addType(p);
-    for (std::size_t i = 0; i < domain_.predicates.size(); ++i)
-      predicates_.emplace(domain_.predicates[i].name, i);
-    for (std::size_t i = 0; i < domain_.functions.size(); ++i)
-      functions_.emplace(domain_.functions[i].name, i);
+    for (std::size_t i = 0; i < domain_.predicates.size(); ++i) predicates_.emplace(domain_.predicates[i].name, i);
+    for (std::size_t i = 0; i < domain_.functions.size(); ++i) functions_.emplace(domain_.functions[i].name, i);
     for (const auto& c : domain_.constants) objects_.emplace(c.name, c.types);
   }
 
@@ -165,9 +162,7 @@ class Symbols {
   }
   bool isType(const std::string& name) const { return name == "object" || types_.count(name); }
 
-  void addPredicate(const std::string& name, std::size_t index) {
-    predicates_.emplace(name, index);
-  }
+  void addPredicate(const std::string& name, std::size_t index) { predicates_.emplace(name, index); }
   const PredicateDecl* predicate(const std::string& name) const {
     auto it = predicates_.find(name);
     return it == predicates_.end() ? nullptr : &domain_.predicates[it->second];
@@ -203,8 +198,7 @@ class Symbols {
 
   // An object of `objectTypes` can stand for a parameter of `parameterTypes` (lists are
   // "either" lists, empty meaning object).
-  bool fits(const std::vector<std::string>& objectTypes,
-            const std::vector<std::string>& parameterTypes) const {
+  bool fits(const std::vector<std::string>& objectTypes, const std::vector<std::string>& parameterTypes) const {
     if (parameterTypes.empty()) return true;
     static const std::vector<std::string> kObject = {"object"};
     const auto& mine = objectTypes.empty() ? kObject : objectTypes;
@@ -234,9 +228,7 @@ class ParserBase {
 
   // --- tokens
 
-  const Token& peek(std::size_t ahead = 0) const {
-    return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
-  }
+  const Token& peek(std::size_t ahead = 0) const { return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)]; }
   const Token& next() {
     const Token& t = tokens_[pos_];
     if (t.kind != Kind::kEnd) ++pos_;
@@ -257,40 +249,32 @@ class ParserBase {
 
   SourceLocation where(const Token& t) const { return tokens_.where(t); }
 
-  [[noreturn]] void fail(const Token& t, const std::string& message) const {
-    throw InputError(where(t), message);
-  }
+  [[noreturn]] void fail(const Token& t, const std::string& message) const { throw InputError(where(t), message); }
   [[noreturn]] void unsupported(const Token& t, const std::string& what) const {
     throw InputError(where(t), what, /*unsupported=*/true);
   }
 
   static std::string describe(const Token& t) {
     switch (t.kind) {
-      case Kind::kOpen:
-        return "'('";
-      case Kind::kClose:
-        return "')'";
-      case Kind::kEnd:
-        return "the end of the file";
-      case Kind::kWord:
-        break;
+      case Kind::kOpen: return "'('";
+      case Kind::kClose: return "')'";
+      case Kind::kEnd: return "the end of the file";
+      case Kind::kWord: break;
     }
     return quote(t.text);
   }
 
   // "(define (<kind> <name>)" at the start of a file, where `other` is the other kind of file
   // (domain/problem). Returns the name; `location` gets the place of the define.
-  std::string parseDefineHeader(const std::string& kind, const std::string& other,
-                                SourceLocation& location) {
-    if (peek().kind == Kind::kEnd)
-      fail(peek(), "unexpected end of file: expected '(define (" + kind + " ...) ...)'");
+  std::string parseDefineHeader(const std::string& kind, const std::string& other, SourceLocation& location) {
+    if (peek().kind == Kind::kEnd) fail(peek(), "unexpected end of file: expected '(define (" + kind + " ...) ...)'");
     const Token& define = expectOpen("to start '(define (" + kind + " ...) ...)'");
     location = where(define);
     expectWord("define", "after '('");
     expectOpen("to start '(" + kind + " <name>)' after 'define'");
     if (peekWord(other))
-      fail(peek(), "expected '" + kind + "' after '(define (', found '" + other + "': this is a " +
-                       other + " file, not a " + kind);
+      fail(peek(), "expected '" + kind + "' after '(define (', found '" + other + "': this is a " + other +
+                       " file, not a " + kind);
     expectWord(kind, "after '(define ('");
     std::string name(expectName(kind + " name").text);
     expectClose("after the " + kind + " name");
@@ -318,8 +302,7 @@ class ParserBase {
   const Token& expectName(const std::string& what) {
     const Token& t = next();
     if (t.kind != Kind::kWord)
-      fail(t, std::string("expected ") + (what[0] == 'a' ? "an " : "a ") + what + ", found " +
-                  describe(t));
+      fail(t, std::string("expected ") + (what[0] == 'a' ? "an " : "a ") + what + ", found " + describe(t));
     checkName(t, what);
     return t;
   }
@@ -364,8 +347,7 @@ class ParserBase {
     expectWord("either", "in a type after '-' (only (either ...) may appear here)");
     while (!atClose()) {
       const Token& name = next();
-      if (name.kind != Kind::kWord)
-        fail(name, "expected a type name inside (either ...), found " + describe(name));
+      if (name.kind != Kind::kWord) fail(name, "expected a type name inside (either ...), found " + describe(name));
       checkName(name, "type name");
       out.emplace_back(std::string(name.text), &name);
     }
@@ -395,8 +377,7 @@ class ParserBase {
   // "a b - t c - (either u v) d" up to the closing ')', which is not consumed. Items are
   // ?variables when `variables`, names otherwise; each must be new within the list unless
   // `allowRepeats` (predicate declarations such as logistics' "(in ?obj ?obj)" repeat names).
-  std::vector<TypedName> parseTypedList(bool variables, const std::string& itemWhat,
-                                        bool allowRepeats = false) {
+  std::vector<TypedName> parseTypedList(bool variables, const std::string& itemWhat, bool allowRepeats = false) {
     std::vector<TypedName> out;
     std::unordered_map<std::string_view, int> firstLine;
     std::size_t groupStart = 0;
@@ -444,10 +425,8 @@ class ParserBase {
 
   Term parseTerm(const std::string& context) {
     const Token& t = next();
-    if (t.kind == Kind::kOpen)
-      unsupported(t, "function terms as arguments (object fluents) in " + context);
-    if (t.kind != Kind::kWord)
-      fail(t, "expected an argument of " + context + ", found " + describe(t));
+    if (t.kind == Kind::kOpen) unsupported(t, "function terms as arguments (object fluents) in " + context);
+    if (t.kind != Kind::kWord) fail(t, "expected an argument of " + context + ", found " + describe(t));
     Term term;
     term.where = where(t);
     term.name = std::string(t.text);
@@ -458,17 +437,16 @@ class ParserBase {
       return term;
     }
     if (!isValidName(t.text))
-      fail(t, "expected a ?variable or " + std::string(objectWord_) + " name as argument of " +
-                  context + ", found " + describe(t));
-    if (!symbols_.objectTypes(term.name))
-      fail(t, "unknown " + std::string(objectWord_) + " '" + term.name + "'");
+      fail(t, "expected a ?variable or " + std::string(objectWord_) + " name as argument of " + context + ", found " +
+                  describe(t));
+    if (!symbols_.objectTypes(term.name)) fail(t, "unknown " + std::string(objectWord_) + " '" + term.name + "'");
     return term;
   }
 
   // Arguments up to and including the closing ')', checked against `parameters`.
   // `head` is the name token, `kindWord` "predicate" or "function".
-  void parseArguments(const Token& head, const std::string& kindWord,
-                      const std::vector<TypedName>& parameters, std::vector<Term>& arguments) {
+  void parseArguments(const Token& head, const std::string& kindWord, const std::vector<TypedName>& parameters,
+                      std::vector<Term>& arguments) {
     const std::string context = kindWord + " '" + std::string(head.text) + "'";
     std::vector<const Token*> argTokens;
     while (!atClose()) {
@@ -478,15 +456,13 @@ class ParserBase {
     next();
     if (arguments.size() != parameters.size())
       fail(head, context + " expects " + std::to_string(parameters.size()) + " argument" +
-                     (parameters.size() == 1 ? "" : "s") + ", got " +
-                     std::to_string(arguments.size()));
+                     (parameters.size() == 1 ? "" : "s") + ", got " + std::to_string(arguments.size()));
     for (std::size_t i = 0; i < arguments.size(); ++i) {
       if (arguments[i].isVariable) continue;
       const std::vector<std::string>* types = symbols_.objectTypes(arguments[i].name);
       if (types && !symbols_.fits(*types, parameters[i].types))
-        fail(*argTokens[i], "argument " + std::to_string(i + 1) + " of " + context +
-                                " must be of type " + describeTypes(parameters[i].types) +
-                                ", but '" + arguments[i].name + "' is of type " +
+        fail(*argTokens[i], "argument " + std::to_string(i + 1) + " of " + context + " must be of type " +
+                                describeTypes(parameters[i].types) + ", but '" + arguments[i].name + "' is of type " +
                                 describeTypes(*types));
     }
   }
@@ -494,8 +470,7 @@ class ParserBase {
   // After the '(' : predicate name, arguments, ')'.
   Atom parseAtomBody() {
     const Token& head = next();
-    if (head.kind != Kind::kWord)
-      fail(head, "expected a predicate name after '(', found " + describe(head));
+    if (head.kind != Kind::kWord) fail(head, "expected a predicate name after '(', found " + describe(head));
     const std::string name(head.text);
     if (name == "=" || isReservedWord(name))
       fail(head, "expected an atom such as (p ?x) here, found '(" + name + " ...)'");
@@ -578,8 +553,7 @@ class ParserBase {
       c.atom.predicate = "=";
       c.atom.where = where(head);
       while (!atClose()) {
-        if (peek().kind == Kind::kOpen)
-          unsupported(peek(), "numeric conditions ('=' on function terms)");
+        if (peek().kind == Kind::kOpen) unsupported(peek(), "numeric conditions ('=' on function terms)");
         c.atom.arguments.push_back(parseTerm("'='"));
       }
       next();
@@ -591,8 +565,8 @@ class ParserBase {
       unsupported(head, "preferences ('preference')");
     } else if ((h == "at" || h == "over") && !symbols_.predicate(std::string(h)) &&
                (peekWord("start", 1) || peekWord("end", 1) || peekWord("all", 1))) {
-      unsupported(head, "temporal conditions ('" + std::string(h) + " " +
-                            std::string(peek(1).text) + "') of durative actions");
+      unsupported(
+          head, "temporal conditions ('" + std::string(h) + " " + std::string(peek(1).text) + "') of durative actions");
     } else if (h == "when" || h == "increase" || h == "decrease" || h == "assign") {
       fail(head, "'" + std::string(h) + "' is an effect and cannot appear in a condition");
     } else {
@@ -620,8 +594,7 @@ struct Section {
 
 class DomainParser : public ParserBase {
  public:
-  DomainParser(const TokenList& tokens, Domain& out)
-      : ParserBase(tokens, out, "constant"), out_(out) {}
+  DomainParser(const TokenList& tokens, Domain& out) : ParserBase(tokens, out, "constant"), out_(out) {}
 
   void run() {
     out_.file = tokens_.file();
@@ -655,19 +628,17 @@ class DomainParser : public ParserBase {
  private:
   // Checks each top-level "(:keyword ...)" and returns them; stops at the define's ')'.
   std::vector<Section> collectSections() {
-    static const std::unordered_set<std::string_view> kOnce = {
-        ":requirements", ":types", ":constants", ":predicates", ":functions"};
+    static const std::unordered_set<std::string_view> kOnce = {":requirements", ":types", ":constants", ":predicates",
+                                                               ":functions"};
     std::vector<Section> sections;
     while (!atClose()) {
       const Token& open = peek();
       if (open.kind != Kind::kOpen)
-        fail(open, "expected '(' to start a domain section such as (:predicates ...), found " +
-                       describe(open));
+        fail(open, "expected '(' to start a domain section such as (:predicates ...), found " + describe(open));
       const Token& key = peek(1);
       const std::string k(key.text);
       if (key.kind != Kind::kWord || !isKeywordText(key.text))
-        fail(key, "expected a domain section keyword such as ':predicates' or ':action', found " +
-                      describe(key));
+        fail(key, "expected a domain section keyword such as ':predicates' or ':action', found " + describe(key));
       if (k == ":durative-action") unsupported(key, "durative actions (':durative-action')");
       if (k == ":derived") unsupported(key, "derived predicates (':derived')");
       if (k == ":constraints") unsupported(key, "constraints (':constraints')");
@@ -713,20 +684,18 @@ class DomainParser : public ParserBase {
     };
     auto addParents = [&](TypeDecl& decl, const std::vector<std::string>& parents) {
       for (const auto& p : parents)
-        if (p != "object" &&
-            std::find(decl.parents.begin(), decl.parents.end(), p) == decl.parents.end())
+        if (p != "object" && std::find(decl.parents.begin(), decl.parents.end(), p) == decl.parents.end())
           decl.parents.push_back(p);
       if (decl.parents.size() > 1)
-        decl.parents.erase(std::remove(decl.parents.begin(), decl.parents.end(), "object"),
-                           decl.parents.end());
+        decl.parents.erase(std::remove(decl.parents.begin(), decl.parents.end(), "object"), decl.parents.end());
     };
 
     std::vector<const Token*> group;
     auto flush = [&](const std::vector<std::pair<std::string, const Token*>>& spec) {
       std::vector<std::string> parents;
       for (const auto& entry : spec) parents.push_back(entry.first);
-      const bool hasParent = std::any_of(parents.begin(), parents.end(),
-                                         [](const std::string& p) { return p != "object"; });
+      const bool hasParent =
+          std::any_of(parents.begin(), parents.end(), [](const std::string& p) { return p != "object"; });
       for (const Token* t : group) {
         const std::string name(t->text);
         if (name == "object") {
@@ -777,8 +746,7 @@ class DomainParser : public ParserBase {
         if (it == index.end()) continue;  // "object"
         if (colour[it->second] == 1) {
           const TypeDecl& t = out_.types[it->second];
-          throw InputError(t.where, "type '" + t.name +
-                                        "' is its own ancestor (the type hierarchy has a cycle)");
+          throw InputError(t.where, "type '" + t.name + "' is its own ancestor (the type hierarchy has a cycle)");
         }
         if (colour[it->second] == 0) {
           colour[it->second] = 1;
@@ -795,8 +763,8 @@ class DomainParser : public ParserBase {
         SourceLocation first;
         for (const auto& other : out_.constants)
           if (other.name == c.name) first = other.where;
-        throw InputError(c.where, "constant '" + c.name + "' is declared twice (first at line " +
-                                      std::to_string(first.line) + ")");
+        throw InputError(
+            c.where, "constant '" + c.name + "' is declared twice (first at line " + std::to_string(first.line) + ")");
       }
       out_.constants.push_back(std::move(c));
     }
@@ -807,11 +775,9 @@ class DomainParser : public ParserBase {
       expectOpen("to start a predicate declaration such as (at ?x ?y)");
       const Token& name = expectName("predicate name");
       const std::string n(name.text);
-      if (isReservedWord(n))
-        fail(name, "'" + n + "' is a reserved word and cannot name a predicate");
+      if (isReservedWord(n)) fail(name, "'" + n + "' is a reserved word and cannot name a predicate");
       if (const PredicateDecl* first = symbols_.predicate(n))
-        fail(name, "predicate '" + n + "' is declared twice (first at line " +
-                       std::to_string(first->where.line) + ")");
+        fail(name, "predicate '" + n + "' is declared twice (first at line " + std::to_string(first->where.line) + ")");
       PredicateDecl decl;
       decl.name = n;
       decl.where = where(name);
@@ -832,16 +798,14 @@ class DomainParser : public ParserBase {
         if (type.kind == Kind::kWord && type.text == "number") continue;
         if (type.kind == Kind::kWord)
           unsupported(type, "object fluents (functions of type '" + std::string(type.text) + "')");
-        if (type.kind == Kind::kOpen)
-          unsupported(type, "object fluents (functions of an 'either' type)");
+        if (type.kind == Kind::kOpen) unsupported(type, "object fluents (functions of an 'either' type)");
         fail(type, "expected the function type 'number' after '-', found " + describe(type));
       }
       expectOpen("to start a function declaration such as (total-cost)");
       const Token& name = expectName("function name");
       const std::string n(name.text);
       if (const FunctionDecl* first = symbols_.function(n))
-        fail(name, "function '" + n + "' is declared twice (first at line " +
-                       std::to_string(first->where.line) + ")");
+        fail(name, "function '" + n + "' is declared twice (first at line " + std::to_string(first->where.line) + ")");
       FunctionDecl decl;
       decl.name = n;
       decl.where = where(name);
@@ -859,8 +823,7 @@ class DomainParser : public ParserBase {
     const std::string n(name.text);
     for (const auto& a : out_.actions)
       if (a.name == n)
-        fail(name, "action '" + n + "' is declared twice (first at line " +
-                       std::to_string(a.where.line) + ")");
+        fail(name, "action '" + n + "' is declared twice (first at line " + std::to_string(a.where.line) + ")");
     ActionDecl action;
     action.name = n;
     action.where = where(name);
@@ -872,8 +835,7 @@ class DomainParser : public ParserBase {
     while (!atClose()) {
       const Token& key = next();
       if (key.kind != Kind::kWord || !isKeywordText(key.text))
-        fail(key, "expected ':parameters', ':precondition' or ':effect' in action '" + n +
-                      "', found " + describe(key));
+        fail(key, "expected ':parameters', ':precondition' or ':effect' in action '" + n + "', found " + describe(key));
       std::size_t* slot = nullptr;
       if (key.text == ":parameters")
         slot = &parameters;
@@ -888,8 +850,7 @@ class DomainParser : public ParserBase {
                       "' (expected ':parameters', ':precondition' or ':effect')");
       if (*slot) fail(key, "action '" + n + "' has a second '" + std::string(key.text) + "'");
       if (peek().kind != Kind::kOpen)
-        fail(peek(),
-             "expected '(' after '" + std::string(key.text) + "', found " + describe(peek()));
+        fail(peek(), "expected '(' after '" + std::string(key.text) + "', found " + describe(peek()));
       *slot = pos_;
       skipGroup();
     }
@@ -929,8 +890,7 @@ class DomainParser : public ParserBase {
     e.where = where(open);
     const Token& head = peek();
     if (head.kind != Kind::kWord)
-      fail(head,
-           "expected a predicate name or an effect keyword after '(', found " + describe(head));
+      fail(head, "expected a predicate name or an effect keyword after '(', found " + describe(head));
     const std::string h(head.text);
     if (h == "and") {
       next();
@@ -963,8 +923,7 @@ class DomainParser : public ParserBase {
       e.kind = Effect::Kind::kIncrease;
       parseIncrease(e);
     } else if (h == "decrease" || h == "assign" || h == "scale-up" || h == "scale-down") {
-      unsupported(head,
-                  "numeric effects ('" + h + "'); only (increase (total-cost) ...) is supported");
+      unsupported(head, "numeric effects ('" + h + "'); only (increase (total-cost) ...) is supported");
     } else if (h == "=") {
       fail(head, "an effect cannot change an equality");
     } else if (h == "or" || h == "exists" || h == "imply") {
@@ -979,8 +938,7 @@ class DomainParser : public ParserBase {
   // After "(increase": (total-cost) and an amount, then ')'.
   void parseIncrease(Effect& e) {
     const Token& open = peek();
-    if (open.kind != Kind::kOpen)
-      fail(open, "expected '(total-cost)' after 'increase', found " + describe(open));
+    if (open.kind != Kind::kOpen) fail(open, "expected '(total-cost)' after 'increase', found " + describe(open));
     const Token& target = peek(1);
     if (target.kind != Kind::kWord || target.text != "total-cost") {
       if (target.kind == Kind::kWord && symbols_.function(std::string(target.text)))
@@ -1000,15 +958,12 @@ class DomainParser : public ParserBase {
       e.amount.function = parseFunctionTermBody("the amount of 'increase'");
     } else if (amount.kind == Kind::kWord) {
       next();
-      if (isVariableText(amount.text))
-        unsupported(amount, "a variable as the amount of 'increase' (numeric fluents)");
+      if (isVariableText(amount.text)) unsupported(amount, "a variable as the amount of 'increase' (numeric fluents)");
       e.amount.kind = NumericExpression::Kind::kNumber;
       e.amount.number = parseNumber(amount);
-      if (e.amount.number < 0)
-        fail(amount, "an action cost must not be negative, got " + std::string(amount.text));
+      if (e.amount.number < 0) fail(amount, "an action cost must not be negative, got " + std::string(amount.text));
     } else {
-      fail(amount, "expected the amount of 'increase' (a number or a function term), found " +
-                       describe(amount));
+      fail(amount, "expected the amount of 'increase' (a number or a function term), found " + describe(amount));
     }
     expectClose("after the amount of 'increase'");
   }
@@ -1046,8 +1001,7 @@ class ProblemParser : public ParserBase {
     out_.domainName = std::string(dname.text);
     expectClose("after the domain name");
     if (out_.domainName != domain_.name)
-      fail(dname, "the problem is for domain '" + out_.domainName + "', but the domain is '" +
-                      domain_.name + "'");
+      fail(dname, "the problem is for domain '" + out_.domainName + "', but the domain is '" + domain_.name + "'");
 
     if (const Section* s = find(":requirements")) {
       pos_ = s->open + 2;
@@ -1075,19 +1029,17 @@ class ProblemParser : public ParserBase {
 
  private:
   std::vector<Section> collectSections() {
-    static const std::unordered_set<std::string_view> kKnown = {
-        ":domain", ":requirements", ":objects", ":init", ":goal", ":metric"};
+    static const std::unordered_set<std::string_view> kKnown = {":domain", ":requirements", ":objects",
+                                                                ":init",   ":goal",         ":metric"};
     std::vector<Section> sections;
     while (!atClose()) {
       const Token& open = peek();
       if (open.kind != Kind::kOpen)
-        fail(open, "expected '(' to start a problem section such as (:init ...), found " +
-                       describe(open));
+        fail(open, "expected '(' to start a problem section such as (:init ...), found " + describe(open));
       const Token& key = peek(1);
       const std::string k(key.text);
       if (key.kind != Kind::kWord || !isKeywordText(key.text))
-        fail(key, "expected a problem section keyword such as ':objects' or ':init', found " +
-                      describe(key));
+        fail(key, "expected a problem section keyword such as ':objects' or ':init', found " + describe(key));
       if (k == ":constraints") unsupported(key, "constraints (':constraints')");
       if (k == ":length") unsupported(key, "plan length hints (':length')");
       if (!kKnown.count(k)) fail(key, "unknown problem section " + quote(k));
@@ -1119,8 +1071,7 @@ class ProblemParser : public ParserBase {
       if (const std::vector<std::string>* existing = symbols_.objectTypes(o.name)) {
         // Repeating a domain constant with the same type is harmless and common.
         if (*existing == o.types) continue;
-        throw InputError(o.where, "object '" + o.name +
-                                      "' is already a constant of the domain with type " +
+        throw InputError(o.where, "object '" + o.name + "' is already a constant of the domain with type " +
                                       describeTypes(*existing));
       }
       symbols_.addObject(o.name, o.types);
@@ -1135,8 +1086,7 @@ class ProblemParser : public ParserBase {
       if (open.kind != Kind::kOpen)
         fail(open, "expected '(' to start a fact of the initial state, found " + describe(open));
       const Token& head = peek();
-      if (head.kind != Kind::kWord)
-        fail(head, "expected a predicate name after '(', found " + describe(head));
+      if (head.kind != Kind::kWord) fail(head, "expected a predicate name after '(', found " + describe(head));
       if (head.text == "=") {
         next();
         parseFunctionValue(head, valueLines);
@@ -1146,8 +1096,7 @@ class ProblemParser : public ParserBase {
         expectOpen("to start the atom of 'not'");
         parseGroundAtom();
         expectClose("after the atom of 'not' (it takes exactly one)");
-      } else if (head.text == "at" && peek(1).kind == Kind::kWord &&
-                 startsLikeNumber(peek(1).text)) {
+      } else if (head.text == "at" && peek(1).kind == Kind::kWord && startsLikeNumber(peek(1).text)) {
         unsupported(head, "timed initial literals ('(at " + std::string(peek(1).text) + " ...)')");
       } else {
         out_.init.push_back(parseGroundAtom());
@@ -1158,41 +1107,35 @@ class ProblemParser : public ParserBase {
   Atom parseGroundAtom() {
     const Token& head = peek();
     if (head.kind == Kind::kWord && isReservedWord(head.text))
-      fail(head,
-           "expected a ground atom in the initial state, found '" + std::string(head.text) + "'");
+      fail(head, "expected a ground atom in the initial state, found '" + std::string(head.text) + "'");
     return parseAtomBody();  // no variable is in scope, so any ?x is reported as unbound
   }
 
   void parseFunctionValue(const Token& eq, std::unordered_map<std::string, int>& valueLines) {
     const Token& open = peek();
     if (open.kind != Kind::kOpen)
-      fail(open,
-           "expected a function term such as (total-cost) after '=', found " + describe(open));
+      fail(open, "expected a function term such as (total-cost) after '=', found " + describe(open));
     next();
     FunctionValue v;
     v.where = where(eq);
     v.function = parseFunctionTermBody("the initial state");
     const Token& value = next();
     v.value = parseNumber(value);
-    if (v.value < 0)
-      fail(value,
-           "the value of a cost function must not be negative, got " + std::string(value.text));
+    if (v.value < 0) fail(value, "the value of a cost function must not be negative, got " + std::string(value.text));
     expectClose("after the value in (= (" + v.function.predicate + " ...) <number>)");
     std::string key = v.function.predicate;
     for (const auto& a : v.function.arguments) key += " " + a.name;
     auto [it, fresh] = valueLines.emplace(key, eq.line);
     if (!fresh)
-      fail(open, "the value of (" + key + ") is given twice (first at line " +
-                     std::to_string(it->second) + ")");
+      fail(open, "the value of (" + key + ") is given twice (first at line " + std::to_string(it->second) + ")");
     out_.initValues.push_back(std::move(v));
   }
 
   void parseMetric() {
     const Token& direction = next();
     const Token& open = peek();
-    const bool ok = direction.kind == Kind::kWord && direction.text == "minimize" &&
-                    open.kind == Kind::kOpen && peekWord("total-cost", 1) &&
-                    peek(2).kind == Kind::kClose && peek(3).kind == Kind::kClose;
+    const bool ok = direction.kind == Kind::kWord && direction.text == "minimize" && open.kind == Kind::kOpen &&
+                    peekWord("total-cost", 1) && peek(2).kind == Kind::kClose && peek(3).kind == Kind::kClose;
     if (!ok) unsupported(direction, "metric other than 'minimize (total-cost)'");
     if (!symbols_.function("total-cost"))
       fail(peek(1), "unknown function 'total-cost' (the domain does not declare it)");
@@ -1205,10 +1148,8 @@ class ProblemParser : public ParserBase {
 
 std::string readFile(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec))
-    throw InputError({path, 0, 0}, "cannot open file: no such file");
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError({path, 0, 0}, "cannot open file: it is a directory");
+  if (!std::filesystem::exists(path, ec)) throw InputError({path, 0, 0}, "cannot open file: no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InputError({path, 0, 0}, "cannot open file: it is a directory");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError({path, 0, 0}, "cannot open file");
   std::ostringstream buffer;

@@ -121,23 +121,23 @@ ObjectState objectState(const Model& m, const hybrid::ObjectWhere& w, const std:
 void checkSnapshot(const Model& m, const hybrid::Snapshot& snap, const std::string& where) {
   const geo::World& world = *m.world;
   if (snap.robots.size() != m.robots.size() || snap.objects.size() != m.objects.size())
-    fail(fmt::format("{}: the snapshot has {} robots and {} objects, the world {} and {}", where,
-                     snap.robots.size(), snap.objects.size(), m.robots.size(), m.objects.size()));
+    fail(fmt::format("{}: the snapshot has {} robots and {} objects, the world {} and {}", where, snap.robots.size(),
+                     snap.objects.size(), m.robots.size(), m.objects.size()));
   for (std::size_t k = 0; k < m.robots.size(); ++k) {
     const auto& r = snap.robots[k];
     if (r.robot.robot() != m.robots[k])
       fail(fmt::format("{}: snapshot robot {} is not '{}'", where, k, world.robot(m.robots[k]).name()));
     if (static_cast<int>(r.config.size()) != world.robot(m.robots[k]).variableCount())
-      fail(fmt::format("{}: the configuration of '{}' has {} values, not {}", where,
-                       world.robot(m.robots[k]).name(), r.config.size(), world.robot(m.robots[k]).variableCount()));
+      fail(fmt::format("{}: the configuration of '{}' has {} values, not {}", where, world.robot(m.robots[k]).name(),
+                       r.config.size(), world.robot(m.robots[k]).variableCount()));
   }
   for (std::size_t k = 0; k < m.objects.size(); ++k) {
     const hybrid::ObjectWhere& o = snap.objects[k];
     if (o.object != m.objects[k])
       fail(fmt::format("{}: snapshot object {} is not '{}'", where, k, world.robot(m.objects[k]).name()));
     const ObjectState s = objectState(m, o, where);
-    const bool composed = s.kind == ObjectState::Kind::kHeld &&
-                          snap.robots[static_cast<std::size_t>(s.holder)].robot.holds(o.object);
+    const bool composed =
+        s.kind == ObjectState::Kind::kHeld && snap.robots[static_cast<std::size_t>(s.holder)].robot.holds(o.object);
     if ((s.kind == ObjectState::Kind::kHeld) != composed)
       fail(fmt::format("{}: object '{}' is {} but its holder's composed robot {}", where, world.robot(o.object).name(),
                        s.kind == ObjectState::Kind::kHeld ? "held" : "not held",
@@ -148,8 +148,8 @@ void checkSnapshot(const Model& m, const hybrid::Snapshot& snap, const std::stri
       auto it = m.objectIndex.find(a.object);
       if (it == m.objectIndex.end() || !snap.objects[static_cast<std::size_t>(it->second)].held ||
           snap.objects[static_cast<std::size_t>(it->second)].holder != m.robots[k])
-        fail(fmt::format("{}: '{}' holds '{}' but the snapshot does not say so", where,
-                         world.robot(m.robots[k]).name(), world.robot(a.object).name()));
+        fail(fmt::format("{}: '{}' holds '{}' but the snapshot does not say so", where, world.robot(m.robots[k]).name(),
+                         world.robot(a.object).name()));
     }
 }
 
@@ -171,7 +171,8 @@ Model buildModel(const geo::World& world, const hybrid::Solution& solution, cons
     m.initialRobots.push_back(snapshot(0).robots[k].robot);
     m.initialConfigs.push_back(toConfig(snapshot(0).robots[k].config));
   }
-  for (const hybrid::ObjectWhere& o : snapshot(0).objects) m.initialObjects.push_back(objectState(m, o, "the first snapshot"));
+  for (const hybrid::ObjectWhere& o : snapshot(0).objects)
+    m.initialObjects.push_back(objectState(m, o, "the first snapshot"));
 
   std::vector<Config> current = m.initialConfigs;
   for (std::size_t i = 0; i < n; ++i) {
@@ -242,7 +243,8 @@ Model buildModel(const geo::World& world, const hybrid::Solution& solution, cons
     // Robots other than the step's own keep their composition.
     for (std::size_t k = 0; k < m.robots.size(); ++k)
       if (static_cast<int>(k) != st.robot && !(before.robots[k].robot == after.robots[k].robot))
-        fail(fmt::format("{}: '{}' changes its loads in a step that is not its own", name, world.robot(m.robots[k]).name()));
+        fail(fmt::format("{}: '{}' changes its loads in a step that is not its own", name,
+                         world.robot(m.robots[k]).name()));
     for (std::size_t o = 0; o < m.objects.size(); ++o) {
       const ObjectState b = objectState(m, before.objects[o], name);
       const ObjectState a = objectState(m, after.objects[o], name);
@@ -273,8 +275,7 @@ Model buildModel(const geo::World& world, const hybrid::Solution& solution, cons
 // robot's steps and each object's changing steps must not overlap (coordination's constraints).
 class Timeline {
  public:
-  explicit Timeline(const Model& m)
-      : m_(&m), robotSteps_(m.robots.size()), objectSteps_(m.objects.size()) {}
+  explicit Timeline(const Model& m) : m_(&m), robotSteps_(m.robots.size()), objectSteps_(m.objects.size()) {}
 
   void add(std::size_t step, double start, double end) {
     const StepModel& s = m_->steps.at(step);
@@ -349,7 +350,8 @@ class Timeline {
     std::size_t seg = static_cast<std::size_t>(std::upper_bound(s.arc.begin(), s.arc.end(), a) - s.arc.begin());
     seg = std::clamp<std::size_t>(seg, 1, s.arc.size() - 1) - 1;
     const double len = s.arc[seg + 1] - s.arc[seg];
-    s.space->interpolate(s.path[seg], s.path[seg + 1], len > 0.0 ? std::clamp((a - s.arc[seg]) / len, 0.0, 1.0) : 1.0, q);
+    s.space->interpolate(s.path[seg], s.path[seg + 1], len > 0.0 ? std::clamp((a - s.arc[seg]) / len, 0.0, 1.0) : 1.0,
+                         q);
   }
 
  private:
@@ -477,7 +479,8 @@ class PairChecker {
     for (std::size_t k = 0; k < m.robots.size(); ++k)
       if (!skipRobots[k] && approachLinks(m, scene, k, o).empty()) set_.add(*scene.robots[k], span(scene.configs[k]));
     for (std::size_t p = 0; p < m.objects.size(); ++p)
-      if (p != o && scene.objects[p].kind == ObjectState::Kind::kResting) set_.addObject(m.objects[p], scene.objects[p].pose);
+      if (p != o && scene.objects[p].kind == ObjectState::Kind::kResting)
+        set_.addObject(m.objects[p], scene.objects[p].pose);
     if (set_.parts().empty()) return false;
     const geo::Robot& object = m.world->robot(m.objects[o]);
     const std::vector<double> q = objectConfig(object, scene.objects[o].pose);
@@ -585,7 +588,8 @@ std::vector<TimedStep> coordinatedSchedule(const Model& m, std::shared_ptr<const
     for (const TimedStep& ts : out)
       if (ts.end > earliest) candidates.push_back(ts.end);
     if (o.startStep > 0.0)
-      for (double k = 1.0; earliest + k * o.startStep < horizon; k += 1.0) candidates.push_back(earliest + k * o.startStep);
+      for (double k = 1.0; earliest + k * o.startStep < horizon; k += 1.0)
+        candidates.push_back(earliest + k * o.startStep);
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     bool placed = false;
@@ -603,9 +607,10 @@ std::vector<TimedStep> coordinatedSchedule(const Model& m, std::shared_ptr<const
       // After everything before it, everything is where the step was planned against.
       const double start = std::max(earliest, horizon);
       tl.add(j, start, start + duration);
-      notes.push_back(fmt::format("{}: collides on the fine time grid wherever it starts ({}); it starts after every "
-                                  "earlier step, as in the sequential schedule",
-                                  stepName(j, *s.source), collision));
+      notes.push_back(
+          fmt::format("{}: collides on the fine time grid wherever it starts ({}); it starts after every "
+                      "earlier step, as in the sequential schedule",
+                      stepName(j, *s.source), collision));
     }
     out.push_back(tl.scheduled().back());
   }
@@ -710,7 +715,8 @@ std::vector<Track> tracksOf(const Model& m, const std::vector<TimedStep>& schedu
       times.push_back(ts.end);
       if (s.moves() && s.during.holds(m.objects[o])) {
         carried = true;
-        for (std::size_t k = 0; k < s.path.size(); ++k) times.push_back(ts.start + (ts.end - ts.start) * s.arc[k] / s.length);
+        for (std::size_t k = 0; k < s.path.size(); ++k)
+          times.push_back(ts.start + (ts.end - ts.start) * s.arc[k] / s.length);
         for (double t = ts.start + dt; t < ts.end; t += dt) times.push_back(t);
       }
     }
@@ -784,7 +790,8 @@ void trackAt(const Track& track, double t, std::vector<double>& q) {
   const double span = track.times[b] - track.times[a];
   const double f = span > 0.0 ? (t - track.times[a]) / span : 1.0;
   q.resize(track.configs[a].size());
-  for (std::size_t k = 0; k < q.size(); ++k) q[k] = track.configs[a][k] + f * (track.configs[b][k] - track.configs[a][k]);
+  for (std::size_t k = 0; k < q.size(); ++k)
+    q[k] = track.configs[a][k] + f * (track.configs[b][k] - track.configs[a][k]);
 }
 
 // When each object is absent under `schedule`: its initial state, then per changing step (in
@@ -801,7 +808,8 @@ std::vector<Absence> absencesOf(const Model& m, const std::vector<TimedStep>& sc
     for (const TimedStep& ts : schedule)
       for (const StepModel::Change& c : m.steps[ts.step].changes)
         if (c.object == static_cast<int>(o)) changes.push_back({ts.start, ts.end, c.during.kind, c.after.kind});
-    std::stable_sort(changes.begin(), changes.end(), [](const Change& a, const Change& b) { return a.start < b.start; });
+    std::stable_sort(changes.begin(), changes.end(),
+                     [](const Change& a, const Change& b) { return a.start < b.start; });
     // Absent since `since` while `absent` (a plain pair: GCC 12 warns that an optional's value
     // may be used uninitialised here).
     bool absent = m.initialObjects[o].kind == K::kAbsent;
@@ -866,7 +874,8 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   for (const TimedStep& ts : out.coordinated) out.makespanCoordinated = std::max(out.makespanCoordinated, ts.end);
   out.tracks = tracksOf(m, out.coordinated, dt);
   out.absences = absencesOf(m, out.coordinated);
-  for (const hybrid::SolutionStep& s : shorter.steps) out.paths.push_back(s.kind == ActionKind::kMotion ? s.path : decltype(s.path){});
+  for (const hybrid::SolutionStep& s : shorter.steps)
+    out.paths.push_back(s.kind == ActionKind::kMotion ? s.path : decltype(s.path){});
   out.check = checkTrajectories(world, shorter, out, dt, o.approach);
   return out;
 }

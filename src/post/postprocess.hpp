@@ -62,8 +62,8 @@ struct PostprocessOptions {
 
 // Throws std::invalid_argument when the solution does not fit the world (snapshot sizes, path
 // sizes, a motion without its robot, ...) or an option is out of range, saying which step.
-Trajectories postprocess(std::shared_ptr<const geometry::World> world,
-                         const hybrid::Solution& solution, const PostprocessOptions& options = {});
+Trajectories postprocess(std::shared_ptr<const geometry::World> world, const hybrid::Solution& solution,
+                         const PostprocessOptions& options = {});
 
 // The independent fine re-check of `t`: at every multiple of `timeStep` up to the coordinated
 // makespan (and at the makespan), every robot at its track's configuration (linear between
@@ -75,9 +75,8 @@ Trajectories postprocess(std::shared_ptr<const geometry::World> world,
 // pairs of the step it places, and not against the static world or itself. Only the steps'
 // kinds, robots and snapshots of `solution` are used: the original or the shortcut solution.
 // Collisions are listed once per pair of parts, at the first time seen, at most 20.
-FineCheck checkTrajectories(std::shared_ptr<const geometry::World> world,
-                            const hybrid::Solution& solution, const Trajectories& t,
-                            double timeStep, const geometry::ApproachRule& approach = {});
+FineCheck checkTrajectories(std::shared_ptr<const geometry::World> world, const hybrid::Solution& solution,
+                            const Trajectories& t, double timeStep, const geometry::ApproachRule& approach = {});
 
 // The tracks of a schedule (one TimedStep per step of `solution`; each robot's steps and each
 // object's steps in plan order and not overlapping): each motion follows its path in
@@ -89,7 +88,7 @@ std::vector<Track> makeTracks(const geometry::World& world, const hybrid::Soluti
 
 // The fine time step postprocess uses when options.fineTimeStep is 0: resolution divided by
 // speed times the largest displacement bound of the solution's movers.
-double automaticTimeStep(const geometry::World& world, const hybrid::Solution& solution,
-                         double speed, double resolution);
+double automaticTimeStep(const geometry::World& world, const hybrid::Solution& solution, double speed,
+                         double resolution);
 
 }  // namespace asymov::post

@@ -81,7 +81,8 @@ ojson nameOrNull(const World& world, RobotId id, const std::string& what) {
 std::string problemName(const std::string& linksFile) {
   std::string name = fs::path(linksFile).filename().string();
   for (const char* suffix : {".links.yaml", ".yaml"})
-    if (name.size() > std::string(suffix).size() && name.ends_with(suffix)) return name.substr(0, name.size() - std::string(suffix).size());
+    if (name.size() > std::string(suffix).size() && name.ends_with(suffix))
+      return name.substr(0, name.size() - std::string(suffix).size());
   return name;
 }
 
@@ -90,7 +91,8 @@ std::string titleOf(const std::string& linksFile, const std::string& status, std
   return (name.empty() ? std::string("asymov") : name) + ": " + status + " (seed " + std::to_string(seed) + ")";
 }
 
-double metricLength(const World& world, const hybrid::SolutionStep& step, const std::vector<std::vector<double>>& path) {
+double metricLength(const World& world, const hybrid::SolutionStep& step,
+                    const std::vector<std::vector<double>>& path) {
   if (path.size() < 2) return 0.0;
   auto space = motion::robotSpace(world, step.mover);
   motion::Path p;
@@ -114,15 +116,18 @@ void checkReport(const World& world, const SolveReport& report) {
   const std::size_t n = r.solution->steps.size();
   const Trajectories& t = *report.trajectories;
   if (t.coordinated.size() != n || t.sequential.size() != n)
-    throw std::invalid_argument("result report: " + std::to_string(n) + " steps but " + std::to_string(t.sequential.size()) +
-                                " sequential and " + std::to_string(t.coordinated.size()) + " coordinated times");
+    throw std::invalid_argument("result report: " + std::to_string(n) + " steps but " +
+                                std::to_string(t.sequential.size()) + " sequential and " +
+                                std::to_string(t.coordinated.size()) + " coordinated times");
   if (!t.paths.empty() && t.paths.size() != n)
-    throw std::invalid_argument("result report: " + std::to_string(n) + " steps but " + std::to_string(t.paths.size()) + " paths");
+    throw std::invalid_argument("result report: " + std::to_string(n) + " steps but " + std::to_string(t.paths.size()) +
+                                " paths");
   for (const auto* schedule : {&t.sequential, &t.coordinated}) {
     std::vector<bool> seen(n, false);
     for (const TimedStep& ts : *schedule) {
       if (ts.step >= n || seen[ts.step])
-        throw std::invalid_argument("result report: a schedule names step " + std::to_string(ts.step) + " twice or out of range");
+        throw std::invalid_argument("result report: a schedule names step " + std::to_string(ts.step) +
+                                    " twice or out of range");
       seen[ts.step] = true;
     }
   }
@@ -156,7 +161,8 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
                     {"domain", path(report.domainFile)},
                     {"problem", path(report.problemFile)}};
   doc["seed"] = report.seed;
-  doc["configuration"] = {{"heuristic", report.heuristic}, {"strategy", report.strategy}, {"learning", report.learning}};
+  doc["configuration"] = {
+      {"heuristic", report.heuristic}, {"strategy", report.strategy}, {"learning", report.learning}};
   doc["status"] = statusName(r.status);
   doc["stop_reason"] = r.stopReason;
   doc["plan"] = r.plan;
@@ -205,7 +211,9 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
     for (const Track& track : t->tracks) {
       ojson qs = ojson::array();
       for (const auto& q : track.configs) qs.push_back(roundedArray(q));
-      tracks.push_back({{"robot", world.robot(track.thing).name()}, {"times", roundedArray(track.times)}, {"configurations", std::move(qs)}});
+      tracks.push_back({{"robot", world.robot(track.thing).name()},
+                        {"times", roundedArray(track.times)},
+                        {"configurations", std::move(qs)}});
     }
   }
   doc["trajectories"] = std::move(tracks);
@@ -219,7 +227,8 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
   doc["absences"] = std::move(absences);
 
   if (t != nullptr) {
-    doc["makespan"] = {{"sequential", rounded(t->makespanSequential)}, {"coordinated", rounded(t->makespanCoordinated)}};
+    doc["makespan"] = {{"sequential", rounded(t->makespanSequential)},
+                       {"coordinated", rounded(t->makespanCoordinated)}};
     doc["path_length"] = {{"before", rounded(t->pathLengthBefore)}, {"after", rounded(t->pathLengthAfter)}};
     doc["fine_check"] = {{"ok", t->check.ok},
                          {"time_step", t->check.timeStep},
@@ -234,22 +243,22 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
 
   const hybrid::PlannerStats& s = r.stats;
   ojson stats = {{"steps", s.steps},
-                {"states", s.states},
-                {"learning_actions", s.learningActions},
-                {"useful_learning", s.usefulLearning},
-                {"actions_applied", s.actionsApplied},
-                {"evaluations", s.evaluations},
-                {"pending_woken", s.pendingWoken},
-                {"blocked_motions", s.blockedMotions},
-                {"adaptations", s.adaptations},
-                {"reinstantiations", s.reinstantiations},
-                {"duplicates", s.duplicates},
-                {"collision_checks", s.collisionChecks},
-                {"setup_seconds", rounded(s.setupSeconds)},
-                {"static_seconds", rounded(s.staticSeconds)},
-                {"search_seconds", rounded(s.searchSeconds)},
-                {"learning_seconds", rounded(s.learningSeconds)},
-                {"initial_heuristic", s.initialHeuristic}};
+                 {"states", s.states},
+                 {"learning_actions", s.learningActions},
+                 {"useful_learning", s.usefulLearning},
+                 {"actions_applied", s.actionsApplied},
+                 {"evaluations", s.evaluations},
+                 {"pending_woken", s.pendingWoken},
+                 {"blocked_motions", s.blockedMotions},
+                 {"adaptations", s.adaptations},
+                 {"reinstantiations", s.reinstantiations},
+                 {"duplicates", s.duplicates},
+                 {"collision_checks", s.collisionChecks},
+                 {"setup_seconds", rounded(s.setupSeconds)},
+                 {"static_seconds", rounded(s.staticSeconds)},
+                 {"search_seconds", rounded(s.searchSeconds)},
+                 {"learning_seconds", rounded(s.learningSeconds)},
+                 {"initial_heuristic", s.initialHeuristic}};
   ojson summaries = ojson::array();
   for (const hybrid::RoadmapSummary& m : r.roadmaps)
     summaries.push_back({{"name", m.name}, {"nodes", m.nodes}, {"edges", m.edges}, {"components", m.components}});
@@ -342,8 +351,9 @@ class ResultReader : io::JsonFields {
     if (!root.contains("asymov_result")) fail("not a result file: no \"asymov_result\" key");
     const json& version = root["asymov_result"];
     if (!version.is_number_integer() || version.get<long long>() != kResultVersion)
-      throw InputError({file_}, "asymov_result version " + version.dump() + "; this asymov reads " + std::to_string(kResultVersion),
-                       true);
+      throw InputError(
+          {file_}, "asymov_result version " + version.dump() + "; this asymov reads " + std::to_string(kResultVersion),
+          true);
 
     LoadedResult out;
     const json& problem = object(required(root, "problem", "the result"), "problem");
@@ -352,7 +362,8 @@ class ResultReader : io::JsonFields {
     out.world = fs::path(worldName);
     if (out.world.is_relative()) out.world = path_.parent_path() / out.world;
     std::error_code ec;
-    if (!fs::is_regular_file(out.world, ec)) fail("the world file it names, " + out.world.string() + ", does not exist");
+    if (!fs::is_regular_file(out.world, ec))
+      fail("the world file it names, " + out.world.string() + ", does not exist");
     world_ = io::loadWorld(out.world);
     const World& world = *world_;
 
@@ -465,7 +476,9 @@ class ResultReader : io::JsonFields {
 
 }  // namespace
 
-std::string resultJson(const World& world, const SolveReport& report) { return dump(document(world, report, std::nullopt)); }
+std::string resultJson(const World& world, const SolveReport& report) {
+  return dump(document(world, report, std::nullopt));
+}
 
 void writeResultJson(const fs::path& file, const World& world, const SolveReport& report) {
   fs::path folder = file.parent_path();

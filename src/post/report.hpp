@@ -52,8 +52,7 @@ std::string resultJson(const geometry::World& world, const SolveReport& report);
 // Writes the result file; the four file paths are written relative to `file`'s folder (absolute
 // when they have no relative path from there), so that readResultFile finds the world wherever
 // the program ran. Throws asymov::InputError when it cannot write.
-void writeResultJson(const std::filesystem::path& file, const geometry::World& world,
-                     const SolveReport& report);
+void writeResultJson(const std::filesystem::path& file, const geometry::World& world, const SolveReport& report);
 
 // The viewer content of a result: replay tracks = trajectories.tracks, steps = the coordinated
 // schedule labelled with the plan's steps and their robots (plan order), the roadmap drawings.

@@ -48,12 +48,10 @@ std::vector<int> freeVariables(const Cond& c) {
   return out;
 }
 
-std::int32_t ConditionGrounder::atomOf(const normal::Atom& a, const std::vector<std::int32_t>& env,
-                                       bool intern) {
+std::int32_t ConditionGrounder::atomOf(const normal::Atom& a, const std::vector<std::int32_t>& env, bool intern) {
   args_.clear();
   for (normal::Term t : a.args)
-    args_.push_back(normal::isVariable(t) ? env[static_cast<std::size_t>(normal::variableOf(t))]
-                                          : t);
+    args_.push_back(normal::isVariable(t) ? env[static_cast<std::size_t>(normal::variableOf(t))] : t);
   if (task_.isStatic[static_cast<std::size_t>(a.predicate)]) return -1;
   return intern ? task_.atoms.intern(a.predicate, args_) : task_.atoms.find(a.predicate, args_);
 }
@@ -62,16 +60,15 @@ int ConditionGrounder::literal(const Cond& c, Lit* lit) {
   auto value = [&](normal::Term t) {
     return normal::isVariable(t) ? (*env_)[static_cast<std::size_t>(normal::variableOf(t))] : t;
   };
-  if (c.kind == Kind::kEquals)
-    return (value(c.atom.args[0]) == value(c.atom.args[1])) != c.negated ? 1 : 0;
+  if (c.kind == Kind::kEquals) return (value(c.atom.args[0]) == value(c.atom.args[1])) != c.negated ? 1 : 0;
   const std::int32_t atom = atomOf(c.atom, *env_, true);
   if (atom < 0) return task_.staticTrue(c.atom.predicate, args_) != c.negated ? 1 : 0;
   *lit = makeLit(atom, c.negated);
   return -1;
 }
 
-void ConditionGrounder::ground(const Cond& c, std::vector<std::int32_t>& env,
-                               const std::vector<int>& varDomain, Dnf& out) {
+void ConditionGrounder::ground(const Cond& c, std::vector<std::int32_t>& env, const std::vector<int>& varDomain,
+                               Dnf& out) {
   env_ = &env;
   varDomain_ = &varDomain;
   dnf(c, out);
@@ -128,8 +125,7 @@ void ConditionGrounder::andInto(Dnf& acc, const Dnf& factor) {
   acc.swap(product);
 }
 
-void ConditionGrounder::quantify(const Cond& c, std::size_t varIndex, bool isForall, Dnf& acc,
-                                 bool& done) {
+void ConditionGrounder::quantify(const Cond& c, std::size_t varIndex, bool isForall, Dnf& acc, bool& done) {
   if (varIndex == c.vars.size()) {
     Dnf body;
     dnf(c.children.front(), body);
@@ -167,11 +163,8 @@ void ConditionGrounder::quantify(const Cond& c, std::size_t varIndex, bool isFor
 void ConditionGrounder::dnf(const Cond& c, Dnf& out) {
   out.clear();
   switch (c.kind) {
-    case Kind::kTrue:
-      out.emplace_back();
-      return;
-    case Kind::kFalse:
-      return;
+    case Kind::kTrue: out.emplace_back(); return;
+    case Kind::kFalse: return;
     case Kind::kAtom:
     case Kind::kEquals: {
       Lit lit = 0;

@@ -28,13 +28,11 @@ std::vector<int> freeVariables(const normal::Cond& c);
 
 class ConditionGrounder {
  public:
-  ConditionGrounder(normal::Normalized& task, std::size_t limit = 20000)
-      : task_(task), limit_(limit) {}
+  ConditionGrounder(normal::Normalized& task, std::size_t limit = 20000) : task_(task), limit_(limit) {}
 
   // DNF of `c` where every free variable v has its object in env[v]; `varDomain` gives the
   // domain of each quantified variable (env is used as scratch for them).
-  void ground(const normal::Cond& c, std::vector<std::int32_t>& env,
-              const std::vector<int>& varDomain, Dnf& out);
+  void ground(const normal::Cond& c, std::vector<std::int32_t>& env, const std::vector<int>& varDomain, Dnf& out);
 
   // acc := acc and factor, in DNF.
   void conjoin(Dnf& acc, const Dnf& factor) { andInto(acc, factor); }

@@ -84,8 +84,7 @@ void Exploration::buildPlans() {
       plans_.push_back(buildPlan(static_cast<int>(s), -1));
     }
     // The complex conjuncts, and whether bindings give unique candidates.
-    partIds_.push_back(
-        static_cast<int>(complexOf_.empty() ? 0 : partIds_.back() + complexOf_.back().size()));
+    partIds_.push_back(static_cast<int>(complexOf_.empty() ? 0 : partIds_.back() + complexOf_.back().size()));
     std::vector<ComplexPart> parts;
     for (const Cond& c : schema.complex) {
       ComplexPart part{&c, grounding::freeVariables(c), false};
@@ -95,8 +94,7 @@ void Exploration::buildPlans() {
     complexOf_.push_back(std::move(parts));
     const normal::Action& action = task_.actions[static_cast<std::size_t>(schema.action)];
     int schemasOfAction = 0;
-    for (const normal::Schema& other : task_.schemas)
-      schemasOfAction += other.action == schema.action;
+    for (const normal::Schema& other : task_.schemas) schemasOfAction += other.action == schema.action;
     uniqueCandidates_.push_back(schema.complex.empty() && schemasOfAction == 1 &&
                                 static_cast<int>(schema.parameters.size()) == action.numParameters);
   }
@@ -110,13 +108,10 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
   plan.delta = delta;
   std::vector<std::uint8_t> bound(action.varDomain.size(), 0);
   auto needsTypeCheck = [&](int var) {
-    return !task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])]
-                .all;
+    return !task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])].all;
   };
   auto domainOf = [&](int var) { return action.varDomain[static_cast<std::size_t>(var)]; };
-  auto isBound = [&](Term t) {
-    return !isVariable(t) || bound[static_cast<std::size_t>(variableOf(t))];
-  };
+  auto isBound = [&](Term t) { return !isVariable(t) || bound[static_cast<std::size_t>(variableOf(t))]; };
 
   // Unification of a literal's arguments with an atom: what to do per position.
   auto argActions = [&](const normal::Atom& a, std::vector<ArgAction>& out,
@@ -128,9 +123,8 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
       } else {
         const int v = variableOf(t);
         if (bound[static_cast<std::size_t>(v)]) {
-          const bool bindsHere = std::any_of(out.begin(), out.end(), [&](const ArgAction& x) {
-            return x.kind == ArgAction::kBind && x.value == v;
-          });
+          const bool bindsHere = std::any_of(
+              out.begin(), out.end(), [&](const ArgAction& x) { return x.kind == ArgAction::kBind && x.value == v; });
           out.push_back({bindsHere ? ArgAction::kRepeat : ArgAction::kBound, v});
         } else {
           out.push_back({ArgAction::kBind, v});
@@ -161,8 +155,8 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
     }
   }
 
-  std::vector<std::uint8_t> equalDone(schema.equal.size(), 0),
-      distinctDone(schema.distinct.size(), 0), negativeDone(schema.negative.size(), 0);
+  std::vector<std::uint8_t> equalDone(schema.equal.size(), 0), distinctDone(schema.distinct.size(), 0),
+      negativeDone(schema.negative.size(), 0);
   auto flushChecks = [&] {
     bool progress = true;
     while (progress) {
@@ -224,8 +218,7 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
     const auto p = static_cast<std::size_t>(a.predicate);
     double est = std::max<double>(1.0, static_cast<double>(predicateSize_[p]));
     for (std::size_t i = 0; i < a.args.size(); ++i)
-      if (isBound(a.args[i]))
-        est /= std::max<double>(1.0, static_cast<double>(distinctValues_[p][i]));
+      if (isBound(a.args[i])) est /= std::max<double>(1.0, static_cast<double>(distinctValues_[p][i]));
     if (!task_.isStatic[p]) est = est * 2.0 + 1.0;  // fluent extents grow during the fixpoint
     return est;
   };
@@ -323,8 +316,7 @@ void Exploration::reach(std::int32_t atom) {
   order_[static_cast<std::size_t>(atom)] = static_cast<std::int32_t>(reached_.size());
   reached_.push_back(atom);
   const auto p = static_cast<std::size_t>(task_.atoms.key(atom));
-  for (int idx : predicateIndexes_[p])
-    indexes_[static_cast<std::size_t>(idx)].add(atom, task_.atoms.values(atom));
+  for (int idx : predicateIndexes_[p]) indexes_[static_cast<std::size_t>(idx)].add(atom, task_.atoms.values(atom));
 }
 
 void Exploration::reachComplement(std::int32_t atom) {
@@ -358,8 +350,7 @@ void Exploration::run() {
     std::vector<std::vector<std::vector<std::uint8_t>>> seen(numPredicates);
     for (std::size_t p = 0; p < numPredicates; ++p) {
       distinctValues_[p].assign(static_cast<std::size_t>(task_.arity[p]), 0);
-      seen[p].assign(static_cast<std::size_t>(task_.arity[p]),
-                     std::vector<std::uint8_t>(task_.objects.size(), 0));
+      seen[p].assign(static_cast<std::size_t>(task_.arity[p]), std::vector<std::uint8_t>(task_.objects.size(), 0));
     }
     for (std::int32_t atom = 0; atom < task_.atoms.size(); ++atom) {
       const auto p = static_cast<std::size_t>(task_.atoms.key(atom));
@@ -381,8 +372,7 @@ void Exploration::run() {
     for (int idx : predicateIndexOwners_[p]) {
       JoinIndex& index = indexes_[static_cast<std::size_t>(idx)];
       for (std::int32_t atom = 0; atom < task_.atoms.size(); ++atom)
-        if (task_.atoms.key(atom) == static_cast<std::int32_t>(p))
-          index.add(atom, task_.atoms.values(atom));
+        if (task_.atoms.key(atom) == static_cast<std::int32_t>(p)) index.add(atom, task_.atoms.values(atom));
     }
   }
   std::size_t maxVars = 0;
@@ -398,15 +388,14 @@ void Exploration::run() {
 
   std::size_t pos = 0, complementPos = 0;
   while (pos < reached_.size() || complementPos < complementQueue_.size()) {
-    while (complementPos < complementQueue_.size())
-      wakeWatchers(makeLit(complementQueue_[complementPos++], true));
+    while (complementPos < complementQueue_.size()) wakeWatchers(makeLit(complementQueue_[complementPos++], true));
     if (pos == reached_.size()) continue;
     const std::int32_t atom = reached_[pos];
     wakeWatchers(makeLit(atom, false));
     const auto p = static_cast<std::size_t>(task_.atoms.key(atom));
     for (const auto& [schema, literal] : triggers_[p]) {
-      const Plan& plan = plans_[static_cast<std::size_t>(deltaPlan_[static_cast<std::size_t>(
-          schemaPlanBase_[static_cast<std::size_t>(schema)] + literal)])];
+      const Plan& plan = plans_[static_cast<std::size_t>(
+          deltaPlan_[static_cast<std::size_t>(schemaPlanBase_[static_cast<std::size_t>(schema)] + literal)])];
       deltaOrder_ = static_cast<std::int32_t>(pos);
       if (unifyDelta(plan, atom)) execute(plan, 0);
     }
@@ -422,9 +411,7 @@ bool Exploration::unifyDelta(const Plan& plan, std::int32_t atom) {
       case ArgAction::kConst:
         if (args[i] != x.value) return false;
         break;
-      case ArgAction::kBind:
-        env_[static_cast<std::size_t>(x.value)] = args[i];
-        break;
+      case ArgAction::kBind: env_[static_cast<std::size_t>(x.value)] = args[i]; break;
       default:
         if (env_[static_cast<std::size_t>(x.value)] != args[i]) return false;
         break;
@@ -443,17 +430,14 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
     return;
   }
   const Step& s = plan.steps[stepIndex];
-  auto value = [&](Term t) {
-    return isVariable(t) ? env_[static_cast<std::size_t>(variableOf(t))] : t;
-  };
+  auto value = [&](Term t) { return isVariable(t) ? env_[static_cast<std::size_t>(variableOf(t))] : t; };
   switch (s.kind) {
     case Step::kMatch: {
       const JoinIndex& index = indexes_[static_cast<std::size_t>(s.index)];
       key_.clear();
       for (std::int32_t pos : s.keyPositions) {
         const ArgAction& x = s.args[static_cast<std::size_t>(pos)];
-        key_.push_back(x.kind == ArgAction::kConst ? x.value
-                                                   : env_[static_cast<std::size_t>(x.value)]);
+        key_.push_back(x.kind == ArgAction::kConst ? x.value : env_[static_cast<std::size_t>(x.value)]);
       }
       for (std::int32_t e = index.first(key_); e >= 0; e = index.next(e)) {
         const std::int32_t atom = index.atom(e);
@@ -484,10 +468,9 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
     case Step::kLookup: {
       key_.clear();
       for (const ArgAction& x : s.args)
-        key_.push_back(x.kind == ArgAction::kConst ? x.value
-                                                   : env_[static_cast<std::size_t>(x.value)]);
-      const normal::Atom& a = task_.schemas[static_cast<std::size_t>(plan.schema)]
-                                  .positive[static_cast<std::size_t>(s.literal)];
+        key_.push_back(x.kind == ArgAction::kConst ? x.value : env_[static_cast<std::size_t>(x.value)]);
+      const normal::Atom& a =
+          task_.schemas[static_cast<std::size_t>(plan.schema)].positive[static_cast<std::size_t>(s.literal)];
       const std::int32_t atom = task_.atoms.find(a.predicate, key_);
       if (atom < 0) return;
       if (s.fluent) {
@@ -508,8 +491,7 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
       return;
     case Step::kAssign: {
       const std::int32_t o = value(s.b);
-      if (s.domain >= 0 &&
-          !task_.domains[static_cast<std::size_t>(s.domain)].member[static_cast<std::size_t>(o)])
+      if (s.domain >= 0 && !task_.domains[static_cast<std::size_t>(s.domain)].member[static_cast<std::size_t>(o)])
         return;
       env_[static_cast<std::size_t>(s.var)] = o;
       execute(plan, stepIndex + 1);
@@ -524,10 +506,9 @@ void Exploration::execute(const Plan& plan, std::size_t stepIndex) {
     case Step::kCheckNotStatic: {
       key_.clear();
       for (const ArgAction& x : s.args)
-        key_.push_back(x.kind == ArgAction::kConst ? x.value
-                                                   : env_[static_cast<std::size_t>(x.value)]);
-      const normal::Atom& a = task_.schemas[static_cast<std::size_t>(plan.schema)]
-                                  .negative[static_cast<std::size_t>(s.literal)];
+        key_.push_back(x.kind == ArgAction::kConst ? x.value : env_[static_cast<std::size_t>(x.value)]);
+      const normal::Atom& a =
+          task_.schemas[static_cast<std::size_t>(plan.schema)].negative[static_cast<std::size_t>(s.literal)];
       if (!task_.staticTrue(a.predicate, key_)) execute(plan, stepIndex + 1);
       return;
     }
@@ -569,8 +550,7 @@ void Exploration::instantiate(int schemaIndex) {
         for (int v : part.freeVars) key_.push_back(env_[static_cast<std::size_t>(v)]);
         bool isNew = false;
         const std::int32_t id = dnfCacheKeys_.intern(
-            partIds_[static_cast<std::size_t>(schemaIndex)] + static_cast<std::int32_t>(i), key_,
-            &isNew);
+            partIds_[static_cast<std::size_t>(schemaIndex)] + static_cast<std::int32_t>(i), key_, &isNew);
         if (isNew) {
           dnfCache_.emplace_back();
           conditions_.ground(*part.cond, env_, action.varDomain, dnfCache_.back());
@@ -578,10 +558,10 @@ void Exploration::instantiate(int schemaIndex) {
         conditions_.conjoin(dnf_, dnfCache_[static_cast<std::size_t>(id)]);
       }
     } catch (const DnfTooLarge&) {
-      throw InputError(action.where,
-                       "the precondition of action '" + action.name +
-                           "' is too large to expand into disjunctive normal form",
-                       /*unsupported=*/true);
+      throw InputError(
+          action.where,
+          "the precondition of action '" + action.name + "' is too large to expand into disjunctive normal form",
+          /*unsupported=*/true);
     }
     ensureAtomArrays();
     if (dnf_.empty()) return;
@@ -589,8 +569,7 @@ void Exploration::instantiate(int schemaIndex) {
 
   bool isNew = false;
   const std::int32_t instance = instanceTable_.intern(
-      schema.action,
-      std::span<const std::int32_t>(env_.data(), static_cast<std::size_t>(action.numParameters)),
+      schema.action, std::span<const std::int32_t>(env_.data(), static_cast<std::size_t>(action.numParameters)),
       &isNew);
   if (isNew) {
     Instance inst;
@@ -605,8 +584,7 @@ void Exploration::instantiate(int schemaIndex) {
   std::vector<Lit> merged;
   for (const Conjunction& conj : dnf_) {
     merged.clear();
-    std::set_union(lits_.begin(), lits_.end(), conj.begin(), conj.end(),
-                   std::back_inserter(merged));
+    std::set_union(lits_.begin(), lits_.end(), conj.begin(), conj.end(), std::back_inserter(merged));
     bool contradiction = false;
     for (std::size_t i = 1; i < merged.size(); ++i)
       if (litAtom(merged[i]) == litAtom(merged[i - 1])) contradiction = true;
@@ -677,8 +655,7 @@ void Exploration::fire(std::int32_t candidate) {
 
 void Exploration::expand(std::int32_t instance) {
   const normal::Action& action =
-      task_
-          .actions[static_cast<std::size_t>(instances_[static_cast<std::size_t>(instance)].action)];
+      task_.actions[static_cast<std::size_t>(instances_[static_cast<std::size_t>(instance)].action)];
   const auto args = instanceTable_.values(instance);
   std::copy(args.begin(), args.end(), expandEnv_.begin());
   const auto begin = static_cast<std::uint32_t>(effects_.size());
@@ -686,10 +663,10 @@ void Exploration::expand(std::int32_t instance) {
     try {
       expandGroup(action, group, 0);
     } catch (const DnfTooLarge&) {
-      throw InputError(action.where,
-                       "an effect condition of action '" + action.name +
-                           "' is too large to expand into disjunctive normal form",
-                       /*unsupported=*/true);
+      throw InputError(
+          action.where,
+          "an effect condition of action '" + action.name + "' is too large to expand into disjunctive normal form",
+          /*unsupported=*/true);
     }
   }
   ensureAtomArrays();
@@ -700,13 +677,11 @@ void Exploration::expand(std::int32_t instance) {
   done.expanded = true;
 }
 
-void Exploration::expandGroup(const normal::Action& action, const normal::EffectGroup& group,
-                              std::size_t varIndex) {
+void Exploration::expandGroup(const normal::Action& action, const normal::EffectGroup& group, std::size_t varIndex) {
   if (varIndex < group.vars.size()) {
     const int var = group.vars[varIndex];
     for (std::int32_t o :
-         task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])]
-             .objects) {
+         task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])].objects) {
       expandEnv_[static_cast<std::size_t>(var)] = o;
       expandGroup(action, group, varIndex + 1);
     }
@@ -746,15 +721,13 @@ std::int64_t Exploration::instanceCost(const normal::Action& action) {
       std::string name = "(" + task_.functions[static_cast<std::size_t>(term.function)];
       for (std::int32_t o : costKey_) name += " " + task_.objects[static_cast<std::size_t>(o)];
       name += ")";
-      throw InputError(task_.problemWhere,
-                       "the init of problem '" + task_.problemName + "' gives no value for " +
-                           name + ", needed by the cost of action '" + action.name + "'");
+      throw InputError(task_.problemWhere, "the init of problem '" + task_.problemName + "' gives no value for " +
+                                               name + ", needed by the cost of action '" + action.name + "'");
     }
     const double v = task_.functionValues[static_cast<std::size_t>(id)];
     if (!(v >= 0.0) || std::floor(v) != v || v > 1e15)
-      throw InputError(
-          task_.functionValueWhere[static_cast<std::size_t>(id)],
-          "action costs must be non-negative integers (found " + std::to_string(v) + ")");
+      throw InputError(task_.functionValueWhere[static_cast<std::size_t>(id)],
+                       "action costs must be non-negative integers (found " + std::to_string(v) + ")");
     cost += static_cast<std::int64_t>(v);
   }
   return cost;

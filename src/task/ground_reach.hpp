@@ -51,8 +51,7 @@ class Exploration {
   void run();
 
   bool reached(std::int32_t atom) const {
-    return static_cast<std::size_t>(atom) < order_.size() &&
-           order_[static_cast<std::size_t>(atom)] >= 0;
+    return static_cast<std::size_t>(atom) < order_.size() && order_[static_cast<std::size_t>(atom)] >= 0;
   }
   // Whether the atom can be false: it is not in the init, or some reachable effect deletes it.
   bool complementReached(std::int32_t atom) const {
@@ -99,8 +98,7 @@ class Exploration {
   void watch(Lit l, std::int32_t rule);
   void fire(std::int32_t candidate);
   void expand(std::int32_t instance);
-  void expandGroup(const normal::Action& action, const normal::EffectGroup& group,
-                   std::size_t varIndex);
+  void expandGroup(const normal::Action& action, const normal::EffectGroup& group, std::size_t varIndex);
   std::int64_t instanceCost(const normal::Action& action);
 
   normal::Normalized& task_;
@@ -137,9 +135,9 @@ class Exploration {
   // Reachability.
   std::vector<std::int32_t> order_;  // per atom: position in reached_, -1 when unreached
   std::vector<std::int32_t> reached_;
-  std::vector<std::uint8_t> complementReached_;  // per atom
-  std::vector<std::int32_t> complementQueue_;    // atoms whose complement was reached, in order
-  std::vector<std::int32_t> watchHead_;          // per literal
+  std::vector<std::uint8_t> complementReached_;                      // per atom
+  std::vector<std::int32_t> complementQueue_;                        // atoms whose complement was reached, in order
+  std::vector<std::int32_t> watchHead_;                              // per literal
   std::vector<std::pair<std::int32_t, std::int32_t>> watchEntries_;  // (rule, next)
   std::vector<Rule> rules_;
 

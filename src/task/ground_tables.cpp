@@ -18,8 +18,7 @@ constexpr std::uint64_t mix(std::uint64_t h) {
 std::uint64_t hashTuple(std::int32_t key, std::span<const std::int32_t> values) {
   std::uint64_t h = 0x9e3779b97f4a7c15ULL ^ static_cast<std::uint32_t>(key);
   h = mix(h + values.size());
-  for (std::int32_t v : values)
-    h = mix(h ^ (static_cast<std::uint32_t>(v) + 0x632be59bd9b4e019ULL));
+  for (std::int32_t v : values) h = mix(h ^ (static_cast<std::uint32_t>(v) + 0x632be59bd9b4e019ULL));
   return h;
 }
 
@@ -27,8 +26,7 @@ std::uint64_t hashTuple(std::int32_t key, std::span<const std::int32_t> values) 
 
 TupleTable::TupleTable() : slots_(64, -1) {}
 
-bool TupleTable::equal(const Entry& e, std::int32_t key,
-                       std::span<const std::int32_t> values) const {
+bool TupleTable::equal(const Entry& e, std::int32_t key, std::span<const std::int32_t> values) const {
   if (e.key != key || e.length != values.size()) return false;
   return std::equal(values.begin(), values.end(), pool_.begin() + e.begin);
 }
@@ -44,8 +42,7 @@ std::int32_t TupleTable::find(std::int32_t key, std::span<const std::int32_t> va
   }
 }
 
-std::int32_t TupleTable::intern(std::int32_t key, std::span<const std::int32_t> values,
-                                bool* isNew) {
+std::int32_t TupleTable::intern(std::int32_t key, std::span<const std::int32_t> values, bool* isNew) {
   const std::uint64_t h = hashTuple(key, values);
   std::size_t mask = slots_.size() - 1;
   std::size_t s = h & mask;
@@ -59,8 +56,7 @@ std::int32_t TupleTable::intern(std::int32_t key, std::span<const std::int32_t> 
     }
   }
   const auto id = static_cast<std::int32_t>(entries_.size());
-  entries_.push_back({key, static_cast<std::uint32_t>(pool_.size()),
-                      static_cast<std::uint32_t>(values.size()), h});
+  entries_.push_back({key, static_cast<std::uint32_t>(pool_.size()), static_cast<std::uint32_t>(values.size()), h});
   pool_.insert(pool_.end(), values.begin(), values.end());
   slots_[s] = id;
   if (entries_.size() * 2 > slots_.size()) grow();
@@ -81,8 +77,7 @@ void TupleTable::grow() {
 
 // ---- JoinIndex
 
-JoinIndex::JoinIndex(std::vector<std::int32_t> positions)
-    : positions_(std::move(positions)), slots_(16, -1) {
+JoinIndex::JoinIndex(std::vector<std::int32_t> positions) : positions_(std::move(positions)), slots_(16, -1) {
   scratch_.resize(positions_.size());
 }
 
@@ -92,8 +87,7 @@ std::int32_t JoinIndex::findGroup(std::uint64_t hash, std::span<const std::int32
     const std::int32_t g = slots_[s];
     if (g < 0) return -1;
     const Group& group = groups_[static_cast<std::size_t>(g)];
-    if (group.hash == hash && std::equal(key.begin(), key.end(), keyPool_.begin() + group.keyBegin))
-      return g;
+    if (group.hash == hash && std::equal(key.begin(), key.end(), keyPool_.begin() + group.keyBegin)) return g;
   }
 }
 
@@ -103,8 +97,7 @@ std::int32_t JoinIndex::first(std::span<const std::int32_t> key) const {
 }
 
 void JoinIndex::add(std::int32_t atom, std::span<const std::int32_t> arguments) {
-  for (std::size_t i = 0; i < positions_.size(); ++i)
-    scratch_[i] = arguments[static_cast<std::size_t>(positions_[i])];
+  for (std::size_t i = 0; i < positions_.size(); ++i) scratch_[i] = arguments[static_cast<std::size_t>(positions_[i])];
   const std::uint64_t h = hashTuple(0, scratch_);
   const auto entry = static_cast<std::int32_t>(entries_.size());
   entries_.push_back({atom, -1});

@@ -20,8 +20,7 @@ class TupleTable {
   // Id of the tuple, or -1 when it was never interned.
   std::int32_t find(std::int32_t key, std::span<const std::int32_t> values) const;
   // Id of the tuple, interning it when new; `isNew` tells which.
-  std::int32_t intern(std::int32_t key, std::span<const std::int32_t> values,
-                      bool* isNew = nullptr);
+  std::int32_t intern(std::int32_t key, std::span<const std::int32_t> values, bool* isNew = nullptr);
 
   int size() const { return static_cast<int>(entries_.size()); }
   std::int32_t key(std::int32_t id) const { return entries_[static_cast<std::size_t>(id)].key; }
@@ -54,12 +53,8 @@ class JoinIndex {
   void add(std::int32_t atom, std::span<const std::int32_t> arguments);
   // First entry of the group whose values at positions() are `key`, or -1.
   std::int32_t first(std::span<const std::int32_t> key) const;
-  std::int32_t atom(std::int32_t entry) const {
-    return entries_[static_cast<std::size_t>(entry)].atom;
-  }
-  std::int32_t next(std::int32_t entry) const {
-    return entries_[static_cast<std::size_t>(entry)].next;
-  }
+  std::int32_t atom(std::int32_t entry) const { return entries_[static_cast<std::size_t>(entry)].atom; }
+  std::int32_t next(std::int32_t entry) const { return entries_[static_cast<std::size_t>(entry)].next; }
 
  private:
   struct Entry {

@@ -74,8 +74,8 @@ struct OpStore {
     for (std::size_t i = 0; i < s.count; ++i) {
       const EffectScratch& e = s.effects[i];
       if (e.dead) continue;
-      effs.push_back({e.fact, e.add, static_cast<std::uint32_t>(pool.size()),
-                      static_cast<std::uint32_t>(e.cond.size())});
+      effs.push_back(
+          {e.fact, e.add, static_cast<std::uint32_t>(pool.size()), static_cast<std::uint32_t>(e.cond.size())});
       pool.insert(pool.end(), e.cond.begin(), e.cond.end());
       ++op.effCount;
     }
@@ -87,15 +87,12 @@ struct OpStore {
     s.pre.assign(pool.begin() + op.preBegin, pool.begin() + op.preBegin + op.preCount);
     for (std::uint32_t k = op.effBegin; k < op.effBegin + op.effCount; ++k) {
       EffectScratch& e = s.addEffect(effs[k].fact, effs[k].add);
-      e.cond.assign(pool.begin() + effs[k].condBegin,
-                    pool.begin() + effs[k].condBegin + effs[k].condCount);
+      e.cond.assign(pool.begin() + effs[k].condBegin, pool.begin() + effs[k].condBegin + effs[k].condCount);
     }
   }
 };
 
-bool contains(const std::vector<Lit>& sorted, Lit l) {
-  return std::binary_search(sorted.begin(), sorted.end(), l);
-}
+bool contains(const std::vector<Lit>& sorted, Lit l) { return std::binary_search(sorted.begin(), sorted.end(), l); }
 
 void sortUnique(std::vector<Lit>& v) {
   std::sort(v.begin(), v.end());
@@ -162,8 +159,7 @@ bool simplifyOperator(OpScratch& s, Complement complement) {
       if (d.dead || d.add) continue;
       for (std::size_t j = g; j < end; ++j) {
         const EffectScratch& a = s.effects[order[j]];
-        if (!a.dead && a.add &&
-            std::includes(d.cond.begin(), d.cond.end(), a.cond.begin(), a.cond.end())) {
+        if (!a.dead && a.add && std::includes(d.cond.begin(), d.cond.end(), a.cond.begin(), a.cond.end())) {
           d.dead = true;
           break;
         }
@@ -271,8 +267,7 @@ class TaskBuilder {
         literalOperator(ex_.candidates()[c]);
         for (std::size_t k = 0; k < s_.count; ++k) {
           const EffectScratch& d = s_.effects[k];
-          if (d.dead || d.add || !needsComplement_[static_cast<std::size_t>(litAtom(d.fact))])
-            continue;
+          if (d.dead || d.add || !needsComplement_[static_cast<std::size_t>(litAtom(d.fact))]) continue;
           for (std::size_t j = 0; j < s_.count; ++j) {
             const EffectScratch& a = s_.effects[j];
             if (a.dead || !a.add || a.fact != d.fact) continue;
@@ -295,8 +290,7 @@ class TaskBuilder {
     try {
       grounder.ground(n_.goal, env, n_.goalVarDomain, dnf);
     } catch (const grounding::DnfTooLarge&) {
-      throw InputError(n_.problemWhere,
-                       "the goal is too large to expand into disjunctive normal form",
+      throw InputError(n_.problemWhere, "the goal is too large to expand into disjunctive normal form",
                        /*unsupported=*/true);
     }
     for (Conjunction& conj : dnf) {
@@ -353,8 +347,7 @@ class TaskBuilder {
     factOps_.pool.reserve(ex_.litPool().size() + 2 * ex_.condPool().size());
     for (const grounding::Candidate& candidate : candidates) {
       if (!candidate.fired || !literalOperator(candidate)) continue;
-      const grounding::Instance& inst =
-          ex_.instances()[static_cast<std::size_t>(candidate.instance)];
+      const grounding::Instance& inst = ex_.instances()[static_cast<std::size_t>(candidate.instance)];
       t.clear();
       t.pre = s_.pre;
       for (std::size_t i = 0; i < s_.count; ++i) {
@@ -436,8 +429,7 @@ class TaskBuilder {
         const OpStore::Op& op = factOps_.ops[o];
         opWaiting[o] = static_cast<std::int32_t>(op.preCount);
         for (std::uint32_t i = op.preBegin; i < op.preBegin + op.preCount; ++i)
-          preRows[preFill[static_cast<std::size_t>(factOps_.pool[i])]++] =
-              static_cast<std::uint32_t>(o);
+          preRows[preFill[static_cast<std::size_t>(factOps_.pool[i])]++] = static_cast<std::uint32_t>(o);
         for (std::uint32_t k = op.effBegin; k < op.effBegin + op.effCount; ++k) {
           const OpStore::Eff& e = factOps_.effs[k];
           effectWaiting_[k] = static_cast<std::int32_t>(e.condCount);
@@ -455,8 +447,7 @@ class TaskBuilder {
     };
     std::vector<std::uint32_t> effectOwner(factOps_.effs.size());
     for (std::size_t o = 0; o < factOps_.ops.size(); ++o)
-      for (std::uint32_t k = factOps_.ops[o].effBegin;
-           k < factOps_.ops[o].effBegin + factOps_.ops[o].effCount; ++k)
+      for (std::uint32_t k = factOps_.ops[o].effBegin; k < factOps_.ops[o].effBegin + factOps_.ops[o].effCount; ++k)
         effectOwner[k] = static_cast<std::uint32_t>(o);
     auto fireOp = [&](std::size_t o) {
       opReached_[o] = 1;
@@ -497,9 +488,7 @@ class TaskBuilder {
   bool constantTrue(Lit f) const {
     return initTrue_[static_cast<std::size_t>(f)] && !deleted_[static_cast<std::size_t>(f)];
   }
-  bool keptFact(Lit f) const {
-    return factReached_[static_cast<std::size_t>(f)] && !constantTrue(f);
-  }
+  bool keptFact(Lit f) const { return factReached_[static_cast<std::size_t>(f)] && !constantTrue(f); }
 
   std::string atomName(std::int32_t atom) const {
     std::string name = "(" + n_.predicates[static_cast<std::size_t>(n_.atoms.key(atom))];
@@ -557,8 +546,8 @@ class TaskBuilder {
       const OpStore::Op& op = factOps_.ops[o];
       for (std::size_t i = 0; i < t.count; ++i) {
         EffectScratch& e = t.effects[i];
-        if (effectWaiting_[op.effBegin + i] > 0 ||
-            !factReached_[static_cast<std::size_t>(e.fact)] || constantTrue(e.fact)) {
+        if (effectWaiting_[op.effBegin + i] > 0 || !factReached_[static_cast<std::size_t>(e.fact)] ||
+            constantTrue(e.fact)) {
           e.dead = true;
           continue;
         }
@@ -601,8 +590,7 @@ class TaskBuilder {
         effects.push_back(std::move(spec));
       }
       if (op.instance < 0) {
-        task.addOperator("(asymov-internal-goal-" + std::to_string(-1 - op.instance) + ")", 0, pre,
-                         effects, -1, {});
+        task.addOperator("(asymov-internal-goal-" + std::to_string(-1 - op.instance) + ")", 0, pre, effects, -1, {});
         continue;
       }
       const grounding::Instance& inst = ex_.instances()[static_cast<std::size_t>(op.instance)];
@@ -627,8 +615,7 @@ class TaskBuilder {
     std::vector<FactId> goal;
     bool reachable = true;
     auto goalFactId = [&](Lit f) {
-      if (!factId_[static_cast<std::size_t>(f)].valid())
-        addFact(f);  // unreachable: kept for honesty
+      if (!factId_[static_cast<std::size_t>(f)].valid()) addFact(f);  // unreachable: kept for honesty
       return factId_[static_cast<std::size_t>(f)];
     };
     if (goal_.size() > 1) {
@@ -677,15 +664,14 @@ class TaskBuilder {
         case normal::Cond::Kind::kAtom: {
           args.clear();
           for (normal::Term t : c.atom.args)
-            args.push_back(
-                normal::isVariable(t) ? env[static_cast<std::size_t>(normal::variableOf(t))] : t);
+            args.push_back(normal::isVariable(t) ? env[static_cast<std::size_t>(normal::variableOf(t))] : t);
           bool unreachable = false;
           if (n_.isStatic[static_cast<std::size_t>(c.atom.predicate)]) {
             unreachable = n_.staticTrue(c.atom.predicate, args) == c.negated;
           } else {
             const std::int32_t atom = n_.atoms.find(c.atom.predicate, args);
-            const bool atomReached = atom >= 0 && ex_.reached(atom) &&
-                                     factReached_[static_cast<std::size_t>(makeLit(atom, false))];
+            const bool atomReached =
+                atom >= 0 && ex_.reached(atom) && factReached_[static_cast<std::size_t>(makeLit(atom, false))];
             if (!c.negated)
               unreachable = !atomReached;
             else
@@ -707,8 +693,7 @@ class TaskBuilder {
             }
             const int v = c.vars[i];
             for (std::int32_t o :
-                 n_.domains[static_cast<std::size_t>(n_.goalVarDomain[static_cast<std::size_t>(v)])]
-                     .objects) {
+                 n_.domains[static_cast<std::size_t>(n_.goalVarDomain[static_cast<std::size_t>(v)])].objects) {
               env[static_cast<std::size_t>(v)] = o;
               inner(inner, i + 1);
             }

@@ -36,7 +36,7 @@ struct GroundingResult {
   // The goal atoms found unreachable, as "(pred a b)", for the message to the user.
   std::vector<std::string> unreachableGoals;
   // Statistics.
-  std::int64_t reachableAtoms = 0;    // including static ones
+  std::int64_t reachableAtoms = 0;  // including static ones
   std::int64_t staticAtoms = 0;
   std::int64_t groundedOperators = 0;  // reachable operators kept in the task
 };

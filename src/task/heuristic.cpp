@@ -7,8 +7,7 @@
 
 namespace asymov::task {
 
-Heuristic::Heuristic(const Task& task, CostType costType)
-    : task_(task), costType_(costType), scratch_(task) {}
+Heuristic::Heuristic(const Task& task, CostType costType) : task_(task), costType_(costType), scratch_(task) {}
 
 Cost Heuristic::checkedCompute(StateView state, std::vector<OperatorId>* preferred) {
   if (state.words().size() != static_cast<std::size_t>(factWords(task_)))

@@ -305,8 +305,7 @@ Cost RelaxationHeuristic::extractRelaxedPlan(StateView state, std::vector<Operat
       stack_.push_back(~x);
       const auto uu = static_cast<std::size_t>(u);
       for (std::uint32_t k = unaryPreBegin_[uu + 1]; k-- > unaryPreBegin_[uu];)
-        if (factMark_[static_cast<std::size_t>(unaryPrePool_[k])] != stamp_)
-          stack_.push_back(unaryPrePool_[k]);
+        if (factMark_[static_cast<std::size_t>(unaryPrePool_[k])] != stamp_) stack_.push_back(unaryPrePool_[k]);
       continue;
     }
     const auto f = static_cast<std::size_t>(~x);
@@ -343,8 +342,7 @@ Cost RelaxationHeuristic::extractRelaxedPlan(StateView state, std::vector<Operat
 
 // ---------------------------------------------------------------- concrete heuristics
 
-MaxHeuristic::MaxHeuristic(const Task& task, CostType costType)
-    : RelaxationHeuristic(task, costType, Combine::kMax) {}
+MaxHeuristic::MaxHeuristic(const Task& task, CostType costType) : RelaxationHeuristic(task, costType, Combine::kMax) {}
 
 Cost MaxHeuristic::compute(StateView state, std::vector<OperatorId>*) { return explore(state); }
 

@@ -65,8 +65,7 @@ class RelaxationHeuristic : public Heuristic {
   // After explore() with a finite value: the relaxed plan from the best supporters, in an order
   // where every operator's preconditions are reached by earlier ones or true in the state;
   // returns its cost and appends helpful actions to `preferred` when it is not null.
-  Cost extractRelaxedPlan(StateView state, std::vector<OperatorId>& plan,
-                          std::vector<OperatorId>* preferred);
+  Cost extractRelaxedPlan(StateView state, std::vector<OperatorId>& plan, std::vector<OperatorId>* preferred);
 
  private:
   void push(Cost key, std::int32_t fact);

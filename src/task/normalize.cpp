@@ -63,18 +63,11 @@ void mergeInto(Part& into, const Part& from) {
 bool schemaDnf(const Cond& c, std::vector<Part>& out) {
   out.clear();
   switch (c.kind) {
-    case Kind::kTrue:
-      out.emplace_back();
-      return true;
-    case Kind::kFalse:
-      return true;
+    case Kind::kTrue: out.emplace_back(); return true;
+    case Kind::kFalse: return true;
     case Kind::kAtom:
-    case Kind::kEquals:
-      out.emplace_back().literals.push_back(&c);
-      return true;
-    case Kind::kForall:
-      out.emplace_back().complex.push_back(&c);
-      return true;
+    case Kind::kEquals: out.emplace_back().literals.push_back(&c); return true;
+    case Kind::kForall: out.emplace_back().complex.push_back(&c); return true;
     case Kind::kExists:
       if (!schemaDnf(c.children.front(), out)) return false;
       for (Part& p : out) p.exists.insert(p.exists.end(), c.vars.begin(), c.vars.end());
@@ -123,15 +116,13 @@ bool bindsSome(const Cond& c, const std::vector<std::uint8_t>& unbound) {
       for (const Cond& child : c.children)
         if (bindsSome(child, unbound)) return true;
       return false;
-    default:
-      return false;
+    default: return false;
   }
 }
 
 class Normalizer {
  public:
-  Normalizer(const pddl::Domain& d, const pddl::Problem& p, Normalized& out)
-      : domain_(d), problem_(p), out_(out) {}
+  Normalizer(const pddl::Domain& d, const pddl::Problem& p, Normalized& out) : domain_(d), problem_(p), out_(out) {}
 
   void run() {
     out_.minimizeCost = problem_.minimizeTotalCost;
@@ -210,8 +201,7 @@ class Normalizer {
     TypeDomain all;
     all.all = true;
     all.member.assign(out_.objects.size(), 1);
-    for (std::size_t o = 0; o < out_.objects.size(); ++o)
-      all.objects.push_back(static_cast<std::int32_t>(o));
+    for (std::size_t o = 0; o < out_.objects.size(); ++o) all.objects.push_back(static_cast<std::int32_t>(o));
     out_.domains.push_back(std::move(all));
   }
 
@@ -236,8 +226,7 @@ class Normalizer {
       bool member = false;
       for (int declared : objectTypes_[o])
         for (int t : types)
-          if (t >= 0 && ancestors_[static_cast<std::size_t>(declared)][static_cast<std::size_t>(t)])
-            member = true;
+          if (t >= 0 && ancestors_[static_cast<std::size_t>(declared)][static_cast<std::size_t>(t)]) member = true;
       if (member) {
         d.member[o] = 1;
         d.objects.push_back(static_cast<std::int32_t>(o));
@@ -276,8 +265,7 @@ class Normalizer {
 
   int predicateOf(const pddl::Atom& a) const {
     auto it = predicateIndex_.find(a.predicate);
-    if (it == predicateIndex_.end())
-      throw InputError(a.where, "unknown predicate '" + a.predicate + "'");
+    if (it == predicateIndex_.end()) throw InputError(a.where, "unknown predicate '" + a.predicate + "'");
     return it->second;
   }
 
@@ -344,8 +332,7 @@ class Normalizer {
   }
 
   bool domainEmpty(int var) const {
-    return out_.domains[static_cast<std::size_t>((*vars_)[static_cast<std::size_t>(var)])]
-        .objects.empty();
+    return out_.domains[static_cast<std::size_t>((*vars_)[static_cast<std::size_t>(var)])].objects.empty();
   }
 
   Cond quantifier(Kind kind, std::vector<int> vars, Cond body) const {
@@ -377,8 +364,7 @@ class Normalizer {
         return out;
       }
       case PKind::kEquals: {
-        if (c.atom.arguments.size() != 2)
-          throw InputError(c.where, "equality needs exactly two terms");
+        if (c.atom.arguments.size() != 2) throw InputError(c.where, "equality needs exactly two terms");
         Cond out;
         out.kind = Kind::kEquals;
         out.negated = negate;
@@ -399,8 +385,7 @@ class Normalizer {
         return junction(isAnd ? Kind::kAnd : Kind::kOr, std::move(children));
       }
       case PKind::kImply: {
-        if (c.children.size() != 2)
-          throw InputError(c.where, "'imply' needs exactly two arguments");
+        if (c.children.size() != 2) throw InputError(c.where, "'imply' needs exactly two arguments");
         std::vector<Cond> children;
         // a -> b  ==  (not a) or b;  not (a -> b)  ==  a and (not b)
         children.push_back(convert(c.children[0], !negate));
@@ -416,8 +401,7 @@ class Normalizer {
         Cond body = convert(c.children.front(), negate);
         scope_.resize(scopeSize);
         const bool isExists = (c.kind == PKind::kExists) != negate;
-        return quantifier(isExists ? Kind::kExists : Kind::kForall, std::move(vars),
-                          std::move(body));
+        return quantifier(isExists ? Kind::kExists : Kind::kForall, std::move(vars), std::move(body));
       }
     }
     return Cond::constant(true);
@@ -427,8 +411,7 @@ class Normalizer {
 
   std::int64_t costNumber(double value, const SourceLocation& where) const {
     if (!(value >= 0.0) || std::floor(value) != value || value > 1e15)
-      throw InputError(where, "action costs must be non-negative integers (found " +
-                                  std::to_string(value) + ")");
+      throw InputError(where, "action costs must be non-negative integers (found " + std::to_string(value) + ")");
     return static_cast<std::int64_t>(value);
   }
 
@@ -460,8 +443,7 @@ class Normalizer {
         if (!e.condition) throw InputError(e.where, "'when' without a condition");
         EffectGroup inner;
         inner.vars = action.effects[group].vars;
-        inner.condition =
-            junction(Kind::kAnd, {action.effects[group].condition, convert(*e.condition, false)});
+        inner.condition = junction(Kind::kAnd, {action.effects[group].condition, convert(*e.condition, false)});
         if (inner.condition.kind == Kind::kFalse) return;
         action.effects.push_back(std::move(inner));
         const std::size_t innerIndex = action.effects.size() - 1;
@@ -472,8 +454,7 @@ class Normalizer {
         if (!out_.minimizeCost) return;  // costs play no part without the metric
         const EffectGroup& g = action.effects[group];
         if (!g.vars.empty() || g.condition.kind != Kind::kTrue)
-          throw InputError(e.where,
-                           "increase of total-cost inside a conditional or universal effect",
+          throw InputError(e.where, "increase of total-cost inside a conditional or universal effect",
                            /*unsupported=*/true);
         CostTerm term;
         term.where = e.amount.where.line > 0 ? e.amount.where : e.where;
@@ -484,8 +465,7 @@ class Normalizer {
           if (it == functionIndex_.end())
             throw InputError(term.where, "unknown function '" + e.amount.function.predicate + "'");
           term.function = it->second;
-          for (const pddl::Term& t : e.amount.function.arguments)
-            term.args.push_back(this->term(t));
+          for (const pddl::Term& t : e.amount.function.arguments) term.args.push_back(this->term(t));
         }
         action.cost.push_back(std::move(term));
         return;
@@ -523,11 +503,8 @@ class Normalizer {
 
   void collectTop(const Cond& c, Part& part, std::vector<const Cond*>& ors, bool& dead) const {
     switch (c.kind) {
-      case Kind::kTrue:
-        return;
-      case Kind::kFalse:
-        dead = true;
-        return;
+      case Kind::kTrue: return;
+      case Kind::kFalse: dead = true; return;
       case Kind::kAnd:
         for (const Cond& child : c.children) collectTop(child, part, ors, dead);
         return;
@@ -536,15 +513,9 @@ class Normalizer {
         collectTop(c.children.front(), part, ors, dead);
         return;
       case Kind::kAtom:
-      case Kind::kEquals:
-        part.literals.push_back(&c);
-        return;
-      case Kind::kOr:
-        ors.push_back(&c);
-        return;
-      case Kind::kForall:
-        part.complex.push_back(&c);
-        return;
+      case Kind::kEquals: part.literals.push_back(&c); return;
+      case Kind::kOr: ors.push_back(&c); return;
+      case Kind::kForall: part.complex.push_back(&c); return;
     }
   }
 
@@ -596,8 +567,7 @@ class Normalizer {
     s.action = actionIndex;
     for (int v = 0; v < action.numParameters; ++v) s.parameters.push_back(v);
     for (int v : part.exists)
-      if (std::find(s.parameters.begin(), s.parameters.end(), v) == s.parameters.end())
-        s.parameters.push_back(v);
+      if (std::find(s.parameters.begin(), s.parameters.end(), v) == s.parameters.end()) s.parameters.push_back(v);
     for (const Cond* lit : part.literals) {
       if (lit->kind == Kind::kAtom) {
         (lit->negated ? s.negative : s.positive).push_back(lit->atom);
@@ -613,8 +583,7 @@ class Normalizer {
   const pddl::Problem& problem_;
   Normalized& out_;
 
-  std::unordered_map<std::string, int> typeIndex_, objectIndex_, predicateIndex_, functionIndex_,
-      domainIndex_;
+  std::unordered_map<std::string, int> typeIndex_, objectIndex_, predicateIndex_, functionIndex_, domainIndex_;
   std::vector<std::vector<int>> typeParents_;
   std::vector<std::vector<std::uint8_t>> ancestors_;  // ancestors_[t][u]: u is t or above it
   std::vector<std::vector<int>> objectTypes_;

@@ -32,8 +32,8 @@ PipelineResult runPipeline(const std::string& domainPath, const std::string& pro
     out.status = PipelineStatus::kUnsolvable;
     std::string atoms;
     for (const auto& g : grounding.unreachableGoals) atoms += (atoms.empty() ? "" : ", ") + g;
-    out.reason = "the goal is unreachable even in the delete relaxation" +
-                 (atoms.empty() ? std::string() : ": " + atoms);
+    out.reason =
+        "the goal is unreachable even in the delete relaxation" + (atoms.empty() ? std::string() : ": " + atoms);
     out.peakRssBytes = peakResidentBytes();
     return out;
   }

@@ -11,7 +11,7 @@
 namespace asymov::task {
 
 struct PipelineOptions {
-  SearchConfig search;                                   // default: lazy GBFS, h_FF, preferred ops
+  SearchConfig search;                                         // default: lazy GBFS, h_FF, preferred ops
   double timeLimit = std::numeric_limits<double>::infinity();  // seconds, for the search
   std::uint64_t expansionLimit = std::numeric_limits<std::uint64_t>::max();
 };
@@ -20,8 +20,8 @@ enum class PipelineStatus { kSolved, kUnsolvable, kLimitReached };
 
 struct PipelineResult {
   PipelineStatus status = PipelineStatus::kLimitReached;
-  std::string reason;          // why unsolvable or which limit, for the user
-  std::string planText;        // IPC format, with the "; cost = ..." line
+  std::string reason;    // why unsolvable or which limit, for the user
+  std::string planText;  // IPC format, with the "; cost = ..." line
   std::vector<OperatorId> plan;
   Cost cost = 0;
   bool generalCost = false;

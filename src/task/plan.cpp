@@ -42,8 +42,8 @@ PlanCheck checkPlan(const Task& task, std::span<const OperatorId> plan) {
     for (FactId f : task.preconditions(op)) {
       if (!state.contains(f)) {
         check.failedStep = static_cast<int>(i);
-        check.message = "step " + std::to_string(i + 1) + " " + formatOperator(task, op) +
-                        ": precondition " + task.factName(f) + " is false";
+        check.message = "step " + std::to_string(i + 1) + " " + formatOperator(task, op) + ": precondition " +
+                        task.factName(f) + " is false";
         return check;
       }
     }

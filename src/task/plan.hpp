@@ -23,8 +23,8 @@ Cost planCost(const Task& task, std::span<const OperatorId> plan);
 // Replay of a plan from the initial state.
 struct PlanCheck {
   bool valid = false;
-  int failedStep = -1;   // index of the first inapplicable operator, or -1
-  std::string message;   // empty when valid
+  int failedStep = -1;  // index of the first inapplicable operator, or -1
+  std::string message;  // empty when valid
 };
 PlanCheck checkPlan(const Task& task, std::span<const OperatorId> plan);
 

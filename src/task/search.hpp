@@ -107,11 +107,11 @@ class SearchEngine {
 };
 
 struct EagerSearchOptions {
-  bool greedy = false;       // key h; otherwise g + weight * h
-  double weight = 1.0;       // >= 1
-  bool reopenClosed = true;  // reopen closed states when a cheaper path is found
-  bool usePreferred = false; // alternate with a list of states reached by preferred operators
-  int boost = 0;             // priority boost of the preferred list on progress
+  bool greedy = false;                  // key h; otherwise g + weight * h
+  double weight = 1.0;                  // >= 1
+  bool reopenClosed = true;             // reopen closed states when a cheaper path is found
+  bool usePreferred = false;            // alternate with a list of states reached by preferred operators
+  int boost = 0;                        // priority boost of the preferred list on progress
   CostType costType = CostType::kUnit;  // for g
 
   static EagerSearchOptions greedyBestFirst(bool usePreferred, CostType costType);
@@ -140,10 +140,10 @@ std::unique_ptr<SearchEngine> makeEnforcedHillClimbing(const Task& task, Heurist
 // ---------------------------------------------------------------- configuration by name
 
 struct SearchConfig {
-  std::string search = "lazy-gbfs";  // lazy-gbfs | eager-gbfs | ehc | wastar | astar
-  std::string heuristic = "ff";      // ff | add | max | goalcount
+  std::string search = "lazy-gbfs";     // lazy-gbfs | eager-gbfs | ehc | wastar | astar
+  std::string heuristic = "ff";         // ff | add | max | goalcount
   CostType costType = CostType::kUnit;  // for heuristic and g; plans report the task's costs
-  double weight = 5.0;               // wastar only, >= 1
+  double weight = 5.0;                  // wastar only, >= 1
   // Preferred operators (helpful actions). Unset: on for lazy-gbfs, eager-gbfs and ehc with ff
   // or add, off otherwise. Explicitly on is an error with max, goalcount or astar.
   std::optional<bool> preferred;

@@ -62,8 +62,8 @@ class EagerSearch final : public SearchEngine {
     for (;;) {
       if (open_.empty()) {
         if (prunedUnreliably_)
-          finishFailed("search space exhausted, but states were pruned by the " +
-                       heuristic_.name() + " heuristic, whose dead ends are not reliable");
+          finishFailed("search space exhausted, but states were pruned by the " + heuristic_.name() +
+                       " heuristic, whose dead ends are not reliable");
         else
           finishUnsolvable("search space exhausted");
         return;

@@ -132,8 +132,7 @@ class EnforcedHillClimbing final : public SearchEngine {
     if (preferredOnly_ && preferredOf_ != s) evaluate(s, true);
     for (OperatorId op : applicable_) {
       if (preferredOnly_ && !detail::containsSorted(preferred_, op)) continue;
-      open_.push(static_cast<double>(g + adjustedCost(task_, op, options_.costType)), 0,
-                 Pending{s, op});
+      open_.push(static_cast<double>(g + adjustedCost(task_, op, options_.costType)), 0, Pending{s, op});
     }
     ++stats_.expanded;
   }
@@ -155,8 +154,8 @@ class EnforcedHillClimbing final : public SearchEngine {
     }
     fallbackNote_ = why + "; solved by the greedy best-first fallback";
     baseStats_ = stats_;
-    fallback_ = makeEagerSearch(
-        task_, heuristic_, EagerSearchOptions::greedyBestFirst(options_.usePreferred, options_.costType));
+    fallback_ = makeEagerSearch(task_, heuristic_,
+                                EagerSearchOptions::greedyBestFirst(options_.usePreferred, options_.costType));
   }
 
   void stepFallback() {
@@ -178,8 +177,7 @@ class EnforcedHillClimbing final : public SearchEngine {
   // Appends the operators from the phase's start state to `s` to the plan.
   void appendPathTo(StateId s) {
     std::vector<OperatorId> path;
-    for (StateId x = s; phaseNodes_[x].parent.valid(); x = phaseNodes_[x].parent)
-      path.push_back(phaseNodes_[x].op);
+    for (StateId x = s; phaseNodes_[x].parent.valid(); x = phaseNodes_[x].parent) path.push_back(phaseNodes_[x].op);
     plan_.insert(plan_.end(), path.rbegin(), path.rend());
   }
 

@@ -12,36 +12,30 @@ bool isGreedyFamily(const std::string& search) {
   return search == "lazy-gbfs" || search == "eager-gbfs" || search == "ehc";
 }
 
-bool heuristicHasPreferred(const std::string& heuristic) {
-  return heuristic == "ff" || heuristic == "add";
-}
+bool heuristicHasPreferred(const std::string& heuristic) { return heuristic == "ff" || heuristic == "add"; }
 
 }  // namespace
 
 CostType parseCostType(std::string_view name) {
   if (name == "unit") return CostType::kUnit;
   if (name == "normal") return CostType::kNormal;
-  throw std::invalid_argument("unknown cost type \"" + std::string(name) +
-                              "\" (expected one of: unit, normal)");
+  throw std::invalid_argument("unknown cost type \"" + std::string(name) + "\" (expected one of: unit, normal)");
 }
 
 std::string_view toString(CostType type) { return type == CostType::kUnit ? "unit" : "normal"; }
 
 void validateSearchConfig(const SearchConfig& c) {
-  if (c.search != "lazy-gbfs" && c.search != "eager-gbfs" && c.search != "ehc" &&
-      c.search != "wastar" && c.search != "astar")
+  if (c.search != "lazy-gbfs" && c.search != "eager-gbfs" && c.search != "ehc" && c.search != "wastar" &&
+      c.search != "astar")
     throw std::invalid_argument("unknown search \"" + c.search +
                                 "\" (expected one of: lazy-gbfs, eager-gbfs, ehc, wastar, astar)");
   if (c.heuristic != "ff" && c.heuristic != "add" && c.heuristic != "max" && c.heuristic != "goalcount")
-    throw std::invalid_argument("unknown heuristic \"" + c.heuristic +
-                                "\" (expected one of: ff, add, max, goalcount)");
+    throw std::invalid_argument("unknown heuristic \"" + c.heuristic + "\" (expected one of: ff, add, max, goalcount)");
   if (c.search == "wastar" && (!std::isfinite(c.weight) || c.weight < 1.0))
-    throw std::invalid_argument("wastar: the weight must be a finite number >= 1, got " +
-                                std::to_string(c.weight));
+    throw std::invalid_argument("wastar: the weight must be a finite number >= 1, got " + std::to_string(c.weight));
   if (c.preferred.value_or(false)) {
     if (!heuristicHasPreferred(c.heuristic))
-      throw std::invalid_argument("the " + c.heuristic +
-                                  " heuristic provides no preferred operators (use ff or add)");
+      throw std::invalid_argument("the " + c.heuristic + " heuristic provides no preferred operators (use ff or add)");
     if (c.search == "astar")
       throw std::invalid_argument("astar does not use preferred operators (they would break optimality)");
   }
@@ -76,8 +70,7 @@ ConfiguredSearch createSearch(const Task& task, const SearchConfig& c) {
     o.costType = c.costType;
     out.engine = makeLazyGreedySearch(task, *out.heuristic, o);
   } else if (c.search == "eager-gbfs") {
-    out.engine = makeEagerSearch(task, *out.heuristic,
-                                 EagerSearchOptions::greedyBestFirst(preferred, c.costType));
+    out.engine = makeEagerSearch(task, *out.heuristic, EagerSearchOptions::greedyBestFirst(preferred, c.costType));
   } else if (c.search == "ehc") {
     EnforcedHillClimbingOptions o;
     o.usePreferred = preferred;

@@ -92,8 +92,7 @@ struct SearchNode {
 // Follows parent pointers from `goal` back to a state without parent.
 inline std::vector<OperatorId> tracePlan(const PerStateInfo<SearchNode>& nodes, StateId goal) {
   std::vector<OperatorId> plan;
-  for (StateId s = goal; nodes.get(s).parent.valid(); s = nodes.get(s).parent)
-    plan.push_back(nodes.get(s).op);
+  for (StateId s = goal; nodes.get(s).parent.valid(); s = nodes.get(s).parent) plan.push_back(nodes.get(s).op);
   std::reverse(plan.begin(), plan.end());
   return plan;
 }
@@ -104,7 +103,8 @@ inline bool containsSorted(const std::vector<OperatorId>& ops, OperatorId op) {
 }
 
 inline std::string deadEndMessage(const Heuristic& h) {
-  return "the initial state is a dead end (" + h.name() + " heuristic is infinite: the goal is "
+  return "the initial state is a dead end (" + h.name() +
+         " heuristic is infinite: the goal is "
          "unreachable even ignoring deletes)";
 }
 

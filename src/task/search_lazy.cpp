@@ -41,8 +41,7 @@ class LazyGreedySearch final : public SearchEngine {
     if (node.status == SearchNode::kNew) {
       ++stats_.evaluated;
       const StateView state = registry_.lookup(current_);
-      const Cost h = options_.usePreferred ? heuristic_.evaluate(state, preferred_)
-                                           : heuristic_.evaluate(state);
+      const Cost h = options_.usePreferred ? heuristic_.evaluate(state, preferred_) : heuristic_.evaluate(state);
       if (h == kInfiniteCost) {
         node.status = SearchNode::kDeadEnd;
         ++stats_.deadEnds;
@@ -75,8 +74,8 @@ class LazyGreedySearch final : public SearchEngine {
     }
     if (open_.empty()) {
       if (prunedUnreliably_)
-        finishFailed("search space exhausted, but states were pruned by the " +
-                     heuristic_.name() + " heuristic, whose dead ends are not reliable");
+        finishFailed("search space exhausted, but states were pruned by the " + heuristic_.name() +
+                     " heuristic, whose dead ends are not reliable");
       else
         finishUnsolvable("search space exhausted");
       return;

@@ -28,8 +28,7 @@ std::vector<FactId> StateView::facts() const {
 }
 
 bool operator==(StateView a, StateView b) {
-  return a.words_.size() == b.words_.size() &&
-         std::equal(a.words_.begin(), a.words_.end(), b.words_.begin());
+  return a.words_.size() == b.words_.size() && std::equal(a.words_.begin(), a.words_.end(), b.words_.begin());
 }
 
 FactSet::FactSet(const Task& task) : words_(static_cast<std::size_t>(factWords(task)), 0) {}
@@ -41,8 +40,7 @@ void FactSet::clear() { std::fill(words_.begin(), words_.end(), 0); }
 void FactSet::assign(std::span<const FactId> facts) {
   clear();
   for (FactId f : facts) {
-    if (!f.valid() || (f.index() >> 6) >= words_.size())
-      throw std::invalid_argument("FactSet: fact id out of range");
+    if (!f.valid() || (f.index() >> 6) >= words_.size()) throw std::invalid_argument("FactSet: fact id out of range");
     insert(f);
   }
 }
@@ -103,13 +101,11 @@ StateRegistry::StateRegistry(const Task& task)
 }
 
 std::uint64_t* StateRegistry::slotOf(std::size_t index) const {
-  return segments_[index / statesPerSegment_].get() +
-         (index % statesPerSegment_) * static_cast<std::size_t>(numWords_);
+  return segments_[index / statesPerSegment_].get() + (index % statesPerSegment_) * static_cast<std::size_t>(numWords_);
 }
 
 StateView StateRegistry::lookup(StateId s) const {
-  if (!s.valid() || s.index() >= size())
-    throw std::out_of_range("StateRegistry::lookup: unknown state id");
+  if (!s.valid() || s.index() >= size()) throw std::out_of_range("StateRegistry::lookup: unknown state id");
   return StateView({slotOf(s.index()), static_cast<std::size_t>(numWords_)});
 }
 
@@ -123,8 +119,7 @@ bool StateRegistry::isGoal(StateView state) const {
 StateId StateRegistry::initialState() {
   if (!initial_.valid()) {
     std::fill(scratch_.begin(), scratch_.end(), 0);
-    for (FactId f : task_.initialFacts())
-      scratch_[f.index() >> 6] |= std::uint64_t{1} << (f.index() & 63);
+    for (FactId f : task_.initialFacts()) scratch_[f.index() >> 6] |= std::uint64_t{1} << (f.index() & 63);
     initial_ = insertScratch().first;
   }
   return initial_;
@@ -173,8 +168,7 @@ std::pair<StateId, bool> StateRegistry::insertScratch() {
   const std::size_t id = count_;
   if (id >= 0x7ffffffeu) throw std::length_error("StateRegistry: too many states");
   if (id / statesPerSegment_ >= segments_.size())
-    segments_.push_back(
-        std::make_unique<std::uint64_t[]>(statesPerSegment_ * static_cast<std::size_t>(numWords_)));
+    segments_.push_back(std::make_unique<std::uint64_t[]>(statesPerSegment_ * static_cast<std::size_t>(numWords_)));
   std::copy(candidate, candidate + numWords_, slotOf(id));
   ++count_;
   table_[pos] = (std::uint64_t{hash} << 32) | static_cast<std::uint64_t>(id + 1);
@@ -183,8 +177,7 @@ std::pair<StateId, bool> StateRegistry::insertScratch() {
 }
 
 std::size_t StateRegistry::memoryBytes() const {
-  return segments_.size() * statesPerSegment_ * static_cast<std::size_t>(numWords_) *
-             sizeof(std::uint64_t) +
+  return segments_.size() * statesPerSegment_ * static_cast<std::size_t>(numWords_) * sizeof(std::uint64_t) +
          table_.capacity() * sizeof(std::uint64_t);
 }
 

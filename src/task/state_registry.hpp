@@ -31,9 +31,7 @@ class StateView {
   StateView() = default;
   explicit StateView(std::span<const std::uint64_t> words) : words_(words) {}
 
-  bool contains(FactId f) const {
-    return (words_[f.index() >> 6] >> (f.index() & 63)) & 1u;
-  }
+  bool contains(FactId f) const { return (words_[f.index() >> 6] >> (f.index() & 63)) & 1u; }
   // True when every fact of `facts` is in the state.
   bool containsAll(std::span<const FactId> facts) const;
   std::span<const std::uint64_t> words() const { return words_; }

@@ -28,8 +28,7 @@ SuccessorGenerator::SuccessorGenerator(const Task& task) {
   }
   std::vector<std::uint32_t> order(static_cast<std::size_t>(numOps));
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::uint32_t a, std::uint32_t b) { return pres[a] < pres[b]; });
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return pres[a] < pres[b]; });
   buildNode(pres, order, 0, order.size(), 0);
   for (std::uint32_t& f : edgeFacts_) f = byRank[f];
 }
@@ -37,8 +36,8 @@ SuccessorGenerator::SuccessorGenerator(const Task& task) {
 // Builds the node for order[begin, end), whose operators share their first `depth` preconditions.
 // Node 0 is the root because it is allocated before its children.
 std::uint32_t SuccessorGenerator::buildNode(const std::vector<std::vector<std::uint32_t>>& pres,
-                                            std::vector<std::uint32_t>& order, std::size_t begin,
-                                            std::size_t end, std::size_t depth) {
+                                            std::vector<std::uint32_t>& order, std::size_t begin, std::size_t end,
+                                            std::size_t depth) {
   const auto index = static_cast<std::uint32_t>(nodes_.size());
   nodes_.emplace_back();
   Node node;

@@ -35,9 +35,8 @@ class SuccessorGenerator {
     std::uint32_t factBegin = 0, factCount = 0;
     std::uint32_t child = 0;
   };
-  std::uint32_t buildNode(const std::vector<std::vector<std::uint32_t>>& pres,
-                          std::vector<std::uint32_t>& order, std::size_t begin, std::size_t end,
-                          std::size_t depth);
+  std::uint32_t buildNode(const std::vector<std::vector<std::uint32_t>>& pres, std::vector<std::uint32_t>& order,
+                          std::size_t begin, std::size_t end, std::size_t depth);
   void visit(std::uint32_t node, const std::uint64_t* words, std::vector<OperatorId>& out) const;
 
   std::vector<Node> nodes_;

@@ -36,10 +36,10 @@ struct EffectView {
 class Task {
  public:
   struct FactInfo {
-    std::string name;               // "(at truck1 depot)"; "(not (at truck1 depot))" for complements
-    std::int32_t predicate = -1;    // index into predicateNames(), -1 for internal facts
+    std::string name;                     // "(at truck1 depot)"; "(not (at truck1 depot))" for complements
+    std::int32_t predicate = -1;          // index into predicateNames(), -1 for internal facts
     std::vector<std::int32_t> arguments;  // indices into objectNames()
-    bool negated = false;           // a complement fact
+    bool negated = false;                 // a complement fact
   };
 
   // ---- facts

@@ -53,8 +53,7 @@ std::vector<PlanStep> parsePlan(const std::string& text, const std::string& file
       }
       if (line[i] == '(' || line[i] == ';') fail(fmt::format("unexpected '{}' in a plan step", line[i]));
       std::size_t j = i;
-      while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j])) && line[j] != ')' &&
-             line[j] != '(')
+      while (j < line.size() && !std::isspace(static_cast<unsigned char>(line[j])) && line[j] != ')' && line[j] != '(')
         ++j;
       std::string w = line.substr(i, j - i);
       std::transform(w.begin(), w.end(), w.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -294,8 +293,8 @@ class Validator {
   }
 
   // Collects the effects of `e` under `b` (conditions evaluated in the current state).
-  bool collect(const pddl::Effect& e, const Binding& b, std::vector<std::string>& adds,
-               std::vector<std::string>& dels, double& cost, std::string& why) const {
+  bool collect(const pddl::Effect& e, const Binding& b, std::vector<std::string>& adds, std::vector<std::string>& dels,
+               double& cost, std::string& why) const {
     using K = pddl::Effect::Kind;
     switch (e.kind) {
       case K::kAnd:
@@ -341,8 +340,8 @@ class Validator {
       return false;
     }
     if (step.arguments.size() != action->parameters.size()) {
-      why = fmt::format("action '{}' takes {} arguments, the plan gives {}", step.action,
-                        action->parameters.size(), step.arguments.size());
+      why = fmt::format("action '{}' takes {} arguments, the plan gives {}", step.action, action->parameters.size(),
+                        step.arguments.size());
       return false;
     }
     Binding b;

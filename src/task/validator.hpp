@@ -31,11 +31,11 @@ std::vector<PlanStep> parsePlanFile(const std::string& path);
 
 struct ValidationResult {
   bool valid = false;
-  int failedStep = 0;          // 1-based step that cannot be applied; 0 when none
-  bool goalFailed = false;     // every step applied but the goal is false at the end
-  std::string reason;          // why it failed, e.g. "precondition (clear b) is false"
-  std::int64_t cost = 0;       // plan cost when valid
-  bool generalCost = false;    // cost is total-cost (true) or the number of steps (false)
+  int failedStep = 0;        // 1-based step that cannot be applied; 0 when none
+  bool goalFailed = false;   // every step applied but the goal is false at the end
+  std::string reason;        // why it failed, e.g. "precondition (clear b) is false"
+  std::int64_t cost = 0;     // plan cost when valid
+  bool generalCost = false;  // cost is total-cost (true) or the number of steps (false)
   int steps = 0;
 
   // One line for the user: "plan valid: 11 steps, cost 11 (unit cost)" or

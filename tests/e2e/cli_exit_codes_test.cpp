@@ -70,8 +70,8 @@ TEST(CliExitCodes, UnsupportedFeatureExitsFour) {
 
 TEST(CliExitCodes, RelaxedUnreachableGoalIsProvenUnsolvable) {
   const std::string d = write("tiny.pddl", kTinyDomain);
-  const std::string p = write("tiny-unreachable.pddl",
-                              "(define (problem u) (:domain tiny) (:objects o) (:init) (:goal (p o)))\n");
+  const std::string p =
+      write("tiny-unreachable.pddl", "(define (problem u) (:domain tiny) (:objects o) (:init) (:goal (p o)))\n");
   auto r = runAsymov({"plan", d, p});
   EXPECT_EQ(r.exitCode, 10);
   EXPECT_NE(r.err.find("proven unsolvable: the goal is unreachable even in the delete relaxation: (p o)"),
@@ -84,8 +84,8 @@ TEST(CliExitCodes, ExhaustedSearchIsProvenUnsolvable) {
   const std::string d = write("trap.pddl",
                               "(define (domain trap)\n  (:predicates (p) (q))\n"
                               "  (:action a :parameters () :precondition (q) :effect (and (p) (not (q)))))\n");
-  const std::string p = write("trap-problem.pddl",
-                              "(define (problem t) (:domain trap) (:init (q)) (:goal (and (p) (q))))\n");
+  const std::string p =
+      write("trap-problem.pddl", "(define (problem t) (:domain trap) (:init (q)) (:goal (and (p) (q))))\n");
   auto r = runAsymov({"plan", d, p});
   EXPECT_EQ(r.exitCode, 10) << r.out << r.err;
   EXPECT_NE(r.err.find("proven unsolvable"), std::string::npos) << r.err;
@@ -93,8 +93,8 @@ TEST(CliExitCodes, ExhaustedSearchIsProvenUnsolvable) {
 
 TEST(CliExitCodes, LimitReachedExitsEleven) {
   auto r = runAsymov({"plan", kPddl + "childsnack-opt14-strips/domain.pddl",
-                      kPddl + "childsnack-opt14-strips/child-snack_pfile01.pddl", "--search", "astar",
-                      "--heuristic", "max", "--expansion-limit", "50"});
+                      kPddl + "childsnack-opt14-strips/child-snack_pfile01.pddl", "--search", "astar", "--heuristic",
+                      "max", "--expansion-limit", "50"});
   EXPECT_EQ(r.exitCode, 11);
   EXPECT_NE(r.err.find("no plan within the limit: expansion limit (50)"), std::string::npos) << r.err;
 }

@@ -61,11 +61,13 @@ TEST(HybridSolve, ProblemOneAcrossSeedsFindsBothKindsOfSolution) {
     Solved s = solve("problem1", seed, "p1");
     expectValidAndFree(s, "domain.pddl", "problem1.pddl");
     const std::string plan = readFile(s.dir + "/plan.txt");
-    if (has(plan, "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
-                  "forklift-2-at-flat-box flat-box-goal)"))
+    if (has(plan,
+            "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
+            "forklift-2-at-flat-box flat-box-goal)"))
       ++byForklift2;
-    if (has(plan, "(place forklift-1 flat-box forklift-1-with-flat-box forklift-1-with-flat-box-put "
-                  "forklift-1-at-flat-box flat-box-goal)"))
+    if (has(plan,
+            "(place forklift-1 flat-box forklift-1-with-flat-box forklift-1-with-flat-box-put "
+            "forklift-1-at-flat-box flat-box-goal)"))
       ++byForklift1;
     if (byForklift2 > 0 && byForklift1 > 0 && seed >= 2) break;
   }
@@ -197,8 +199,8 @@ TEST(HybridBench, PrintsTheTableAndOneCsvRowPerRun) {
 TEST(HybridBench, AConfigurationNamesItsStrategyAndTheGainIsPrinted) {
   const std::string problem = kForklifts + "problem1-window-closed.links.yaml";
   const std::string csv = tempDir() + "/bench-strategy.csv";
-  auto r = runAsymov({"bench", problem, "--runs", "1", "--configs", "hybrid-learning,none-learning-uniform", "--time-limit",
-                      "30", "--csv", csv, "-q"});
+  auto r = runAsymov({"bench", problem, "--runs", "1", "--configs", "hybrid-learning,none-learning-uniform",
+                      "--time-limit", "30", "--csv", csv, "-q"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   auto stepsOf = [](const std::string& solveOut) {
     const auto at = solveOut.find("search: ");
@@ -229,7 +231,8 @@ TEST(HybridBench, AConfigurationNamesItsStrategyAndTheGainIsPrinted) {
   EXPECT_EQ(stepsIn("none-learning-uniform"), stepsOf(uniform.out));
   EXPECT_EQ(stepsIn("hybrid-learning"), stepsOf(hybrid.out));
   const double gain = static_cast<double>(stepsOf(uniform.out)) / static_cast<double>(stepsOf(hybrid.out));
-  EXPECT_TRUE(has(r.out, fmt::format("gain in median steps, none-learning-uniform over hybrid-learning: {:.2f}x", gain)))
+  EXPECT_TRUE(
+      has(r.out, fmt::format("gain in median steps, none-learning-uniform over hybrid-learning: {:.2f}x", gain)))
       << r.out;
   // The cap: the same steps without heuristic over the heuristic run's learning and plan steps.
   const double cap = static_cast<double>(stepsOf(uniform.out)) / static_cast<double>(floorIn("hybrid-learning"));

@@ -20,11 +20,15 @@ namespace asymov {
 namespace {
 
 struct Instance {
-  std::string domain;   // folder name
-  std::string problem;  // file name
+  std::string domain;       // folder name
+  std::string problem;      // file name
   std::string optimalCost;  // "" when unknown
-  std::string domainPath() const { return std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/" + domain + "/domain.pddl"; }
-  std::string problemPath() const { return std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/" + domain + "/" + problem; }
+  std::string domainPath() const {
+    return std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/" + domain + "/domain.pddl";
+  }
+  std::string problemPath() const {
+    return std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/" + domain + "/" + problem;
+  }
 };
 
 // For GoogleTest's messages (otherwise it prints the struct's bytes).
@@ -47,9 +51,17 @@ std::vector<Instance> readReference() {
 }
 
 // Instances on which A* with h_max must finish within 60 s (the list).
-const std::set<std::string> kAstarRequired = {
-    "gripper", "blocks", "depot", "driverlog", "rovers", "satellite", "tidybot-opt11-strips",
-    "mprime", "schedule", "miconic-simpleadl", "miconic-fulladl"};
+const std::set<std::string> kAstarRequired = {"gripper",
+                                              "blocks",
+                                              "depot",
+                                              "driverlog",
+                                              "rovers",
+                                              "satellite",
+                                              "tidybot-opt11-strips",
+                                              "mprime",
+                                              "schedule",
+                                              "miconic-simpleadl",
+                                              "miconic-fulladl"};
 
 std::string nameOf(const ::testing::TestParamInfo<Instance>& info) {
   std::string n = info.param.domain;
@@ -70,8 +82,8 @@ class PddlBenchmark : public ::testing::TestWithParam<Instance> {};
 TEST_P(PddlBenchmark, DefaultConfigurationSolvesAndPlanValidates) {
   const Instance& inst = GetParam();
   const std::string planFile = testing::tempDir() + "/" + inst.domain + ".plan";
-  auto r = testing::runAsymov({"plan", inst.domainPath(), inst.problemPath(), "--plan-file", planFile,
-                               "--time-limit", "60"});
+  auto r = testing::runAsymov(
+      {"plan", inst.domainPath(), inst.problemPath(), "--plan-file", planFile, "--time-limit", "60"});
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const std::string plan = testing::readFile(planFile);
   EXPECT_GE(planCost(plan), 0) << plan;
@@ -90,8 +102,8 @@ TEST_P(PddlBenchmark, AstarWithHmaxFindsTheOptimalCost) {
   // short (the bench-pddl command runs them with any limit).
   const std::string limit = required ? "60" : "30";
   const std::string planFile = testing::tempDir() + "/" + inst.domain + ".optimal.plan";
-  auto r = testing::runAsymov({"plan", inst.domainPath(), inst.problemPath(), "--search", "astar",
-                               "--heuristic", "max", "--time-limit", limit, "--plan-file", planFile});
+  auto r = testing::runAsymov({"plan", inst.domainPath(), inst.problemPath(), "--search", "astar", "--heuristic", "max",
+                               "--time-limit", limit, "--plan-file", planFile});
   if (!required && r.exitCode == 11) GTEST_SKIP() << "A*/h_max did not finish within " << limit << " s";
   ASSERT_EQ(r.exitCode, 0) << r.out << r.err;
   const std::string plan = testing::readFile(planFile);
@@ -162,8 +174,8 @@ int replayOnTask(const task::Task& t, const std::vector<task::PlanStep>& plan) {
 TEST_P(PddlBenchmark, MutatedPlansAreRejectedForTheSameReasonByBothCheckers) {
   const Instance& inst = GetParam();
   const std::string planFile = testing::tempDir() + "/" + inst.domain + ".mutate.plan";
-  auto r = testing::runAsymov({"plan", inst.domainPath(), inst.problemPath(), "--plan-file", planFile,
-                               "--time-limit", "60"});
+  auto r = testing::runAsymov(
+      {"plan", inst.domainPath(), inst.problemPath(), "--plan-file", planFile, "--time-limit", "60"});
   ASSERT_EQ(r.exitCode, 0) << r.err;
   const auto domain = pddl::parseDomainFile(inst.domainPath());
   const auto problem = pddl::parseProblemFile(inst.problemPath(), domain);
@@ -219,8 +231,7 @@ TEST(PddlMutations, GripperStepRemovedFailsTheGoal) {
   testing::writeFile(planFile, "(pick ball1 rooma left)\n(move rooma roomb)\n");
   auto v = testing::runAsymov({"validate-plan", dir + "domain.pddl", dir + "prob01.pddl", planFile});
   EXPECT_EQ(v.exitCode, 12);
-  EXPECT_NE(v.out.find("plan invalid: the goal does not hold at the end: (at ball4 roomb) is false"),
-            std::string::npos)
+  EXPECT_NE(v.out.find("plan invalid: the goal does not hold at the end: (at ball4 roomb) is false"), std::string::npos)
       << v.out;
 }
 

@@ -46,8 +46,7 @@ TEST(Collision, BoxAgainstBox) {
 
 TEST(Collision, SphereAndCylinderAgainstBox) {
   auto world = worldWith({staticBody("block", {box(1, 1, 1)})},
-                         {entry(planarRobot("ball", {sphere(0.3)})),
-                          entry(planarRobot("can", {cylinder(0.25, 1.0)}))});
+                         {entry(planarRobot("ball", {sphere(0.3)})), entry(planarRobot("can", {cylinder(0.25, 1.0)}))});
   CollisionChecker checker(world);
   ComposedRobot ball(RobotId(0));
   ComposedRobot can(RobotId(1));
@@ -67,8 +66,8 @@ TEST(Collision, SphereAgainstTetrahedronMesh) {
   tetra->triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
   Shape mesh;
   mesh.kind = Mesh{tetra};
-  auto world = worldWith({staticBody("tetra", {mesh})},
-                         {entry(planarRobot("ball", {sphere(0.1, Eigen::Vector3d(0, 0, 0.2))}))});
+  auto world =
+      worldWith({staticBody("tetra", {mesh})}, {entry(planarRobot("ball", {sphere(0.1, Eigen::Vector3d(0, 0, 0.2))}))});
   CollisionChecker checker(world);
   ComposedRobot ball(RobotId(0));
   // Centre (0.6, 0.6, 0.2): 0.4 / sqrt(3) from the face x + y + z = 1, its projection inside it.
@@ -194,7 +193,8 @@ TEST(Collision, ComposedRobotAgainstObstacles) {
   carrier.add(ComposedRobot(w.robot), at(-3, 0));
   EXPECT_FALSE(checker.collidesWithObstacles(ComposedRobot(w.crate), std::vector<double>{0, 0, 0, 0, 0, 0}, carrier));
   EXPECT_TRUE(checker.collidesWithObstacles(ComposedRobot(w.crate), std::vector<double>{-2.2, 0, 0, 0, 0, 0}, carrier));
-  EXPECT_NEAR(checker.distanceToObstacles(ComposedRobot(w.crate), std::vector<double>{0, 0, 0, 0, 0, 0}, carrier), 2.0, 1e-6);
+  EXPECT_NEAR(checker.distanceToObstacles(ComposedRobot(w.crate), std::vector<double>{0, 0, 0, 0, 0, 0}, carrier), 2.0,
+              1e-6);
 }
 
 TEST(Collision, ObstacleSetWithComposedRobotIncludesItsLoad) {
@@ -271,8 +271,8 @@ TEST(Collision, PrismaticSelfCollisionAndLoadsAgainstTheMast) {
   back.joints[2].axis = Eigen::Vector3d::UnitX();  // the forks slide back into the chassis
   d.robots.push_back(entry(testing::liftRobot("forklift")));
   d.robots.push_back(entry(back));
-  d.robots.push_back(entry(testing::freeObject("crate", {box(0.6, 0.6, 0.4, Eigen::Vector3d(0, 0, 0.2))}),
-                           {0, -5, 0, 0, 0, 0}));
+  d.robots.push_back(
+      entry(testing::freeObject("crate", {box(0.6, 0.6, 0.4, Eigen::Vector3d(0, 0, 0.2))}), {0, -5, 0, 0, 0, 0}));
   auto world = std::make_shared<const World>(std::move(d));
   CollisionChecker checker(world);
   const ComposedRobot forklift(RobotId(0));
@@ -338,28 +338,22 @@ TEST(Collision, CheckCounterCounts) {
 TEST(Collision, CheckStateReportsEveryCategory) {
   RobotDescription arm = testing::planarArm("arm", {1, 1, 1}, 0.2);
   arm.joints[0].origin.translation() = Eigen::Vector3d(0, -6, 0);
-  auto world = worldWith({staticBody("wall", {box(1, 1, 1, {5, 0, 0})})},
-                         {entry(planarRobot("a", {box(1, 1, 1)}), at(4.6, 0)),
-                          entry(planarRobot("b", {box(1, 1, 1)}), at(0, 0)),
-                          entry(planarRobot("c", {box(1, 1, 1)}), at(0.5, 0.5)),
-                          entry(testing::freeObject("o1", {box(1, 1, 1)}), {-3, 0, 0, 0, 0, 0}),
-                          entry(testing::freeObject("o2", {box(1, 1, 1)}), {-2.5, 0, 0, 0, 0, 0}),
-                          entry(testing::freeObject("o3", {box(1, 1, 1)}), {5, 0.5, 0, 0, 0, 0}),
-                          entry(testing::freeObject("o4", {box(1, 1, 1)}), {0, 0.9, 0, 0, 0, 0}),
-                          entry(arm, {0, kPi / 2, kPi})});
+  auto world = worldWith(
+      {staticBody("wall", {box(1, 1, 1, {5, 0, 0})})},
+      {entry(planarRobot("a", {box(1, 1, 1)}), at(4.6, 0)), entry(planarRobot("b", {box(1, 1, 1)}), at(0, 0)),
+       entry(planarRobot("c", {box(1, 1, 1)}), at(0.5, 0.5)),
+       entry(testing::freeObject("o1", {box(1, 1, 1)}), {-3, 0, 0, 0, 0, 0}),
+       entry(testing::freeObject("o2", {box(1, 1, 1)}), {-2.5, 0, 0, 0, 0, 0}),
+       entry(testing::freeObject("o3", {box(1, 1, 1)}), {5, 0.5, 0, 0, 0, 0}),
+       entry(testing::freeObject("o4", {box(1, 1, 1)}), {0, 0.9, 0, 0, 0, 0}), entry(arm, {0, kPi / 2, kPi})});
   CollisionChecker checker(world);
   CollisionReport report = checker.checkState(world->initialState());
   auto lines = report.describe(*world);
   std::sort(lines.begin(), lines.end());
   std::vector<std::string> expected{
-      "object vs object: o1 -- o2",
-      "object vs static: o3 -- wall",
-      "robot vs object: a/body -- o3",
-      "robot vs object: b/body -- o4",
-      "robot vs object: c/body -- o4",
-      "robot vs robot: b/body -- c/body",
-      "robot vs static: a/body -- wall",
-      "self-collision: arm/link1 -- arm/link3",
+      "object vs object: o1 -- o2",      "object vs static: o3 -- wall",           "robot vs object: a/body -- o3",
+      "robot vs object: b/body -- o4",   "robot vs object: c/body -- o4",          "robot vs robot: b/body -- c/body",
+      "robot vs static: a/body -- wall", "self-collision: arm/link1 -- arm/link3",
   };
   EXPECT_EQ(lines, expected);
   // Absent things are not checked.

@@ -15,8 +15,7 @@ constexpr double kPi = std::numbers::pi;
 TEST(Pose, RpyRoundTrip) {
   Rng rng(3);
   for (int i = 0; i < 500; ++i) {
-    double r = rng.uniform(-kPi, kPi), p = rng.uniform(-kPi / 2 + 1e-3, kPi / 2 - 1e-3),
-           y = rng.uniform(-kPi, kPi);
+    double r = rng.uniform(-kPi, kPi), p = rng.uniform(-kPi / 2 + 1e-3, kPi / 2 - 1e-3), y = rng.uniform(-kPi, kPi);
     Eigen::Vector3d back = rpyFromRotation(rotationFromRpy(r, p, y));
     EXPECT_NEAR(back.x(), r, 1e-9);
     EXPECT_NEAR(back.y(), p, 1e-9);
@@ -36,7 +35,8 @@ TEST(Pose, RollIsAboutXThenPitchAboutYThenYawAboutZ) {
   // Yaw 90 degrees takes x to y.
   EXPECT_TRUE((rotationFromRpy(0, 0, kPi / 2) * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
   // Roll then yaw (fixed axes): z -> -y (roll) -> x (yaw).
-  EXPECT_TRUE((rotationFromRpy(kPi / 2, 0, kPi / 2) * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
+  EXPECT_TRUE(
+      (rotationFromRpy(kPi / 2, 0, kPi / 2) * Eigen::Vector3d::UnitZ()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
 }
 
 TEST(Pose, PlanarPoseAndPoseFromXyzRpyAgree) {

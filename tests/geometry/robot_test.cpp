@@ -43,15 +43,20 @@ TEST(Robot, KinematicsOfEveryJointTypeIsParentTimesOriginTimesMotion) {
   RobotDescription d;
   d.name = "chain";
   for (const char* n : {"l0", "l1", "l2", "l3", "l4"}) d.links.push_back(Body{n, {}});
-  auto joint = [](const char* name, JointType type, int parent, int child, std::vector<std::pair<double, double>> limits) {
-    Joint j{name, type, parent, child, poseFromXyzRpy(0.3, -0.2, 0.1, 0.2, -0.4, 0.7), Eigen::Vector3d(1, 2, 2).normalized(),
+  auto joint = [](const char* name, JointType type, int parent, int child,
+                  std::vector<std::pair<double, double>> limits) {
+    Joint j{name,
+            type,
+            parent,
+            child,
+            poseFromXyzRpy(0.3, -0.2, 0.1, 0.2, -0.4, 0.7),
+            Eigen::Vector3d(1, 2, 2).normalized(),
             std::move(limits)};
     return j;
   };
   d.joints = {joint("free", JointType::kFree, -1, 0, {{-5, 5}, {-5, 5}, {-5, 5}}),
               joint("planar", JointType::kPlanar, 0, 1, {{-5, 5}, {-5, 5}}),
-              joint("slide", JointType::kPrismatic, 1, 2, {{-1, 1}}),
-              joint("turn", JointType::kRevolute, 2, 3, {}),
+              joint("slide", JointType::kPrismatic, 1, 2, {{-1, 1}}), joint("turn", JointType::kRevolute, 2, 3, {}),
               joint("fixed", JointType::kFixed, 3, 4, {})};
   Robot r(d);
   ASSERT_EQ(r.variableCount(), 11);
@@ -70,20 +75,19 @@ TEST(Robot, KinematicsOfEveryJointTypeIsParentTimesOriginTimesMotion) {
   }
   // A planar base on the world's floor (no origin): the planar pose itself.
   Robot base(testing::planarRobot("p", {box(1, 1, 1)}));
-  EXPECT_TRUE(base.linkPoses(std::vector<double>{1.5, -2, 0.7})[0].matrix().isApprox(planarPose(1.5, -2, 0.7).matrix(), 1e-12));
+  EXPECT_TRUE(
+      base.linkPoses(std::vector<double>{1.5, -2, 0.7})[0].matrix().isApprox(planarPose(1.5, -2, 0.7).matrix(), 1e-12));
 }
 
 TEST(Robot, VariablesFollowJointDeclarationOrder) {
   RobotDescription d;
   d.name = "r";
   d.links = {Body{"base", {}}, Body{"lift", {}}, Body{"turn", {}}};
-  Joint base{"base", JointType::kPlanar, -1, 0, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(),
-             {{-1, 1}, {-2, 2}}};
+  Joint base{
+      "base", JointType::kPlanar, -1, 0, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(), {{-1, 1}, {-2, 2}}};
   // Declared before the prismatic joint it hangs from: declaration order still decides the layout.
-  Joint turn{"turn", JointType::kRevolute, 1, 2, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(),
-             {{-1, 1}}};
-  Joint lift{"lift", JointType::kPrismatic, 0, 1, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(),
-             {{0, 2}}};
+  Joint turn{"turn", JointType::kRevolute, 1, 2, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(), {{-1, 1}}};
+  Joint lift{"lift", JointType::kPrismatic, 0, 1, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(), {{0, 2}}};
   d.joints = {base, turn, lift};
   Robot r(d);
   ASSERT_EQ(r.variableCount(), 5);
@@ -111,10 +115,10 @@ TEST(Robot, FreeJointUsesXyzRollPitchYaw) {
   std::vector<double> q{1, 2, 3, 0.1, 0.2, 0.3};
   auto pose = r.linkPoses(q)[0];
   EXPECT_TRUE(pose.translation().isApprox(Eigen::Vector3d(1, 2, 3)));
-  Eigen::Matrix3d expected = (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) *
-                              Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
-                              Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
-                                 .toRotationMatrix();
+  Eigen::Matrix3d expected =
+      (Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitY()) *
+       Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   EXPECT_TRUE(pose.linear().isApprox(expected, 1e-12));
   auto back = r.configurationForBasePose(pose);
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(back[static_cast<std::size_t>(i)], q[static_cast<std::size_t>(i)], 1e-12);
@@ -150,7 +154,8 @@ TEST(Robot, LimitsAndNeutralConfiguration) {
   RobotDescription d;
   d.name = "r";
   d.links = {Body{"a", {}}};
-  d.joints = {Joint{"j", JointType::kPlanar, -1, 0, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(), {{1, 2}, {-1, 1}}}};
+  d.joints = {Joint{
+      "j", JointType::kPlanar, -1, 0, Eigen::Isometry3d::Identity(), Eigen::Vector3d::UnitZ(), {{1, 2}, {-1, 1}}}};
   Robot r(d);
   auto q = r.neutralConfiguration();
   EXPECT_EQ(q, (std::vector<double>{1, 0, 0}));

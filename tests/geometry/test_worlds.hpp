@@ -9,8 +9,7 @@
 
 namespace asymov::geometry::testing {
 
-inline Shape box(double sx, double sy, double sz, Eigen::Vector3d at = Eigen::Vector3d::Zero(),
-                 std::string name = "") {
+inline Shape box(double sx, double sy, double sz, Eigen::Vector3d at = Eigen::Vector3d::Zero(), std::string name = "") {
   Shape s;
   s.kind = Box{Eigen::Vector3d(sx, sy, sz)};
   s.pose.translation() = at;
@@ -42,8 +41,7 @@ inline StaticBody staticBody(std::string name, std::vector<Shape> shapes,
 }
 
 // A one-link robot on a planar base (x, y, yaw) in [-10, 10]^2.
-inline RobotDescription planarRobot(std::string name, std::vector<Shape> shapes,
-                                    bool controlled = true) {
+inline RobotDescription planarRobot(std::string name, std::vector<Shape> shapes, bool controlled = true) {
   RobotDescription r;
   r.name = std::move(name);
   r.controlled = controlled;
@@ -76,8 +74,8 @@ inline RobotDescription freeObject(std::string name, std::vector<Shape> shapes) 
 
 // A planar arm of revolute joints about z at height 0, links of the given lengths along x, each a
 // box of width `width`; with a "tip" attachment frame at the end of the last link.
-inline RobotDescription planarArm(std::string name, std::vector<double> lengths,
-                                  double width = 0.1, bool withShapes = true) {
+inline RobotDescription planarArm(std::string name, std::vector<double> lengths, double width = 0.1,
+                                  bool withShapes = true) {
   RobotDescription r;
   r.name = std::move(name);
   r.links.push_back(Body{"base", {}});
@@ -90,8 +88,7 @@ inline RobotDescription planarArm(std::string name, std::vector<double> lengths,
   double previous = 0.0;
   for (std::size_t i = 0; i < lengths.size(); ++i) {
     Body link{"link" + std::to_string(i + 1), {}};
-    if (withShapes)
-      link.shapes.push_back(box(lengths[i], width, width, Eigen::Vector3d(lengths[i] / 2, 0, 0)));
+    if (withShapes) link.shapes.push_back(box(lengths[i], width, width, Eigen::Vector3d(lengths[i] / 2, 0, 0)));
     r.links.push_back(link);
     Joint j;
     j.name = "joint" + std::to_string(i + 1);

@@ -136,8 +136,7 @@ TEST(ActionKinds, MotionChangingTheEntityIsAnInputError) {
     :parameters (?r ?o - robot ?a ?b - position)
     :precondition (and (on ?r ?a) (belongs-to ?b ?o transit))
     :effect (and (not (on ?r ?a)) (on ?o ?b))))");
-  EXPECT_NE(message.find("deletes an `on` fact of one entity and adds one of another"), std::string::npos)
-      << message;
+  EXPECT_NE(message.find("deletes an `on` fact of one entity and adds one of another"), std::string::npos) << message;
 }
 
 }  // namespace

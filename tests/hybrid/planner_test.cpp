@@ -104,7 +104,8 @@ TEST(HybridProblem, AnObjectStartingInAWallIsReportedAtItsLine) {
   ASSERT_NE(world.find(passage), std::string::npos);
   world.replace(world.find(passage), passage.size(), "pose: {xyz: [0, 0, 0]}");  // inside the wall
   const std::string defined = "  - name: big-box";
-  const int line = 1 + static_cast<int>(std::count(world.begin(), world.begin() + static_cast<std::ptrdiff_t>(world.find(defined)), '\n'));
+  const int line = 1 + static_cast<int>(std::count(
+                           world.begin(), world.begin() + static_cast<std::ptrdiff_t>(world.find(defined)), '\n'));
   std::ofstream(dir / "world.yaml") << world;
   std::string links = read(example("problem1.links.yaml"));
   auto replace = [&](const std::string& a, const std::string& b) { links.replace(links.find(a), a.size(), b); };
@@ -167,8 +168,9 @@ TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
   const int at = p.positionNamed("forklift-2-at-flat-box");
   for (int gi : rec.grasps) {
     const GraspRecord& gr = model.grasps()[static_cast<std::size_t>(gi)];
-    EXPECT_TRUE(model.nodeSatisfies(gr.transitUnit, gr.transitNode, p.positionNamed(
-        gr.robotIndex == 0 ? "forklift-1-at-flat-box" : "forklift-2-at-flat-box"), g));
+    EXPECT_TRUE(model.nodeSatisfies(
+        gr.transitUnit, gr.transitNode,
+        p.positionNamed(gr.robotIndex == 0 ? "forklift-1-at-flat-box" : "forklift-2-at-flat-box"), g));
     EXPECT_EQ(model.placements()[static_cast<std::size_t>(gr.placement)].object, rec.object);
   }
   // A grasp position of a robot is where the object rests now: not once it rests elsewhere.
@@ -274,24 +276,29 @@ TEST(HybridPlanner, PlaceReinstantiatesTheCarrierNode) {
     return next.value_or(s);
   };
   std::size_t s = apply(0, "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)");
-  s = apply(s, "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
-               "forklift-2-with-flat-box-carry)");
-  s = apply(s, "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put "
-               "grasp-placement)");
+  s = apply(s,
+            "(pick forklift-2 flat-box forklift-2-with-flat-box forklift-2-at-flat-box flat-box-start "
+            "forklift-2-with-flat-box-carry)");
+  s = apply(s,
+            "(goto forklift-2-with-flat-box forklift-2-with-flat-box-carry forklift-2-with-flat-box-put "
+            "grasp-placement)");
   // Learn (the carrier's roadmaps and the sill's grasp∩placements) until the place can be tried.
-  const std::string place = "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
-                            "forklift-2-at-flat-box flat-box-on-sill)";
-  std::vector<int> units = planner.model().learningFor(p.entityNamed("forklift-2-with-flat-box"),
-                                                       p.positionNamed("flat-box-on-sill"));
+  const std::string place =
+      "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
+      "forklift-2-at-flat-box flat-box-on-sill)";
+  std::vector<int> units =
+      planner.model().learningFor(p.entityNamed("forklift-2-with-flat-box"), p.positionNamed("flat-box-on-sill"));
   ASSERT_FALSE(units.empty());
   const auto reinstantiations = planner.stats().reinstantiations;
   for (int i = 0; i < 3000; ++i) {
-    if (evaluationOf(planner, s, operatorNamed(p, place)).status == HybridPlanner::Evaluation::Status::kApplicable) break;
+    if (evaluationOf(planner, s, operatorNamed(p, place)).status == HybridPlanner::Evaluation::Status::kApplicable)
+      break;
     planner.model().learn(units[static_cast<std::size_t>(i) % units.size()]);
   }
   const GeoState before = planner.geoState(s);
-  const std::size_t placed = apply(s, "(place forklift-2 flat-box forklift-2-with-flat-box "
-                                      "forklift-2-with-flat-box-put forklift-2-at-flat-box flat-box-on-sill)");
+  const std::size_t placed = apply(s,
+                                   "(place forklift-2 flat-box forklift-2-with-flat-box "
+                                   "forklift-2-with-flat-box-put forklift-2-at-flat-box flat-box-on-sill)");
   ASSERT_NE(placed, s);
   const int box = planner.model().objectIndex(*p.world().findRobot("flat-box"));
   const int placement = planner.geoState(placed).objects[static_cast<std::size_t>(box)].placement;
@@ -560,7 +567,8 @@ TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
     const GeoState& before = without.geoState(b);
     const GeoState& after = with.geoState(*placed);
     if (byBox)
-      EXPECT_TRUE(after.objects[static_cast<std::size_t>(box)].placement != before.objects[static_cast<std::size_t>(box)].placement ||
+      EXPECT_TRUE(after.objects[static_cast<std::size_t>(box)].placement !=
+                      before.objects[static_cast<std::size_t>(box)].placement ||
                   !(after.robots[0] == before.robots[0]));
     else
       EXPECT_FALSE(after.robots[0] == before.robots[0]);

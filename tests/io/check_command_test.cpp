@@ -43,7 +43,8 @@ TEST(CheckCommand, ExamplesHaveNoInitialCollision) {
   EXPECT_NE(forklift.output.find("initial state: no collision"), std::string::npos) << forklift.output;
   CommandRun arm = runCheck(example("arm.yaml"));
   EXPECT_EQ(arm.exitCode, 0) << arm.output;
-  EXPECT_NE(arm.output.find("object bottle: free base, 1 shape, 1 grasp, 1 placement"), std::string::npos) << arm.output;
+  EXPECT_NE(arm.output.find("object bottle: free base, 1 shape, 1 grasp, 1 placement"), std::string::npos)
+      << arm.output;
   CommandRun quiet = runCheck("--quiet " + example("arm.yaml"));
   EXPECT_EQ(quiet.exitCode, 0);
   EXPECT_EQ(quiet.output, "");
@@ -79,8 +80,9 @@ objects:
 
 TEST(CheckCommand, InputErrorsExitWith3AndNameTheLine) {
   TempDir dir;
-  auto file = dir.write("broken.yaml", "asymov_world: 1\nworkspace: {min: [0, 0, 0], max: [1, 1, 1]}\n"
-                                       "static:\n  - name: s\n    shapes: [{sphere: {radius: -1}}]\n");
+  auto file = dir.write("broken.yaml",
+                        "asymov_world: 1\nworkspace: {min: [0, 0, 0], max: [1, 1, 1]}\n"
+                        "static:\n  - name: s\n    shapes: [{sphere: {radius: -1}}]\n");
   CommandRun run = runCheck("'" + file.string() + "'");
   EXPECT_EQ(run.exitCode, 3) << run.output;
   EXPECT_NE(run.output.find(file.string() + ":5:"), std::string::npos) << run.output;

@@ -19,9 +19,7 @@ namespace {
 using namespace asymov::geometry;
 constexpr double kPi = std::numbers::pi;
 
-std::string example(const std::string& name) {
-  return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name;
-}
+std::string example(const std::string& name) { return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name; }
 
 class ForkliftExamples : public ::testing::Test {
  protected:
@@ -71,7 +69,8 @@ TEST_F(ForkliftExamples, BasePlanarReadsTheBaseLinkPose) {
       }
       if (robot.isObject()) q[3] = q[4] = 0.0;  // upright: the heading is the yaw
       const auto poses = robot.linkPoses(q);
-      const Eigen::Isometry3d& base = poses[static_cast<std::size_t>(robot.joints()[static_cast<std::size_t>(robot.baseJoint())].child)];
+      const Eigen::Isometry3d& base =
+          poses[static_cast<std::size_t>(robot.joints()[static_cast<std::size_t>(robot.baseJoint())].child)];
       const Eigen::Vector3d b = basePlanar(robot, q);
       EXPECT_NEAR(b.x(), base.translation().x(), 1e-12);
       EXPECT_NEAR(b.y(), base.translation().y(), 1e-12);
@@ -110,8 +109,7 @@ TEST_F(ForkliftExamples, ThePassageIsFreeWithoutTheBigBoxAndBlockedWithIt) {
   EXPECT_FALSE(sweepFree(f1, -3.0, 2.0, 2.25, 0.0, 0.0, &bigBox));
   EXPECT_FALSE(sweepFree(carrying, 3.5, -1.5, 2.25, kPi, 0.3, &bigBox));
   // Blocked for any lane of the passage: the big-box leaves 0.25 m on each side.
-  for (double y = 1.9; y <= 2.61; y += 0.05)
-    EXPECT_FALSE(sweepFree(carrying, 3.5, -1.5, y, kPi, 0.3, &bigBox)) << y;
+  for (double y = 1.9; y <= 2.61; y += 0.05) EXPECT_FALSE(sweepFree(carrying, 3.5, -1.5, y, kPi, 0.3, &bigBox)) << y;
 }
 
 TEST_F(ForkliftExamples, TheFlatBoxCanBeHandedOverOnTheSill) {
@@ -130,8 +128,8 @@ TEST_F(ForkliftExamples, TheFlatBoxCanBeHandedOverOnTheSill) {
     const char* grasp;
     double x, yaw;
   };
-  for (const Side& side : {Side{f1_, "end-a", -1.6, 0.0}, Side{f2_, "end-b", 1.6, kPi},
-                           Side{f1_, "end-b", -1.6, 0.0}, Side{f2_, "end-a", 1.6, kPi}}) {
+  for (const Side& side : {Side{f1_, "end-a", -1.6, 0.0}, Side{f2_, "end-b", 1.6, kPi}, Side{f1_, "end-b", -1.6, 0.0},
+                           Side{f2_, "end-a", 1.6, kPi}}) {
     SCOPED_TRACE(std::string(world_->robot(side.robot).name()) + " " + side.grasp);
     // Lift so that the fork frame (z = 0.15 + lift) is where the grasp needs it.
     const Grasp& g = world_->grasps(flat_)[static_cast<std::size_t>(grasp(side.grasp))];
@@ -183,8 +181,8 @@ TEST_F(ForkliftExamples, TheClosetOfTheUnreachableGoalHasNoWayIn) {
   ASSERT_NE(goal, nullptr);
   ASSERT_EQ(goal->at.kind, PositionSpec::Kind::kPose);
   Eigen::Vector3d c = goal->at.pose.translation();
-  EXPECT_FALSE(checker_->inCollision(ComposedRobot(flat_),
-                                     world_->robot(flat_).configurationForBasePose(goal->at.pose)));
+  EXPECT_FALSE(
+      checker_->inCollision(ComposedRobot(flat_), world_->robot(flat_).configurationForBasePose(goal->at.pose)));
   for (const char* g : {"end-a", "end-b"}) {
     auto holding = ComposedRobot(f1_).withGrasp(*world_, flat_, grasp(g));
     for (double yaw = -kPi; yaw < kPi; yaw += kPi / 36) {

@@ -16,9 +16,7 @@ namespace {
 
 using asymov::testing::TempDir;
 
-std::string example(const std::string& name) {
-  return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name;
-}
+std::string example(const std::string& name) { return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name; }
 
 std::string readText(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -36,8 +34,7 @@ std::string replaced(std::string text, const std::string& from, const std::strin
 
 // The bundled basic problems are exactly what their meta files generate.
 TEST(Generate, BundledBasicProblemsAreUpToDate) {
-  for (const char* name : {"problem1", "problem1-window-closed", "problem1-big-box-fixed",
-                           "problem1-unreachable"}) {
+  for (const char* name : {"problem1", "problem1-window-closed", "problem1-big-box-fixed", "problem1-unreachable"}) {
     SCOPED_TRACE(name);
     GeneratedProblem g = generateBasicProblem(example(std::string(name) + "-meta.yaml"));
     EXPECT_EQ(g.domain, readText(example("domain.pddl")));
@@ -62,9 +59,9 @@ TEST(Generate, WrittenFilesLoadAndPlan) {
   LinkedProblem p = loadLinkedProblem(dir.path() / "out/problem.links.yaml");
   EXPECT_NE(p.links.findPosition("flat-box-goal"), nullptr);
   EXPECT_EQ(p.links.compositions.size(), 4u);
-  std::string command = std::string(ASYMOV_BINARY) + " plan " + (dir.path() / "out/domain.pddl").string() +
-                        " " + (dir.path() / "out/problem.pddl").string() + " > " +
-                        (dir.path() / "plan.txt").string() + " 2>&1";
+  std::string command = std::string(ASYMOV_BINARY) + " plan " + (dir.path() / "out/domain.pddl").string() + " " +
+                        (dir.path() / "out/problem.pddl").string() + " > " + (dir.path() / "plan.txt").string() +
+                        " 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << readText(dir.path() / "plan.txt");
   std::string plan = readText(dir.path() / "plan.txt");
   EXPECT_NE(plan.find("(place "), std::string::npos) << plan;
@@ -74,7 +71,8 @@ TEST(Generate, WrittenFilesLoadAndPlan) {
 TEST(Generate, GoalConfigurationOfARobot) {
   TempDir dir;
   std::string text = meta(example("world.yaml"));
-  text = replaced(text, "robots: [forklift-1, forklift-2]\n",
+  text =
+      replaced(text, "robots: [forklift-1, forklift-2]\n",
                "robots:\n  - forklift-1\n  - {name: forklift-2, goal: {configuration: {base: [5, -1, 0], lift: 0}}}\n");
   GeneratedProblem g = generateBasicProblem(dir.write("meta.yaml", text));
   EXPECT_NE(g.problem.find("(on forklift-2 forklift-2-goal)"), std::string::npos);
@@ -114,8 +112,7 @@ TEST(Generate, ObjectIsNotARobot) {
 
 TEST(Generate, GoalInCollisionIsReportedOnTheGeneratedLinks) {
   std::string text = meta(example("world.yaml"));
-  text = replaced(text, "{region: {min: [-4.6, -3.0], max: [-3.4, -2.0]}, on: floor}",
-                  "{pose: {xyz: [-6.6, 0.6, 0]}}");
+  text = replaced(text, "{region: {min: [-4.6, -3.0], max: [-3.4, -2.0]}, on: floor}", "{pose: {xyz: [-6.6, 0.6, 0]}}");
   expectError(text, "", "the pose is in collision");
 }
 

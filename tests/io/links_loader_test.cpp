@@ -14,9 +14,7 @@ namespace {
 
 using asymov::testing::TempDir;
 
-std::string example(const std::string& name) {
-  return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name;
-}
+std::string example(const std::string& name) { return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name; }
 
 int lineOf(const std::string& text, const std::string& marker) {
   auto pos = text.find(marker);
@@ -89,8 +87,7 @@ class LinksLoader : public ::testing::Test {
     std::string file;
     int line = 0;
   };
-  Outcome load(const std::string& links, const std::string& problem = kProblem,
-               const std::string& domain = kDomain) {
+  Outcome load(const std::string& links, const std::string& problem = kProblem, const std::string& domain = kDomain) {
     dir_.write("tiny-domain.pddl", domain);
     dir_.write("tiny-problem.pddl", problem);
     std::string text = links;
@@ -155,8 +152,8 @@ TEST_F(LinksLoader, LoadsTheTinyProblemAndResolvesNames) {
 }
 
 TEST_F(LinksLoader, LoadsEveryExample) {
-  for (const char* name : {"problem1", "problem1-window-closed", "problem1-big-box-fixed",
-                           "problem1-unreachable", "problem2"}) {
+  for (const char* name :
+       {"problem1", "problem1-window-closed", "problem1-big-box-fixed", "problem1-unreachable", "problem2"}) {
     SCOPED_TRACE(name);
     LinkedProblem p = loadLinkedProblem(example(std::string(name) + ".links.yaml"));
     EXPECT_FALSE(p.links.positions.empty());
@@ -259,7 +256,8 @@ TEST_F(LinksLoader, ConfigurationInCollision) {
                                "  - {name: f1-inside, entity: forklift-1, road: transit,\n"
                                "     at: {configuration: {base: [0, 0, 0], lift: 0}}}\n  - name: box-goal\n");
   std::string problem = replaced(kProblem, "box-goal - position", "box-goal f1-inside - position");
-  problem = replaced(problem, "(on forklift-1 f1-start)", "(on forklift-1 f1-start) (belongs-to f1-inside forklift-1 transit)");
+  problem = replaced(problem, "(on forklift-1 f1-start)",
+                     "(on forklift-1 f1-start) (belongs-to f1-inside forklift-1 transit)");
   expectLinksError(links, "at: {configuration", "in collision", problem);
   Outcome o = load(links, problem);
   EXPECT_NE(o.message.find("wall"), std::string::npos) << o.message;
@@ -270,7 +268,8 @@ TEST_F(LinksLoader, ConfigurationOutOfLimits) {
                                "  - {name: f1-high, entity: forklift-1, road: transit,\n"
                                "     at: {configuration: {base: [-5, 0, 0], lift: 2.5}}}\n  - name: box-goal\n");
   std::string problem = replaced(kProblem, "box-goal - position", "box-goal f1-high - position");
-  problem = replaced(problem, "(on forklift-1 f1-start)", "(on forklift-1 f1-start) (belongs-to f1-high forklift-1 transit)");
+  problem =
+      replaced(problem, "(on forklift-1 f1-start)", "(on forklift-1 f1-start) (belongs-to f1-high forklift-1 transit)");
   expectLinksError(links, "lift: 2.5", "outside its limits", problem);
 }
 
@@ -281,8 +280,9 @@ TEST_F(LinksLoader, ObjectPoseInCollision) {
 }
 
 TEST_F(LinksLoader, PositionWithoutPddlObject) {
-  std::string links = replaced(kLinks, "  - name: box-goal\n",
-                               "  - {name: box-extra, entity: flat-box, road: placement, at: any}\n  - name: box-goal\n");
+  std::string links =
+      replaced(kLinks, "  - name: box-goal\n",
+               "  - {name: box-extra, entity: flat-box, road: placement, at: any}\n  - name: box-goal\n");
   expectLinksError(links, "{name: box-extra", "not a PDDL object of type position");
 }
 
@@ -292,8 +292,8 @@ TEST_F(LinksLoader, PddlPositionMissingFromTheLinks) {
 }
 
 TEST_F(LinksLoader, BelongsToContradictsTheLinks) {
-  std::string problem = replaced(kProblem, "(belongs-to box-goal flat-box placement)",
-                                 "(belongs-to box-goal forklift-1 placement)");
+  std::string problem =
+      replaced(kProblem, "(belongs-to box-goal flat-box placement)", "(belongs-to box-goal forklift-1 placement)");
   expectProblemError(problem, "belongs-to box-goal forklift-1", "contradicts the links file");
 }
 
@@ -332,8 +332,8 @@ TEST_F(LinksLoader, EffectOnUnknownObstacle) {
 TEST_F(LinksLoader, GraspPlacementWithoutComposition) {
   std::string links = replaced(kLinks, "at: {grasp-placement: flat-box}", "at: {grasp-placement: big-box}");
   std::string problem = replaced(kProblem, "flat-box - obj", "flat-box big-box - obj");
-  expectLinksError(links, "at: {grasp-placement: big-box}",
-                   "no composition of robot 'forklift-1' and object 'big-box'", problem);
+  expectLinksError(links, "at: {grasp-placement: big-box}", "no composition of robot 'forklift-1' and object 'big-box'",
+                   problem);
 }
 
 TEST_F(LinksLoader, DomainWithAFixedPredicateOfTheWrongArity) {

@@ -60,8 +60,7 @@ std::string errorOf(Fn&& fn) {
 // A binary STL of the unit cube [0, 1]^3 (12 triangles), with "solid" at the start of its header
 // as some exporters write it.
 std::string binaryCube() {
-  const float v[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                         {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const float v[8][3] = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
                         {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
   std::string out(80, ' ');
@@ -133,7 +132,8 @@ TEST(MeshReader, ErrorsNameFileAndLine) {
   EXPECT_EQ(errorOf([&] { parseStl(broken, "t.stl"); }), "t.stl:5: error: expected three numbers after 'vertex'");
   std::string fourVertices = stl;
   fourVertices.insert(fourVertices.find("    endloop"), "      vertex 2 2 2\n");
-  EXPECT_EQ(errorOf([&] { parseStl(fourVertices, "t.stl"); }), "t.stl:8: error: a facet needs 3 vertices, this one has 4");
+  EXPECT_EQ(errorOf([&] { parseStl(fourVertices, "t.stl"); }),
+            "t.stl:8: error: a facet needs 3 vertices, this one has 4");
   EXPECT_EQ(errorOf([&] { parseStl(stl.substr(0, stl.find("endsolid")), "t.stl"); }),
             "t.stl: error: the ascii STL file ends inside a solid (missing 'endsolid')");
   EXPECT_NE(errorOf([] { parseStl("hello", "h.stl"); }).find("not an STL file"), std::string::npos);

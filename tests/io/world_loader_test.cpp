@@ -21,9 +21,7 @@ using namespace asymov::geometry;
 using asymov::testing::TempDir;
 constexpr double kPi = std::numbers::pi;
 
-std::string examplePath(const std::string& name) {
-  return std::string(ASYMOV_SOURCE_DIR) + "/examples/worlds/" + name;
-}
+std::string examplePath(const std::string& name) { return std::string(ASYMOV_SOURCE_DIR) + "/examples/worlds/" + name; }
 
 std::string readText(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -331,7 +329,8 @@ robots:
   // The slanted face of the scaled tetrahedron is x + y + z = 2.
   EXPECT_TRUE(checker.collidesWithStatic(ball, std::vector<double>{0.75, 0.75, 0}));
   EXPECT_FALSE(checker.collidesWithStatic(ball, std::vector<double>{1.2, 1.2, 0}));
-  EXPECT_NEAR(checker.distanceToStatic(ball, std::vector<double>{1.2, 1.2, 0}), (1.2 + 1.2 + 0.5 - 2) / std::sqrt(3.0) - 0.1, 1e-4);
+  EXPECT_NEAR(checker.distanceToStatic(ball, std::vector<double>{1.2, 1.2, 0}),
+              (1.2 + 1.2 + 0.5 - 2) / std::sqrt(3.0) - 0.1, 1e-4);
   // The square sheet at z = 0 around (3, 3): a ball at height 0.5 is 0.4 above it.
   EXPECT_NEAR(checker.distanceToStatic(ball, std::vector<double>{3.2, 2.9, 0}), 0.4, 1e-4);
   // A mesh file that does not exist, and one that does not parse.
@@ -367,32 +366,38 @@ TEST(WorldLoader, ErrorsNameFileAndLine) {
   expectErrorAt(replaced(m, "type: planar", "type: hinge"), "hinge", "unknown joint type 'hinge'");
   expectErrorAt(replaced(m, "  - name: bot", "  - name: wall"), "  - name: wall\n    links",
                 "the name 'wall' is already used by the static body at line 4");
-  expectErrorAt(m + "  - name: bot\n    links: [{name: l}]\n    joints: [{name: j, type: fixed, parent: world, child: l}]\n",
-                "  - name: bot\n    links: [", "the name 'bot' is already used by the robot at line 9");
-  expectErrorAt(replaced(m, "base: [2, 2, 0]", "base: [7, 2, 0]"), "base: [7", "initial value 7 of 'base.x' is outside its limits [-5, 5]");
+  expectErrorAt(
+      m + "  - name: bot\n    links: [{name: l}]\n    joints: [{name: j, type: fixed, parent: world, child: l}]\n",
+      "  - name: bot\n    links: [", "the name 'bot' is already used by the robot at line 9");
+  expectErrorAt(replaced(m, "base: [2, 2, 0]", "base: [7, 2, 0]"), "base: [7",
+                "initial value 7 of 'base.x' is outside its limits [-5, 5]");
   expectErrorAt(replaced(m, "base: [2, 2, 0]", "base: [2, 2]"), "base: [2, 2]", "takes 3 values [x, y, yaw]");
-  expectErrorAt(replaced(m, "initial: {base: [2, 2, 0]}", "initial: {arm: 1}"), "initial", "robot 'bot' has no joint 'arm'");
-  expectErrorAt(replaced(m, "asymov_world: 1\n", "asymov_world: 1\nasymov_world: 1  # again\n"), "asymov_world: 1  # again",
-                "duplicate key 'asymov_world' in the world file (first at line 1)");
-  EXPECT_NE(loadError(replaced(m, "asymov_world: 1\n", "")).find("bad.yaml:1:1: error: missing required key 'asymov_world'"),
-            std::string::npos);
+  expectErrorAt(replaced(m, "initial: {base: [2, 2, 0]}", "initial: {arm: 1}"), "initial",
+                "robot 'bot' has no joint 'arm'");
+  expectErrorAt(replaced(m, "asymov_world: 1\n", "asymov_world: 1\nasymov_world: 1  # again\n"),
+                "asymov_world: 1  # again", "duplicate key 'asymov_world' in the world file (first at line 1)");
+  EXPECT_NE(
+      loadError(replaced(m, "asymov_world: 1\n", "")).find("bad.yaml:1:1: error: missing required key 'asymov_world'"),
+      std::string::npos);
   {
     std::string message = loadError(replaced(m, "asymov_world: 1", "asymov_world: 2"));
     EXPECT_NE(message.find("bad.yaml:1:15: unsupported: format version 2"), std::string::npos) << message;
   }
   expectErrorAt(replaced(m, "max: [5, 5, 3]", "max: [5, -6, 3]"), "workspace", "min must be below max");
   expectErrorAt(m + "units: {angle: grad}\n", "grad", "unknown angle unit 'grad'");
-  expectErrorAt(replaced(m, "      - box: {size: [1, 1, 1]}\n", "      - box: {size: [1, 1, 1]}\n        color: [2, 0, 0]\n"),
-                "[2, 0, 0]", "colour components are between 0 and 1");
-  expectErrorAt(replaced(m, "pose: {xyz: [0, 0, 0.5]}", "pose: {xyz: [0, 0, 0.5], relative_to: table}"), "0.5], relative_to",
-                "unknown key 'relative_to'");
-  expectErrorAt(replaced(m, "  - name: wall\n", "  - name: wall\n    pose: {relative_to: table}\n"), "relative_to: table",
-                "unknown frame 'table' in relative_to");
+  expectErrorAt(
+      replaced(m, "      - box: {size: [1, 1, 1]}\n", "      - box: {size: [1, 1, 1]}\n        color: [2, 0, 0]\n"),
+      "[2, 0, 0]", "colour components are between 0 and 1");
+  expectErrorAt(replaced(m, "pose: {xyz: [0, 0, 0.5]}", "pose: {xyz: [0, 0, 0.5], relative_to: table}"),
+                "0.5], relative_to", "unknown key 'relative_to'");
+  expectErrorAt(replaced(m, "  - name: wall\n", "  - name: wall\n    pose: {relative_to: table}\n"),
+                "relative_to: table", "unknown frame 'table' in relative_to");
   expectErrorAt(replaced(m, "{name: base, type: planar, parent: world, child: body}",
                          "{name: base, type: planar, parent: world, child: body, axis: [0, 0, 1]}"),
                 "axis", "only prismatic and revolute joints have an axis");
-  expectErrorAt(replaced(m, "    joints:\n", "    joints:\n      - {name: base, type: fixed, parent: world, child: body}\n"),
-                "name: base, type: planar", "two joints named 'base'");
+  expectErrorAt(
+      replaced(m, "    joints:\n", "    joints:\n      - {name: base, type: fixed, parent: world, child: body}\n"),
+      "name: base, type: planar", "two joints named 'base'");
 }
 
 TEST(WorldLoader, StructureErrors) {
@@ -419,8 +424,8 @@ robots:
                 "{name: c}", "link 'c' is not the child of any joint");
   expectErrorAt(replaced(t, "parent: b, child: c", "parent: world, child: c"), "parent: world, child: c",
                 "two joints whose parent is world");
-  expectErrorAt(replaced(t, "parent: world, child: a", "parent: c, child: a"), "    joints:",
-                "needs one joint whose parent is world");
+  expectErrorAt(replaced(t, "parent: world, child: a", "parent: c, child: a"),
+                "    joints:", "needs one joint whose parent is world");
   expectErrorAt(replaced(t, "limits: [0, 0.5]", "limits: [0.5, 0]"), "limits: [0.5", "lower limit 0.5 > upper limit 0");
   expectErrorAt(replaced(t, ", limits: [0, 0.5]", ""), "name: j3", "missing required key 'limits' in joint");
   expectErrorAt(replaced(t, "{name: j1, type: fixed, parent: world, child: a}",
@@ -428,8 +433,8 @@ robots:
                 "limits: [0, 1]", "a fixed joint has no limits");
   expectErrorAt(replaced(t, "{name: hand, link: c}", "{name: hand, link: d}"), "link: d", "names link 'd'");
   expectErrorAt(replaced(t, "{name: b}", "{name: a}"), "{name: a}\n      - {name: c}", "two links named 'a'");
-  expectErrorAt(replaced(t, "{name: hand, link: c}", "{name: hand, link: c}\n      - {name: hand, link: b}"), "{name: hand, link: b}",
-                "two attachment frames named 'hand'");
+  expectErrorAt(replaced(t, "{name: hand, link: c}", "{name: hand, link: c}\n      - {name: hand, link: b}"),
+                "{name: hand, link: b}", "two attachment frames named 'hand'");
   expectErrorAt(replaced(t, "  - name: arm\n", "  - name: arm/1\n"), "arm/1", "must not contain '/'");
   expectErrorAt(replaced(t, "  - name: arm\n", "  - name: world\n"), "name: world", "'world' is reserved");
 }
@@ -464,13 +469,17 @@ objects:
   expectErrorAt(replaced(t, "frame: hand,", "frame: claw,"), "claw", "no robot has an attachment frame named 'claw'");
   expectErrorAt(replaced(t, "frame: hand,", "frame: r2/hand,"), "r2/hand", "no robot named 'r2'");
   expectErrorAt(replaced(t, "frame: hand,", "frame: r1/claw,"), "r1/claw", "robot 'r1' has no attachment frame 'claw'");
-  expectErrorAt(replaced(t, "{on: table/top}", "{on: table/side}"), "table/side", "unknown support surface 'table/side'");
+  expectErrorAt(replaced(t, "{on: table/top}", "{on: table/side}"), "table/side",
+                "unknown support surface 'table/side'");
   expectErrorAt(replaced(t, "{on: table/top}", "{on: [table, shelf]}"), "shelf", "unknown static body 'shelf'");
   expectErrorAt(replaced(t, "xyz: [0, 0, 0.6]", "xyz: [0, 0, 9]"), "[0, 0, 9]", "outside the workspace");
-  expectErrorAt(replaced(t, "    pose: {xyz: [0, 0, 0.6]}", "    base: planar\n    pose: {xyz: [0, 0, 0.6], rpy: [0.1, 0, 0]}"),
-                "rpy: [0.1", "must be upright");
-  expectErrorAt(replaced(t, "    shapes: [{box: {size: [0.2, 0.2, 0.2]}}]\n", "    shapes: []\n"), "shapes: []", "object 'cube' has no shapes");
-  expectErrorAt(replaced(t, "    pose: {xyz: [0, 0, 0.6]}\n", ""), "  - name: cube", "missing required key 'pose' in object");
+  expectErrorAt(
+      replaced(t, "    pose: {xyz: [0, 0, 0.6]}", "    base: planar\n    pose: {xyz: [0, 0, 0.6], rpy: [0.1, 0, 0]}"),
+      "rpy: [0.1", "must be upright");
+  expectErrorAt(replaced(t, "    shapes: [{box: {size: [0.2, 0.2, 0.2]}}]\n", "    shapes: []\n"), "shapes: []",
+                "object 'cube' has no shapes");
+  expectErrorAt(replaced(t, "    pose: {xyz: [0, 0, 0.6]}\n", ""), "  - name: cube",
+                "missing required key 'pose' in object");
   auto slashed = replaced(t, "frame: hand,", "frame: r1/hand,");
   world = loadWorldFromString(slashed, "ok.yaml");
   EXPECT_EQ(world->grasps(*world->findRobot("cube"))[0].robot, *world->findRobot("r1"));
@@ -481,7 +490,8 @@ TEST(WorldLoader, EmptyAndNonMapFiles) {
   EXPECT_EQ(loadError("# only a comment\n"), "bad.yaml: error: the world file is empty");
   EXPECT_EQ(loadError("hello"), "bad.yaml:1:1: error: expected a map for the world file, got 'hello'");
   EXPECT_EQ(loadError("- a\n- b\n"), "bad.yaml:1:1: error: expected a map for the world file, got a list");
-  EXPECT_NE(loadError("asymov_world: 1\nworkspace: {min: [0, 0, 0], max: [1, 1, 1]\n").find("YAML syntax"), std::string::npos);
+  EXPECT_NE(loadError("asymov_world: 1\nworkspace: {min: [0, 0, 0], max: [1, 1, 1]\n").find("YAML syntax"),
+            std::string::npos);
   try {
     loadWorld("/nonexistent/world.yaml");
     FAIL();

@@ -36,9 +36,10 @@ TEST(YamlReader, DeepNestingIsAnErrorNotACrash) {
 }
 
 TEST(YamlReader, TypedScalars) {
-  auto doc = Document::fromString("n: 2.5\nm: -1e-3\np: +4\ns: hello\nb: true\nbad: 2.5x\ninf: .inf\n"
-                                  "nothing:\nlist: [1, 2, 3]\n",
-                                  "t.yaml");
+  auto doc = Document::fromString(
+      "n: 2.5\nm: -1e-3\np: +4\ns: hello\nb: true\nbad: 2.5x\ninf: .inf\n"
+      "nothing:\nlist: [1, 2, 3]\n",
+      "t.yaml");
   Map m(doc, doc.root(), "test", {"n", "m", "p", "s", "b", "bad", "inf", "nothing", "list"});
   EXPECT_EQ(doc.number(m.get("n"), "n"), 2.5);
   EXPECT_EQ(doc.number(m.get("m"), "m"), -1e-3);
@@ -59,24 +60,26 @@ TEST(YamlReader, TypedScalars) {
 TEST(YamlReader, MapChecksKeys) {
   auto doc = Document::fromString("top:\n  a: 1\n  colour: 2\n", "k.yaml");
   Map top(doc, doc.root(), "the file", {"top"});
-  EXPECT_EQ(errorOf([&] { Map(doc, top.get("top"), "a shape", {"a", "color"}); }),
+  EXPECT_EQ(errorOf([&] {
+              Map(doc, top.get("top"), "a shape", {"a", "color"});
+            }),
             "k.yaml:3:3: error: unknown key 'colour' in a shape; expected one of: a, color");
   Map inner(doc, top.get("top"), "a shape", {"a", "colour", "name"});
   EXPECT_TRUE(inner.has("a"));
   EXPECT_FALSE(inner.has("name"));
-  EXPECT_EQ(errorOf([&] { inner.require("name"); }),
-            "k.yaml:2:3: error: missing required key 'name' in a shape");
+  EXPECT_EQ(errorOf([&] { inner.require("name"); }), "k.yaml:2:3: error: missing required key 'name' in a shape");
   EXPECT_EQ(doc.at(inner.keyNode("colour")).line, 3);
 }
 
 TEST(YamlReader, DuplicateKeysAndMergeKeys) {
   auto doc = Document::fromString("a: 1\nb: 2\na: 3\n", "d.yaml");
-  EXPECT_EQ(errorOf([&] { Map(doc, doc.root(), "the file", {"a", "b"}); }),
+  EXPECT_EQ(errorOf([&] {
+              Map(doc, doc.root(), "the file", {"a", "b"});
+            }),
             "d.yaml:3:1: error: duplicate key 'a' in the file (first at line 1)");
   auto merge = Document::fromString("base: &b {x: 1}\nother:\n  <<: *b\n", "m.yaml");
   Map top(merge, merge.root(), "the file", {"base", "other"});
-  EXPECT_NE(errorOf([&] { Map(merge, top.get("other"), "other", {"x"}); }).find("merge keys"),
-            std::string::npos);
+  EXPECT_NE(errorOf([&] { Map(merge, top.get("other"), "other", {"x"}); }).find("merge keys"), std::string::npos);
 }
 
 TEST(YamlReader, NotAMap) {

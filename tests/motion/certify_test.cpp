@@ -91,7 +91,8 @@ TEST(MotionCertifier, CertifiedQueriesNeedNoPadding) {
       QueryOptions options;
       options.seed = seed;
       options.certifier = &certifier;
-      const QueryResult r = solveQuery(map, validator, xy(0.5, 0.5), xy(9.5, 9.5), StopCondition::timeLimit(5), options);
+      const QueryResult r =
+          solveQuery(map, validator, xy(0.5, 0.5), xy(9.5, 9.5), StopCondition::timeLimit(5), options);
       ASSERT_TRUE(r.solved) << r.failure;
       EXPECT_TRUE(certifier.certify(r.path));
       EXPECT_TRUE(test::independentlyFree(world, r.path, 0.002)) << seed;

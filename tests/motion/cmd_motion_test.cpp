@@ -1,10 +1,10 @@
 // End to end: the `asymov motion` subcommand on the bundled example worlds.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <array>
 #include <cstdio>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
@@ -52,7 +52,7 @@ TEST(MotionCommand, ForkliftToTheOtherRoomSameSeedSamePath) {
 
 TEST(MotionCommand, CarryingTheBoxToTheShelf) {
   const Result r = asymov(world("forklift-room.yaml") +
-                       " --robot forklift-1 --holding box --from -3,-2,0,0.02 --to 5.5,-0.5,-1.5708,0.821 -q");
+                          " --robot forklift-1 --holding box --from -3,-2,0,0.02 --to 5.5,-0.5,-1.5708,0.821 -q");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("5.5000 -0.5000 -1.5708 0.8210"), std::string::npos) << r.output;
 }
@@ -82,7 +82,8 @@ TEST(MotionCommand, ErrorsAndCollisionsHaveTheirExitCodes) {
 
 TEST(MotionCommand, NoPathWithinTheLimit) {
   // No time to grow the roadmap: start and goal are in different rooms, not directly joined.
-  const Result r = asymov(world("forklift-room.yaml") + " --robot forklift-1 --from init --to 4,0,3.14,0 --time-limit 0");
+  const Result r =
+      asymov(world("forklift-room.yaml") + " --robot forklift-1 --from init --to 4,0,3.14,0 --time-limit 0");
   EXPECT_EQ(r.exitCode, 11) << r.output;
   EXPECT_NE(r.output.find("no path: time limit"), std::string::npos) << r.output;
 }

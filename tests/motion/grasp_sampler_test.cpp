@@ -4,8 +4,8 @@
 
 #include "geometry/collision.hpp"
 #include "io/world_loader.hpp"
-#include "motion/robot_adapter.hpp"
 #include "motion/roadmap_grower.hpp"
+#include "motion/robot_adapter.hpp"
 #include "motion/visibility_prm.hpp"
 
 namespace asymov::motion {
@@ -21,7 +21,8 @@ void expectHolds(const geometry::World& world, geometry::RobotId robot, geometry
   const geometry::Robot& r = world.robot(robot);
   const int frame = *world.graspFrame(robot, object, s.grasp);
   const std::span<const double> q(s.config.data(), static_cast<std::size_t>(s.config.size()));
-  const Eigen::Isometry3d held = r.framePose(frame, q) * world.grasps(object)[static_cast<std::size_t>(s.grasp)].frameToObject;
+  const Eigen::Isometry3d held =
+      r.framePose(frame, q) * world.grasps(object)[static_cast<std::size_t>(s.grasp)].frameToObject;
   EXPECT_LT((held.translation() - s.objectPose.translation()).norm(), 1e-4);
   EXPECT_TRUE(held.linear().isApprox(s.objectPose.linear(), 1e-4));
   EXPECT_TRUE(r.withinLimits(q, 1e-9));

@@ -60,8 +60,8 @@ TEST(MotionIk, NumericJacobianMatchesTheAnalyticOne) {
   Rng rng(2);
   for (int i = 0; i < 20; ++i) {
     const Config q = space.sample(rng);
-    EXPECT_TRUE(analytic.arm.jacobian(q).isApprox(analytic.jacobian(q), 1e-5))
-        << analytic.arm.jacobian(q) << "\n\n" << analytic.jacobian(q);
+    EXPECT_TRUE(analytic.arm.jacobian(q).isApprox(analytic.jacobian(q), 1e-5)) << analytic.arm.jacobian(q) << "\n\n"
+                                                                               << analytic.jacobian(q);
   }
 }
 
@@ -116,8 +116,9 @@ TEST(MotionIk, PoseTargetSamplerProducesConfigurationsOnTheConstraint) {
   TwoLinkArm arm;
   const ConfigurationSpace space = armSpace();
   // "Placements" on a segment of the line y = 0.8, x in [0.2, 1.2].
-  PoseTargetSampler sampler(space, arm, [](Rng& r) -> std::optional<Pose> { return target(r.uniform(0.2, 1.2), 0.8); },
-                            positionOnly(), 3, "shelf");
+  PoseTargetSampler sampler(
+      space, arm, [](Rng& r) -> std::optional<Pose> { return target(r.uniform(0.2, 1.2), 0.8); }, positionOnly(), 3,
+      "shelf");
   EXPECT_EQ(sampler.name(), "shelf");
   Rng rng(8);
   Config q;
@@ -132,7 +133,8 @@ TEST(MotionIk, PoseTargetSamplerProducesConfigurationsOnTheConstraint) {
   }
   EXPECT_GE(ok, 38);
   // A generator that fails makes the sampler fail.
-  PoseTargetSampler none(space, arm, [](Rng&) -> std::optional<Pose> { return std::nullopt; }, positionOnly());
+  PoseTargetSampler none(
+      space, arm, [](Rng&) -> std::optional<Pose> { return std::nullopt; }, positionOnly());
   EXPECT_FALSE(none.sample(rng, q));
 }
 

@@ -97,8 +97,7 @@ TEST(MotionKNearestPrm, MaxConnectionDistanceLimitsEdges) {
   MotionValidator validator(*space, checker, kResolution);
   KNearestPrm prm(map, validator, nullptr, test::growerOptions(2, 0.5));
   prm.grow(StopCondition::stepLimit(300));
-  for (std::size_t i = 0; i < map.edgeCount(); ++i)
-    EXPECT_LE(map.edge(EdgeId(static_cast<std::int32_t>(i))).cost, 0.5);
+  for (std::size_t i = 0; i < map.edgeCount(); ++i) EXPECT_LE(map.edge(EdgeId(static_cast<std::int32_t>(i))).cost, 0.5);
   EXPECT_GT(map.edgeCount(), 0u);
 }
 

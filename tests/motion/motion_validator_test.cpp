@@ -33,7 +33,10 @@ struct Fixture {
 TEST(MotionValidator, ResolutionIsAbsoluteInMetricUnits) {
   Fixture f;
   long calls = 0;
-  FunctionChecker free([&](const Config&) { ++calls; return true; });
+  FunctionChecker free([&](const Config&) {
+    ++calls;
+    return true;
+  });
   MotionValidator v(f.space, free, 0.1);
   EXPECT_EQ(v.stepCount(xy(0, 0), xy(1, 0)), 10);
   EXPECT_TRUE(v.checkMotion(xy(0, 0), xy(1, 0)));
@@ -52,7 +55,10 @@ TEST(MotionValidator, MidpointFirstGivesEarlyExit) {
   Fixture f;
   long calls = 0;
   // A thin wall at x = 5 (the segment's midpoint).
-  FunctionChecker wall([&](const Config& q) { ++calls; return std::abs(q[0] - 5.0) > 0.01; });
+  FunctionChecker wall([&](const Config& q) {
+    ++calls;
+    return std::abs(q[0] - 5.0) > 0.01;
+  });
   MotionValidator v(f.space, wall, 0.01);
   EXPECT_FALSE(v.checkMotion(xy(0, 1), xy(10, 1)));
   EXPECT_EQ(calls, 1);

@@ -23,7 +23,8 @@ TEST(MotionNearestNeighborIndex, AgreesWithBruteForceInAWrappingMetric) {
     for (int t = 0; t < 30; ++t) {
       const Config q = space.sample(rng);
       std::vector<std::pair<double, std::int32_t>> all;
-      for (std::size_t i = 0; i < points.size(); ++i) all.emplace_back(space.distance(q, points[i]), static_cast<std::int32_t>(i));
+      for (std::size_t i = 0; i < points.size(); ++i)
+        all.emplace_back(space.distance(q, points[i]), static_cast<std::int32_t>(i));
       std::sort(all.begin(), all.end());
       const auto hits = index.nearestK(q, 4);
       ASSERT_EQ(hits.size(), std::min<std::size_t>(4, points.size()));

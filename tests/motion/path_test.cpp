@@ -32,7 +32,8 @@ TEST(MotionPath, DensifiedKeepsShapeAndBoundsSteps) {
   const Path p({a, b, c});
   const Path d = p.densified(space, 0.1);
   EXPECT_NEAR(d.length(space), p.length(space), 1e-9);
-  for (std::size_t i = 1; i < d.size(); ++i) EXPECT_LE(space.distance(d.waypoints()[i - 1], d.waypoints()[i]), 0.1 + 1e-12);
+  for (std::size_t i = 1; i < d.size(); ++i)
+    EXPECT_LE(space.distance(d.waypoints()[i - 1], d.waypoints()[i]), 0.1 + 1e-12);
   EXPECT_EQ(d.front(), a);
   EXPECT_EQ(d.back(), c);
   // The angle goes the short way, through pi: no waypoint near 0.

@@ -6,9 +6,9 @@
 
 #include "core/rng.hpp"
 #include "geometry/pose.hpp"
-#include "motion/motion_validator.hpp"
 #include "motion/lazy_validation.hpp"
 #include "motion/motion_query.hpp"
+#include "motion/motion_validator.hpp"
 #include "rover_world.hpp"
 
 namespace asymov::motion {

@@ -24,8 +24,8 @@ inline std::shared_ptr<const geometry::World> roverWorld(double door = 1.0) {
   d.workspace = Eigen::AlignedBox3d(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(10, 6, 2));
   geometry::StaticBody walls;
   walls.name = "walls";
-  walls.shapes = {box(10, 0.2, 1, 5, -0.1, 0.5), box(10, 0.2, 1, 5, 6.1, 0.5),
-                  box(0.2, 6, 1, -0.1, 3, 0.5), box(0.2, 6, 1, 10.1, 3, 0.5)};
+  walls.shapes = {box(10, 0.2, 1, 5, -0.1, 0.5), box(10, 0.2, 1, 5, 6.1, 0.5), box(0.2, 6, 1, -0.1, 3, 0.5),
+                  box(0.2, 6, 1, 10.1, 3, 0.5)};
   geometry::StaticBody wall;
   wall.name = "middle-wall";
   const double low = 3 - door / 2, high = 3 + door / 2;

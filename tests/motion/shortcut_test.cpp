@@ -26,8 +26,7 @@ Path roadmapPath(const DiscWorld& world, std::uint64_t seed) {
   MotionValidator validator(*space, checker, kResolution);
   VisibilityPrm prm(map, validator, nullptr, test::growerOptions(seed));
   const NodeId s = prm.addConfiguration(xy(0.5, 0.5)).node, g = prm.addConfiguration(xy(9.5, 9.5)).node;
-  prm.grow(StopCondition::when([&] { return map.sameComponent(s, g); }, "solved") |
-           StopCondition::stepLimit(100000));
+  prm.grow(StopCondition::when([&] { return map.sameComponent(s, g); }, "solved") | StopCondition::stepLimit(100000));
   const std::array a{s}, b{g};
   auto p = shortestPath(map, a, b);
   return p ? p->toPath(map) : Path();

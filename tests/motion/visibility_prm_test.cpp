@@ -23,8 +23,7 @@ struct Outcome {
   GrowthStats stats;
 };
 
-Outcome solve(const DiscWorld& world, const Config& from, const Config& to, std::uint64_t seed,
-          bool bridge) {
+Outcome solve(const DiscWorld& world, const Config& from, const Config& to, std::uint64_t seed, bool bridge) {
   auto space = world.space();
   Roadmap map(space);
   DiscChecker checker(world, kPadding);

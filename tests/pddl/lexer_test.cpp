@@ -12,8 +12,7 @@ using K = Token::Kind;
 TEST(PddlLexer, SplitsParenthesesAndWordsWithPositions) {
   TokenList t("(define (Domain X-1)\n\t(:predicates ?v - Type))", "f.pddl");
   ASSERT_EQ(t.size(), 14u);
-  const char* texts[] = {"(",           "define", "(", "domain", "x-1", ")", "(",
-                         ":predicates", "?v",     "-", "type",   ")",   ")"};
+  const char* texts[] = {"(", "define", "(", "domain", "x-1", ")", "(", ":predicates", "?v", "-", "type", ")", ")"};
   for (std::size_t i = 0; i + 1 < t.size(); ++i) EXPECT_EQ(t[i].text, texts[i]) << i;
   EXPECT_EQ(t[0].kind, K::kOpen);
   EXPECT_EQ(t[1].kind, K::kWord);

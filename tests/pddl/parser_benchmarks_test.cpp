@@ -30,8 +30,7 @@ std::map<std::string, std::string> referenceProblems() {
   while (std::getline(in, line)) {
     std::istringstream fields(line);
     std::string domain, problem;
-    if (std::getline(fields, domain, '\t') && std::getline(fields, problem, '\t'))
-      out[domain] = problem;
+    if (std::getline(fields, domain, '\t') && std::getline(fields, problem, '\t')) out[domain] = problem;
   }
   return out;
 }
@@ -102,8 +101,7 @@ TEST(PddlParserBenchmarks, EachInstanceParsesInAFewMilliseconds) {
       const auto start = std::chrono::steady_clock::now();
       Domain d = parseDomain(domainText, name);
       Problem p = parseProblem(problemText, problemFile, d);
-      const std::chrono::duration<double, std::milli> took =
-          std::chrono::steady_clock::now() - start;
+      const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
       best = std::min(best, took.count());
     }
     // Release builds take well under 1 ms; the bound leaves room for sanitizer builds.

@@ -75,20 +75,17 @@ TEST(PddlParserErrors, ExtraClosingParenthesis) {
 }
 
 TEST(PddlParserErrors, UnexpectedEndOfFile) {
-  EXPECT_EQ(domainError(""),
-            "d.pddl:1:1: error: unexpected end of file: expected '(define (domain ...) ...)'");
+  EXPECT_EQ(domainError(""), "d.pddl:1:1: error: unexpected end of file: expected '(define (domain ...) ...)'");
   EXPECT_EQ(domainError("; only a comment\n  "),
             "d.pddl:2:3: error: unexpected end of file: expected '(define (domain ...) ...)'");
-  EXPECT_EQ(problemError("\n"),
-            "p.pddl:2:1: error: unexpected end of file: expected '(define (problem ...) ...)'");
+  EXPECT_EQ(problemError("\n"), "p.pddl:2:1: error: unexpected end of file: expected '(define (problem ...) ...)'");
 }
 
 TEST(PddlParserErrors, NestingTooDeep) {
   std::string text = "(define (domain d) (:predicates (p)) (:action a :precondition ";
   for (int i = 0; i < 2 * kMaxNesting; ++i) text += "(not ";
-  EXPECT_EQ(domainError(text),
-            "d.pddl:1:" + std::to_string(63 + 5 * (kMaxNesting - 2)) +
-                ": error: expressions nested too deeply (more than 1000 levels)");
+  EXPECT_EQ(domainError(text), "d.pddl:1:" + std::to_string(63 + 5 * (kMaxNesting - 2)) +
+                                   ": error: expressions nested too deeply (more than 1000 levels)");
 }
 
 TEST(PddlParserErrors, UnknownPredicate) {
@@ -100,8 +97,7 @@ TEST(PddlParserErrors, UnknownPredicate) {
 }
 
 TEST(PddlParserErrors, WrongArity) {
-  EXPECT_EQ(actionError("(at ?b)", "(clear ?r)"),
-            "d.pddl:7:16: error: predicate 'at' expects 2 arguments, got 1");
+  EXPECT_EQ(actionError("(at ?b)", "(clear ?r)"), "d.pddl:7:16: error: predicate 'at' expects 2 arguments, got 1");
   EXPECT_EQ(actionError("(at ?b ?r)", "(clear ?r ?r)"),
             "d.pddl:8:10: error: predicate 'clear' expects 1 argument, got 2");
   EXPECT_EQ(problemError("(define (problem p) (:domain d) (:objects r1 - room b1 - ball)\n"
@@ -109,8 +105,7 @@ TEST(PddlParserErrors, WrongArity) {
             "p.pddl:2:11: error: predicate 'at' expects 2 arguments, got 3");
   EXPECT_EQ(actionError("(at ?b ?r)", "(increase (total-cost) (dist ?r))"),
             "d.pddl:8:33: error: function 'dist' expects 2 arguments, got 1");
-  EXPECT_EQ(actionError("(= ?b)", "(clear ?r)"),
-            "d.pddl:7:16: error: '=' expects 2 arguments, got 1");
+  EXPECT_EQ(actionError("(= ?b)", "(clear ?r)"), "d.pddl:7:16: error: '=' expects 2 arguments, got 1");
 }
 
 TEST(PddlParserErrors, UndeclaredType) {
@@ -119,16 +114,13 @@ TEST(PddlParserErrors, UndeclaredType) {
             "d.pddl:2:24: error: unknown type 'b'");
   EXPECT_EQ(domainError("(define (domain d) (:types a) (:constants c - (either a z)))"),
             "d.pddl:1:57: error: unknown type 'z'");
-  EXPECT_EQ(problemError(
-                "(define (problem p) (:domain d)\n  (:objects r1 - rooms) (:init) (:goal (and)))"),
+  EXPECT_EQ(problemError("(define (problem p) (:domain d)\n  (:objects r1 - rooms) (:init) (:goal (and)))"),
             "p.pddl:2:18: error: unknown type 'rooms'");
-  EXPECT_EQ(actionError("(forall (?x - hall) (at ?b ?x))", "(clear ?r)"),
-            "d.pddl:7:29: error: unknown type 'hall'");
+  EXPECT_EQ(actionError("(forall (?x - hall) (at ?b ?x))", "(clear ?r)"), "d.pddl:7:29: error: unknown type 'hall'");
 }
 
 TEST(PddlParserErrors, UndeclaredConstantOrObject) {
-  EXPECT_EQ(actionError("(at ?b kitchen)", "(clear ?r)"),
-            "d.pddl:7:22: error: unknown constant 'kitchen'");
+  EXPECT_EQ(actionError("(at ?b kitchen)", "(clear ?r)"), "d.pddl:7:22: error: unknown constant 'kitchen'");
   EXPECT_EQ(problemError("(define (problem p) (:domain d) (:objects r1 - room)\n"
                          "  (:init (at-robby r2)) (:goal (and)))"),
             "p.pddl:2:20: error: unknown object 'r2'");
@@ -138,10 +130,8 @@ TEST(PddlParserErrors, UndeclaredConstantOrObject) {
 }
 
 TEST(PddlParserErrors, UnboundVariable) {
-  EXPECT_EQ(actionError("(at ?b ?room)", "(clear ?r)"),
-            "d.pddl:7:22: error: unbound variable '?room'");
-  EXPECT_EQ(actionError("(at ?b ?r)", "(forall (?x - room) (clear ?y))"),
-            "d.pddl:8:36: error: unbound variable '?y'");
+  EXPECT_EQ(actionError("(at ?b ?room)", "(clear ?r)"), "d.pddl:7:22: error: unbound variable '?room'");
+  EXPECT_EQ(actionError("(at ?b ?r)", "(forall (?x - room) (clear ?y))"), "d.pddl:8:36: error: unbound variable '?y'");
   EXPECT_EQ(problemError("(define (problem p) (:domain d) (:objects r1 - room) (:init)\n"
                          "  (:goal (at-robby ?r)))"),
             "p.pddl:2:20: error: unbound variable '?r'");
@@ -244,8 +234,7 @@ TEST(PddlParserErrors, MissingFile) {
     parseDomainFile(ASYMOV_SOURCE_DIR);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.what(),
-              std::string(ASYMOV_SOURCE_DIR) + ": error: cannot open file: it is a directory");
+    EXPECT_EQ(e.what(), std::string(ASYMOV_SOURCE_DIR) + ": error: cannot open file: it is a directory");
   }
 }
 
@@ -256,8 +245,7 @@ TEST(PddlParserErrors, WrongKindOfFileOrStructure) {
   EXPECT_EQ(problemError(kDomain),
             "p.pddl:1:10: error: expected 'problem' after '(define (', found 'domain': this is a "
             "domain file, not a problem");
-  EXPECT_EQ(domainError("(domain d)"),
-            "d.pddl:1:2: error: expected 'define' after '(', found 'domain'");
+  EXPECT_EQ(domainError("(domain d)"), "d.pddl:1:2: error: expected 'define' after '(', found 'domain'");
   EXPECT_EQ(domainError("define"),
             "d.pddl:1:1: error: expected '(' to start '(define (domain ...) ...)', found 'define'");
   EXPECT_EQ(domainError("(define (domain d)) (define (domain e))"),
@@ -265,8 +253,7 @@ TEST(PddlParserErrors, WrongKindOfFileOrStructure) {
   EXPECT_EQ(domainError("(define (domain d) predicates)"),
             "d.pddl:1:20: error: expected '(' to start a domain section such as (:predicates ...), "
             "found 'predicates'");
-  EXPECT_EQ(domainError("(define (domain d) (:action))"),
-            "d.pddl:1:28: error: expected an action name, found ')'");
+  EXPECT_EQ(domainError("(define (domain d) (:action))"), "d.pddl:1:28: error: expected an action name, found ')'");
   EXPECT_EQ(domainError("(define (domain d) (:predicates (p ?x) (?y)))"),
             "d.pddl:1:41: error: '?y' is not a valid predicate name (a name starts with a letter "
             "and has only letters, digits, '-' and '_')");
@@ -280,10 +267,9 @@ TEST(PddlParserErrors, WrongKindOfFileOrStructure) {
             "p.pddl:1:46: error: the problem has no (:init ...) section");
   EXPECT_EQ(problemError("(define (problem p) (:init) (:goal (and)))"),
             "p.pddl:1:42: error: the problem has no (:domain <name>) section");
-  EXPECT_EQ(
-      problemError("(define (problem p) (:domain d) (:init) (:goal (and) (and)))"),
-      "p.pddl:1:54: error: expected ')' after the goal condition (':goal' takes exactly one), "
-      "found '('");
+  EXPECT_EQ(problemError("(define (problem p) (:domain d) (:init) (:goal (and) (and)))"),
+            "p.pddl:1:54: error: expected ')' after the goal condition (':goal' takes exactly one), "
+            "found '('");
 }
 
 TEST(PddlParserErrors, MalformedConditionsAndEffects) {
@@ -302,8 +288,7 @@ TEST(PddlParserErrors, MalformedConditionsAndEffects) {
             "d.pddl:7:24: error: expected a variable such as '?x', found 'x'");
   EXPECT_EQ(actionError("(clear ?r)", "(or (clear ?r))"),
             "d.pddl:8:10: error: 'or' can appear in conditions only, not in an effect");
-  EXPECT_EQ(actionError("(clear ?r)", "(not (= ?r ?r))"),
-            "d.pddl:8:15: error: an effect cannot change an equality");
+  EXPECT_EQ(actionError("(clear ?r)", "(not (= ?r ?r))"), "d.pddl:8:15: error: an effect cannot change an equality");
   EXPECT_EQ(actionError("(clear ?r)", "(not (not (clear ?r)))"),
             "d.pddl:8:15: error: expected an atom such as (p ?x) here, found '(not ...)'");
   EXPECT_EQ(actionError("(when (clear ?r) (clear ?r))", "(clear ?r)"),
@@ -311,8 +296,7 @@ TEST(PddlParserErrors, MalformedConditionsAndEffects) {
   EXPECT_EQ(actionError("(clear ?r)", "(clear ?r) :cost 3"),
             "d.pddl:8:20: error: unexpected ':cost' in action 'a' (expected ':parameters', "
             "':precondition' or ':effect')");
-  EXPECT_EQ(actionError("(clear ?r)", "clear"),
-            "d.pddl:8:9: error: expected '(' after ':effect', found 'clear'");
+  EXPECT_EQ(actionError("(clear ?r)", "clear"), "d.pddl:8:9: error: expected '(' after ':effect', found 'clear'");
   EXPECT_EQ(domainError("(define (domain d) (:predicates (and ?x)))"),
             "d.pddl:1:34: error: 'and' is a reserved word and cannot name a predicate");
 }
@@ -350,8 +334,7 @@ TEST(PddlParserErrors, UnsupportedFeatures) {
   const std::string head = "(define (domain d) ";
   EXPECT_EQ(domainError(head + "(:requirements :strips :durative-actions))"),
             "U d.pddl:1:43: unsupported: requirement ':durative-actions'");
-  EXPECT_EQ(domainError(head + "(:requirements :fluents))"),
-            "U d.pddl:1:35: unsupported: requirement ':fluents'");
+  EXPECT_EQ(domainError(head + "(:requirements :fluents))"), "U d.pddl:1:35: unsupported: requirement ':fluents'");
   EXPECT_EQ(domainError(head + "(:requirements :numeric-fluents))"),
             "U d.pddl:1:35: unsupported: requirement ':numeric-fluents'");
   EXPECT_EQ(domainError(head + "(:requirements :derived-predicates))"),
@@ -368,15 +351,12 @@ TEST(PddlParserErrors, UnsupportedFeatures) {
             "U d.pddl:1:21: unsupported: durative actions (':durative-action')");
   EXPECT_EQ(domainError(head + "(:predicates (p)) (:derived (p) (and)))"),
             "U d.pddl:1:39: unsupported: derived predicates (':derived')");
-  EXPECT_EQ(domainError(head + "(:constraints (and)))"),
-            "U d.pddl:1:21: unsupported: constraints (':constraints')");
+  EXPECT_EQ(domainError(head + "(:constraints (and)))"), "U d.pddl:1:21: unsupported: constraints (':constraints')");
   EXPECT_EQ(domainError(head + "(:functions (f) - object))"),
             "U d.pddl:1:38: unsupported: object fluents (functions of type 'object')");
 
-  EXPECT_EQ(actionError("(< (dist ?r ?r) 3)", "(clear ?r)"),
-            "U d.pddl:7:16: unsupported: numeric conditions ('<')");
-  EXPECT_EQ(actionError("(>= (dist ?r ?r) 3)", "(clear ?r)"),
-            "U d.pddl:7:16: unsupported: numeric conditions ('>=')");
+  EXPECT_EQ(actionError("(< (dist ?r ?r) 3)", "(clear ?r)"), "U d.pddl:7:16: unsupported: numeric conditions ('<')");
+  EXPECT_EQ(actionError("(>= (dist ?r ?r) 3)", "(clear ?r)"), "U d.pddl:7:16: unsupported: numeric conditions ('>=')");
   EXPECT_EQ(actionError("(= (dist ?r ?r) 3)", "(clear ?r)"),
             "U d.pddl:7:18: unsupported: numeric conditions ('=' on function terms)");
   EXPECT_EQ(actionError("(preference p1 (clear ?r))", "(clear ?r)"),
@@ -416,14 +396,10 @@ TEST(PddlParserErrors, UnsupportedFeatures) {
 TEST(PddlParserErrors, MetricNeedsTotalCost) {
   Domain d = parseDomain("(define (domain e) (:predicates (p)))", "e.pddl");
   try {
-    parseProblem(
-        "(define (problem p) (:domain e) (:init) (:goal (p)) (:metric minimize (total-cost)))",
-        "p.pddl", d);
+    parseProblem("(define (problem p) (:domain e) (:init) (:goal (p)) (:metric minimize (total-cost)))", "p.pddl", d);
     ADD_FAILURE() << "no error";
   } catch (const InputError& e) {
-    EXPECT_STREQ(
-        e.what(),
-        "p.pddl:1:72: error: unknown function 'total-cost' (the domain does not declare it)");
+    EXPECT_STREQ(e.what(), "p.pddl:1:72: error: unknown function 'total-cost' (the domain does not declare it)");
   }
 }
 

@@ -53,8 +53,8 @@ Outcome tryProblem(const std::string& text, const Domain& domain) {
 }
 
 // Domains with the most varied syntax: ADL, action costs, types and constants.
-const std::vector<std::string> kDomains = {"miconic-fulladl", "woodworking-opt08-strips",
-                                           "schedule", "storage", "citycar-opt14-adl"};
+const std::vector<std::string> kDomains = {"miconic-fulladl", "woodworking-opt08-strips", "schedule", "storage",
+                                           "citycar-opt14-adl"};
 
 TEST(PddlParserRobustness, TruncatedDomainsNeverCrash) {
   for (const auto& name : kDomains) {
@@ -134,18 +134,10 @@ TEST(PddlParserRobustness, CorruptedFilesNeverCrash) {
       for (int e = 0; e < edits; ++e) {
         const std::size_t at = rng() % mutated.size();
         switch (rng() % 4) {
-          case 0:
-            mutated[at] = alphabet[rng() % alphabet.size()];
-            break;
-          case 1:
-            mutated.erase(at, 1 + rng() % 8);
-            break;
-          case 2:
-            mutated.insert(at, 1, alphabet[rng() % alphabet.size()]);
-            break;
-          default:
-            mutated[at] = static_cast<char>(rng() % 256);
-            break;
+          case 0: mutated[at] = alphabet[rng() % alphabet.size()]; break;
+          case 1: mutated.erase(at, 1 + rng() % 8); break;
+          case 2: mutated.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+          default: mutated[at] = static_cast<char>(rng() % 256); break;
         }
         if (mutated.empty()) mutated.push_back('(');
       }

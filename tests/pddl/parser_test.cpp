@@ -359,18 +359,15 @@ TEST(PddlParser, ConditionalAndUniversalEffects) {
 TEST(PddlParser, AdlAndQuantifiedPreconditionsImplyTheirParts) {
   Domain adl = parseDomain("(define (domain a) (:requirements :adl))", "a.pddl");
   for (const char* r :
-       {"adl", "strips", "typing", "negative-preconditions", "disjunctive-preconditions",
-        "equality", "quantified-preconditions", "existential-preconditions",
-        "universal-preconditions", "conditional-effects"})
+       {"adl", "strips", "typing", "negative-preconditions", "disjunctive-preconditions", "equality",
+        "quantified-preconditions", "existential-preconditions", "universal-preconditions", "conditional-effects"})
     EXPECT_TRUE(adl.hasRequirement(r)) << r;
   EXPECT_FALSE(adl.hasRequirement("action-costs"));
   EXPECT_EQ(adl.requirements.front(), "adl");  // the declared ones first
 
-  Domain q = parseDomain("(define (domain q) (:requirements :quantified-preconditions :strips))",
-                         "q.pddl");
-  EXPECT_EQ(q.requirements,
-            (std::vector<std::string>{"quantified-preconditions", "strips",
-                                      "existential-preconditions", "universal-preconditions"}));
+  Domain q = parseDomain("(define (domain q) (:requirements :quantified-preconditions :strips))", "q.pddl");
+  EXPECT_EQ(q.requirements, (std::vector<std::string>{"quantified-preconditions", "strips", "existential-preconditions",
+                                                      "universal-preconditions"}));
   // An empty list also means :strips.
   Domain e = parseDomain("(define (domain e) (:requirements))", "e.pddl");
   EXPECT_EQ(e.requirements, std::vector<std::string>{"strips"});
@@ -437,9 +434,8 @@ TEST(PddlParser, ActionCostsInTheProblem) {
   EXPECT_DOUBLE_EQ(p.initValues[2].value, 0.0);
   EXPECT_EQ(p.initValues[1].where.str(), "cp.pddl:3:43");  // the '=' of the second value
 
-  Problem noMetric = parseProblem(
-      "(define (problem n) (:domain costs) (:objects x - place) (:init) (:goal (at x)))", "n.pddl",
-      d);
+  Problem noMetric =
+      parseProblem("(define (problem n) (:domain costs) (:objects x - place) (:init) (:goal (at x)))", "n.pddl", d);
   EXPECT_FALSE(noMetric.minimizeTotalCost);
 }
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
+#include "core/rng.hpp"
 #include "geometry/collision.hpp"
 #include "io/world_loader.hpp"
-#include "core/rng.hpp"
 #include "motion/robot_adapter.hpp"
 #include "solution_builder.hpp"
 
@@ -29,7 +29,6 @@ std::shared_ptr<const geo::World> testWorld() {
   static auto world = io::loadWorld(std::string(ASYMOV_SOURCE_DIR) + "/tests/post/data/two-forklifts.yaml");
   return world;
 }
-
 
 // What every result must satisfy.
 void expectSound(const Trajectories& t, std::size_t steps) {
@@ -453,7 +452,8 @@ TEST(PostProcess, ALongPlanOfTwoRobotsInterleaved) {
   b.place("forklift-1", {-6, -4, 0, 0}).place("forklift-2", {6, 2, kPi, 0});
   Rng rng(5);
   for (std::uint32_t k = 0; k < 10; ++k) {
-    b.motion("forklift-1", {{rng.uniform(-6, -2), rng.uniform(-4, 2), 0, rng.uniform(0, 0.5)}}, {2 * k}, {2 * k + 2}, {2 * k});
+    b.motion("forklift-1", {{rng.uniform(-6, -2), rng.uniform(-4, 2), 0, rng.uniform(0, 0.5)}}, {2 * k}, {2 * k + 2},
+             {2 * k});
     b.motion("forklift-2", {{rng.uniform(2.5, 6), rng.uniform(-4, 2), kPi, 0}}, {2 * k + 1}, {2 * k + 3}, {2 * k + 1});
   }
   b.motion("forklift-1", {{-4, 3.5, 0, 0}});

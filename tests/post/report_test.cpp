@@ -5,11 +5,11 @@
 #include <unistd.h>
 
 #include <array>
-#include <iterator>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -42,7 +42,6 @@ std::shared_ptr<const geo::World> forkliftWorld() {
   static auto world = io::loadWorld(kExamples + "world.yaml");
   return world;
 }
-
 
 // A solved result by hand: forklift-2 takes the flat-box by its end-b, lifts and backs away,
 // puts it down; meanwhile forklift-1 drives in room A; two symbolic steps, one without robot.
@@ -83,8 +82,10 @@ const Fixture& solved() {
     f.report.strategy = "auto";
     f.report.result = &f.result;
     f.report.trajectories = &f.trajectories;
-    f.report.roadmaps = {{"forklift-1/transit", *forkliftWorld()->findRobot("forklift-1"),
-                          {{-5, 0, 0, 0}, {-4, 0.5, 0.1, 0}, {-3, 0, 0, 0}}, {{0, 1}, {1, 2}}}};
+    f.report.roadmaps = {{"forklift-1/transit",
+                          *forkliftWorld()->findRobot("forklift-1"),
+                          {{-5, 0, 0, 0}, {-4, 0.5, 0.1, 0}, {-3, 0, 0, 0}},
+                          {{0, 1}, {1, 2}}}};
     return f;
   }();
   return f;
@@ -156,7 +157,8 @@ TEST(ResultJson, HoldsTheProblemThePlanAndTheSchedule) {
 
   const auto& steps = f.result.solution->steps;
   ASSERT_EQ(doc["steps"].size(), steps.size());
-  const std::vector<std::string> kinds = {"motion", "composition", "motion", "decomposition", "motion", "symbolic", "symbolic"};
+  const std::vector<std::string> kinds = {"motion", "composition", "motion",  "decomposition",
+                                          "motion", "symbolic",    "symbolic"};
   for (std::size_t i = 0; i < steps.size(); ++i) {
     const json& s = doc["steps"][i];
     EXPECT_EQ(s["index"], i);
@@ -213,7 +215,8 @@ TEST(ResultJson, HoldsTheProblemThePlanAndTheSchedule) {
                           "blocked_motions", "adaptations", "reinstantiations", "duplicates", "setup_seconds",
                           "static_seconds", "learning_seconds", "initial_heuristic"})
     EXPECT_TRUE(stats.contains(key)) << key;
-  EXPECT_EQ(stats["roadmaps"][1], json({{"name", "forklift-2/transit"}, {"nodes", 10}, {"edges", 12}, {"components", 2}}));
+  EXPECT_EQ(stats["roadmaps"][1],
+            json({{"name", "forklift-2/transit"}, {"nodes", 10}, {"edges", 12}, {"components", 2}}));
   EXPECT_TRUE(doc["explanation"].empty());
   ASSERT_EQ(doc["roadmaps"].size(), 1u);
   EXPECT_EQ(doc["roadmaps"][0]["robot"], "forklift-1");
@@ -232,7 +235,8 @@ TEST(ResultJson, WritesFilePathsRelativeToTheResultFolder) {
   const json doc = json::parse(readAll(tempDir() / "out" / "result.json"));
   EXPECT_EQ(doc["problem"]["world"], "../inputs/world.yaml");
   EXPECT_EQ(doc["problem"]["links"], "../inputs/problem1.links.yaml");
-  EXPECT_TRUE(fs::equivalent(readResultFile(tempDir() / "out" / "result.json").world, tempDir() / "inputs" / "world.yaml"));
+  EXPECT_TRUE(
+      fs::equivalent(readResultFile(tempDir() / "out" / "result.json").world, tempDir() / "inputs" / "world.yaml"));
 
   // A relative path given relative to the working folder is rewritten for the result's folder.
   const fs::path cwd = fs::current_path();
@@ -403,7 +407,8 @@ TEST(ResultJson, RejectsAReportThatDoesNotFit) {
 }
 
 TEST(ReadResultFile, BadJsonSaysLineAndColumn) {
-  const InputError e = readError("bad-syntax.json", "{\"asymov_result\": 1,\n  \"problem\": {\n    \"world\": oops}}\n");
+  const InputError e =
+      readError("bad-syntax.json", "{\"asymov_result\": 1,\n  \"problem\": {\n    \"world\": oops}}\n");
   EXPECT_EQ(e.where().line, 3) << e.what();
   EXPECT_GT(e.where().column, 1) << e.what();
   EXPECT_NE(std::string(e.what()).find("bad-syntax.json:3:"), std::string::npos) << e.what();
@@ -501,7 +506,8 @@ TEST(ViewResultCommand, WritesThePageOfAResult) {
   const CommandRun ok = runAsymov("view '" + result + "' -o '" + page + "'");
   ASSERT_EQ(ok.exitCode, 0) << ok.output;
   const std::string html = readAll(page);
-  for (const std::string& label : solved().result.plan) EXPECT_NE(html.find("\"" + label + "\""), std::string::npos) << label;
+  for (const std::string& label : solved().result.plan)
+    EXPECT_NE(html.find("\"" + label + "\""), std::string::npos) << label;
   EXPECT_NE(html.find("problem1: solved (seed 7)"), std::string::npos);
 
   // The world file is found from the result's folder, wherever the program runs.

@@ -73,7 +73,8 @@ class SolutionBuilder {
   }
   SolutionBuilder& compose(const std::string& name, const std::string& objectName, int grasp = 0, Facts pre = {},
                            Facts add = {}, Facts del = {}) {
-    hybrid::SolutionStep s = step("(pick " + name + " " + objectName + ")", ActionKind::kComposition, name, pre, add, del);
+    hybrid::SolutionStep s =
+        step("(pick " + name + " " + objectName + ")", ActionKind::kComposition, name, pre, add, del);
     s.object = id(objectName);
     s.grasp = grasp;
     s.objectPose = object(objectName).pose;
@@ -88,7 +89,8 @@ class SolutionBuilder {
     const geo::ComposedRobot holder = robot(name).robot;
     const geo::RobotId objectId = holder.attachments().front().object;
     const std::string objectName = world_->robot(objectId).name();
-    hybrid::SolutionStep s = step("(place " + name + " " + objectName + ")", ActionKind::kDecomposition, name, pre, add, del);
+    hybrid::SolutionStep s =
+        step("(place " + name + " " + objectName + ")", ActionKind::kDecomposition, name, pre, add, del);
     s.object = objectId;
     s.grasp = object(objectName).grasp;
     const auto links = world_->robot(id(name)).linkPoses(robot(name).config);
@@ -117,8 +119,8 @@ class SolutionBuilder {
   }
 
  private:
-  hybrid::SolutionStep step(const std::string& label, ActionKind kind, const std::string& name, Facts pre,
-                            Facts add, Facts del) {
+  hybrid::SolutionStep step(const std::string& label, ActionKind kind, const std::string& name, Facts pre, Facts add,
+                            Facts del) {
     hybrid::SolutionStep s;
     s.label = label;
     s.kind = kind;

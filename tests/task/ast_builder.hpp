@@ -77,16 +77,10 @@ inline Cond junction(Cond::Kind kind, std::vector<Cond> children) {
   return c;
 }
 
-inline Cond and_(std::vector<Cond> children) {
-  return junction(Cond::Kind::kAnd, std::move(children));
-}
-inline Cond or_(std::vector<Cond> children) {
-  return junction(Cond::Kind::kOr, std::move(children));
-}
+inline Cond and_(std::vector<Cond> children) { return junction(Cond::Kind::kAnd, std::move(children)); }
+inline Cond or_(std::vector<Cond> children) { return junction(Cond::Kind::kOr, std::move(children)); }
 inline Cond not_(Cond child) { return junction(Cond::Kind::kNot, {std::move(child)}); }
-inline Cond imply(Cond a, Cond b) {
-  return junction(Cond::Kind::kImply, {std::move(a), std::move(b)});
-}
+inline Cond imply(Cond a, Cond b) { return junction(Cond::Kind::kImply, {std::move(a), std::move(b)}); }
 
 inline Cond quantified(Cond::Kind kind, std::initializer_list<std::string> vars, Cond body) {
   Cond c = junction(kind, {std::move(body)});
@@ -177,8 +171,7 @@ class DomainBuilder {
     d_.constants.push_back(typed(spec));
     return *this;
   }
-  DomainBuilder& predicate(const std::string& name,
-                           std::initializer_list<std::string> params = {}) {
+  DomainBuilder& predicate(const std::string& name, std::initializer_list<std::string> params = {}) {
     pddl::PredicateDecl p;
     p.name = name;
     p.parameters = typedList(params);
@@ -192,8 +185,8 @@ class DomainBuilder {
     d_.functions.push_back(f);
     return *this;
   }
-  DomainBuilder& action(const std::string& name, std::initializer_list<std::string> params,
-                        Cond precondition, Eff effect) {
+  DomainBuilder& action(const std::string& name, std::initializer_list<std::string> params, Cond precondition,
+                        Eff effect) {
     pddl::ActionDecl a;
     a.name = name;
     a.parameters = typedList(params);
@@ -229,8 +222,7 @@ class ProblemBuilder {
     p_.init.push_back(atomOf(predicate, args));
     return *this;
   }
-  ProblemBuilder& value(const std::string& function, std::initializer_list<std::string> args,
-                        double v) {
+  ProblemBuilder& value(const std::string& function, std::initializer_list<std::string> args, double v) {
     pddl::FunctionValue fv;
     fv.function = atomOf(function, args);
     fv.value = v;

@@ -55,8 +55,7 @@ Loaded load(const Instance& i) {
 // generous wall-clock safety net for slow sanitizer builds.
 SearchResult solveAndCheck(const Loaded& l, const SearchConfig& c, std::uint64_t expansions) {
   const Task& task = l.grounding.task;
-  SearchResult r =
-      runSearch(task, c, StopCondition::stepLimit(expansions) | StopCondition::timeLimit(240));
+  SearchResult r = runSearch(task, c, StopCondition::stepLimit(expansions) | StopCondition::timeLimit(240));
   EXPECT_EQ(r.status, SearchStatus::kSolved) << describe(c) << ": " << r.reason;
   if (r.status != SearchStatus::kSolved) return r;
   PlanCheck onTask = checkPlan(task, r.plan);
@@ -114,11 +113,22 @@ INSTANTIATE_TEST_SUITE_P(Ipc, BenchmarkSearch, ::testing::ValuesIn(instances()),
 
 // A* with h_max on the instances it solves within seconds: the optimal cost.
 TEST(BenchmarkSearchOptimal, AStarWithHmaxFindsTheReferenceOptimum) {
-  const std::vector<std::string> small{"gripper", "blocks", "depot", "driverlog", "rovers",
-                                       "satellite", "tidybot-opt11-strips", "mprime", "schedule",
-                                       "miconic-simpleadl", "miconic-fulladl", "storage",
-                                       "transport-opt08-strips", "woodworking-opt08-strips",
-                                       "citycar-opt14-adl", "elevators-opt08-strips"};
+  const std::vector<std::string> small{"gripper",
+                                       "blocks",
+                                       "depot",
+                                       "driverlog",
+                                       "rovers",
+                                       "satellite",
+                                       "tidybot-opt11-strips",
+                                       "mprime",
+                                       "schedule",
+                                       "miconic-simpleadl",
+                                       "miconic-fulladl",
+                                       "storage",
+                                       "transport-opt08-strips",
+                                       "woodworking-opt08-strips",
+                                       "citycar-opt14-adl",
+                                       "elevators-opt08-strips"};
   int checked = 0;
   for (const Instance& i : instances()) {
     if (std::find(small.begin(), small.end(), i.domain) == small.end()) continue;

@@ -49,9 +49,7 @@ std::set<std::string> names(const Task& t, std::span<const FactId> facts) {
   return out;
 }
 
-std::set<std::string> preconditions(const Task& t, OperatorId o) {
-  return names(t, t.preconditions(o));
-}
+std::set<std::string> preconditions(const Task& t, OperatorId o) { return names(t, t.preconditions(o)); }
 
 // "+(p a)" or "-(p a) if (q a) (r b)"
 std::set<std::string> effects(const Task& t, OperatorId o) {
@@ -166,8 +164,7 @@ DomainBuilder rooms() {
       .action("pick", {"?b - ball", "?r - room"},
               and_({atom("at", {"?b", "?r"}), atom("at-robby", {"?r"}), atom("free")}),
               all({add("carry", {"?b"}), del("at", {"?b", "?r"}), del("free")}))
-      .action("drop", {"?b - ball", "?r - room"},
-              and_({atom("carry", {"?b"}), atom("at-robby", {"?r"})}),
+      .action("drop", {"?b - ball", "?r - room"}, and_({atom("carry", {"?b"}), atom("at-robby", {"?r"})}),
               all({add("at", {"?b", "?r"}), add("free"), del("carry", {"?b"})}));
 }
 
@@ -208,8 +205,7 @@ TEST(Grounder, StripsTaskWithStaticFactsCompiledAway) {
   EXPECT_FALSE(t.usesActionCosts());
   EXPECT_EQ(t.schemaNames()[static_cast<std::size_t>(t.operatorSchema(move))], "move");
   std::vector<std::string> args;
-  for (std::int32_t o : t.operatorArguments(move))
-    args.push_back(t.objectNames()[static_cast<std::size_t>(o)]);
+  for (std::int32_t o : t.operatorArguments(move)) args.push_back(t.objectNames()[static_cast<std::size_t>(o)]);
   EXPECT_EQ(args, (std::vector<std::string>{"ra", "rb"}));
   // Fact information.
   const Task::FactInfo& info = t.fact(FactId(factIndex(t, "(at b2 rb)")));
@@ -217,11 +213,10 @@ TEST(Grounder, StripsTaskWithStaticFactsCompiledAway) {
   ASSERT_EQ(info.arguments.size(), 2u);
   EXPECT_EQ(t.objectNames()[static_cast<std::size_t>(info.arguments[0])], "b2");
   EXPECT_FALSE(info.negated);
-  EXPECT_EQ(initNames(t),
-            (std::set<std::string>{"(at-robby ra)", "(free)", "(at b1 ra)", "(at b2 ra)"}));
+  EXPECT_EQ(initNames(t), (std::set<std::string>{"(at-robby ra)", "(free)", "(at b1 ra)", "(at b2 ra)"}));
   EXPECT_EQ(goalNames(t), (std::set<std::string>{"(at b1 rb)", "(at b2 rb)"}));
-  State s = run(t, {"(pick b1 ra)", "(move ra rb)", "(drop b1 rb)", "(move rb ra)", "(pick b2 ra)",
-                    "(move ra rb)", "(drop b2 rb)"});
+  State s = run(t, {"(pick b1 ra)", "(move ra rb)", "(drop b1 rb)", "(move rb ra)", "(pick b2 ra)", "(move ra rb)",
+                    "(drop b2 rb)"});
   EXPECT_TRUE(holds(s, t.goal()));
 }
 
@@ -244,11 +239,7 @@ TEST(Grounder, StaticFalseGoalIsUnreachable) {
 }
 
 TEST(Grounder, UnreachableOperatorsArePruned) {
-  auto d = rooms()
-               .predicate("key")
-               .predicate("opened")
-               .action("open", {}, atom("key"), add("opened"))
-               .build();
+  auto d = rooms().predicate("key").predicate("opened").action("open", {}, atom("key"), add("opened")).build();
   auto p = roomsProblem().goal(atom("carry", {"b1"})).build();
   GroundingResult r = ground(d, p);
   EXPECT_TRUE(r.goalReachable);
@@ -285,8 +276,7 @@ TEST(Grounder, UniversalPreconditionExpandedOverTypedObjects) {
                .predicate("at", {"?b - ball", "?r - room"})
                .predicate("done", {"?r - room"})
                .predicate("reset")
-               .action("finish", {"?r - room"}, forall({"?b - ball"}, atom("at", {"?b", "?r"})),
-                       add("done", {"?r"}))
+               .action("finish", {"?r - room"}, forall({"?b - ball"}, atom("at", {"?b", "?r"})), add("done", {"?r"}))
                .action("spread", {"?b - ball", "?r - room"}, atom("reset"), add("at", {"?b", "?r"}))
                .build();
   auto p = ProblemBuilder("p")
@@ -297,25 +287,22 @@ TEST(Grounder, UniversalPreconditionExpandedOverTypedObjects) {
   GroundingResult r = ground(d, p);
   const auto ops = operatorsNamed(r.task, "(finish r1)");
   ASSERT_EQ(ops.size(), 1u);
-  EXPECT_EQ(preconditions(r.task, ops.front()),
-            (std::set<std::string>{"(at b1 r1)", "(at b2 r1)"}));
+  EXPECT_EQ(preconditions(r.task, ops.front()), (std::set<std::string>{"(at b1 r1)", "(at b2 r1)"}));
 }
 
 TEST(Grounder, UniversalImplicationDecidedByStaticFacts) {
   // As in the assembly domain: every resource the whole requires must be committed.
-  auto d =
-      DomainBuilder("d")
-          .type("res")
-          .type("part")
-          .predicate("requires", {"?w - part", "?r - res"})
-          .predicate("committed", {"?r - res", "?w - part"})
-          .predicate("built", {"?w - part"})
-          .action("commit", {"?r - res", "?w - part"}, and_({}), add("committed", {"?r", "?w"}))
-          .action("build", {"?w - part"},
-                  forall({"?r - res"},
-                         imply(atom("requires", {"?w", "?r"}), atom("committed", {"?r", "?w"}))),
-                  add("built", {"?w"}))
-          .build();
+  auto d = DomainBuilder("d")
+               .type("res")
+               .type("part")
+               .predicate("requires", {"?w - part", "?r - res"})
+               .predicate("committed", {"?r - res", "?w - part"})
+               .predicate("built", {"?w - part"})
+               .action("commit", {"?r - res", "?w - part"}, and_({}), add("committed", {"?r", "?w"}))
+               .action("build", {"?w - part"},
+                       forall({"?r - res"}, imply(atom("requires", {"?w", "?r"}), atom("committed", {"?r", "?w"}))),
+                       add("built", {"?w"}))
+               .build();
   auto p = ProblemBuilder("p")
                .objects({"r1 - res", "r2 - res", "r3 - res", "w - part", "v - part"})
                .init("requires", {"w", "r1"})
@@ -337,8 +324,7 @@ TEST(Grounder, ExistentialPreconditionBecomesHiddenParameter) {
           .predicate("fits", {"?k - key", "?d - door"})
           .predicate("open", {"?d - door"})
           .action("unlock", {"?d - door"},
-                  exists({"?k - key"}, and_({atom("has", {"?k"}), atom("fits", {"?k", "?d"})})),
-                  add("open", {"?d"}))
+                  exists({"?k - key"}, and_({atom("has", {"?k"}), atom("fits", {"?k", "?d"})})), add("open", {"?d"}))
           .build();
   auto p = ProblemBuilder("p")
                .objects({"k1 - key", "k2 - key", "k3 - key", "d1 - door", "d2 - door"})
@@ -359,18 +345,17 @@ TEST(Grounder, ExistentialPreconditionBecomesHiddenParameter) {
 }
 
 TEST(Grounder, ExistentialWitnessesGiveOperatorsOfTheSameName) {
-  auto d =
-      DomainBuilder("d")
-          .type("key")
-          .type("door")
-          .predicate("has", {"?k - key"})
-          .predicate("fits", {"?k - key", "?d - door"})
-          .predicate("open", {"?d - door"})
-          .action("unlock", {"?d - door"},
-                  exists({"?k - key"}, and_({atom("has", {"?k"}), atom("fits", {"?k", "?d"})})),
-                  all({add("open", {"?d"})}))
-          .action("lose", {"?k - key"}, atom("has", {"?k"}), del("has", {"?k"}))
-          .build();
+  auto d = DomainBuilder("d")
+               .type("key")
+               .type("door")
+               .predicate("has", {"?k - key"})
+               .predicate("fits", {"?k - key", "?d - door"})
+               .predicate("open", {"?d - door"})
+               .action("unlock", {"?d - door"},
+                       exists({"?k - key"}, and_({atom("has", {"?k"}), atom("fits", {"?k", "?d"})})),
+                       all({add("open", {"?d"})}))
+               .action("lose", {"?k - key"}, atom("has", {"?k"}), del("has", {"?k"}))
+               .build();
   auto p = ProblemBuilder("p")
                .objects({"k1 - key", "k2 - key", "d1 - door"})
                .init("has", {"k1"})
@@ -391,18 +376,16 @@ TEST(Grounder, ExistentialWitnessesGiveOperatorsOfTheSameName) {
 }
 
 TEST(Grounder, DisjunctivePreconditionSplitsAndIdenticalSplitsMerge) {
-  auto d =
-      DomainBuilder("d")
-          .predicate("p", {"?x"})
-          .predicate("q", {"?x"})
-          .predicate("r", {"?x"})
-          .predicate("s", {"?x"})
-          .predicate("u", {"?x"})
-          .action("either", {"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})}), add("r", {"?x"}))
-          .action("twice", {"?x"}, or_({atom("p", {"?x"}), atom("p", {"?x"})}), add("s", {"?x"}))
-          .action("use", {"?x"}, atom("r", {"?x"}),
-                  all({del("p", {"?x"}), del("q", {"?x"}), add("u", {"?x"})}))
-          .build();
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
+               .predicate("r", {"?x"})
+               .predicate("s", {"?x"})
+               .predicate("u", {"?x"})
+               .action("either", {"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})}), add("r", {"?x"}))
+               .action("twice", {"?x"}, or_({atom("p", {"?x"}), atom("p", {"?x"})}), add("s", {"?x"}))
+               .action("use", {"?x"}, atom("r", {"?x"}), all({del("p", {"?x"}), del("q", {"?x"}), add("u", {"?x"})}))
+               .build();
   auto p = ProblemBuilder("p")
                .objects({"a", "b"})
                .init("p", {"a"})
@@ -427,8 +410,7 @@ TEST(Grounder, DisjunctionUnderUniversalQuantifierExpandedPerInstance) {
                .predicate("q", {"?x"})
                .predicate("g")
                .predicate("mark", {"?x"})
-               .action("check", {}, forall({"?x - t"}, or_({atom("p", {"?x"}), atom("q", {"?x"})})),
-                       add("g"))
+               .action("check", {}, forall({"?x - t"}, or_({atom("p", {"?x"}), atom("q", {"?x"})})), add("g"))
                .action("setp", {"?x - t"}, and_({}), add("p", {"?x"}))
                .action("setq", {"?x - t"}, and_({}), add("q", {"?x"}))
                .build();
@@ -452,14 +434,12 @@ TEST(Grounder, ConditionalEffectsWithQuantifierAndDisjunctiveCondition) {
                .action("mk", {"?x - t"}, atom("go"), all({add("p", {"?x"}), add("r", {"?x"})}))
                .action("stop", {}, atom("s"), del("go"))
                .build();
-  auto p =
-      ProblemBuilder("p").objects({"a - t", "b - t"}).init("go").goal(atom("q", {"b"})).build();
+  auto p = ProblemBuilder("p").objects({"a - t", "b - t"}).init("go").goal(atom("q", {"b"})).build();
   GroundingResult r = ground(d, p);
   const auto ops = operatorsNamed(r.task, "(act)");
   ASSERT_EQ(ops.size(), 1u);
   EXPECT_EQ(effects(r.task, ops.front()),
-            (std::set<std::string>{"+(q a) if (p a)", "+(q b) if (p b)", "+(s) if (p a)",
-                                   "+(s) if (r a)"}));
+            (std::set<std::string>{"+(q a) if (p a)", "+(q b) if (p b)", "+(s) if (p a)", "+(s) if (r a)"}));
 }
 
 TEST(Grounder, ConditionalEffectWithUnreachableConditionDropped) {
@@ -526,16 +506,15 @@ TEST(Grounder, NegationOfNeverTrueAtomIsDropped) {
 TEST(Grounder, NegativePreconditionsPruneInTheRelaxedExploration) {
   // A robot on a line c0-c1-c2-c3 cannot enter the occupied cell c2, so nothing beyond it is
   // reachable, although every (at c) is reachable when negative preconditions are ignored.
-  auto d = DomainBuilder("line")
-               .predicate("at", {"?c"})
-               .predicate("occupied", {"?c"})
-               .predicate("adj", {"?a", "?b"})
-               .action("move", {"?from", "?to"},
-                       and_({atom("at", {"?from"}), atom("adj", {"?from", "?to"}),
-                             not_(atom("occupied", {"?to"}))}),
-                       all({add("at", {"?to"}), add("occupied", {"?to"}), del("at", {"?from"}),
-                            del("occupied", {"?from"})}))
-               .build();
+  auto d =
+      DomainBuilder("line")
+          .predicate("at", {"?c"})
+          .predicate("occupied", {"?c"})
+          .predicate("adj", {"?a", "?b"})
+          .action("move", {"?from", "?to"},
+                  and_({atom("at", {"?from"}), atom("adj", {"?from", "?to"}), not_(atom("occupied", {"?to"}))}),
+                  all({add("at", {"?to"}), add("occupied", {"?to"}), del("at", {"?from"}), del("occupied", {"?from"})}))
+          .build();
   auto p = ProblemBuilder("p")
                .objects({"c0", "c1", "c2", "c3"})
                .init("adj", {"c0", "c1"})
@@ -575,8 +554,7 @@ TEST(Grounder, ComplementStaysInStepWithConditionalAddAndDelete) {
                .predicate("c")
                .predicate("g")
                .action("toggle", {}, and_({}), all({del("p"), when(atom("c"), add("p"))}))
-               .action("flip", {}, and_({}),
-                       all({when(atom("c"), del("c")), when(not_(atom("c")), add("c"))}))
+               .action("flip", {}, and_({}), all({when(atom("c"), del("c")), when(not_(atom("c")), add("c"))}))
                .action("win", {}, not_(atom("p")), add("g"))
                .build();
   auto p = ProblemBuilder("p").init("p").init("c").goal(atom("g")).build();
@@ -584,8 +562,8 @@ TEST(Grounder, ComplementStaysInStepWithConditionalAddAndDelete) {
   const Task& t = r.task;
   EXPECT_TRUE(r.goalReachable);
   const OperatorId toggle = operatorsNamed(t, "(toggle)").front();
-  EXPECT_EQ(effects(t, toggle), (std::set<std::string>{"-(p)", "+(p) if (c)", "-(not (p)) if (c)",
-                                                       "+(not (p)) if (not (c))"}));
+  EXPECT_EQ(effects(t, toggle),
+            (std::set<std::string>{"-(p)", "+(p) if (c)", "-(not (p)) if (c)", "+(not (p)) if (not (c))"}));
   EXPECT_GT(checkComplementsInvariant(t, 100), 2);
   EXPECT_TRUE(holds(run(t, {"(flip)", "(toggle)", "(win)"}), t.goal()));
 }
@@ -595,14 +573,9 @@ TEST(Grounder, EqualityDecidedAtGrounding) {
                .predicate("at", {"?x"})
                .action("move", {"?x", "?y"}, and_({atom("at", {"?x"}), not_(eq("?x", "?y"))}),
                        all({add("at", {"?y"}), del("at", {"?x"})}))
-               .action("stay", {"?x", "?y"}, and_({atom("at", {"?x"}), eq("?x", "?y")}),
-                       del("at", {"?y"}))
+               .action("stay", {"?x", "?y"}, and_({atom("at", {"?x"}), eq("?x", "?y")}), del("at", {"?y"}))
                .build();
-  auto p = ProblemBuilder("p")
-               .objects({"a", "b", "c"})
-               .init("at", {"a"})
-               .goal(atom("at", {"c"}))
-               .build();
+  auto p = ProblemBuilder("p").objects({"a", "b", "c"}).init("at", {"a"}).goal(atom("at", {"c"})).build();
   GroundingResult r = ground(d, p);
   EXPECT_EQ(operatorsNamed(r.task, "(move a a)").size(), 0u);
   EXPECT_EQ(operatorsNamed(r.task, "(move a b)").size(), 1u);
@@ -618,11 +591,7 @@ TEST(Grounder, NegativeStaticLiteralDecidedAtGrounding) {
                .predicate("visited", {"?x"})
                .action("visit", {"?x"}, not_(atom("blocked", {"?x"})), add("visited", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p")
-               .objects({"a", "b", "c"})
-               .init("blocked", {"b"})
-               .goal(atom("visited", {"a"}))
-               .build();
+  auto p = ProblemBuilder("p").objects({"a", "b", "c"}).init("blocked", {"b"}).goal(atom("visited", {"a"})).build();
   GroundingResult r = ground(d, p);
   EXPECT_EQ(r.task.numOperators(), 2);
   EXPECT_TRUE(operatorsNamed(r.task, "(visit b)").empty());
@@ -671,8 +640,7 @@ TEST(Grounder, DisjunctiveGoalWithOnlyOnePossibleDisjunctIsPlain) {
                .predicate("q", {"?x"})
                .action("mkp", {"?x"}, and_({}), add("p", {"?x"}))
                .build();
-  auto p =
-      ProblemBuilder("p").objects({"a"}).goal(or_({atom("p", {"a"}), atom("q", {"a"})})).build();
+  auto p = ProblemBuilder("p").objects({"a"}).goal(or_({atom("p", {"a"}), atom("q", {"a"})})).build();
   GroundingResult r = ground(d, p);
   EXPECT_TRUE(r.goalReachable);
   EXPECT_EQ(goalNames(r.task), (std::set<std::string>{"(p a)"}));
@@ -685,10 +653,8 @@ TEST(Grounder, UniversalGoalExpandsToConjunction) {
                .predicate("served", {"?x - t"})
                .action("serve", {"?x - t"}, and_({}), add("served", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p")
-               .objects({"a - t", "b - t", "c"})
-               .goal(forall({"?x - t"}, atom("served", {"?x"})))
-               .build();
+  auto p =
+      ProblemBuilder("p").objects({"a - t", "b - t", "c"}).goal(forall({"?x - t"}, atom("served", {"?x"}))).build();
   GroundingResult r = ground(d, p);
   EXPECT_TRUE(r.goalReachable);
   EXPECT_EQ(goalNames(r.task), (std::set<std::string>{"(served a)", "(served b)"}));
@@ -700,10 +666,7 @@ TEST(Grounder, UnreachableDisjunctiveGoalListsEveryDisjunct) {
                .predicate("q", {"?x"})
                .action("mkp", {"?x"}, atom("q", {"?x"}), add("p", {"?x"}))
                .build();
-  auto p = ProblemBuilder("p")
-               .objects({"a", "b"})
-               .goal(or_({atom("p", {"a"}), atom("q", {"b"})}))
-               .build();
+  auto p = ProblemBuilder("p").objects({"a", "b"}).goal(or_({atom("p", {"a"}), atom("q", {"b"})})).build();
   GroundingResult r = ground(d, p);
   EXPECT_FALSE(r.goalReachable);
   EXPECT_EQ(std::set<std::string>(r.unreachableGoals.begin(), r.unreachableGoals.end()),
@@ -716,8 +679,7 @@ DomainBuilder costDomain() {
       .function("total-cost")
       .function("dist", {"?x", "?y"})
       .action("go", {"?x", "?y"}, atom("at", {"?x"}),
-              all({add("at", {"?y"}), del("at", {"?x"}), increaseBy("dist", {"?x", "?y"}),
-                   increase(1)}));
+              all({add("at", {"?y"}), del("at", {"?x"}), increaseBy("dist", {"?x", "?y"}), increase(1)}));
 }
 
 TEST(Grounder, CostsFromNumbersAndFunctionValues) {
@@ -741,8 +703,7 @@ TEST(Grounder, CostsFromNumbersAndFunctionValues) {
 
 TEST(Grounder, WithoutMetricEveryOperatorCostsOne) {
   auto d = costDomain().build();
-  auto p =
-      ProblemBuilder("p").objects({"a", "b"}).init("at", {"a"}).goal(atom("at", {"b"})).build();
+  auto p = ProblemBuilder("p").objects({"a", "b"}).init("at", {"a"}).goal(atom("at", {"b"})).build();
   GroundingResult r = ground(d, p);  // no function values needed either
   EXPECT_FALSE(r.task.usesActionCosts());
   for (int o = 0; o < r.task.numOperators(); ++o) EXPECT_EQ(r.task.operatorCost(OperatorId(o)), 1);
@@ -777,8 +738,7 @@ TEST(Grounder, MissingOrBadFunctionValueIsAnInputError) {
                 .predicate("moved")
                 .function("total-cost")
                 .function("dist", {"?x", "?y"})
-                .action("go", {"?x"}, atom("at", {"?x"}),
-                        all({add("moved"), increaseBy("dist", {"?x", "?x"})}))
+                .action("go", {"?x"}, atom("at", {"?x"}), all({add("moved"), increaseBy("dist", {"?x", "?x"})}))
                 .build();
   EXPECT_THROW(ground(d2, negative), InputError);
   auto fractional = ProblemBuilder("p")
@@ -796,8 +756,7 @@ TEST(Grounder, TooLargeDisjunctiveNormalFormIsUnsupported) {
                .predicate("p", {"?x"})
                .predicate("q", {"?x"})
                .predicate("g")
-               .action("check", {}, forall({"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})})),
-                       add("g"))
+               .action("check", {}, forall({"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})})), add("g"))
                .action("mk", {"?x"}, and_({}), all({add("p", {"?x"}), add("q", {"?x"})}))
                .build();
   auto pb = ProblemBuilder("p");
@@ -826,48 +785,42 @@ TEST(Grounder, MiconicLikeDomainKeepsComplementsConsistent) {
           .predicate("above", {"?a - floor", "?b - floor"})
           .action(
               "stop", {"?f - floor"},
-              and_(
-                  {atom("lift-at", {"?f"}),
-                   or_({forall({"?p - passenger"},
-                               imply(atom("vip", {"?p"}), atom("served", {"?p"}))),
-                        exists({"?p - passenger"}, and_({atom("vip", {"?p"}),
-                                                         or_({atom("origin", {"?p", "?f"}),
-                                                              atom("destin", {"?p", "?f"})})}))})}),
-              all({forallEffect({"?p - passenger"},
-                                when(and_({atom("boarded", {"?p"}), atom("destin", {"?p", "?f"})}),
-                                     all({del("boarded", {"?p"}), add("served", {"?p"})}))),
-                   forallEffect({"?p - passenger"}, when(and_({atom("origin", {"?p", "?f"}),
-                                                               not_(atom("served", {"?p"}))}),
-                                                         add("boarded", {"?p"})))}))
-          .action("up", {"?a - floor", "?b - floor"},
-                  and_({atom("lift-at", {"?a"}), atom("above", {"?a", "?b"})}),
+              and_({atom("lift-at", {"?f"}),
+                    or_({forall({"?p - passenger"}, imply(atom("vip", {"?p"}), atom("served", {"?p"}))),
+                         exists({"?p - passenger"},
+                                and_({atom("vip", {"?p"}),
+                                      or_({atom("origin", {"?p", "?f"}), atom("destin", {"?p", "?f"})})}))})}),
+              all({forallEffect({"?p - passenger"}, when(and_({atom("boarded", {"?p"}), atom("destin", {"?p", "?f"})}),
+                                                         all({del("boarded", {"?p"}), add("served", {"?p"})}))),
+                   forallEffect({"?p - passenger"},
+                                when(and_({atom("origin", {"?p", "?f"}), not_(atom("served", {"?p"}))}),
+                                     add("boarded", {"?p"})))}))
+          .action("up", {"?a - floor", "?b - floor"}, and_({atom("lift-at", {"?a"}), atom("above", {"?a", "?b"})}),
                   all({add("lift-at", {"?b"}), del("lift-at", {"?a"})}))
-          .action("down", {"?a - floor", "?b - floor"},
-                  and_({atom("lift-at", {"?a"}), atom("above", {"?b", "?a"})}),
+          .action("down", {"?a - floor", "?b - floor"}, and_({atom("lift-at", {"?a"}), atom("above", {"?b", "?a"})}),
                   all({add("lift-at", {"?b"}), del("lift-at", {"?a"})}))
           .build();
-  auto p =
-      ProblemBuilder("p")
-          .objects({"p0 - passenger", "p1 - passenger", "f0 - floor", "f1 - floor", "f2 - floor"})
-          .init("above", {"f0", "f1"})
-          .init("above", {"f0", "f2"})
-          .init("above", {"f1", "f2"})
-          .init("origin", {"p0", "f1"})
-          .init("destin", {"p0", "f2"})
-          .init("origin", {"p1", "f2"})
-          .init("destin", {"p1", "f0"})
-          .init("vip", {"p1"})
-          .init("lift-at", {"f0"})
-          .goal(forall({"?p - passenger"}, atom("served", {"?p"})))
-          .build();
+  auto p = ProblemBuilder("p")
+               .objects({"p0 - passenger", "p1 - passenger", "f0 - floor", "f1 - floor", "f2 - floor"})
+               .init("above", {"f0", "f1"})
+               .init("above", {"f0", "f2"})
+               .init("above", {"f1", "f2"})
+               .init("origin", {"p0", "f1"})
+               .init("destin", {"p0", "f2"})
+               .init("origin", {"p1", "f2"})
+               .init("destin", {"p1", "f0"})
+               .init("vip", {"p1"})
+               .init("lift-at", {"f0"})
+               .goal(forall({"?p - passenger"}, atom("served", {"?p"})))
+               .build();
   GroundingResult r = ground(d, p);
   const Task& t = r.task;
   EXPECT_TRUE(r.goalReachable);
   EXPECT_TRUE(hasFact(t, "(not (served p0))"));
   EXPECT_GT(checkComplementsInvariant(t, 5000), 10);
   // p1 is a vip: stopping at f1 is only allowed once p1 is served.
-  State s = run(t, {"(up f0 f2)", "(stop f2)", "(down f2 f0)", "(stop f0)", "(up f0 f1)",
-                    "(stop f1)", "(up f1 f2)", "(stop f2)"});
+  State s = run(t, {"(up f0 f2)", "(stop f2)", "(down f2 f0)", "(stop f0)", "(up f0 f1)", "(stop f1)", "(up f1 f2)",
+                    "(stop f2)"});
   EXPECT_TRUE(holds(s, t.goal()));
   for (OperatorId o : operatorsNamed(t, "(stop f1)"))
     EXPECT_TRUE(preconditions(t, o).count("(served p1)")) << "stop f1 without p1 served";
@@ -886,12 +839,10 @@ TEST(Grounder, JoinsMatchANaiveFixpointOnRandomGraphs) {
                .predicate("ok", {"?x", "?y"})
                .predicate("mark", {"?x"})
                .action("extend", {"?x", "?y", "?z"},
-                       and_({atom("edge", {"?x", "?y"}), atom("edge", {"?y", "?z"}),
-                             atom("ok", {"?x", "?z"})}),
+                       and_({atom("edge", {"?x", "?y"}), atom("edge", {"?y", "?z"}), atom("ok", {"?x", "?z"})}),
                        add("edge", {"?x", "?z"}))
                .action("loop", {"?x"}, atom("edge", {"?x", "?x"}), add("mark", {"?x"}))
-               .action("anchor", {"?x"}, and_({atom("edge", {"?x", "n0"}), not_(eq("?x", "n0"))}),
-                       add("mark", {"?x"}))
+               .action("anchor", {"?x"}, and_({atom("edge", {"?x", "n0"}), not_(eq("?x", "n0"))}), add("mark", {"?x"}))
                .build();
   std::uint64_t seed = 12345;
   auto next = [&] {
@@ -911,10 +862,8 @@ TEST(Grounder, JoinsMatchANaiveFixpointOnRandomGraphs) {
         if (next() < 250) edges.insert({i, j});
         if (next() < 600) ok.insert({i, j});
       }
-    for (auto [i, j] : edges)
-      pb.init("edge", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
-    for (auto [i, j] : ok)
-      pb.init("ok", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
+    for (auto [i, j] : edges) pb.init("edge", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
+    for (auto [i, j] : ok) pb.init("ok", {nodes[static_cast<std::size_t>(i)], nodes[static_cast<std::size_t>(j)]});
     GroundingResult r = ground(d, pb.goal(and_({})).build());
 
     // Naive fixpoint.
@@ -928,8 +877,7 @@ TEST(Grounder, JoinsMatchANaiveFixpointOnRandomGraphs) {
             if (reachedEdges.count({x, y}) && reachedEdges.count({y, z}) && ok.count({x, z}))
               changed |= reachedEdges.insert({x, z}).second;
       for (int x = 0; x < n; ++x)
-        if (reachedEdges.count({x, x}) || (x != 0 && reachedEdges.count({x, 0})))
-          changed |= marks.insert(x).second;
+        if (reachedEdges.count({x, x}) || (x != 0 && reachedEdges.count({x, 0}))) changed |= marks.insert(x).second;
     }
     auto name = [&](int i) { return nodes[static_cast<std::size_t>(i)]; };
     std::set<std::string> expectedFacts, expectedOps;
@@ -939,8 +887,8 @@ TEST(Grounder, JoinsMatchANaiveFixpointOnRandomGraphs) {
     for (int x = 0; x < n; ++x)
       for (int y = 0; y < n; ++y)
         for (int z = 0; z < n; ++z)
-          if (reachedEdges.count({x, y}) && reachedEdges.count({y, z}) && ok.count({x, z}) &&
-              !edges.count({x, z}) && y != x && y != z)
+          if (reachedEdges.count({x, y}) && reachedEdges.count({y, z}) && ok.count({x, z}) && !edges.count({x, z}) &&
+              y != x && y != z)
             expectedOps.insert("(extend " + name(x) + " " + name(y) + " " + name(z) + ")");
     for (int x = 0; x < n; ++x) {
       if (reachedEdges.count({x, x})) expectedOps.insert("(loop " + name(x) + ")");
@@ -969,8 +917,7 @@ std::vector<std::pair<std::string, std::string>> referenceInstances() {
   while (std::getline(in, line)) {
     std::istringstream fields(line);
     std::string domain, problem;
-    if (std::getline(fields, domain, '\t') && std::getline(fields, problem, '\t'))
-      out.emplace_back(domain, problem);
+    if (std::getline(fields, domain, '\t') && std::getline(fields, problem, '\t')) out.emplace_back(domain, problem);
   }
   return out;
 }
@@ -993,22 +940,18 @@ TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
   const auto instances = referenceInstances();
   ASSERT_EQ(instances.size(), 21u);
   std::vector<double> times;
-  std::printf("%-26s %7s %7s %7s %7s %9s\n", "domain", "facts", "compl", "ops", "atoms",
-              "ground ms");
+  std::printf("%-26s %7s %7s %7s %7s %9s\n", "domain", "facts", "compl", "ops", "atoms", "ground ms");
   for (const auto& [name, problemFile] : instances) {
     SCOPED_TRACE(name);
     const pddl::Domain domain = pddl::parseDomainFile(kBenchmarks + name + "/domain.pddl");
-    const pddl::Problem problem =
-        pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
+    const pddl::Problem problem = pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
     GroundingResult r = ground(domain, problem);
     // Best of a few runs, for a stable time.
     double best = 1e9;
     for (int i = 0; i < 5; ++i) {
       const auto start = std::chrono::steady_clock::now();
       GroundingResult again = ground(domain, problem);
-      const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-              .count();
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       best = std::min(best, ms);
       ASSERT_EQ(again.task.numFacts(), r.task.numFacts());  // deterministic
       ASSERT_EQ(again.task.numOperators(), r.task.numOperators());
@@ -1017,8 +960,8 @@ TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
     const Task& t = r.task;
     int complements = 0;
     for (int f = 0; f < t.numFacts(); ++f) complements += t.fact(FactId(f)).negated;
-    std::printf("%-26s %7d %7d %7d %7lld %9.2f\n", name.c_str(), t.numFacts(), complements,
-                t.numOperators(), static_cast<long long>(r.reachableAtoms), best);
+    std::printf("%-26s %7d %7d %7d %7lld %9.2f\n", name.c_str(), t.numFacts(), complements, t.numOperators(),
+                static_cast<long long>(r.reachableAtoms), best);
     EXPECT_TRUE(r.goalReachable);
     EXPECT_GT(t.numFacts(), 0);
     EXPECT_GT(t.numOperators(), 0);
@@ -1032,8 +975,7 @@ TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
     for (int o = 0; o < t.numOperators(); ++o) {
       const OperatorId op(o);
       if (t.isInternal(op)) continue;
-      const pddl::ActionDecl& action =
-          domain.actions[static_cast<std::size_t>(t.operatorSchema(op))];
+      const pddl::ActionDecl& action = domain.actions[static_cast<std::size_t>(t.operatorSchema(op))];
       ASSERT_EQ(t.operatorArguments(op).size(), action.parameters.size());
       ASSERT_EQ(t.operatorName(op).rfind("(" + action.name, 0), 0u);
       ASSERT_GE(t.operatorCost(op), 0);
@@ -1065,8 +1007,7 @@ TEST(GrounderBenchmarks, ExploredTransitionsAreValidInTheLiftedSemantics) {
   for (const auto& [name, problemFile] : referenceInstances()) {
     SCOPED_TRACE(name);
     const pddl::Domain domain = pddl::parseDomainFile(kBenchmarks + name + "/domain.pddl");
-    const pddl::Problem problem =
-        pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
+    const pddl::Problem problem = pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
     const Task t = ground(domain, problem).task;
     std::map<State, std::vector<OperatorId>> pathTo;
     std::deque<State> queue{initialState(t)};

@@ -251,8 +251,7 @@ TEST(Heuristics, ExcludingOneOfTwoDuplicateOperatorsKeepsTheOther) {
 // empty set brings back the task's goal alone.
 TEST(Heuristics, ExtraGoalsAreReachedWithTheTaskGoalUntilCleared) {
   Task t;
-  const FactId a = t.addFact(info("a")), g = t.addFact(info("g")), k = t.addFact(info("k")),
-               z = t.addFact(info("z"));
+  const FactId a = t.addFact(info("a")), g = t.addFact(info("g")), k = t.addFact(info("k")), z = t.addFact(info("z"));
   const OperatorId toG = t.addOperator("to-g", 1, {a}, {{{}, g, true}});
   const OperatorId toK = t.addOperator("to-k", 1, {a}, {{{}, k, true}});
   t.setInitial({a});
@@ -311,9 +310,7 @@ TEST(Heuristics, FactoryNames) {
 
 // ---- random tasks: the Dijkstra exploration against a naive fixpoint, relaxed plans replayed.
 
-Task randomTask(std::mt19937& rng, int nf, int no) {
-  return testing::randomTask(rng, nf, no, {});
-}
+Task randomTask(std::mt19937& rng, int nf, int no) { return testing::randomTask(rng, nf, no, {}); }
 
 // Bellman-Ford style fixpoint over (operator, add effect) pairs.
 Cost naiveRelaxed(const Task& t, StateView s, CostType type, bool sum) {
@@ -333,7 +330,8 @@ Cost naiveRelaxed(const Task& t, StateView s, CostType type, bool sum) {
         Cost c = adjustedCost(t, op, type);
         bool reachable = true;
         for (FactId p : pre) {
-          if (cost[p.index()] == kInfiniteCost) reachable = false;
+          if (cost[p.index()] == kInfiniteCost)
+            reachable = false;
           else
             c = sum ? c + cost[p.index()] : std::max(c, adjustedCost(t, op, type) + cost[p.index()]);
         }

@@ -38,8 +38,8 @@ TEST(Normalize, TypeHierarchyAndEitherGiveDomains) {
                .type("car - vehicle")
                .type("place")
                .predicate("at", {"?v - vehicle", "?p - place"})
-               .action("a", {"?v - vehicle", "?w - (either truck place)", "?c - car", "?o"},
-                       and_({}), add("at", {"?v", "?w"}))
+               .action("a", {"?v - vehicle", "?w - (either truck place)", "?c - car", "?o"}, and_({}),
+                       add("at", {"?v", "?w"}))
                .build();
   auto p = ProblemBuilder("p").objects({"t1 - truck", "c1 - car", "x - place", "y"}).build();
   Normalized n = normalize(d, p);
@@ -71,8 +71,7 @@ TEST(Normalize, NegationNormalFormPushesNotThroughImplyAndQuantifiers) {
   auto d = DomainBuilder("d")
                .predicate("p", {"?x", "?y"})
                .predicate("q", {"?y"})
-               .action("a", {"?x"},
-                       not_(forall({"?y"}, imply(atom("p", {"?x", "?y"}), atom("q", {"?y"})))),
+               .action("a", {"?x"}, not_(forall({"?y"}, imply(atom("p", {"?x", "?y"}), atom("q", {"?y"})))),
                        all({add("p", {"?x", "?x"}), add("q", {"?x"})}))
                .build();
   auto p = ProblemBuilder("p").objects({"o"}).build();
@@ -92,8 +91,7 @@ TEST(Normalize, GroundStaticAtomsAndEqualitiesAreDecided) {
   auto d = DomainBuilder("d")
                .predicate("s", {"?x"})
                .predicate("f", {"?x"})
-               .action("yes", {"?x"}, and_({atom("s", {"a"}), not_(eq("a", "b")), eq("?x", "?x")}),
-                       add("f", {"?x"}))
+               .action("yes", {"?x"}, and_({atom("s", {"a"}), not_(eq("a", "b")), eq("?x", "?x")}), add("f", {"?x"}))
                .action("no", {"?x"}, or_({atom("s", {"b"}), eq("a", "b")}), add("f", {"?x"}))
                .build();
   auto p = ProblemBuilder("p").objects({"a", "b"}).init("s", {"a"}).build();
@@ -108,18 +106,16 @@ TEST(Normalize, GroundStaticAtomsAndEqualitiesAreDecided) {
 }
 
 TEST(Normalize, DisjunctionIsSplitOnlyWhereAJoinNeedsIt) {
-  auto d =
-      DomainBuilder("d")
-          .predicate("p", {"?x"})
-          .predicate("q", {"?x"})
-          .predicate("r", {"?x"})
-          // ?x bound by (r ?x): the disjunction stays a complex conjunct.
-          .action("bound", {"?x"},
-                  and_({atom("r", {"?x"}), or_({atom("p", {"?x"}), atom("q", {"?x"})})}),
-                  del("r", {"?x"}))
-          // ?x bound only inside the disjunction: one schema per disjunct.
-          .action("unbound", {"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})}), add("r", {"?x"}))
-          .build();
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x"})
+               .predicate("q", {"?x"})
+               .predicate("r", {"?x"})
+               // ?x bound by (r ?x): the disjunction stays a complex conjunct.
+               .action("bound", {"?x"}, and_({atom("r", {"?x"}), or_({atom("p", {"?x"}), atom("q", {"?x"})})}),
+                       del("r", {"?x"}))
+               // ?x bound only inside the disjunction: one schema per disjunct.
+               .action("unbound", {"?x"}, or_({atom("p", {"?x"}), atom("q", {"?x"})}), add("r", {"?x"}))
+               .build();
   auto p = ProblemBuilder("p").objects({"o"}).build();
   Normalized n = normalize(d, p);
   int bound = 0, unbound = 0;
@@ -140,14 +136,12 @@ TEST(Normalize, DisjunctionIsSplitOnlyWhereAJoinNeedsIt) {
 }
 
 TEST(Normalize, ExistentialInsideADisjunctBecomesThatSchemasParameter) {
-  auto d =
-      DomainBuilder("d")
-          .predicate("p", {"?x", "?y"})
-          .predicate("q", {"?x"})
-          .predicate("r", {"?x"})
-          .action("a", {"?x"}, or_({exists({"?y"}, atom("p", {"?x", "?y"})), atom("q", {"?x"})}),
-                  add("r", {"?x"}))
-          .build();
+  auto d = DomainBuilder("d")
+               .predicate("p", {"?x", "?y"})
+               .predicate("q", {"?x"})
+               .predicate("r", {"?x"})
+               .action("a", {"?x"}, or_({exists({"?y"}, atom("p", {"?x", "?y"})), atom("q", {"?x"})}), add("r", {"?x"}))
+               .build();
   auto p = ProblemBuilder("p").objects({"o"}).build();
   Normalized n = normalize(d, p);
   ASSERT_EQ(n.schemas.size(), 2u);
@@ -155,16 +149,16 @@ TEST(Normalize, ExistentialInsideADisjunctBecomesThatSchemasParameter) {
 }
 
 TEST(Normalize, QuantifierOverEmptyTypeIsDecided) {
-  auto d = DomainBuilder("d")
-               .type("ghost")
-               .predicate("p", {"?x"})
-               .predicate("f")
-               .action("a", {},
-                       and_({forall({"?g - ghost"}, atom("p", {"?g"})),
-                             not_(exists({"?g - ghost"}, atom("p", {"?g"})))}),
-                       add("f"))
-               .action("b", {}, exists({"?g - ghost"}, atom("p", {"?g"})), add("f"))
-               .build();
+  auto d =
+      DomainBuilder("d")
+          .type("ghost")
+          .predicate("p", {"?x"})
+          .predicate("f")
+          .action("a", {},
+                  and_({forall({"?g - ghost"}, atom("p", {"?g"})), not_(exists({"?g - ghost"}, atom("p", {"?g"})))}),
+                  add("f"))
+          .action("b", {}, exists({"?g - ghost"}, atom("p", {"?g"})), add("f"))
+          .build();
   auto p = ProblemBuilder("p").objects({"o"}).build();
   Normalized n = normalize(d, p);
   ASSERT_EQ(n.schemas.size(), 1u);
@@ -180,8 +174,7 @@ TEST(Normalize, EffectsAreFlattenedIntoGroups) {
           .predicate("q", {"?x"})
           .action("a", {"?x - t"}, and_({}),
                   all({add("p", {"?x"}),
-                       forallEffect({"?y - t"}, when(atom("p", {"?y"}),
-                                                     all({del("p", {"?y"}), add("q", {"?y"})}))),
+                       forallEffect({"?y - t"}, when(atom("p", {"?y"}), all({del("p", {"?y"}), add("q", {"?y"})}))),
                        when(and_({}), del("q", {"?x"}))}))
           .build();
   auto p = ProblemBuilder("p").objects({"o - t"}).build();
@@ -198,15 +191,10 @@ TEST(Normalize, EffectsAreFlattenedIntoGroups) {
 }
 
 TEST(Normalize, CostTermsAndTheirErrors) {
-  auto base = [] {
-    return DomainBuilder("d").predicate("f").function("total-cost").function("c", {"?x"});
-  };
+  auto base = [] { return DomainBuilder("d").predicate("f").function("total-cost").function("c", {"?x"}); };
   auto p = ProblemBuilder("p").objects({"o"}).minimizeCost().build();
   {
-    auto d =
-        base()
-            .action("a", {"?x"}, and_({}), all({add("f"), increase(3), increaseBy("c", {"?x"})}))
-            .build();
+    auto d = base().action("a", {"?x"}, and_({}), all({add("f"), increase(3), increaseBy("c", {"?x"})})).build();
     Normalized n = normalize(d, p);
     ASSERT_EQ(n.actions[0].cost.size(), 2u);
     EXPECT_EQ(n.actions[0].cost[0].number, 3);
@@ -221,8 +209,7 @@ TEST(Normalize, CostTermsAndTheirErrors) {
     EXPECT_THROW(normalize(d, p), InputError);
   }
   {
-    auto d =
-        base().action("a", {"?x"}, and_({}), when(atom("f"), all({add("f"), increase(1)}))).build();
+    auto d = base().action("a", {"?x"}, and_({}), when(atom("f"), all({add("f"), increase(1)}))).build();
     try {
       normalize(d, p);
       FAIL() << "expected an unsupported-feature error";

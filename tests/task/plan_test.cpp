@@ -30,8 +30,7 @@ struct Fixture {
 
 TEST(Plan, FormatUnitCostSkipsInternalOperators) {
   Fixture f(false);
-  EXPECT_EQ(formatPlan(f.t, {f.move, f.pick, f.reach}),
-            "(move a b)\n(pick ball1 b)\n; cost = 2 (unit cost)\n");
+  EXPECT_EQ(formatPlan(f.t, {f.move, f.pick, f.reach}), "(move a b)\n(pick ball1 b)\n; cost = 2 (unit cost)\n");
 }
 
 TEST(Plan, FormatGeneralCost) {

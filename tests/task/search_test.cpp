@@ -156,8 +156,7 @@ Task randomTask(std::mt19937& rng) {
   const int nf = 3 + static_cast<int>(rng() % 8);
   const int no = 2 + static_cast<int>(rng() % 14);
   return testing::randomTask(rng, nf, no,
-                             {.conditionalEffect = 4, .deleteEffect = 3, .internalOperator = 8,
-                              .initiallyTrue = 3});
+                             {.conditionalEffect = 4, .deleteEffect = 3, .internalOperator = 8, .initiallyTrue = 3});
 }
 
 // ---- tests
@@ -268,8 +267,8 @@ TEST(Search, StepLimitYieldsLimitReachedAndTheSearchCanContinue) {
     EXPECT_EQ(done.status, SearchStatus::kSolved) << s;
     EXPECT_EQ(done.plan.size(), 39u) << s;
   }
-  SearchResult timed = runSearch(line(40), config("astar", "goalcount"),
-                                 StopCondition::stepLimit(1000) | StopCondition::timeLimit(0));
+  SearchResult timed =
+      runSearch(line(40), config("astar", "goalcount"), StopCondition::stepLimit(1000) | StopCondition::timeLimit(0));
   EXPECT_EQ(timed.status, SearchStatus::kLimitReached);
   EXPECT_EQ(timed.reason, "time limit");
 }
@@ -350,7 +349,8 @@ TEST(Search, RandomTasksAgreeWithBruteForce) {
 // A heuristic given by a table over the one-hot location facts.
 class TableHeuristic : public Heuristic {
  public:
-  TableHeuristic(const Task& t, std::vector<Cost> values) : Heuristic(t, CostType::kNormal), values_(std::move(values)) {}
+  TableHeuristic(const Task& t, std::vector<Cost> values)
+      : Heuristic(t, CostType::kNormal), values_(std::move(values)) {}
   std::string name() const override { return "table"; }
 
  protected:
@@ -368,8 +368,7 @@ class TableHeuristic : public Heuristic {
 // B with g = 3 first and must reopen it when A gives g = 2 (optimal 12, not 13).
 TEST(Search, AStarReopensClosedStates) {
   Task t;
-  const FactId s = t.addFact(info("S")), a = t.addFact(info("A")), b = t.addFact(info("B")),
-               g = t.addFact(info("G"));
+  const FactId s = t.addFact(info("S")), a = t.addFact(info("A")), b = t.addFact(info("B")), g = t.addFact(info("G"));
   move(t, "sa", 1, s, a);
   move(t, "sb", 3, s, b);
   move(t, "ab", 1, a, b);
@@ -487,8 +486,7 @@ TEST(Search, SearchesRefusePreferredOperatorsWithoutProvider) {
   GoalCountHeuristic h(t, CostType::kUnit);
   EXPECT_THROW(makeLazyGreedySearch(t, h, LazySearchOptions{}), std::invalid_argument);
   EXPECT_THROW(makeEnforcedHillClimbing(t, h, EnforcedHillClimbingOptions{}), std::invalid_argument);
-  EXPECT_THROW(makeEagerSearch(t, h, EagerSearchOptions::weightedAStar(0.5, CostType::kUnit)),
-               std::invalid_argument);
+  EXPECT_THROW(makeEagerSearch(t, h, EagerSearchOptions::weightedAStar(0.5, CostType::kUnit)), std::invalid_argument);
 }
 
 }  // namespace

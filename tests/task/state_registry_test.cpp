@@ -90,12 +90,10 @@ TEST(StateRegistry, ManyStatesStayDistinctAndViewsStayValid) {
 
 TEST(StateRegistry, ApplyEvaluatesConditionsInTheOldStateThenDeletesThenAdds) {
   Task t;
-  const FactId p = t.addFact(info("p")), q = t.addFact(info("q")), r = t.addFact(info("r")),
-               w = t.addFact(info("w"));
+  const FactId p = t.addFact(info("p")), q = t.addFact(info("q")), r = t.addFact(info("r")), w = t.addFact(info("w"));
   // Deletes p and q, adds q back (add wins), adds r when p held before, adds w when r held before.
-  const OperatorId op = t.addOperator("op", 1, {p},
-                                      {{{}, p, false}, {{}, q, false}, {{}, q, true}, {{p}, r, true},
-                                       {{r}, w, true}});
+  const OperatorId op =
+      t.addOperator("op", 1, {p}, {{{}, p, false}, {{}, q, false}, {{}, q, true}, {{p}, r, true}, {{r}, w, true}});
   t.setInitial({p, q});
   StateRegistry reg(t);
   const StateId s1 = reg.successor(reg.initialState(), op).first;

@@ -105,8 +105,8 @@ TEST_F(ValidatorTest, UnitCostWithoutMetric) {
 }
 
 TEST(PlanParser, AcceptsCommentsTimesDurationsAndCase) {
-  auto steps = parsePlan("; a comment\n\n0.000: (Move A B) [1]\n  (press s1 a) ; trailing\n; cost = 2 (unit cost)\n",
-                         "p.txt");
+  auto steps =
+      parsePlan("; a comment\n\n0.000: (Move A B) [1]\n  (press s1 a) ; trailing\n; cost = 2 (unit cost)\n", "p.txt");
   ASSERT_EQ(steps.size(), 2u);
   EXPECT_EQ(steps[0].action, "move");
   EXPECT_EQ(steps[0].arguments, (std::vector<std::string>{"a", "b"}));

@@ -27,9 +27,7 @@ using asymov::geometry::RobotId;
 using nlohmann::json;
 namespace io = asymov::io;
 
-std::string examplePath() {
-  return std::string(ASYMOV_SOURCE_DIR) + "/examples/worlds/forklift-room.yaml";
-}
+std::string examplePath() { return std::string(ASYMOV_SOURCE_DIR) + "/examples/worlds/forklift-room.yaml"; }
 
 const asymov::geometry::World& forkliftRoom() {
   static auto world = io::loadWorld(examplePath());
@@ -71,8 +69,7 @@ TEST(HtmlExport, SceneOfAWorldHasItsBodiesColoursAndInitialLinkPoses) {
   EXPECT_EQ(robot["name"], "forklift-1");
   EXPECT_FALSE(robot["object"].get<bool>());
   ASSERT_EQ(robot["links"].size(), 3u);
-  expectNear(robot["links"][0]["shapes"][0]["color"],
-             {0xe0 / 255.0, 0x8a / 255.0, 0x1e / 255.0, 1});
+  expectNear(robot["links"][0]["shapes"][0]["color"], {0xe0 / 255.0, 0x8a / 255.0, 0x1e / 255.0, 1});
   expectNear(robot["links"][2]["shapes"][0]["color"], {0.3, 0.3, 0.3, 1});
   ASSERT_EQ(robot["initial"].size(), 21u);
   expectNear(slice(robot["initial"], 0), {-5, 0, 0, 0, 0, 0, 1});
@@ -105,8 +102,7 @@ TEST(HtmlExport, ReplayKeyframesAreLinkPosesByForwardKinematics) {
 
 TEST(HtmlExport, RoadmapNodesAreDrawnAtTheFirstAttachmentFrame) {
   io::ViewContent content;
-  content.roadmaps.push_back(
-      {"forklift-1/empty", forklift(), {{0, 0, 0, 0}, {1, 2, 0, 0.5}}, {{0, 1}}});
+  content.roadmaps.push_back({"forklift-1/empty", forklift(), {{0, 0, 0, 0}, {1, 2, 0, 0.5}}, {{0, 1}}});
   json scene = json::parse(io::viewSceneJson(forkliftRoom(), content));
   const json& roadmap = scene["roadmaps"][0];
   EXPECT_EQ(roadmap["name"], "forklift-1/empty");
@@ -131,8 +127,7 @@ TEST(HtmlExport, ContentIsValidatedAgainstTheWorld) {
   backwards.replay = io::Replay{{{forklift(), {1.0, 0.5}, {{0, 0, 0, 0}, {0, 0, 0, 0}}}}, {}, {}};
   expectInvalid(backwards, "times decrease at keyframe 1");
   io::ViewContent twice;
-  twice.replay =
-      io::Replay{{{forklift(), {0.0}, {{0, 0, 0, 0}}}, {forklift(), {0.0}, {{0, 0, 0, 0}}}}, {}, {}};
+  twice.replay = io::Replay{{{forklift(), {0.0}, {{0, 0, 0, 0}}}, {forklift(), {0.0}, {{0, 0, 0, 0}}}}, {}, {}};
   expectInvalid(twice, "a second track");
   io::ViewContent badStep;
   badStep.replay = io::Replay{{}, {{"x", {forklift()}, 2.0, 1.0}}, {}};
@@ -159,15 +154,13 @@ TEST(HtmlExport, ReplayFileErrorsSayWhereAndWhat) {
             "r.json:3:14: error: syntax error while parsing value - unexpected '}'; expected '[', "
             "'{', or a literal")
       << replayError("{\n  \"asymov_replay\": 1,\n  \"tracks\": [}\n");
-  EXPECT_EQ(replayError(R"({"tracks": []})"),
-            "r.json: error: the replay file needs \"asymov_replay\": 1");
+  EXPECT_EQ(replayError(R"({"tracks": []})"), "r.json: error: the replay file needs \"asymov_replay\": 1");
   EXPECT_EQ(replayError(R"({"asymov_replay": 2})"),
             "r.json: unsupported: asymov_replay version 2; this asymov reads 1");
   EXPECT_EQ(replayError(R"({"asymov_replay": 1, "track": []})"),
             "r.json: error: the replay file: unknown key \"track\"");
   EXPECT_EQ(
-      replayError(
-          R"({"asymov_replay": 1, "tracks": [{"robot": "nobody", "times": [0], "configurations": [[0]]}]})"),
+      replayError(R"({"asymov_replay": 1, "tracks": [{"robot": "nobody", "times": [0], "configurations": [[0]]}]})"),
       "r.json: error: track 0 robot: no robot or object named 'nobody' in world 'forklift-room'");
   EXPECT_EQ(
       replayError(
@@ -177,10 +170,8 @@ TEST(HtmlExport, ReplayFileErrorsSayWhereAndWhat) {
       replayError(
           R"({"asymov_replay": 1, "tracks": [{"robot": "forklift-1", "times": [0], "configurations": [[0, 0]]}]})"),
       "r.json: error: track 0 (forklift-1) keyframe 0: 2 values for forklift-1, which has 4");
-  EXPECT_EQ(
-      replayError(
-          R"({"asymov_replay": 1, "roadmaps": [{"name": "r", "robot": "box", "edges": [[0, 1.5]]}]})"),
-      "r.json: error: roadmap 0: an edge is a pair of node indices [a, b]");
+  EXPECT_EQ(replayError(R"({"asymov_replay": 1, "roadmaps": [{"name": "r", "robot": "box", "edges": [[0, 1.5]]}]})"),
+            "r.json: error: roadmap 0: an edge is a pair of node indices [a, b]");
   io::ViewContent ok = io::parseReplay(
       R"({"asymov_replay": 1, "title": "t", "steps": [{"label": "s", "robots": ["forklift-1", "box"], "start": 0, "end": 1}]})",
       "r.json", forkliftRoom());
@@ -232,8 +223,7 @@ CommandRun runAsymov(const std::string& arguments) {
   if (!pipe) return run;
   std::array<char, 4096> buffer;
   std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-    run.output.append(buffer.data(), n);
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
   int status = ::pclose(pipe);
   run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return run;
@@ -241,8 +231,7 @@ CommandRun runAsymov(const std::string& arguments) {
 
 TEST(ViewCommand, WritesThePageAndReportsBadInput) {
   if (!io::viewerAvailable()) GTEST_SKIP() << "built without the viewer page (no node/npm)";
-  auto dir =
-      std::filesystem::temp_directory_path() / ("asymov-view-test-" + std::to_string(::getpid()));
+  auto dir = std::filesystem::temp_directory_path() / ("asymov-view-test-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string page = (dir / "page.html").string();
   CommandRun ok = runAsymov("view '" + examplePath() + "' -o '" + page + "'");
@@ -251,16 +240,13 @@ TEST(ViewCommand, WritesThePageAndReportsBadInput) {
 
   const std::string bad = (dir / "bad.json").string();
   std::ofstream(bad) << R"({"asymov_replay": 1, "tracks": [{"robot": "forklift-9"}]})";
-  CommandRun badReplay =
-      runAsymov("view '" + examplePath() + "' --replay '" + bad + "' -o '" + page + "'");
+  CommandRun badReplay = runAsymov("view '" + examplePath() + "' --replay '" + bad + "' -o '" + page + "'");
   EXPECT_EQ(badReplay.exitCode, 3) << badReplay.output;
-  EXPECT_NE(badReplay.output.find("no robot or object named 'forklift-9'"), std::string::npos)
-      << badReplay.output;
+  EXPECT_NE(badReplay.output.find("no robot or object named 'forklift-9'"), std::string::npos) << badReplay.output;
 
   CommandRun noOutput = runAsymov("view '" + examplePath() + "'");
   EXPECT_EQ(noOutput.exitCode, 2) << noOutput.output;
-  CommandRun unwritable =
-      runAsymov("view '" + examplePath() + "' -o '" + (dir / "missing" / "x.html").string() + "'");
+  CommandRun unwritable = runAsymov("view '" + examplePath() + "' -o '" + (dir / "missing" / "x.html").string() + "'");
   EXPECT_EQ(unwritable.exitCode, 3) << unwritable.output;
   std::filesystem::remove_all(dir);
 }
