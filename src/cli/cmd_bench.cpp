@@ -85,7 +85,7 @@ std::vector<Config> parseConfigs(const std::string& text) {
 int runBench(const BenchOptions& o) {
   const std::vector<Config> configs = parseConfigs(o.configs);
   const auto linksFile = findLinksFile(o.problem);
-  auto problem = hybrid::HybridProblem::load(linksFile);
+  auto problem = hybrid::HybridProblem::share(hybrid::HybridProblem::load(linksFile));
   std::ofstream csv;
   if (!o.csv.empty()) {
     csv.open(o.csv);
@@ -115,7 +115,7 @@ int runBench(const BenchOptions& o) {
       hybrid::PlannerResult r = planner.solve();
       Run run;
       run.seed = p.seed;
-      run.solved = r.status == hybrid::PlannerResult::Status::kSolved;
+      run.solved = hybrid::hasPlan(r.status);
       run.steps = r.stats.steps;
       run.searchSeconds = r.stats.searchSeconds;
       run.seconds = r.stats.setupSeconds + r.stats.staticSeconds + r.stats.searchSeconds;

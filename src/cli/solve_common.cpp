@@ -92,7 +92,8 @@ std::filesystem::path findLinksFile(const std::string& problem) {
 
 int runSolve(const SolveOptions& o) {
   const auto linksFile = findLinksFile(o.problem);
-  auto problem = hybrid::HybridProblem::load(linksFile);
+  auto shared = hybrid::HybridProblem::share(hybrid::HybridProblem::load(linksFile));
+  const hybrid::HybridProblem& problem = *shared;
   hybrid::PlannerOptions options = toPlannerOptions(o);
   const bool terminal = !o.quiet && isatty(STDERR_FILENO);
   if (terminal) {
@@ -101,7 +102,7 @@ int runSolve(const SolveOptions& o) {
                  p.steps, p.states, p.nodes, p.bestHeuristic);
     };
   }
-  hybrid::HybridPlanner planner(problem, options);
+  hybrid::HybridPlanner planner(shared, options);
   hybrid::PlannerResult r = planner.solve();
   if (terminal) fmt::print(stderr, "\r{:80}\r", "");
   const auto& s = r.stats;
@@ -213,6 +214,11 @@ int runSolve(const SolveOptions& o) {
   }
   switch (r.status) {
     case hybrid::PlannerResult::Status::kSolved: return toInt(ExitCode::kSuccess);
+    case hybrid::PlannerResult::Status::kSolvedUncertified:
+      fmt::print(stderr,
+                 "error: a motion of the plan is not proven free of the static world (the fine check above passed; "
+                 "--certify proves every roadmap edge as the roadmaps grow)\n");
+      return toInt(ExitCode::kPlanNotCertified);
     case hybrid::PlannerResult::Status::kUnsolvable: return toInt(ExitCode::kUnsolvable);
     case hybrid::PlannerResult::Status::kLimit: return toInt(ExitCode::kLimitReached);
   }

@@ -31,7 +31,8 @@ enum class ExitCode : int {
   kLimitReached = 11,        // no plan within the time or expansion limit
   kPlanInvalid = 12,         // validate-plan: the plan does not solve the problem
   kInitialCollision = 13,    // check: the world's initial state has collisions
-  kTrajectoryCollision = 14  // solve: a plan, but the fine check of its final trajectories found a collision
+  kTrajectoryCollision = 14,  // solve: a plan, but the fine check of its final trajectories found a collision
+  kPlanNotCertified = 15      // solve: a plan, but a motion of it is not proven free of the static world
 };
 
 inline int toInt(ExitCode code) { return static_cast<int>(code); }

@@ -6,16 +6,6 @@
 
 namespace asymov::hybrid {
 
-const char* toString(ActionKind kind) {
-  switch (kind) {
-    case ActionKind::kSymbolic: return "symbolic";
-    case ActionKind::kMotion: return "motion";
-    case ActionKind::kComposition: return "composition";
-    case ActionKind::kDecomposition: return "decomposition";
-  }
-  return "?";
-}
-
 namespace {
 
 int indexOf(const std::vector<std::string>& names, const std::string& name) {

@@ -12,13 +12,12 @@
 #include <string>
 #include <vector>
 
+#include "hybrid/action_kind.hpp"
 #include "pddl/ast.hpp"
 #include "task/task.hpp"
 
 namespace asymov::hybrid {
 
-enum class ActionKind { kSymbolic, kMotion, kComposition, kDecomposition };
-const char* toString(ActionKind kind);
 
 // Entities and positions are object indices of the Task (Task::objectNames()).
 struct ActionGeometry {

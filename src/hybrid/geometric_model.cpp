@@ -41,8 +41,8 @@ bool surfaceAllowed(const std::vector<int>& allowed, int surface) {
 
 }  // namespace
 
-GeometricModel::GeometricModel(const HybridProblem& problem, GeometricOptions options)
-    : problem_(&problem), options_(options), rng_(options.seed), objectChecker_(problem.linked.world) {
+GeometricModel::GeometricModel(std::shared_ptr<const HybridProblem> problem, GeometricOptions options)
+    : problem_(std::move(problem)), options_(options), rng_(options.seed), objectChecker_(problem_->linked.world) {
   buildUnits();
 }
 
@@ -466,11 +466,17 @@ std::vector<motion::Obstacle> GeometricModel::obstaclesFor(int u, const GeoState
   return out;
 }
 
-std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::span<const NodeId> targets,
-                                                    const GeoState& s, std::vector<std::string>* blockers,
-                                                    std::vector<int>* blockingObjects, std::vector<int>* blockingRobots,
-                                                    bool* searchLimited) {
-  if (searchLimited) *searchLimited = false;
+void Blockers::add(const Blockers& other) {
+  for (const auto& n : other.names)
+    if (std::find(names.begin(), names.end(), n) == names.end()) names.push_back(n);
+  objects.insert(objects.end(), other.objects.begin(), other.objects.end());
+  robots.insert(robots.end(), other.robots.begin(), other.robots.end());
+  searchLimited = searchLimited || other.searchLimited;
+}
+
+MotionAnswer GeometricModel::findPath(int u, NodeId from, std::span<const NodeId> targets, const GeoState& s) {
+  MotionAnswer answer;
+  Blockers& blockers = answer.blockers;
   std::vector<int> kinds;
   std::vector<motion::Obstacle> obstacles = obstaclesFor(u, s, kinds);
   Unit& un = unit(u);
@@ -483,10 +489,11 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
     kinds.push_back(kStatic);
   }
   auto report = [&](const std::string& name, int kind) {
-    if (blockers && std::find(blockers->begin(), blockers->end(), name) == blockers->end()) blockers->push_back(name);
+    if (std::find(blockers.names.begin(), blockers.names.end(), name) == blockers.names.end())
+      blockers.names.push_back(name);
     if (kind == kStatic) return;
-    if (kind < 0 && blockingObjects) blockingObjects->push_back(-1 - kind);
-    if (kind >= 0 && blockingRobots) blockingRobots->push_back(kind);
+    if (kind < 0) blockers.objects.push_back(-1 - kind);
+    if (kind >= 0) blockers.robots.push_back(kind);
   };
   // The targets first: when every one of them is taken, say by what (the lazy search would only
   // find them excluded by earlier verdicts, and name nothing).
@@ -503,20 +510,20 @@ std::optional<MotionPath> GeometricModel::validPath(int u, NodeId from, std::spa
   }
   if (free.empty()) {
     for (std::size_t i : takenBy) report(obstacles[i].name, kinds[i]);
-    return std::nullopt;
+    return answer;
   }
   const NodeId start[1] = {from};
   motion::LazyPathResult r = un.lazy->findPath(start, free, obstacles, StopCondition::stepLimit(options_.pathSearches));
   if (!r.path) {
-    if (searchLimited) *searchLimited = r.stopped;
+    blockers.searchLimited = r.stopped;
     for (const motion::Blockage& b : r.blockages) report(obstacles[b.obstacle].name, kinds[b.obstacle]);
-    return std::nullopt;
+    return answer;
   }
-  MotionPath m;
+  MotionPath& m = answer.path.emplace();
   m.unit = u;
   m.nodes = r.path->nodes;
   for (motion::EdgeId e : r.path->edges) m.length += un.roadmap->edge(e).cost;
-  return m;
+  return answer;
 }
 
 bool GeometricModel::certifyStatic(const MotionPath& path) {

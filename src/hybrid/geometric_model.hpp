@@ -163,9 +163,25 @@ struct MotionPath {
   double length = 0.0;
 };
 
+// What stood in the way of a motion: names for the explanation, indices for adaptation.
+struct Blockers {
+  std::vector<std::string> names;
+  std::vector<int> objects;  // World::objectIds() indices
+  std::vector<int> robots;   // World::robotIds() indices
+  bool searchLimited = false;  // the lazy search ran out of its searches
+  // Adds another answer's blockers (a name once; indices as they come).
+  void add(const Blockers& other);
+};
+
+// The answer to a motion question: the path, or what blocked it.
+struct MotionAnswer {
+  std::optional<MotionPath> path;
+  Blockers blockers;
+};
+
 class GeometricModel {
  public:
-  GeometricModel(const HybridProblem& problem, GeometricOptions options);
+  GeometricModel(std::shared_ptr<const HybridProblem> problem, GeometricOptions options);
   ~GeometricModel();
   GeometricModel(const GeometricModel&) = delete;
   GeometricModel& operator=(const GeometricModel&) = delete;
@@ -207,13 +223,10 @@ class GeometricModel {
 
   // ---- validation against the others (§5.4)
   // The cheapest path in unit u from `from` to one of `targets`, free of every robot and object
-  // of `s` except robot `robotIndex` itself (and what it holds). On failure `blockers` gets the
-  // names of what blocked (the last searches' blockages), and `searchLimited` says whether the
-  // lazy search ran out of its searches (GeometricOptions::pathSearches).
-  std::optional<MotionPath> validPath(int u, motion::NodeId from, std::span<const motion::NodeId> targets,
-                                      const GeoState& s, std::vector<std::string>* blockers = nullptr,
-                                      std::vector<int>* blockingObjects = nullptr,
-                                      std::vector<int>* blockingRobots = nullptr, bool* searchLimited = nullptr);
+  // of `s` except robot `robotIndex` itself (and what it holds). Without a path, the answer says
+  // what blocked (the last searches' blockages) and whether the lazy search ran out of its
+  // searches (GeometricOptions::pathSearches).
+  MotionAnswer findPath(int u, motion::NodeId from, std::span<const motion::NodeId> targets, const GeoState& s);
   // Proves every edge of `path` free of the static world by clearance (motion/certify.hpp; once
   // per edge). An edge that cannot be proven free is condemned: validation avoids it from now
   // on. False when one was.
@@ -261,7 +274,7 @@ class GeometricModel {
   motion::ValidityChecker* objectObstacleFor(Unit& unit, int placement, std::uint64_t& key, std::string& name);
   std::vector<motion::Obstacle> obstaclesFor(int u, const GeoState& s, std::vector<int>& kinds);
 
-  const HybridProblem* problem_;
+  std::shared_ptr<const HybridProblem> problem_;
   GeometricOptions options_;
   Rng rng_;
   std::vector<std::unique_ptr<Unit>> units_;

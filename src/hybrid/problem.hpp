@@ -8,6 +8,7 @@
 // Every inconsistency is an InputError with a file and line (from io::validateLinks or from the
 // classification of actions), before any search starts.
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,11 +47,24 @@ struct EffectInfo {
   geometry::RobotId object;
 };
 
+// Not copyable: PositionInfo::links and EffectInfo::links point into `linked.links`, whose
+// vectors keep their elements where they are when the problem is moved, not when it is copied.
+// The planner and the geometric model share one problem through a shared_ptr.
 class HybridProblem {
  public:
   static HybridProblem load(const std::filesystem::path& linksFile);
   // From parts already loaded (tests).
   static HybridProblem fromLinked(io::LinkedProblem linked);
+  // The same, shared (what HybridPlanner and GeometricModel take).
+  static std::shared_ptr<const HybridProblem> share(HybridProblem problem) {
+    return std::make_shared<const HybridProblem>(std::move(problem));
+  }
+
+  HybridProblem() = default;
+  HybridProblem(const HybridProblem&) = delete;
+  HybridProblem& operator=(const HybridProblem&) = delete;
+  HybridProblem(HybridProblem&&) noexcept = default;
+  HybridProblem& operator=(HybridProblem&&) noexcept = default;
 
   io::LinkedProblem linked;
   task::Task task;

@@ -10,7 +10,7 @@
 
 #include "geometry/composed_robot.hpp"
 #include "geometry/world.hpp"
-#include "hybrid/action_kinds.hpp"
+#include "hybrid/action_kind.hpp"
 
 namespace asymov::hybrid {
 

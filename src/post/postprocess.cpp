@@ -29,16 +29,6 @@ namespace geo = asymov::geometry;
 using hybrid::ActionKind;
 using motion::Config;
 
-const char* kindName(ActionKind kind) {
-  switch (kind) {
-    case ActionKind::kSymbolic: return "symbolic";
-    case ActionKind::kMotion: return "motion";
-    case ActionKind::kComposition: return "composition";
-    case ActionKind::kDecomposition: return "decomposition";
-  }
-  return "?";
-}
-
 Config toConfig(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
@@ -99,7 +89,7 @@ struct Model {
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("postprocess: " + what); }
 
 std::string stepName(std::size_t i, const hybrid::SolutionStep& s) {
-  return fmt::format("step {} ({})", i, s.label.empty() ? kindName(s.kind) : s.label);
+  return fmt::format("step {} ({})", i, s.label.empty() ? hybrid::toString(s.kind) : s.label);
 }
 
 ObjectState objectState(const Model& m, const hybrid::ObjectWhere& w, const std::string& where) {
@@ -190,7 +180,7 @@ Model buildModel(const geo::World& world, const hybrid::Solution& solution, cons
       if (it == m.robotIndex.end()) fail(name + ": its robot is not a robot of the world");
       st.robot = it->second;
     } else if (s.kind != ActionKind::kSymbolic) {
-      fail(name + ": a " + std::string(kindName(s.kind)) + " needs its robot");
+      fail(name + ": a " + std::string(hybrid::toString(s.kind)) + " needs its robot");
     }
     const std::size_t r = static_cast<std::size_t>(std::max(st.robot, 0));
     if (st.robot >= 0) {

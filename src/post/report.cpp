@@ -11,7 +11,7 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "hybrid/planner.hpp"
+#include "hybrid/result.hpp"
 #include "io/world_loader.hpp"
 #include "motion/path.hpp"
 #include "motion/robot_adapter.hpp"
@@ -41,26 +41,6 @@ ojson roundedArray(const std::vector<double>& values) {
   ojson out = ojson::array();
   for (double v : values) out.push_back(rounded(v));
   return out;
-}
-
-// Our own names, so that this layer does not link the hybrid library.
-const char* statusName(PlannerResult::Status status) {
-  switch (status) {
-    case PlannerResult::Status::kSolved: return "solved";
-    case PlannerResult::Status::kLimit: return "limit";
-    case PlannerResult::Status::kUnsolvable: return "unsolvable";
-  }
-  return "?";
-}
-
-const char* kindName(ActionKind kind) {
-  switch (kind) {
-    case ActionKind::kSymbolic: return "symbolic";
-    case ActionKind::kMotion: return "motion";
-    case ActionKind::kComposition: return "composition";
-    case ActionKind::kDecomposition: return "decomposition";
-  }
-  return "?";
 }
 
 bool known(const World& world, RobotId id) {
@@ -163,7 +143,7 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
   doc["seed"] = report.seed;
   doc["configuration"] = {
       {"heuristic", report.heuristic}, {"strategy", report.strategy}, {"learning", report.learning}};
-  doc["status"] = statusName(r.status);
+  doc["status"] = hybrid::toString(r.status);
   doc["stop_reason"] = r.stopReason;
   doc["plan"] = r.plan;
 
@@ -178,7 +158,7 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
       ojson j;
       j["index"] = i;
       j["action"] = s.label;
-      j["kind"] = kindName(s.kind);
+      j["kind"] = hybrid::toString(s.kind);
       j["robot"] = nameOrNull(world, s.robot, what + " robot");
       const bool grasp = s.kind == ActionKind::kComposition || s.kind == ActionKind::kDecomposition;
       j["object"] = grasp ? nameOrNull(world, s.object, what + " object") : ojson(nullptr);
@@ -495,7 +475,7 @@ io::ViewContent viewContentOf(const World& world, const SolveReport& report) {
   checkReport(world, report);
   const PlannerResult& r = *report.result;
   io::ViewContent content;
-  content.title = titleOf(report.linksFile, statusName(r.status), report.seed);
+  content.title = titleOf(report.linksFile, hybrid::toString(r.status), report.seed);
   if (const Trajectories* t = report.trajectories) {
     io::Replay replay;
     for (const Track& track : t->tracks) replay.tracks.push_back({track.thing, track.times, track.configs});

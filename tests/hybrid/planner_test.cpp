@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <memory>
 #include <fstream>
 #include <optional>
 #include <string>
@@ -15,10 +16,11 @@ namespace {
 
 std::string example(const std::string& name) { return std::string(ASYMOV_SOURCE_DIR) + "/examples/forklifts/" + name; }
 
-const HybridProblem& problem1() {
-  static const HybridProblem p = HybridProblem::load(example("problem1.links.yaml"));
+const std::shared_ptr<const HybridProblem>& sharedProblem1() {
+  static const auto p = HybridProblem::share(HybridProblem::load(example("problem1.links.yaml")));
   return p;
 }
+const HybridProblem& problem1() { return *sharedProblem1(); }
 
 task::OperatorId operatorNamed(const HybridProblem& p, const std::string& name) {
   for (int o = 0; o < p.task.numOperators(); ++o)
@@ -35,7 +37,8 @@ HybridPlanner::Evaluation evaluationOf(HybridPlanner& planner, std::size_t state
 }
 
 TEST(HybridProblem, MapsEntitiesPositionsAndOnFacts) {
-  const HybridProblem& p = problem1();
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
   EXPECT_EQ(p.entities.size(), 8u);  // 2 forklifts, 2 boxes, 4 compositions
   EXPECT_EQ(p.positions.size(), 20u);
   const int box = p.entityNamed("flat-box");
@@ -55,11 +58,12 @@ TEST(HybridProblem, MapsEntitiesPositionsAndOnFacts) {
 }
 
 TEST(HybridProblem, ProblemTwoHasTheDoorAsAnEffect) {
-  HybridProblem p = HybridProblem::load(example("problem2.links.yaml"));
+  auto sp = HybridProblem::share(HybridProblem::load(example("problem2.links.yaml")));
+  const HybridProblem& p = *sp;
   ASSERT_EQ(p.effects.size(), 1u);
   EXPECT_TRUE(p.effects[0].fact.has_value());
   EXPECT_EQ(p.effects[0].object, p.world().findRobot("door-1"));
-  GeometricModel model(p, {});
+  GeometricModel model(sp, {});
   task::FactSet init(p.task, p.task.initialFacts());
   GeoState g = model.initialState(init);
   const int door = model.objectIndex(*p.world().findRobot("door-1"));
@@ -114,8 +118,9 @@ TEST(HybridProblem, AnObjectStartingInAWallIsReportedAtItsLine) {
   const auto file = dir / "p.links.yaml";
   std::ofstream(file) << links;
   try {
-    HybridProblem p = HybridProblem::load(file);
-    GeometricModel model(p, {});
+    auto sp = HybridProblem::share(HybridProblem::load(file));
+  const HybridProblem& p = *sp;
+    GeometricModel model(sp, {});
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     const std::string what = e.what();
@@ -127,8 +132,9 @@ TEST(HybridProblem, AnObjectStartingInAWallIsReportedAtItsLine) {
 // An edge that cannot be proven free of the static world (one through the middle wall, put in
 // the roadmap by hand) is condemned: validation holds it blocked. A free one is certified.
 TEST(GeometricModel, AnEdgeNotCertifiedFreeIsCondemned) {
-  const HybridProblem& p = problem1();
-  GeometricModel model(p, {});
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
+  GeometricModel model(sp, {});
   task::FactSet init(p.task, p.task.initialFacts());
   const GeoState g = model.initialState(init);
   const int u = model.transitUnit(0);
@@ -150,12 +156,13 @@ TEST(GeometricModel, AnEdgeNotCertifiedFreeIsCondemned) {
   // Validation sees the verdict, whatever it found before.
   EXPECT_EQ(un.lazy->knownEdge(un.roadmap->findEdge(west, east), un.staticFine.key), false);
   EXPECT_NE(un.lazy->knownEdge(un.roadmap->findEdge(west, west2), un.staticFine.key), false);
-  EXPECT_TRUE(model.validPath(u, west, toWest2, g));
+  EXPECT_TRUE(model.findPath(u, west, toWest2, g).path);
 }
 
 TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
-  const HybridProblem& p = problem1();
-  GeometricModel model(p, {});
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
+  GeometricModel model(sp, {});
   task::FactSet init(p.task, p.task.initialFacts());
   GeoState g = model.initialState(init);
   const int box = model.objectIndex(*p.world().findRobot("flat-box"));
@@ -191,14 +198,16 @@ TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
 // cannot prove free) is left, with every state whose history crosses it; the search goes on and
 // reaches a goal whose motions avoid it.
 TEST(HybridPlanner, StatesThroughACondemnedEdgeAreLeft) {
-  const HybridProblem& p = problem1();
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
   PlannerOptions o;
   o.seed = 2;
-  HybridPlanner planner(p, o);
+  HybridPlanner planner(sp, o);
   bool solved = false;
   for (int i = 0; i < 20000 && !solved; ++i) solved = planner.step();
   ASSERT_TRUE(solved);
-  const std::size_t goal = planner.goalState();
+  ASSERT_TRUE(planner.goalState());
+  const std::size_t goal = *planner.goalState();
   // The middle edge of the goal's longest motion.
   std::optional<MotionPath> longest;
   for (const MotionPath& m : planner.motionsOf(goal))
@@ -212,7 +221,7 @@ TEST(HybridPlanner, StatesThroughACondemnedEdgeAreLeft) {
   EXPECT_TRUE(model.crossesCondemned(*longest));
   planner.leaveCondemned();
   EXPECT_TRUE(planner.isLeft(goal));
-  EXPECT_EQ(planner.goalState(), static_cast<std::size_t>(-1));
+  EXPECT_FALSE(planner.goalState());
   auto crosses = [&](std::size_t s) {
     for (const MotionPath& m : planner.motionsOf(s))
       if (model.crossesCondemned(m)) return true;
@@ -227,15 +236,16 @@ TEST(HybridPlanner, StatesThroughACondemnedEdgeAreLeft) {
   solved = false;
   for (int i = 0; i < 20000 && !solved; ++i) solved = planner.step();
   ASSERT_TRUE(solved);
-  EXPECT_FALSE(planner.isLeft(planner.goalState()));
-  EXPECT_FALSE(crosses(planner.goalState()));
+  EXPECT_FALSE(planner.isLeft(*planner.goalState()));
+  EXPECT_FALSE(crosses(*planner.goalState()));
 }
 
 TEST(HybridPlanner, PendingActionIsRetriedWhenItsComponentMerges) {
-  const HybridProblem& p = problem1();
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
   PlannerOptions o;
   o.seed = 3;
-  HybridPlanner planner(p, o);
+  HybridPlanner planner(sp, o);
   planner.start();
   // forklift-1 in room A, the flat-box's grasps in room B: nothing connects them yet.
   const auto op = operatorNamed(p, "(goto forklift-1 forklift-1-start forklift-1-at-flat-box grasp-placement)");
@@ -263,12 +273,13 @@ TEST(HybridPlanner, PlaceReinstantiatesTheCarrierNode) {
   // node (the nearest one); placing it on the window sill then needs another node of that
   // position, one whose placement is on the sill: the planner re-chooses it without changing the
   // symbolic state, and re-plans the motion that led there.
-  const HybridProblem& p = problem1();
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
   PlannerOptions o;
   o.seed = 5;
   o.learning = false;
   o.staticLearning = 10;
-  HybridPlanner planner(p, o);
+  HybridPlanner planner(sp, o);
   planner.start();
   auto apply = [&](std::size_t s, const std::string& name) {
     auto next = planner.apply(s, operatorNamed(p, name));
@@ -328,14 +339,15 @@ std::vector<task::PlanStep> planSteps(const PlannerResult& r) {
 }
 
 TEST(HybridPlanner, SolvesProblemOneWithValidPlansAndTheSameResultForTheSameSeed) {
-  const HybridProblem& p = problem1();
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
   bool reduced = false;
   for (std::uint64_t seed : {1, 3}) {
     SCOPED_TRACE(seed);
     PlannerOptions o;
     o.seed = seed;
     o.timeLimit = 60;
-    PlannerResult r = HybridPlanner(p, o).solve();
+    PlannerResult r = HybridPlanner(sp, o).solve();
     ASSERT_EQ(r.status, PlannerResult::Status::kSolved) << (r.explanation.empty() ? "" : r.explanation[0]);
     auto v = task::validatePlan(*p.linked.domain, *p.linked.problem, planSteps(r));
     EXPECT_TRUE(v.valid) << v.reason;
@@ -354,7 +366,7 @@ TEST(HybridPlanner, SolvesProblemOneWithValidPlansAndTheSameResultForTheSameSeed
       EXPECT_GE(o2.pose.translation().x(), -4.6 - 1e-9);
       EXPECT_LE(o2.pose.translation().x(), -3.4 + 1e-9);
     }
-    PlannerResult again = HybridPlanner(p, o).solve();
+    PlannerResult again = HybridPlanner(sp, o).solve();
     EXPECT_EQ(again.plan, r.plan);
     EXPECT_EQ(again.stats.steps, r.stats.steps);
     // The plan reduction keeps a valid plan that is never longer than the one found, and for
@@ -366,7 +378,7 @@ TEST(HybridPlanner, SolvesProblemOneWithValidPlansAndTheSameResultForTheSameSeed
     EXPECT_GE(r.plan.size(), 6u);
     PlannerOptions keep = o;
     keep.reducePlan = false;
-    PlannerResult unreduced = HybridPlanner(p, keep).solve();
+    PlannerResult unreduced = HybridPlanner(sp, keep).solve();
     EXPECT_EQ(unreduced.plan.size(), unreduced.stats.planLengthFound);
     EXPECT_EQ(unreduced.stats.planLengthFound, r.stats.planLengthFound);
   }
@@ -374,10 +386,11 @@ TEST(HybridPlanner, SolvesProblemOneWithValidPlansAndTheSameResultForTheSameSeed
 }
 
 TEST(HybridPlanner, UnreachableGoalEndsWithinItsLimitAndSaysWhy) {
-  HybridProblem p = HybridProblem::load(example("problem1-unreachable.links.yaml"));
+  auto sp = HybridProblem::share(HybridProblem::load(example("problem1-unreachable.links.yaml")));
+  const HybridProblem& p = *sp;
   PlannerOptions o;
   o.timeLimit = 2.0;
-  PlannerResult r = HybridPlanner(p, o).solve();
+  PlannerResult r = HybridPlanner(sp, o).solve();
   EXPECT_EQ(r.status, PlannerResult::Status::kLimit);
   EXPECT_EQ(r.stopReason, "time limit");
   EXPECT_LT(r.stats.searchSeconds, 4.0);
@@ -425,7 +438,8 @@ std::optional<std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> app
 // the other grasps (they are no use from that state); before the pick, both grasps' roadmaps are
 // candidates of the plan strategy (either grasp may be taken).
 TEST(HybridPlanner, LearningForAHeldLoadGrowsTheRoadmapOfItsGrasp) {
-  const HybridProblem& p = problem1();
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
   const int carrier = p.entityNamed("forklift-2-with-flat-box");
   for (std::uint64_t seed : {1, 2, 3}) {
     SCOPED_TRACE(seed);
@@ -433,7 +447,7 @@ TEST(HybridPlanner, LearningForAHeldLoadGrowsTheRoadmapOfItsGrasp) {
     o.seed = seed;
     o.learning = false;
     o.staticLearning = 10;
-    HybridPlanner planner(p, o);
+    HybridPlanner planner(sp, o);
     planner.start();
     const auto at = planner.apply(0, operatorNamed(p, kForklift2Carries[0]));
     ASSERT_TRUE(at);
@@ -464,7 +478,8 @@ TEST(HybridPlanner, LearningForAHeldLoadGrowsTheRoadmapOfItsGrasp) {
 // flat-box becomes forklift-1 going to the flat-box straight (dropping either motion alone leaves
 // the other inapplicable, so elimination alone keeps the detour).
 TEST(HybridPlanner, PlanReductionMergesADetourThroughAPlaceNothingNeeds) {
-  const HybridProblem& p = problem1();
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
   const std::vector<std::string> plan = {
       "(goto forklift-2 forklift-2-start forklift-2-at-flat-box grasp-placement)",
       "(goto forklift-1 forklift-1-start forklift-1-at-big-box grasp-placement)",
@@ -488,7 +503,7 @@ TEST(HybridPlanner, PlanReductionMergesADetourThroughAPlaceNothingNeeds) {
     o.seed = seed;
     o.learning = false;
     o.staticLearning = 60;
-    HybridPlanner planner(p, o);
+    HybridPlanner planner(sp, o);
     planner.start();
     std::size_t s = 0;
     bool applied = true;
@@ -519,7 +534,8 @@ TEST(HybridPlanner, PlanReductionMergesADetourThroughAPlaceNothingNeeds) {
 }
 
 TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
-  const HybridProblem& p = problem1();
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
   std::vector<std::string> prefix = {
       "(goto forklift-1 forklift-1-start forklift-1-at-big-box grasp-placement)",
       "(pick forklift-1 big-box forklift-1-with-big-box forklift-1-at-big-box big-box-start "
@@ -540,7 +556,7 @@ TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
     o.staticLearning = 40;
     PlannerOptions fixed = o;
     fixed.adaptBlockers = false;
-    HybridPlanner with(p, o), without(p, fixed);
+    HybridPlanner with(sp, o), without(sp, fixed);
     // Up to here both planners took the same steps to the same geometric state.
     const auto reached = applyBoth(p, with, without, prefix);
     if (!reached) continue;
@@ -586,7 +602,8 @@ TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
 // door, or go around through the window), the state that was evaluated included. The symbolic
 // heuristic, which has no geometry, learns nothing.
 TEST(HybridPlanner, ABlockedPlaceTeachesTheHeuristicWhatItNeedsFirst) {
-  static const HybridProblem p = HybridProblem::load(example("problem2.links.yaml"));
+  static const auto sp = HybridProblem::share(HybridProblem::load(example("problem2.links.yaml")));
+  const HybridProblem& p = *sp;
   const std::vector<std::string>& prefix = kForklift2Carries;
   const auto place = operatorNamed(p, kPlaceFlatBoxAtGoal);
   bool seen = false;
@@ -598,7 +615,7 @@ TEST(HybridPlanner, ABlockedPlaceTeachesTheHeuristicWhatItNeedsFirst) {
     o.staticLearning = 40;
     PlannerOptions symbolic = o;
     symbolic.heuristic = HeuristicMode::kSymbolic;
-    HybridPlanner hybrid(p, o), plain(p, symbolic);
+    HybridPlanner hybrid(sp, o), plain(sp, symbolic);
     const auto reached = applyBoth(p, hybrid, plain, prefix);
     if (!reached) continue;
     const auto& [a, b] = *reached;
