@@ -169,23 +169,7 @@ int runSolve(const SolveOptions& o) {
   report.learning = options.learning;
   report.result = &r;
   report.trajectories = trajectories ? &*trajectories : nullptr;
-  if (!o.html.empty()) {
-    // The roadmaps, for the page's toggles.
-    auto& model = planner.model();
-    for (std::size_t u = 0; u < model.unitCount(); ++u) {
-      const hybrid::Unit& un = model.unit(static_cast<int>(u));
-      post::RoadmapDrawing d;
-      d.name = un.name;
-      d.robot = un.robot.robot();
-      for (std::size_t n = 0; n < un.roadmap->nodeCount(); ++n)
-        d.nodes.push_back(model.toVector(un.roadmap->config(motion::NodeId(static_cast<std::int32_t>(n)))));
-      for (std::size_t e = 0; e < un.roadmap->edgeCount(); ++e) {
-        const auto& edge = un.roadmap->edge(motion::EdgeId(static_cast<std::int32_t>(e)));
-        d.edges.push_back({static_cast<int>(edge.a.value()), static_cast<int>(edge.b.value())});
-      }
-      report.roadmaps.push_back(std::move(d));
-    }
-  }
+  if (!o.html.empty()) report.roadmaps = planner.model().drawings();  // the page's toggles
   if (!o.out.empty()) {
     const std::filesystem::path dir(o.out);
     std::error_code ec;

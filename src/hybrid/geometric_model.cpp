@@ -724,4 +724,21 @@ std::size_t GeometricModel::totalNodes() const {
 
 std::vector<double> GeometricModel::toVector(const Config& q) const { return toStd(q); }
 
+std::vector<RoadmapDrawing> GeometricModel::drawings() const {
+  std::vector<RoadmapDrawing> out;
+  for (const auto& un : units_) {
+    RoadmapDrawing d;
+    d.name = un->name;
+    d.robot = un->robot.robot();
+    for (std::size_t n = 0; n < un->roadmap->nodeCount(); ++n)
+      d.nodes.push_back(toVector(un->roadmap->config(NodeId(static_cast<std::int32_t>(n)))));
+    for (std::size_t e = 0; e < un->roadmap->edgeCount(); ++e) {
+      const auto& edge = un->roadmap->edge(motion::EdgeId(static_cast<std::int32_t>(e)));
+      d.edges.push_back({static_cast<int>(edge.a.value()), static_cast<int>(edge.b.value())});
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 }  // namespace asymov::hybrid

@@ -20,6 +20,7 @@
 #include "geometry/collision.hpp"
 #include "geometry/contact.hpp"
 #include "hybrid/problem.hpp"
+#include "hybrid/result.hpp"
 #include "motion/grasp_sampler.hpp"
 #include "motion/lazy_validation.hpp"
 #include "motion/roadmap.hpp"
@@ -247,6 +248,9 @@ class GeometricModel {
   // position `p` by composition `entity` (its kind says which).
   std::vector<int> learningFor(int entity, int p) const;
   std::vector<int> roadmapLearning(int unit) const;
+
+  // Every roadmap as a drawing (the viewer's toggles).
+  std::vector<RoadmapDrawing> drawings() const;
 
   // ---- statistics
   std::uint64_t collisionChecks() const;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hybrid/solution.hpp"
@@ -62,6 +63,15 @@ struct PlannerStats {
 struct RoadmapSummary {
   std::string name;
   std::size_t nodes = 0, edges = 0, components = 0;
+};
+
+// A roadmap to draw (the viewer's toggles): nodes are configurations of `robot`
+// (Robot::variables()), edges pairs of node indices.
+struct RoadmapDrawing {
+  std::string name;
+  geometry::RobotId robot;
+  std::vector<std::vector<double>> nodes;
+  std::vector<std::pair<int, int>> edges;
 };
 
 struct PlannerResult {

@@ -17,22 +17,14 @@
 #include <vector>
 
 #include "geometry/world.hpp"
+#include "hybrid/result.hpp"
 #include "io/html_export.hpp"
 #include "post/trajectory.hpp"
 
-namespace asymov::hybrid {
-struct PlannerResult;
-}
 
 namespace asymov::post {
 
-// A roadmap to draw in the viewer: nodes are configurations of `robot` (Robot::variables()).
-struct RoadmapDrawing {
-  std::string name;
-  geometry::RobotId robot;
-  std::vector<std::vector<double>> nodes;
-  std::vector<std::pair<int, int>> edges;  // node indices
-};
+using hybrid::RoadmapDrawing;  // hybrid/result.hpp
 
 struct SolveReport {
   std::string linksFile, worldFile, domainFile, problemFile;  // as given / resolved

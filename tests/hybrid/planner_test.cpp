@@ -20,7 +20,6 @@ const std::shared_ptr<const HybridProblem>& sharedProblem1() {
   static const auto p = HybridProblem::share(HybridProblem::load(example("problem1.links.yaml")));
   return p;
 }
-const HybridProblem& problem1() { return *sharedProblem1(); }
 
 task::OperatorId operatorNamed(const HybridProblem& p, const std::string& name) {
   for (int o = 0; o < p.task.numOperators(); ++o)
@@ -119,7 +118,6 @@ TEST(HybridProblem, AnObjectStartingInAWallIsReportedAtItsLine) {
   std::ofstream(file) << links;
   try {
     auto sp = HybridProblem::share(HybridProblem::load(file));
-  const HybridProblem& p = *sp;
     GeometricModel model(sp, {});
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
@@ -199,7 +197,6 @@ TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
 // reaches a goal whose motions avoid it.
 TEST(HybridPlanner, StatesThroughACondemnedEdgeAreLeft) {
   const auto& sp = sharedProblem1();
-  const HybridProblem& p = *sp;
   PlannerOptions o;
   o.seed = 2;
   HybridPlanner planner(sp, o);
@@ -387,7 +384,6 @@ TEST(HybridPlanner, SolvesProblemOneWithValidPlansAndTheSameResultForTheSameSeed
 
 TEST(HybridPlanner, UnreachableGoalEndsWithinItsLimitAndSaysWhy) {
   auto sp = HybridProblem::share(HybridProblem::load(example("problem1-unreachable.links.yaml")));
-  const HybridProblem& p = *sp;
   PlannerOptions o;
   o.timeLimit = 2.0;
   PlannerResult r = HybridPlanner(sp, o).solve();
