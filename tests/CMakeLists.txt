@@ -1,18 +1,23 @@
+# What every test may use (support/): running the program (run_program.hpp) and temporary files
+# (temp_dir.hpp), included as "support/...".
+add_library(asymov_test_support STATIC support/run_program.cpp support/temp_dir.cpp)
+target_include_directories(asymov_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(asymov_test_support PUBLIC GTest::gtest)
+target_compile_definitions(asymov_test_support PRIVATE ASYMOV_BINARY="$<TARGET_FILE:asymov>")
+
 # asymov_add_test(NAME SOURCES ... LIBS ...): one GoogleTest executable; each test case is a ctest test.
-# Tests find bundled data through ASYMOV_SOURCE_DIR and the program through ASYMOV_BINARY.
+# Tests find bundled data through ASYMOV_SOURCE_DIR; they run the program through support/run_program.hpp.
 function(asymov_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    ASYMOV_SOURCE_DIR="${ASYMOV_SOURCE_DIR}"
-    ASYMOV_BINARY="$<TARGET_FILE:asymov>")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} asymov_test_support GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE ASYMOV_SOURCE_DIR="${ASYMOV_SOURCE_DIR}")
   # Several tests run the program itself; build it first.
   add_dependencies(${name} asymov)
   gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-foreach(layer core pddl task geometry motion io hybrid post cli e2e viewer)
+foreach(layer support core pddl task geometry motion io hybrid post cli e2e viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
     add_subdirectory(${layer})
   endif()

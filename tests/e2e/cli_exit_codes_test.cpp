@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
+#include "support/temp_dir.hpp"
 
 namespace asymov {
 namespace {

@@ -10,7 +10,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "run_program.hpp"
+#include "support/run_program.hpp"
+#include "support/temp_dir.hpp"
 
 namespace asymov {
 namespace {

@@ -12,7 +12,8 @@
 #include <unordered_map>
 
 #include "pddl/parser.hpp"
-#include "run_program.hpp"
+#include "support/run_program.hpp"
+#include "support/temp_dir.hpp"
 #include "task/grounder.hpp"
 #include "task/validator.hpp"
 

@@ -2,14 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include "core/error.hpp"
 #include "io/links_loader.hpp"
-#include "temp_dir.hpp"
+#include "support/run_program.hpp"
+#include "support/temp_dir.hpp"
 
 namespace asymov::io {
 namespace {
@@ -59,11 +59,10 @@ TEST(Generate, WrittenFilesLoadAndPlan) {
   LinkedProblem p = loadLinkedProblem(dir.path() / "out/problem.links.yaml");
   EXPECT_NE(p.links.findPosition("flat-box-goal"), nullptr);
   EXPECT_EQ(p.links.compositions.size(), 4u);
-  std::string command = std::string(ASYMOV_BINARY) + " plan " + (dir.path() / "out/domain.pddl").string() + " " +
-                        (dir.path() / "out/problem.pddl").string() + " > " + (dir.path() / "plan.txt").string() +
-                        " 2>&1";
-  ASSERT_EQ(std::system(command.c_str()), 0) << readText(dir.path() / "plan.txt");
-  std::string plan = readText(dir.path() / "plan.txt");
+  const testing::ProgramResult run = testing::runAsymov(
+      {"plan", (dir.path() / "out/domain.pddl").string(), (dir.path() / "out/problem.pddl").string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output();
+  const std::string plan = run.output();
   EXPECT_NE(plan.find("(place "), std::string::npos) << plan;
   EXPECT_NE(plan.find("flat-box-goal"), std::string::npos) << plan;
 }

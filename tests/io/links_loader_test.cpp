@@ -7,7 +7,7 @@
 
 #include "core/error.hpp"
 #include "pddl/parser.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace asymov::io {
 namespace {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace asymov::io {
 namespace {

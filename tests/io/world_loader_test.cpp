@@ -12,7 +12,7 @@
 #include "core/rng.hpp"
 #include "geometry/collision.hpp"
 #include "geometry/pose.hpp"
-#include "temp_dir.hpp"
+#include "support/temp_dir.hpp"
 
 namespace asymov::io {
 namespace {

@@ -1,28 +1,19 @@
 // End to end: the `asymov motion` subcommand on the bundled example worlds.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-#include <array>
-#include <cstdio>
 #include <string>
+#include <vector>
+
+#include "support/run_program.hpp"
 
 namespace {
 
-struct Result {
-  int exitCode = -1;
-  std::string output;  // stdout and stderr
-};
+using asymov::testing::ProgramResult;
 
-Result asymov(const std::string& args) {
-  const std::string command = std::string(ASYMOV_BINARY) + " motion " + args + " 2>&1";
-  Result run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer{};
-  for (std::size_t n; (n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0;) run.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+// `asymov motion` with `args`.
+ProgramResult motion(std::vector<std::string> args) {
+  args.insert(args.begin(), "motion");
+  return asymov::testing::runAsymov(args);
 }
 
 std::string world(const std::string& name) { return std::string(ASYMOV_SOURCE_DIR) + "/examples/worlds/" + name; }
@@ -41,51 +32,54 @@ std::string withoutTimes(const std::string& s) {
 }
 
 TEST(MotionCommand, ForkliftToTheOtherRoomSameSeedSamePath) {
-  const std::string args = world("forklift-room.yaml") + " --robot forklift-1 --from init --to 4,0,3.14,0 --seed 3";
-  const Result a = asymov(args), b = asymov(args);
-  ASSERT_EQ(a.exitCode, 0) << a.output;
-  EXPECT_NE(a.output.find("path (base.x base.y base.yaw lift):"), std::string::npos) << a.output;
-  EXPECT_NE(a.output.find("-5.0000 0.0000 0.0000 0.0000"), std::string::npos) << a.output;
-  EXPECT_NE(a.output.find("4.0000 0.0000 3.1400 0.0000"), std::string::npos) << a.output;
-  EXPECT_EQ(withoutTimes(a.output), withoutTimes(b.output));
+  const std::vector<std::string> args{
+      world("forklift-room.yaml"), "--robot", "forklift-1", "--from", "init", "--to", "4,0,3.14,0", "--seed", "3"};
+  const ProgramResult a = motion(args), b = motion(args);
+  ASSERT_EQ(a.exitCode, 0) << a.output();
+  EXPECT_NE(a.output().find("path (base.x base.y base.yaw lift):"), std::string::npos) << a.output();
+  EXPECT_NE(a.output().find("-5.0000 0.0000 0.0000 0.0000"), std::string::npos) << a.output();
+  EXPECT_NE(a.output().find("4.0000 0.0000 3.1400 0.0000"), std::string::npos) << a.output();
+  EXPECT_EQ(withoutTimes(a.output()), withoutTimes(b.output()));
 }
 
 TEST(MotionCommand, CarryingTheBoxToTheShelf) {
-  const Result r = asymov(world("forklift-room.yaml") +
-                          " --robot forklift-1 --holding box --from -3,-2,0,0.02 --to 5.5,-0.5,-1.5708,0.821 -q");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("5.5000 -0.5000 -1.5708 0.8210"), std::string::npos) << r.output;
+  const ProgramResult r = motion({world("forklift-room.yaml"), "--robot", "forklift-1", "--holding", "box", "--from",
+                                  "-3,-2,0,0.02", "--to", "5.5,-0.5,-1.5708,0.821", "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.output();
+  EXPECT_NE(r.output().find("5.5000 -0.5000 -1.5708 0.8210"), std::string::npos) << r.output();
 }
 
 TEST(MotionCommand, ArmAvoidsTheBottleWithNamedValues) {
-  const Result r = asymov(world("arm.yaml") + " --robot arm --from init --to 'shoulder=-1.2 elbow=0.5 wrist=-0.3'");
-  ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_NE(r.output.find("path (shoulder elbow wrist):"), std::string::npos);
+  const ProgramResult r =
+      motion({world("arm.yaml"), "--robot", "arm", "--from", "init", "--to", "shoulder=-1.2 elbow=0.5 wrist=-0.3"});
+  ASSERT_EQ(r.exitCode, 0) << r.output();
+  EXPECT_NE(r.output().find("path (shoulder elbow wrist):"), std::string::npos);
 }
 
 TEST(MotionCommand, ErrorsAndCollisionsHaveTheirExitCodes) {
   const std::string arm = world("arm.yaml");
-  const Result unknown = asymov(arm + " --robot nobody --from init --to 0,0,0");
+  const ProgramResult unknown = motion({arm, "--robot", "nobody", "--from", "init", "--to", "0,0,0"});
   EXPECT_EQ(unknown.exitCode, 3);
-  EXPECT_NE(unknown.output.find("no robot named 'nobody'"), std::string::npos) << unknown.output;
-  const Result size = asymov(arm + " --robot arm --from init --to 0,0");
+  EXPECT_NE(unknown.output().find("no robot named 'nobody'"), std::string::npos) << unknown.output();
+  const ProgramResult size = motion({arm, "--robot", "arm", "--from", "init", "--to", "0,0"});
   EXPECT_EQ(size.exitCode, 3);
-  EXPECT_NE(size.output.find("2 values given"), std::string::npos) << size.output;
-  const Result bounds = asymov(arm + " --robot arm --from init --to 0,0,9");
+  EXPECT_NE(size.output().find("2 values given"), std::string::npos) << size.output();
+  const ProgramResult bounds = motion({arm, "--robot", "arm", "--from", "init", "--to", "0,0,9"});
   EXPECT_EQ(bounds.exitCode, 3);
-  const Result collides = asymov(world("forklift-room.yaml") + " --robot forklift-1 --from init --to 5,2,1.57,0");
+  const ProgramResult collides =
+      motion({world("forklift-room.yaml"), "--robot", "forklift-1", "--from", "init", "--to", "5,2,1.57,0"});
   EXPECT_EQ(collides.exitCode, 13);
-  EXPECT_NE(collides.output.find("outer-walls:north"), std::string::npos) << collides.output;
-  const Result usage = asymov(arm + " --robot arm --from init");
+  EXPECT_NE(collides.output().find("outer-walls:north"), std::string::npos) << collides.output();
+  const ProgramResult usage = motion({arm, "--robot", "arm", "--from", "init"});
   EXPECT_EQ(usage.exitCode, 2);
 }
 
 TEST(MotionCommand, NoPathWithinTheLimit) {
   // No time to grow the roadmap: start and goal are in different rooms, not directly joined.
-  const Result r =
-      asymov(world("forklift-room.yaml") + " --robot forklift-1 --from init --to 4,0,3.14,0 --time-limit 0");
-  EXPECT_EQ(r.exitCode, 11) << r.output;
-  EXPECT_NE(r.output.find("no path: time limit"), std::string::npos) << r.output;
+  const ProgramResult r = motion({world("forklift-room.yaml"), "--robot", "forklift-1", "--from", "init", "--to",
+                                  "4,0,3.14,0", "--time-limit", "0"});
+  EXPECT_EQ(r.exitCode, 11) << r.output();
+  EXPECT_NE(r.output().find("no path: time limit"), std::string::npos) << r.output();
 }
 
 }  // namespace

@@ -1,11 +1,8 @@
 #include "post/report.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -24,6 +21,7 @@
 #include "io/world_loader.hpp"
 #include "post/postprocess.hpp"
 #include "solution_builder.hpp"
+#include "support/run_program.hpp"
 
 namespace asymov::post {
 namespace {
@@ -480,31 +478,16 @@ TEST(ReadResultFile, TellsResultsFromWorlds) {
   EXPECT_TRUE(isResultFile(writeText("broken.json", "{")));  // reading it will say what is wrong
 }
 
-struct CommandRun {
-  int exitCode = -1;
-  std::string output;
-};
-CommandRun runAsymov(const std::string& arguments, const std::string& cwd = "") {
-  const std::string command =
-      (cwd.empty() ? "" : "cd '" + cwd + "' && ") + "'" + ASYMOV_BINARY + "' " + arguments + " 2>&1";
-  CommandRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using asymov::testing::ProgramResult;
+using asymov::testing::runAsymov;
 
 TEST(ViewResultCommand, WritesThePageOfAResult) {
   if (!io::viewerAvailable()) GTEST_SKIP() << "built without the viewer page (no node/npm)";
   solvedJson();
   const std::string result = (tempDir() / "solved.json").string();
   const std::string page = (tempDir() / "solved.html").string();
-  const CommandRun ok = runAsymov("view '" + result + "' -o '" + page + "'");
-  ASSERT_EQ(ok.exitCode, 0) << ok.output;
+  const ProgramResult ok = runAsymov({"view", result, "-o", page});
+  ASSERT_EQ(ok.exitCode, 0) << ok.output();
   const std::string html = readAll(page);
   for (const std::string& label : solved().result.plan)
     EXPECT_NE(html.find("\"" + label + "\""), std::string::npos) << label;
@@ -517,21 +500,22 @@ TEST(ViewResultCommand, WritesThePageOfAResult) {
   fs::copy_file(kExamples + "world.yaml", tempDir() / "inputs" / "world.yaml", fs::copy_options::overwrite_existing);
   report.worldFile = (tempDir() / "inputs" / "world.yaml").string();
   writeResultJson(tempDir() / "cli" / "result.json", *forkliftWorld(), report);
-  const CommandRun elsewhere = runAsymov("view cli/result.json -o other.html --title other", tempDir().string());
-  EXPECT_EQ(elsewhere.exitCode, 0) << elsewhere.output;
+  const ProgramResult elsewhere =
+      runAsymov({"view", "cli/result.json", "-o", "other.html", "--title", "other"}, {.workingDir = tempDir()});
+  EXPECT_EQ(elsewhere.exitCode, 0) << elsewhere.output();
   EXPECT_NE(readAll(tempDir() / "other.html").find("\"title\":\"other\""), std::string::npos);
 
-  const CommandRun withReplay = runAsymov("view '" + result + "' --replay '" + result + "' -o '" + page + "'");
-  EXPECT_EQ(withReplay.exitCode, 2) << withReplay.output;
+  const ProgramResult withReplay = runAsymov({"view", result, "--replay", result, "-o", page});
+  EXPECT_EQ(withReplay.exitCode, 2) << withReplay.output();
 
   const std::string bad = writeText("cli-bad.json", "{\"asymov_result\": 1,\n \"problem\": [}").string();
-  const CommandRun broken = runAsymov("view '" + bad + "' -o '" + page + "'");
-  EXPECT_EQ(broken.exitCode, 3) << broken.output;
-  EXPECT_NE(broken.output.find(bad + ":2:"), std::string::npos) << broken.output;
+  const ProgramResult broken = runAsymov({"view", bad, "-o", page});
+  EXPECT_EQ(broken.exitCode, 3) << broken.output();
+  EXPECT_NE(broken.output().find(bad + ":2:"), std::string::npos) << broken.output();
 
   // A world file still works as before.
-  const CommandRun world = runAsymov("view '" + kExamples + "world.yaml' -o '" + page + "'");
-  EXPECT_EQ(world.exitCode, 0) << world.output;
+  const ProgramResult world = runAsymov({"view", kExamples + "world.yaml", "-o", page});
+  EXPECT_EQ(world.exitCode, 0) << world.output();
 }
 
 }  // namespace

@@ -3,12 +3,8 @@
 #include "io/html_export.hpp"
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -19,6 +15,8 @@
 
 #include "core/error.hpp"
 #include "io/world_loader.hpp"
+#include "support/run_program.hpp"
+#include "support/temp_dir.hpp"
 
 namespace {
 
@@ -212,43 +210,28 @@ TEST(HtmlExport, PageEmbedsTheSceneAndEscapesWhatWouldEndTheScript) {
   EXPECT_EQ(html.find("href=\"http"), std::string::npos);
 }
 
-struct CommandRun {
-  int exitCode = -1;
-  std::string output;
-};
-CommandRun runAsymov(const std::string& arguments) {
-  std::string command = std::string("'") + ASYMOV_BINARY + "' " + arguments + " 2>&1";
-  CommandRun run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buffer;
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
-  int status = ::pclose(pipe);
-  run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using asymov::testing::ProgramResult;
+using asymov::testing::runAsymov;
 
 TEST(ViewCommand, WritesThePageAndReportsBadInput) {
   if (!io::viewerAvailable()) GTEST_SKIP() << "built without the viewer page (no node/npm)";
-  auto dir = std::filesystem::temp_directory_path() / ("asymov-view-test-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string page = (dir / "page.html").string();
-  CommandRun ok = runAsymov("view '" + examplePath() + "' -o '" + page + "'");
-  EXPECT_EQ(ok.exitCode, 0) << ok.output;
+  const asymov::testing::TempDir dir;
+  const std::string page = (dir.path() / "page.html").string();
+  const ProgramResult ok = runAsymov({"view", examplePath(), "-o", page});
+  EXPECT_EQ(ok.exitCode, 0) << ok.output();
   EXPECT_GT(std::filesystem::file_size(page), 100000u);
 
-  const std::string bad = (dir / "bad.json").string();
-  std::ofstream(bad) << R"({"asymov_replay": 1, "tracks": [{"robot": "forklift-9"}]})";
-  CommandRun badReplay = runAsymov("view '" + examplePath() + "' --replay '" + bad + "' -o '" + page + "'");
-  EXPECT_EQ(badReplay.exitCode, 3) << badReplay.output;
-  EXPECT_NE(badReplay.output.find("no robot or object named 'forklift-9'"), std::string::npos) << badReplay.output;
+  const std::string bad =
+      dir.write("bad.json", R"({"asymov_replay": 1, "tracks": [{"robot": "forklift-9"}]})").string();
+  const ProgramResult badReplay = runAsymov({"view", examplePath(), "--replay", bad, "-o", page});
+  EXPECT_EQ(badReplay.exitCode, 3) << badReplay.output();
+  EXPECT_NE(badReplay.output().find("no robot or object named 'forklift-9'"), std::string::npos) << badReplay.output();
 
-  CommandRun noOutput = runAsymov("view '" + examplePath() + "'");
-  EXPECT_EQ(noOutput.exitCode, 2) << noOutput.output;
-  CommandRun unwritable = runAsymov("view '" + examplePath() + "' -o '" + (dir / "missing" / "x.html").string() + "'");
-  EXPECT_EQ(unwritable.exitCode, 3) << unwritable.output;
-  std::filesystem::remove_all(dir);
+  const ProgramResult noOutput = runAsymov({"view", examplePath()});
+  EXPECT_EQ(noOutput.exitCode, 2) << noOutput.output();
+  const ProgramResult unwritable =
+      runAsymov({"view", examplePath(), "-o", (dir.path() / "missing" / "x.html").string()});
+  EXPECT_EQ(unwritable.exitCode, 3) << unwritable.output();
 }
 
 }  // namespace
