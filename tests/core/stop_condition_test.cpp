@@ -21,8 +21,11 @@ TEST(StopCondition, StepLimit) {
 }
 
 TEST(StopCondition, TimeLimitFires) {
+  // Before its limit (an hour: no busy machine reaches it), a time limit does not fire.
+  auto hour = StopCondition::timeLimit(3600);
+  EXPECT_FALSE(hour());
+  EXPECT_EQ(hour.reason(), "");
   auto c = StopCondition::timeLimit(0.02);
-  EXPECT_FALSE(c());
   std::this_thread::sleep_for(std::chrono::milliseconds(40));
   bool stopped = false;
   for (int i = 0; i < 64 && !stopped; ++i) stopped = c();

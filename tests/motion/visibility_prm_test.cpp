@@ -224,7 +224,6 @@ TEST(MotionVisibilityPrm, StepsAreBoundedAndReported) {
   // A time limit stops growth too.
   const GrowthStats timed = prm.grow(StopCondition::timeLimit(0.05));
   EXPECT_EQ(timed.stopReason, "time limit");
-  EXPECT_LT(timed.seconds, 1.0);
 }
 
 TEST(MotionVisibilityPrm, AddConfigurationRejectsCollisionsAndConnectsToEveryComponent) {

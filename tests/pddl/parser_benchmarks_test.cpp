@@ -1,9 +1,8 @@
 // Parses every bundled IPC instance (benchmarks/pddl, listed in reference.tsv) and checks the
-// counts of what each declares, and that each pair parses in a few milliseconds.
+// counts of what each declares. How long parsing takes is measured by
+// `asymov bench-pddl benchmarks/pddl` (the "parse" column), not here.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <chrono>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -33,13 +32,6 @@ std::map<std::string, std::string> referenceProblems() {
     if (std::getline(fields, domain, '\t') && std::getline(fields, problem, '\t')) out[domain] = problem;
   }
   return out;
-}
-
-std::string readText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // Counted from the files by an independent script. types: declared names other than "object";
@@ -87,25 +79,6 @@ TEST(PddlParserBenchmarks, EveryBundledInstanceParsesWithTheExpectedCounts) {
     EXPECT_EQ(p.minimizeTotalCost, e.minimizeTotalCost);
     EXPECT_EQ(d.hasRequirement("action-costs"), e.minimizeTotalCost);
     EXPECT_EQ(p.domainName, d.name);
-  }
-}
-
-TEST(PddlParserBenchmarks, EachInstanceParsesInAFewMilliseconds) {
-  for (const auto& [name, problemFile] : referenceProblems()) {
-    SCOPED_TRACE(name);
-    const std::string domainText = readText(kDir + name + "/domain.pddl");
-    const std::string problemText = readText(kDir + name + "/" + problemFile);
-    // Best of three, so that a busy machine does not fail the test.
-    double best = 1e9;
-    for (int round = 0; round < 3; ++round) {
-      const auto start = std::chrono::steady_clock::now();
-      Domain d = parseDomain(domainText, name);
-      Problem p = parseProblem(problemText, problemFile, d);
-      const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - start;
-      best = std::min(best, took.count());
-    }
-    // Release builds take well under 1 ms; the bound leaves room for sanitizer builds.
-    EXPECT_LT(best, 50.0);
   }
 }
 

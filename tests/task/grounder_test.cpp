@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <deque>
 #include <fstream>
@@ -17,6 +16,7 @@
 #include <vector>
 
 #include "ast_builder.hpp"
+#include "grounded_task.hpp"
 #include "pddl/parser.hpp"
 #include "task/search.hpp"
 #include "task/validator.hpp"
@@ -25,127 +25,7 @@ namespace asymov::task {
 namespace {
 
 using namespace asymov::test;
-
-// ---- looking into a Task
-
-int factIndex(const Task& t, const std::string& name) {
-  for (int f = 0; f < t.numFacts(); ++f)
-    if (t.factName(FactId(f)) == name) return f;
-  return -1;
-}
-
-bool hasFact(const Task& t, const std::string& name) { return factIndex(t, name) >= 0; }
-
-std::vector<OperatorId> operatorsNamed(const Task& t, const std::string& name) {
-  std::vector<OperatorId> out;
-  for (int o = 0; o < t.numOperators(); ++o)
-    if (t.operatorName(OperatorId(o)) == name) out.push_back(OperatorId(o));
-  return out;
-}
-
-std::set<std::string> names(const Task& t, std::span<const FactId> facts) {
-  std::set<std::string> out;
-  for (FactId f : facts) out.insert(t.factName(f));
-  return out;
-}
-
-std::set<std::string> preconditions(const Task& t, OperatorId o) { return names(t, t.preconditions(o)); }
-
-// "+(p a)" or "-(p a) if (q a) (r b)"
-std::set<std::string> effects(const Task& t, OperatorId o) {
-  std::set<std::string> out;
-  for (int i = 0; i < t.numEffects(o); ++i) {
-    EffectView e = t.effect(o, i);
-    std::string s = (e.isAdd ? "+" : "-") + t.factName(e.fact);
-    if (!e.conditions.empty()) {
-      s += " if";
-      for (const std::string& c : names(t, e.conditions)) s += " " + c;
-    }
-    out.insert(s);
-  }
-  return out;
-}
-
-std::set<std::string> goalNames(const Task& t) { return names(t, t.goal()); }
-std::set<std::string> initNames(const Task& t) { return names(t, t.initialFacts()); }
-
-// ---- simulating a Task (semantics of task.hpp)
-
-using State = std::vector<char>;
-
-State initialState(const Task& t) {
-  State s(static_cast<std::size_t>(t.numFacts()), 0);
-  for (FactId f : t.initialFacts()) s[f.index()] = 1;
-  return s;
-}
-
-bool holds(const State& s, std::span<const FactId> facts) {
-  return std::all_of(facts.begin(), facts.end(), [&](FactId f) { return s[f.index()] != 0; });
-}
-
-State apply(const Task& t, const State& s, OperatorId o) {
-  State next = s;
-  std::vector<FactId> adds, deletes;
-  for (int i = 0; i < t.numEffects(o); ++i) {
-    EffectView e = t.effect(o, i);
-    if (holds(s, e.conditions)) (e.isAdd ? adds : deletes).push_back(e.fact);
-  }
-  for (FactId f : deletes) next[f.index()] = 0;
-  for (FactId f : adds) next[f.index()] = 1;
-  return next;
-}
-
-// Applies the named operators in order (the first applicable one of each name).
-State run(const Task& t, const std::vector<std::string>& plan) {
-  State s = initialState(t);
-  for (const std::string& name : plan) {
-    bool done = false;
-    for (OperatorId o : operatorsNamed(t, name))
-      if (holds(s, t.preconditions(o))) {
-        s = apply(t, s, o);
-        done = true;
-        break;
-      }
-    EXPECT_TRUE(done) << name << " is not applicable";
-    if (!done) break;
-  }
-  return s;
-}
-
-// Breadth-first over reachable states (at most `limit`): every complement fact "(not p)" must be
-// true exactly when its atom p is false. Returns the number of states seen.
-int checkComplementsInvariant(const Task& t, int limit) {
-  std::vector<std::pair<int, int>> pairs;
-  std::map<std::pair<int, std::vector<std::int32_t>>, int> positive;
-  for (int f = 0; f < t.numFacts(); ++f) {
-    const Task::FactInfo& info = t.fact(FactId(f));
-    if (!info.negated && info.predicate >= 0) positive[{info.predicate, info.arguments}] = f;
-  }
-  for (int f = 0; f < t.numFacts(); ++f) {
-    const Task::FactInfo& info = t.fact(FactId(f));
-    if (!info.negated) continue;
-    auto it = positive.find({info.predicate, info.arguments});
-    if (it != positive.end()) pairs.emplace_back(it->second, f);
-  }
-  std::set<State> seen;
-  std::deque<State> queue;
-  queue.push_back(initialState(t));
-  seen.insert(queue.front());
-  while (!queue.empty() && static_cast<int>(seen.size()) < limit) {
-    State s = queue.front();
-    queue.pop_front();
-    for (const auto& [p, np] : pairs) {
-      EXPECT_NE(s[static_cast<std::size_t>(p)], s[static_cast<std::size_t>(np)])
-          << t.factName(FactId(p)) << " and its complement agree";
-    }
-    for (int o = 0; o < t.numOperators(); ++o) {
-      if (!holds(s, t.preconditions(OperatorId(o)))) continue;
-      State next = apply(t, s, OperatorId(o));
-      if (seen.insert(next).second) queue.push_back(std::move(next));
-    }
-  }
-  return static_cast<int>(seen.size());
-}
+using namespace asymov::task::test;
 
 // ---- a small rooms domain used by several tests
 
@@ -903,140 +783,6 @@ TEST(Grounder, JoinsMatchANaiveFixpointOnRandomGraphs) {
     derivedTotal += expectedFacts.size();
   }
   EXPECT_GT(derivedTotal, 40u);  // the rounds do derive something
-}
-
-// ---- every bundled IPC instance
-
-const std::string kBenchmarks = std::string(ASYMOV_SOURCE_DIR) + "/benchmarks/pddl/";
-
-std::vector<std::pair<std::string, std::string>> referenceInstances() {
-  std::ifstream in(kBenchmarks + "reference.tsv");
-  std::vector<std::pair<std::string, std::string>> out;
-  std::string line;
-  std::getline(in, line);  // header
-  while (std::getline(in, line)) {
-    std::istringstream fields(line);
-    std::string domain, problem;
-    if (std::getline(fields, domain, '\t') && std::getline(fields, problem, '\t')) out.emplace_back(domain, problem);
-  }
-  return out;
-}
-
-// The plan of a search as steps for the lifted validator, which does not look at the Task.
-std::vector<PlanStep> planSteps(const Task& t, const std::vector<OperatorId>& plan) {
-  std::vector<PlanStep> steps;
-  for (OperatorId o : plan) {
-    if (t.isInternal(o)) continue;
-    PlanStep step;
-    step.action = t.schemaNames()[static_cast<std::size_t>(t.operatorSchema(o))];
-    for (std::int32_t a : t.operatorArguments(o))
-      step.arguments.push_back(t.objectNames()[static_cast<std::size_t>(a)]);
-    steps.push_back(std::move(step));
-  }
-  return steps;
-}
-
-TEST(GrounderBenchmarks, EveryInstanceGroundsFastAndItsPlansAreValid) {
-  const auto instances = referenceInstances();
-  ASSERT_EQ(instances.size(), 21u);
-  std::vector<double> times;
-  std::printf("%-26s %7s %7s %7s %7s %9s\n", "domain", "facts", "compl", "ops", "atoms", "ground ms");
-  for (const auto& [name, problemFile] : instances) {
-    SCOPED_TRACE(name);
-    const pddl::Domain domain = pddl::parseDomainFile(kBenchmarks + name + "/domain.pddl");
-    const pddl::Problem problem = pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
-    GroundingResult r = ground(domain, problem);
-    // Best of a few runs, for a stable time.
-    double best = 1e9;
-    for (int i = 0; i < 5; ++i) {
-      const auto start = std::chrono::steady_clock::now();
-      GroundingResult again = ground(domain, problem);
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      best = std::min(best, ms);
-      ASSERT_EQ(again.task.numFacts(), r.task.numFacts());  // deterministic
-      ASSERT_EQ(again.task.numOperators(), r.task.numOperators());
-    }
-    times.push_back(best);
-    const Task& t = r.task;
-    int complements = 0;
-    for (int f = 0; f < t.numFacts(); ++f) complements += t.fact(FactId(f)).negated;
-    std::printf("%-26s %7d %7d %7d %7lld %9.2f\n", name.c_str(), t.numFacts(), complements, t.numOperators(),
-                static_cast<long long>(r.reachableAtoms), best);
-    EXPECT_TRUE(r.goalReachable);
-    EXPECT_GT(t.numFacts(), 0);
-    EXPECT_GT(t.numOperators(), 0);
-    EXPECT_FALSE(t.goal().empty());
-    EXPECT_EQ(r.groundedOperators, t.numOperators());
-    EXPECT_EQ(t.usesActionCosts(), problem.minimizeTotalCost);
-#if defined(NDEBUG) && !defined(__SANITIZE_ADDRESS__)
-    EXPECT_LT(best, 100.0) << "grounding is too slow";  // about 1 ms on each of these
-#endif
-    // Operators print only the original parameters; names are "(action args)" in lower case.
-    for (int o = 0; o < t.numOperators(); ++o) {
-      const OperatorId op(o);
-      if (t.isInternal(op)) continue;
-      const pddl::ActionDecl& action = domain.actions[static_cast<std::size_t>(t.operatorSchema(op))];
-      ASSERT_EQ(t.operatorArguments(op).size(), action.parameters.size());
-      ASSERT_EQ(t.operatorName(op).rfind("(" + action.name, 0), 0u);
-      ASSERT_GE(t.operatorCost(op), 0);
-    }
-    checkComplementsInvariant(t, 3000);
-    // Soundness end to end: a plan found on the task is valid for the lifted problem.
-    SearchConfig config;
-    config.costType = CostType::kUnit;
-    const SearchResult found = runSearch(t, config, StopCondition::timeLimit(20.0));
-    ASSERT_EQ(found.status, SearchStatus::kSolved) << found.reason;
-    const std::vector<PlanStep> steps = planSteps(t, found.plan);
-    const ValidationResult valid = validatePlan(domain, problem, steps);
-    EXPECT_TRUE(valid.valid) << valid.summary(steps);
-    Cost cost = 0;
-    for (OperatorId o : found.plan) cost += t.operatorCost(o);
-    if (valid.valid) {
-      EXPECT_EQ(valid.cost, cost) << "the task's costs differ from the problem's";
-    }
-  }
-  std::vector<double> sorted = times;
-  std::sort(sorted.begin(), sorted.end());
-  std::printf("grounding: median %.2f ms, max %.2f ms\n", sorted[sorted.size() / 2], sorted.back());
-}
-
-// Every transition of the grounded task from the first explored states is applicable in the
-// lifted semantics (the validator does not look at the Task), and the task's goal test agrees
-// with the lifted goal: checks quantifiers, disjunctions, conditional effects and complements.
-TEST(GrounderBenchmarks, ExploredTransitionsAreValidInTheLiftedSemantics) {
-  for (const auto& [name, problemFile] : referenceInstances()) {
-    SCOPED_TRACE(name);
-    const pddl::Domain domain = pddl::parseDomainFile(kBenchmarks + name + "/domain.pddl");
-    const pddl::Problem problem = pddl::parseProblemFile(kBenchmarks + name + "/" + problemFile, domain);
-    const Task t = ground(domain, problem).task;
-    std::map<State, std::vector<OperatorId>> pathTo;
-    std::deque<State> queue{initialState(t)};
-    pathTo[queue.front()] = {};
-    int checkedStates = 0, checkedTransitions = 0;
-    while (!queue.empty() && checkedStates < 150) {
-      const State s = queue.front();
-      queue.pop_front();
-      ++checkedStates;
-      const std::vector<OperatorId> path = pathTo[s];
-      const ValidationResult here = validatePlan(domain, problem, planSteps(t, path));
-      ASSERT_EQ(here.failedStep, 0) << here.summary(planSteps(t, path));
-      EXPECT_EQ(here.valid, holds(s, t.goal())) << "goal test disagrees";
-      for (int o = 0; o < t.numOperators() && checkedTransitions < 4000; ++o) {
-        if (!holds(s, t.preconditions(OperatorId(o)))) continue;
-        std::vector<OperatorId> longer = path;
-        longer.push_back(OperatorId(o));
-        const State next = apply(t, s, OperatorId(o));
-        if (!t.isInternal(OperatorId(o))) {
-          ++checkedTransitions;
-          const std::vector<PlanStep> steps = planSteps(t, longer);
-          const ValidationResult v = validatePlan(domain, problem, steps);
-          ASSERT_EQ(v.failedStep, 0) << v.summary(steps);
-        }
-        if (pathTo.emplace(next, longer).second) queue.push_back(next);
-      }
-    }
-    EXPECT_GT(checkedTransitions, 0);
-  }
 }
 
 }  // namespace
