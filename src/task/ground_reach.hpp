@@ -9,7 +9,9 @@
 // expanded into ground DNF, each disjunct a candidate operator that fires once its positive
 // fluent atoms are reached (counters per candidate, watch lists per atom). Firing expands the
 // instance's effects (forall and when, per object) and reaches its add effects, conditional ones
-// once their conditions are reached. Negative literals are ignored here (relaxation).
+// once their conditions are reached. Deletes are relaxed away except for one use: a negative fluent
+// literal holds once its atom can be false (not in the init, or deleted by a fired effect), and a
+// precondition with a literal and its negation never fires. Static facts are looked up, never reached.
 #include <cstdint>
 #include <vector>
 
