@@ -1,8 +1,10 @@
 #include "io/generate.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -304,7 +306,9 @@ GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile) {
 
 void writeGeneratedProblem(const GeneratedProblem& generated) {
   auto write = [](const std::filesystem::path& file, const std::string& text) {
-    if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path());
+    std::error_code ec;
+    if (!file.parent_path().empty()) std::filesystem::create_directories(file.parent_path(), ec);
+    if (ec) throw InputError(SourceLocation{file.string()}, "cannot create its folder: " + ec.message());
     std::ofstream out(file, std::ios::binary);
     if (!out) throw InputError(SourceLocation{file.string()}, "cannot write the file");
     out << text;
