@@ -5,7 +5,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 # OMPL 1.5.2 on Debian: the config sets variables only, OMPL_LIBRARIES names Boost libraries
 # that are not installed, and OMPL_INCLUDE_DIRS contains /usr/include (harmful as -isystem).
-# Wrap libompl.so alone in an imported target (docs/motion.md, shared/notes/dependencies.md).
+# Wrap libompl.so alone in an imported target (docs/motion.md, "OMPL packaging").
 if(NOT TARGET asymov::ompl)
   find_package(ompl REQUIRED)
   find_library(ASYMOV_OMPL_LIBRARY NAMES ompl PATHS ${OMPL_LIBRARY_DIRS} NO_DEFAULT_PATH)

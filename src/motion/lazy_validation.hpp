@@ -23,7 +23,7 @@ namespace asymov::motion {
 // One movable body at one pose, as seen by the roadmap's robot.
 struct Obstacle {
   // Identifies the body and its pose: two obstacles with equal keys must block the same
-  // configurations (the geometry glue hashes body id and pose; see geometry_glue.hpp).
+  // configurations (robot_adapter.hpp's obstacleKey hashes body id and pose).
   std::uint64_t key = 0;
   // Checks the robot at a configuration against this body alone. Not owned.
   ValidityChecker* checker = nullptr;

@@ -5,8 +5,8 @@
 //
 // Constrained samplers (grasp∩placement: a placement of the object on a support, a grasp from
 // its grasp set, then the robot configuration by inverse kinematics) implement this same
-// interface; see ik.hpp for the generic pose-target sampler and geometry_glue.hpp for the
-// concrete ones.
+// interface; see ik.hpp for the generic pose-target sampler and grasp_sampler.hpp for the
+// grasp∩placement one.
 #include <memory>
 #include <string>
 

@@ -1,6 +1,6 @@
 #pragma once
 // What the motion layer needs to know about the world: whether one configuration is free.
-// The geometry layer implements it for a robot among the static bodies (motion/geometry_glue.hpp);
+// robot_adapter.hpp implements it for a robot among the static bodies (RobotChecker, with FCL);
 // tests implement it analytically. isValid is not const: a checker may move collision objects
 // into place before testing (one checker per thread).
 #include <functional>
