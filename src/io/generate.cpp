@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <system_error>
@@ -105,41 +106,29 @@ std::string basicDomainText() {
 )PDDL";
 }
 
-GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile) {
-  Document doc = Document::fromFile(metaFile);
-  const auto dir = metaFile.parent_path();
-  Map top(doc, doc.root(), "meta file",
-          {"asymov_meta", "name", "world", "domain", "problem", "links", "robots", "objects"});
-  YAML::Node version = top.require("asymov_meta");
-  if (doc.number(version, "asymov_meta") != 1.0)
-    throw InputError(doc.at(version), "meta format version " + version.Scalar() + " (this asymov reads 1)", true);
-  std::string name = doc.string(top.require("name"), "problem name");
-  if (!pddlName(name)) doc.fail(top.get("name"), "problem name '" + name + "' is not a lower-case PDDL name");
-  auto file = [&](const char* key) {
-    std::filesystem::path p = doc.string(top.require(key), std::string(key) + " file");
-    return p.is_relative() ? dir / p : p;
-  };
-  GeneratedProblem out;
-  std::filesystem::path worldFile = file("world");
-  out.domainFile = file("domain");
-  out.problemFile = file("problem");
-  out.linksFile = file("links");
-  {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(worldFile, ec))
-      doc.fail(top.get("world"), "world file not found: " + worldFile.string());
-  }
-  auto world = loadWorld(worldFile);
+namespace {
 
-  auto checkWorldName = [&](const YAML::Node& n, const std::string& s, bool object) {
-    if (!pddlName(s)) doc.fail(n, "'" + s + "' is not a lower-case PDDL name");
-    auto id = world->findRobot(s);
-    if (!id || world->robot(*id).isObject() != object)
-      doc.fail(n, std::string("the world ") + world->source() + " has no " + (object ? "object" : "robot") +
-                      " named '" + s + "'");
-  };
-  std::set<std::string> seen;
+// What a meta file says, checked against its world.
+struct Meta {
+  std::string name;
+  std::filesystem::path worldFile;
+  std::shared_ptr<const geometry::World> world;
   std::vector<MetaRobot> robots;
+  std::vector<MetaObject> objects;
+  std::set<std::string> names;  // of the robots and objects
+};
+
+// The name at `n` is a PDDL name of a robot (or, with `object`, an object) of the world.
+void checkWorldName(const Document& doc, const geometry::World& world, const YAML::Node& n, const std::string& s,
+                    bool object) {
+  if (!pddlName(s)) doc.fail(n, "'" + s + "' is not a lower-case PDDL name");
+  auto id = world.findRobot(s);
+  if (!id || world.robot(*id).isObject() != object)
+    doc.fail(n, std::string("the world ") + world.source() + " has no " + (object ? "object" : "robot") + " named '" +
+                    s + "'");
+}
+
+void readRobots(const Document& doc, const Map& top, Meta& meta) {
   for (const auto& n : doc.sequence(top.require("robots"), "robots")) {
     MetaRobot r;
     YAML::Node nameNode = n;
@@ -149,17 +138,19 @@ GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile) {
       if (m.has("goal")) r.goal = flow(m.get("goal"));
     }
     r.name = doc.string(nameNode, "robot name");
-    checkWorldName(nameNode, r.name, false);
-    if (!seen.insert(r.name).second) doc.fail(nameNode, "duplicate '" + r.name + "'");
-    robots.push_back(std::move(r));
+    checkWorldName(doc, *meta.world, nameNode, r.name, false);
+    if (!meta.names.insert(r.name).second) doc.fail(nameNode, "duplicate '" + r.name + "'");
+    meta.robots.push_back(std::move(r));
   }
-  std::vector<MetaObject> objects;
+}
+
+void readObjects(const Document& doc, const Map& top, Meta& meta) {
   for (const auto& n : doc.sequence(top.get("objects"), "objects", true)) {
     Map m(doc, n, "object", {"name", "goal", "movable", "placements"});
     MetaObject o;
     o.name = doc.string(m.require("name"), "object name");
-    checkWorldName(m.get("name"), o.name, true);
-    if (!seen.insert(o.name).second) doc.fail(m.get("name"), "duplicate '" + o.name + "'");
+    checkWorldName(doc, *meta.world, m.get("name"), o.name, true);
+    if (!meta.names.insert(o.name).second) doc.fail(m.get("name"), "duplicate '" + o.name + "'");
     if (m.has("movable")) o.movable = doc.boolean(m.get("movable"), "movable");
     if (m.has("goal")) o.goal = flow(m.get("goal"));
     for (const auto& pn : doc.sequence(m.get("placements"), "placements", true)) {
@@ -170,137 +161,193 @@ GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile) {
     }
     if (!o.movable && !o.placements.empty())
       doc.fail(m.get("placements"), "a fixed object (movable: false) has no other placement");
-    objects.push_back(std::move(o));
+    meta.objects.push_back(std::move(o));
   }
-  bool anyGoal = false;
-  for (const auto& r : robots) anyGoal |= !r.goal.empty();
-  for (const auto& o : objects) anyGoal |= !o.goal.empty();
-  if (!anyGoal) doc.fail(doc.root(), "no goal: give an object a goal or a robot a goal configuration");
+}
 
-  // Positions and facts.
+// Reads the meta file; sets the output file names of `out`.
+Meta readMeta(const Document& doc, const std::filesystem::path& metaFile, GeneratedProblem& out) {
+  const auto dir = metaFile.parent_path();
+  Map top(doc, doc.root(), "meta file",
+          {"asymov_meta", "name", "world", "domain", "problem", "links", "robots", "objects"});
+  YAML::Node version = top.require("asymov_meta");
+  if (doc.number(version, "asymov_meta") != 1.0)
+    throw InputError(doc.at(version), "meta format version " + version.Scalar() + " (this asymov reads 1)", true);
+  Meta meta;
+  meta.name = doc.string(top.require("name"), "problem name");
+  if (!pddlName(meta.name)) doc.fail(top.get("name"), "problem name '" + meta.name + "' is not a lower-case PDDL name");
+  auto file = [&](const char* key) {
+    std::filesystem::path p = doc.string(top.require(key), std::string(key) + " file");
+    return p.is_relative() ? dir / p : p;
+  };
+  meta.worldFile = file("world");
+  out.domainFile = file("domain");
+  out.problemFile = file("problem");
+  out.linksFile = file("links");
+  {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(meta.worldFile, ec))
+      doc.fail(top.get("world"), "world file not found: " + meta.worldFile.string());
+  }
+  meta.world = loadWorld(meta.worldFile);
+  readRobots(doc, top, meta);
+  readObjects(doc, top, meta);
+  bool anyGoal = false;
+  for (const auto& r : meta.robots) anyGoal |= !r.goal.empty();
+  for (const auto& o : meta.objects) anyGoal |= !o.goal.empty();
+  if (!anyGoal) doc.fail(doc.root(), "no goal: give an object a goal or a robot a goal configuration");
+  return meta;
+}
+
+// The positions, compositions and facts of a basic problem.
+struct BasicFacts {
   struct Position {
     std::string name, entity, road, at;
   };
-  std::vector<Position> positions;
-  std::vector<std::string> compositions;  // "(compose r o c)"
-  struct Comp {
+  struct Composition {
     std::string name, robot, object;
   };
-  std::vector<Comp> comps;
+  std::vector<Position> positions;
+  std::vector<Composition> comps;
   std::vector<std::pair<std::string, std::string>> paths, connections;
   std::vector<std::string> initial, goals, specific;
-  auto both = [](auto& list, const std::string& a, const std::string& b) {
+
+  void bothWays(std::vector<std::pair<std::string, std::string>>& list, const std::string& a, const std::string& b) {
     list.emplace_back(a, b);
     list.emplace_back(b, a);
-  };
-  for (const auto& r : robots) {
-    std::vector<std::string> own{r.name + "-start"};
-    positions.push_back({r.name + "-start", r.name, "transit", "initial"});
-    specific.push_back("(is-specific-pos " + r.name + "-start init)");
-    initial.push_back("(on " + r.name + " " + r.name + "-start)");
-    if (!r.goal.empty()) {
-      positions.push_back({r.name + "-goal", r.name, "transit", r.goal});
-      specific.push_back("(is-specific-pos " + r.name + "-goal goal)");
-      goals.push_back("(on " + r.name + " " + r.name + "-goal)");
-      own.push_back(r.name + "-goal");
-    }
-    for (const auto& o : objects) {
-      if (!o.movable) continue;
-      std::string c = r.name + "-with-" + o.name;
-      comps.push_back({c, r.name, o.name});
-      positions.push_back({r.name + "-at-" + o.name, r.name, "grasp-placement", "{grasp-placement: " + o.name + "}"});
-      own.push_back(r.name + "-at-" + o.name);
-      positions.push_back({c + "-put", c, "grasp-placement", "{grasp-placement: " + o.name + "}"});
-      positions.push_back({c + "-carry", c, "transfer", "any"});
-      both(paths, c + "-put", c + "-carry");
-      // pick: robot and object -> carry; place: put -> robot and object.
-      connections.emplace_back(r.name + "-at-" + o.name, c + "-carry");
-      connections.emplace_back(c + "-put", r.name + "-at-" + o.name);
-    }
-    for (std::size_t i = 0; i < own.size(); ++i)
-      for (std::size_t j = i + 1; j < own.size(); ++j) both(paths, own[i], own[j]);
+  }
+};
+
+// A robot's start and goal, and for every movable object where it takes it and the composition.
+void addRobot(const MetaRobot& r, const std::vector<MetaObject>& objects, BasicFacts& f) {
+  std::vector<std::string> own{r.name + "-start"};
+  f.positions.push_back({r.name + "-start", r.name, "transit", "initial"});
+  f.specific.push_back("(is-specific-pos " + r.name + "-start init)");
+  f.initial.push_back("(on " + r.name + " " + r.name + "-start)");
+  if (!r.goal.empty()) {
+    f.positions.push_back({r.name + "-goal", r.name, "transit", r.goal});
+    f.specific.push_back("(is-specific-pos " + r.name + "-goal goal)");
+    f.goals.push_back("(on " + r.name + " " + r.name + "-goal)");
+    own.push_back(r.name + "-goal");
   }
   for (const auto& o : objects) {
-    std::vector<std::string> own{o.name + "-start"};
-    positions.push_back({o.name + "-start", o.name, "placement", "initial"});
-    specific.push_back("(is-specific-pos " + o.name + "-start init)");
-    initial.push_back("(on " + o.name + " " + o.name + "-start)");
-    if (!o.goal.empty()) {
-      positions.push_back({o.name + "-goal", o.name, "placement", o.goal});
-      specific.push_back("(is-specific-pos " + o.name + "-goal goal)");
-      goals.push_back("(on " + o.name + " " + o.name + "-goal)");
-      own.push_back(o.name + "-goal");
-    }
-    if (o.movable) {
-      positions.push_back({o.name + "-aside", o.name, "placement", "any"});
-      own.push_back(o.name + "-aside");
-    }
-    for (const auto& [pname, at] : o.placements) {
-      positions.push_back({pname, o.name, "placement", at});
-      own.push_back(pname);
-    }
-    for (const auto& c : comps)
-      if (c.object == o.name)
-        for (const auto& p : own) {
-          connections.emplace_back(p, c.name + "-carry");
-          connections.emplace_back(c.name + "-put", p);
-        }
+    if (!o.movable) continue;
+    std::string c = r.name + "-with-" + o.name;
+    f.comps.push_back({c, r.name, o.name});
+    f.positions.push_back({r.name + "-at-" + o.name, r.name, "grasp-placement", "{grasp-placement: " + o.name + "}"});
+    own.push_back(r.name + "-at-" + o.name);
+    f.positions.push_back({c + "-put", c, "grasp-placement", "{grasp-placement: " + o.name + "}"});
+    f.positions.push_back({c + "-carry", c, "transfer", "any"});
+    f.bothWays(f.paths, c + "-put", c + "-carry");
+    // pick: robot and object -> carry; place: put -> robot and object.
+    f.connections.emplace_back(r.name + "-at-" + o.name, c + "-carry");
+    f.connections.emplace_back(c + "-put", r.name + "-at-" + o.name);
   }
-  {
-    std::set<std::string> names(seen);
-    for (const auto& c : comps)
-      if (!names.insert(c.name).second) doc.fail(doc.root(), "generated name '" + c.name + "' is taken");
-    for (const auto& p : positions)
-      if (!names.insert(p.name).second) doc.fail(doc.root(), "generated name '" + p.name + "' is taken");
-  }
+  for (std::size_t i = 0; i < own.size(); ++i)
+    for (std::size_t j = i + 1; j < own.size(); ++j) f.bothWays(f.paths, own[i], own[j]);
+}
 
-  // The problem.
+// An object's start, goal, aside and extra placements, each joined to every composition of it.
+void addObject(const MetaObject& o, BasicFacts& f) {
+  std::vector<std::string> own{o.name + "-start"};
+  f.positions.push_back({o.name + "-start", o.name, "placement", "initial"});
+  f.specific.push_back("(is-specific-pos " + o.name + "-start init)");
+  f.initial.push_back("(on " + o.name + " " + o.name + "-start)");
+  if (!o.goal.empty()) {
+    f.positions.push_back({o.name + "-goal", o.name, "placement", o.goal});
+    f.specific.push_back("(is-specific-pos " + o.name + "-goal goal)");
+    f.goals.push_back("(on " + o.name + " " + o.name + "-goal)");
+    own.push_back(o.name + "-goal");
+  }
+  if (o.movable) {
+    f.positions.push_back({o.name + "-aside", o.name, "placement", "any"});
+    own.push_back(o.name + "-aside");
+  }
+  for (const auto& [pname, at] : o.placements) {
+    f.positions.push_back({pname, o.name, "placement", at});
+    own.push_back(pname);
+  }
+  for (const auto& c : f.comps)
+    if (c.object == o.name)
+      for (const auto& p : own) {
+        f.connections.emplace_back(p, c.name + "-carry");
+        f.connections.emplace_back(c.name + "-put", p);
+      }
+}
+
+BasicFacts basicFacts(const Document& doc, const Meta& meta) {
+  BasicFacts f;
+  for (const auto& r : meta.robots) addRobot(r, meta.objects, f);
+  for (const auto& o : meta.objects) addObject(o, f);
+  std::set<std::string> names(meta.names);
+  for (const auto& c : f.comps)
+    if (!names.insert(c.name).second) doc.fail(doc.root(), "generated name '" + c.name + "' is taken");
+  for (const auto& p : f.positions)
+    if (!names.insert(p.name).second) doc.fail(doc.root(), "generated name '" + p.name + "' is taken");
+  return f;
+}
+
+std::string problemText(const std::filesystem::path& metaFile, const GeneratedProblem& out, const Meta& meta,
+                        const BasicFacts& f) {
   std::ostringstream pr;
   pr << "; Generated by asymov generate from " << metaFile.filename().string() << "; links in "
      << out.linksFile.filename().string() << ".\n";
-  pr << "(define (problem " << name << ")\n  (:domain asymov-basic)\n  (:objects\n   ";
-  for (const auto& r : robots) pr << " " << r.name;
-  for (const auto& c : comps) pr << " " << c.name;
+  pr << "(define (problem " << meta.name << ")\n  (:domain asymov-basic)\n  (:objects\n   ";
+  for (const auto& r : meta.robots) pr << " " << r.name;
+  for (const auto& c : f.comps) pr << " " << c.name;
   pr << " - robot\n   ";
-  for (const auto& o : objects) pr << " " << o.name;
+  for (const auto& o : meta.objects) pr << " " << o.name;
   pr << " - obj\n";
-  for (const auto& p : positions) pr << "    " << p.name << " - position\n";
+  for (const auto& p : f.positions) pr << "    " << p.name << " - position\n";
   pr << "  )\n  (:init\n";
-  for (const auto& c : comps) pr << "    (compose " << c.robot << " " << c.object << " " << c.name << ")\n";
-  for (const auto& p : positions) pr << "    (belongs-to " << p.name << " " << p.entity << " " << p.road << ")\n";
-  for (const auto& s : specific) pr << "    " << s << "\n";
-  for (const auto& [a, b] : paths) pr << "    (path " << a << " " << b << ")\n";
-  for (const auto& [a, b] : connections) pr << "    (connection " << a << " " << b << ")\n";
-  for (const auto& s : initial) pr << "    " << s << "\n";
+  for (const auto& c : f.comps) pr << "    (compose " << c.robot << " " << c.object << " " << c.name << ")\n";
+  for (const auto& p : f.positions) pr << "    (belongs-to " << p.name << " " << p.entity << " " << p.road << ")\n";
+  for (const auto& s : f.specific) pr << "    " << s << "\n";
+  for (const auto& [a, b] : f.paths) pr << "    (path " << a << " " << b << ")\n";
+  for (const auto& [a, b] : f.connections) pr << "    (connection " << a << " " << b << ")\n";
+  for (const auto& s : f.initial) pr << "    " << s << "\n";
   pr << "  )\n  (:goal (and";
-  for (const auto& g : goals) pr << "\n    " << g;
+  for (const auto& g : f.goals) pr << "\n    " << g;
   pr << ")))\n";
-  out.problem = pr.str();
-  out.domain = basicDomainText();
+  return pr.str();
+}
 
-  // The links.
-  auto linksDir = out.linksFile.parent_path();
+std::string linksText(const std::filesystem::path& metaFile, const GeneratedProblem& out, const Meta& meta,
+                      const BasicFacts& f) {
+  const auto linksDir = out.linksFile.parent_path();
   std::ostringstream lk;
   lk << "# Generated by asymov generate from " << metaFile.filename().string() << " (format: docs/links-format.md).\n";
   lk << "asymov_links: 1\n";
-  lk << "world: " << relativeTo(worldFile, linksDir).string() << "\n";
+  lk << "world: " << relativeTo(meta.worldFile, linksDir).string() << "\n";
   lk << "domain: " << relativeTo(out.domainFile, linksDir).string() << "\n";
   lk << "problem: " << relativeTo(out.problemFile, linksDir).string() << "\n";
-  if (!comps.empty()) {
+  if (!f.comps.empty()) {
     lk << "compositions:\n";
-    for (const auto& c : comps)
+    for (const auto& c : f.comps)
       lk << "  - {name: " << c.name << ", robot: " << c.robot << ", object: " << c.object << "}\n";
   }
   lk << "positions:\n";
-  for (const auto& p : positions)
+  for (const auto& p : f.positions)
     lk << "  - {name: " << p.name << ", entity: " << p.entity << ", road: " << p.road << ", at: " << p.at << "}\n";
-  out.links = lk.str();
+  return lk.str();
+}
+
+}  // namespace
+
+GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile) {
+  Document doc = Document::fromFile(metaFile);
+  GeneratedProblem out;
+  const Meta meta = readMeta(doc, metaFile, out);
+  const BasicFacts facts = basicFacts(doc, meta);
+  out.domain = basicDomainText();
+  out.problem = problemText(metaFile, out, meta, facts);
+  out.links = linksText(metaFile, out, meta, facts);
 
   // Check the result as the planner will read it.
   auto domain = pddl::parseDomain(out.domain, out.domainFile.string());
   auto problem = pddl::parseProblem(out.problem, out.problemFile.string(), domain);
-  Links links = loadLinksFromString(out.links, out.linksFile.string(), linksDir);
-  validateLinks(links, world, domain, problem);
+  Links links = loadLinksFromString(out.links, out.linksFile.string(), out.linksFile.parent_path());
+  validateLinks(links, meta.world, domain, problem);
   return out;
 }
 
