@@ -232,6 +232,21 @@ TEST(GroundReach, DisjunctiveExistentialAndUniversalPreconditions) {
   EXPECT_TRUE(all.reached("(all-marked)"));
 }
 
+TEST(GroundReach, AComplexConjunctIsExpandedPerValueOfItsOwnVariables) {
+  // The disjunction depends on ?x only: its expansion is shared between the instances with the
+  // same ?x, and differs between values of ?x.
+  const std::string domain = R"((define (domain parts) (:requirements :strips :disjunctive-preconditions)
+    (:predicates (p ?x) (q ?y) (r ?x) (s ?x) (done ?x ?y))
+    (:action grow :parameters (?x) :precondition (p ?x) :effect (p ?x))
+    (:action both :parameters (?x ?y) :precondition (and (p ?x) (q ?y) (or (r ?x) (s ?x))) :effect (done ?x ?y))
+    (:action mark :parameters (?x) :precondition (q ?x) :effect (r ?x))))";
+  const Reach r(domain, problem("parts", "a b c d", "(p a) (p b) (q c) (q d) (s a)"));
+  Names done;
+  for (const std::string& atom : r.reachedAtoms())
+    if (atom.rfind("(done ", 0) == 0) done.insert(atom);
+  EXPECT_EQ(done, (Names{"(done a c)", "(done a d)"}));  // (r b) and (s b) never hold
+}
+
 TEST(GroundReach, AJoinSeesItsAtomsInWhicheverOrderTheyAreReached) {
   // (left a) is in the init, (right b) one step away, (left b) two, (right a) three: each pair
   // is complete only when its later atom arrives, once for each literal order.
