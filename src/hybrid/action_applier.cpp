@@ -66,8 +66,8 @@ std::optional<Reached> ActionApplier::finish(Draft& d, const History& history, d
 std::optional<Reached> ActionApplier::applySymbolic(Draft& d, const History& history, const GeoState& geo,
                                                     ActionEvaluation& eval) {
   for (int obj : problem_.task.operatorArguments(d.step.op)) {
-    int e = problem_.entityOfObject[static_cast<std::size_t>(obj)];
-    if (e >= 0 && problem_.entity(e).kind == io::EntityKind::kRobot) {
+    const EntityId e = problem_.entityOfObject[static_cast<std::size_t>(obj)];
+    if (e.valid() && problem_.entity(e).kind == io::EntityKind::kRobot) {
       d.step.robotIndex = model_.robotIndex(problem_.entity(e).robot);
       break;
     }
@@ -89,8 +89,8 @@ std::optional<Reached> ActionApplier::applySymbolic(Draft& d, const History& his
 std::optional<Reached> ActionApplier::applyMotion(Draft& d, const History& history, const GeoState& geo,
                                                   ActionEvaluation& eval, bool adapt, Target target) {
   const ActionGeometry& a = problem_.actions[d.step.op.index()];
-  const int e = problem_.entityOfObject[static_cast<std::size_t>(a.entity)];
-  const int p2 = problem_.positionOfObject[static_cast<std::size_t>(a.to)];
+  const EntityId e = problem_.entityOfObject[static_cast<std::size_t>(a.entity)];
+  const PositionId p2 = problem_.positionOfObject[static_cast<std::size_t>(a.to)];
   const int r = model_.robotIndex(problem_.entity(e).robot);
   d.step.robotIndex = r;
   d.step.position = p2;
@@ -107,8 +107,8 @@ std::optional<Reached> ActionApplier::applyMotion(Draft& d, const History& histo
     // Pending on a merge when the position has nodes elsewhere in the roadmap; otherwise
     // (none at all yet, or none can exist now) re-tried when the roadmaps have changed.
     eval.status = anywhere ? Status::kPending : Status::kBlocked;
-    eval.why = model_.unit(at.unit).name + ": no node of " + problem_.position(p2).links->name +
-               " connected to where it is";
+    eval.why =
+        model_.unit(at.unit).name + ": no node of " + problem_.position(p2).links->name + " connected to where it is";
     return std::nullopt;
   }
   std::optional<MotionPath> path;
@@ -125,7 +125,9 @@ std::optional<Reached> ActionApplier::applyMotion(Draft& d, const History& histo
   if (!path && adapt && options_.adaptBlockers) {
     // Adaptation (§5.4): re-instantiate the position of what blocks.
     const OperatorId op = d.step.op;
-    auto retry = [&](const Reached& w, ActionEvaluation& ev) { return apply(w.history, w.geo, w.facts, op, ev, false); };
+    auto retry = [&](const Reached& w, ActionEvaluation& ev) {
+      return apply(w.history, w.geo, w.facts, op, ev, false);
+    };
     if (auto done = adaptBlockers(history, geo, blockers.objects, blockers.robots, retry, eval)) return done;
   }
   if (!path) {
@@ -152,8 +154,8 @@ std::optional<Reached> ActionApplier::applyMotion(Draft& d, const History& histo
 std::optional<Reached> ActionApplier::applyComposition(Draft& d, const History& history, const GeoState& geo,
                                                        ActionEvaluation& eval, bool adapt) {
   const ActionGeometry& a = problem_.actions[d.step.op.index()];
-  const int re = problem_.entityOfObject[static_cast<std::size_t>(a.robot)];
-  const int oe = problem_.entityOfObject[static_cast<std::size_t>(a.object)];
+  const EntityId re = problem_.entityOfObject[static_cast<std::size_t>(a.robot)];
+  const EntityId oe = problem_.entityOfObject[static_cast<std::size_t>(a.object)];
   const int r = model_.robotIndex(problem_.entity(re).robot);
   const int k = model_.objectIndex(problem_.entity(oe).robot);
   d.step.robotIndex = r;
@@ -183,7 +185,7 @@ std::optional<Reached> ActionApplier::applyComposition(Draft& d, const History& 
     return apply(re2->history, re2->geo, re2->facts, d.step.op, eval, false);
   }
   const GraspRecord& gr = model_.grasps()[static_cast<std::size_t>(g)];
-  const int ce = problem_.entityOfObject[static_cast<std::size_t>(a.composed)];
+  const EntityId ce = problem_.entityOfObject[static_cast<std::size_t>(a.composed)];
   if (model_.unit(gr.transferUnit).entity != ce) {
     eval.status = Status::kInvalid;
     eval.why = "grasp roadmap mismatch";
@@ -206,9 +208,9 @@ std::optional<Reached> ActionApplier::applyComposition(Draft& d, const History& 
 std::optional<Reached> ActionApplier::applyDecomposition(Draft& d, const History& history, const GeoState& geo,
                                                          ActionEvaluation& eval, bool adapt) {
   const ActionGeometry& a = problem_.actions[d.step.op.index()];
-  const int ce = problem_.entityOfObject[static_cast<std::size_t>(a.composed)];
-  const int oe = problem_.entityOfObject[static_cast<std::size_t>(a.object)];
-  const int po = problem_.positionOfObject[static_cast<std::size_t>(a.objectPosition)];
+  const EntityId ce = problem_.entityOfObject[static_cast<std::size_t>(a.composed)];
+  const EntityId oe = problem_.entityOfObject[static_cast<std::size_t>(a.object)];
+  const PositionId po = problem_.positionOfObject[static_cast<std::size_t>(a.objectPosition)];
   const int r = model_.robotIndex(problem_.entity(ce).robot);
   const int k = model_.objectIndex(problem_.entity(oe).robot);
   d.step.robotIndex = r;
@@ -229,7 +231,8 @@ std::optional<Reached> ActionApplier::applyDecomposition(Draft& d, const History
   }
   if (!adapt) {
     eval.status = Status::kBlocked;
-    eval.why = model_.unit(at.unit).name + " is not where it can leave the object at " + problem_.position(po).links->name;
+    eval.why =
+        model_.unit(at.unit).name + " is not where it can leave the object at " + problem_.position(po).links->name;
     return std::nullopt;
   }
   return adaptDecomposition(history, geo, d.step.op, r, po, eval);
@@ -239,7 +242,7 @@ std::optional<Reached> ActionApplier::applyDecomposition(Draft& d, const History
 // where the object's placement satisfies the position it is left at; when every such node is
 // blocked, what blocks is re-instantiated itself (§5.4) and the carrier's node chosen again.
 std::optional<Reached> ActionApplier::adaptDecomposition(const History& history, const GeoState& geo, OperatorId op,
-                                                         int r, int po, ActionEvaluation& eval) {
+                                                         int r, PositionId po, ActionEvaluation& eval) {
   const std::string& unitName = model_.unit(geo.robots[static_cast<std::size_t>(r)].unit).name;
   auto accept = [&](int u, NodeId n) {
     const int gg = graspOfNode(model_, u, n);

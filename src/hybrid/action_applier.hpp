@@ -69,12 +69,12 @@ class ActionApplier {
   std::optional<Reached> applySymbolic(Draft& d, const History& history, const GeoState& geo, ActionEvaluation& eval);
   std::optional<Reached> applyMotion(Draft& d, const History& history, const GeoState& geo, ActionEvaluation& eval,
                                      bool adapt, Target target);
-  std::optional<Reached> applyComposition(Draft& d, const History& history, const GeoState& geo,
-                                          ActionEvaluation& eval, bool adapt);
+  std::optional<Reached> applyComposition(Draft& d, const History& history, const GeoState& geo, ActionEvaluation& eval,
+                                          bool adapt);
   std::optional<Reached> applyDecomposition(Draft& d, const History& history, const GeoState& geo,
                                             ActionEvaluation& eval, bool adapt);
-  std::optional<Reached> adaptDecomposition(const History& history, const GeoState& geo, task::OperatorId op,
-                                            int robot, int position, ActionEvaluation& eval);
+  std::optional<Reached> adaptDecomposition(const History& history, const GeoState& geo, task::OperatorId op, int robot,
+                                            PositionId position, ActionEvaluation& eval);
 
   // ---- adaptation and replays (adaptation.cpp)
   using Accept = std::function<bool(int unit, motion::NodeId)>;
@@ -88,12 +88,11 @@ class ActionApplier {
   std::optional<Reached> reinstantiate(const History& history, int robotIndex, const Accept& accept,
                                        bool* noCandidate = nullptr, Blockers* blockers = nullptr);
   // history[k..] replayed with step k's motion ending at `target`.
-  std::optional<Reached> replayFrom(const History& history, std::size_t k, motion::NodeId target,
-                                    Blockers* blockers);
+  std::optional<Reached> replayFrom(const History& history, std::size_t k, motion::NodeId target, Blockers* blockers);
   // history without its step k (a motion of a robot that does nothing after it), then that motion
   // again, towards one of `targets`, as the last step.
-  std::optional<Reached> replayMovedLast(const History& history, std::size_t k,
-                                         std::span<const motion::NodeId> targets, Blockers* blockers);
+  std::optional<Reached> replayMovedLast(const History& history, std::size_t k, std::span<const motion::NodeId> targets,
+                                         Blockers* blockers);
   // The history before step k, with the facts and the geometric state just before it.
   Reached prefixOf(const History& history, std::size_t k) const;
   std::optional<MotionPath> pathAvoiding(const RobotAt& at, std::span<const motion::NodeId> targets,

@@ -18,7 +18,6 @@
 
 namespace asymov::hybrid {
 
-
 // Entities and positions are object indices of the Task (Task::objectNames()).
 struct ActionGeometry {
   ActionKind kind = ActionKind::kSymbolic;

@@ -38,7 +38,7 @@ std::optional<Reached> ActionApplier::adaptBlockers(const History& history, cons
       }
     }
     if (d < 0) continue;
-    const int po = history[static_cast<std::size_t>(d)]->position;
+    const PositionId po = history[static_cast<std::size_t>(d)]->position;
     const int holder = history[static_cast<std::size_t>(d)]->robotIndex;
     History prefix(history.begin(), history.begin() + d + 1);
     auto accept = [&, po](int u, NodeId n) {

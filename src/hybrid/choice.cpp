@@ -27,20 +27,20 @@ bool HybridPlanner::step() {
   State& st = *states_[s];
   tryVariant(st);
   std::vector<Choice> choices = actionChoices(st);
-  int learning = -1;
+  std::optional<LearningUnitId> learning;
   if (options_.learning) {
     learning = chooseLearning(s);
     // Valued by the state's heuristic before its blocked actions were left out: learning is
     // what may open a way around them.
-    if (learning >= 0)
-      choices.push_back({-1, learningCost(learning) + (st.h0 >= kDeadEnd ? tuning::kDeadEndScore : st.h0)});
+    if (learning)
+      choices.push_back({-1, learningCost(*learning) + (st.h0 >= kDeadEnd ? tuning::kDeadEndScore : st.h0)});
   }
   if (choices.empty()) return false;
   const std::size_t pick = pickSoftmin(choices);
   traceChoice(s, st, choices, pick, learning);
   if (choices[pick].option < 0) {
     Timer t;
-    LearningOutcome out = model_->learn(learning);
+    LearningOutcome out = model_->learn(*learning);
     stats_.learningSeconds += t.seconds();
     ++stats_.learningActions;
     if (out.useful()) ++stats_.usefulLearning;
@@ -93,11 +93,11 @@ std::vector<HybridPlanner::Choice> HybridPlanner::actionChoices(State& st) {
   auto clears = [&](OperatorId op) -> bool {
     const ActionGeometry& a = problem_->actions[op.index()];
     if (a.kind == ActionKind::kMotion) {
-      const int e = problem_->entityOfObject[static_cast<std::size_t>(a.entity)];
+      const EntityId e = problem_->entityOfObject[static_cast<std::size_t>(a.entity)];
       return blockingRobot[static_cast<std::size_t>(model_->robotIndex(problem_->entity(e).robot))];
     }
     if (a.kind == ActionKind::kComposition) {
-      const int e = problem_->entityOfObject[static_cast<std::size_t>(a.object)];
+      const EntityId e = problem_->entityOfObject[static_cast<std::size_t>(a.object)];
       const int k = model_->objectIndex(problem_->entity(e).robot);
       return k >= 0 && blockingObject[static_cast<std::size_t>(k)];
     }
@@ -127,8 +127,8 @@ std::vector<HybridPlanner::Choice> HybridPlanner::actionChoices(State& st) {
 // The cost of a learning action on a unit: dearer as its success rate drops, and as its work
 // (collision checks per call, a machine-independent measure of its time, so that the same seed
 // gives the same plan) grows.
-double HybridPlanner::learningCost(int learningUnit) const {
-  const LearningUnit& lu = model_->learningUnits()[static_cast<std::size_t>(learningUnit)];
+double HybridPlanner::learningCost(LearningUnitId learningUnit) const {
+  const LearningUnit& lu = model_->learningUnit(learningUnit);
   double rate = (static_cast<double>(lu.useful) + 1.0) / (static_cast<double>(lu.calls) + 2.0);
   double perCall = lu.calls ? static_cast<double>(lu.checks) / static_cast<double>(lu.calls) : 0.0;
   return 1.0 + tuning::kFailureCost * (1.0 - rate) +
@@ -157,11 +157,10 @@ std::size_t HybridPlanner::pickSoftmin(const std::vector<Choice>& choices) {
 }
 
 void HybridPlanner::traceChoice(std::size_t s, const State& st, const std::vector<Choice>& choices, std::size_t pick,
-                                int learning) const {
+                                std::optional<LearningUnitId> learning) const {
   if (!log::enabled(log::Level::kTrace)) return;
   if (choices[pick].option < 0) {
-    log::trace("step {} state {} h {}: learn {}", stats_.steps, s, st.h,
-               model_->learningUnits()[static_cast<std::size_t>(learning)].name);
+    log::trace("step {} state {} h {}: learn {}", stats_.steps, s, st.h, model_->learningUnit(*learning).name);
   } else {
     const Option& o = st.options[static_cast<std::size_t>(choices[pick].option)];
     log::trace("step {} state {} h {}: {} (cost {:.2f}, h' {})", stats_.steps, s, st.h,
@@ -207,23 +206,23 @@ std::size_t HybridPlanner::selectState() {
   return lastIn;
 }
 
-std::vector<int> HybridPlanner::learningCandidates(std::size_t s, Strategy strategy) {
+std::vector<LearningUnitId> HybridPlanner::learningCandidates(std::size_t s, Strategy strategy) {
   if (!states_.at(s)->evaluated) evaluate(s);
   const State& st = *states_[s];
-  std::vector<int> units;
+  std::vector<LearningUnitId> units;
   auto addFor = [&](OperatorId op) {
     const ActionGeometry& a = problem_->actions[op.index()];
-    std::vector<int> l;
+    std::vector<LearningUnitId> l;
     if (a.kind == ActionKind::kMotion) {
-      const int e = problem_->entityOfObject[static_cast<std::size_t>(a.entity)];
-      const int p = problem_->positionOfObject[static_cast<std::size_t>(a.to)];
+      const EntityId e = problem_->entityOfObject[static_cast<std::size_t>(a.entity)];
+      const PositionId p = problem_->positionOfObject[static_cast<std::size_t>(a.to)];
       l = model_->learningFor(e, p);
       // A composition going where it can leave its load: the placements of the load.
       if (problem_->position(p).links->at.kind == K::kGraspPlacement &&
           problem_->entity(e).kind == io::EntityKind::kComposition)
         for (std::size_t q = 0; q < problem_->positions.size(); ++q)
           if (problem_->entity(problem_->positions[q].entity).robot == problem_->entity(e).load) {
-            auto more = model_->learningFor(e, static_cast<int>(q));
+            auto more = model_->learningFor(e, PositionId(static_cast<std::int32_t>(q)));
             l.insert(l.end(), more.begin(), more.end());
           }
     } else if (a.kind == ActionKind::kDecomposition) {
@@ -232,14 +231,14 @@ std::vector<int> HybridPlanner::learningCandidates(std::size_t s, Strategy strat
     }
     // A robot already in one of the entity's roadmaps (a load held with one grasp) moves in that
     // one only: its other roadmaps (the other grasps) are no use from this state.
-    const int e = a.kind == ActionKind::kMotion          ? problem_->entityOfObject[static_cast<std::size_t>(a.entity)]
-                  : a.kind == ActionKind::kDecomposition ? problem_->entityOfObject[static_cast<std::size_t>(a.composed)]
-                                                         : -1;
-    if (e >= 0) {
+    const EntityId e = a.kind == ActionKind::kMotion          ? problem_->entityOfTaskObject(a.entity)
+                       : a.kind == ActionKind::kDecomposition ? problem_->entityOfTaskObject(a.composed)
+                                                              : EntityId();
+    if (e.valid()) {
       const RobotAt at = st.geo.robots[static_cast<std::size_t>(model_->robotIndex(problem_->entity(e).robot))];
       if (model_->unit(at.unit).entity == e)
-        std::erase_if(l, [&](int u) {
-          const LearningUnit& lu = model_->learningUnits()[static_cast<std::size_t>(u)];
+        std::erase_if(l, [&](LearningUnitId u) {
+          const LearningUnit& lu = model_->learningUnit(u);
           return lu.kind == LearningUnit::Kind::kRoadmap && lu.unit != at.unit;
         });
     }
@@ -252,13 +251,14 @@ std::vector<int> HybridPlanner::learningCandidates(std::size_t s, Strategy strat
     for (const Option& o : st.options) addFor(o.op);
   }
   if (units.empty())
-    for (std::size_t l = 0; l < model_->learningUnits().size(); ++l) units.push_back(static_cast<int>(l));
+    for (std::size_t l = 0; l < model_->learningUnits().size(); ++l)
+      units.push_back(LearningUnitId(static_cast<std::int32_t>(l)));
   std::sort(units.begin(), units.end());
   units.erase(std::unique(units.begin(), units.end()), units.end());
   return units;
 }
 
-int HybridPlanner::chooseLearning(std::size_t s) {
+std::optional<LearningUnitId> HybridPlanner::chooseLearning(std::size_t s) {
   Strategy strategy = options_.strategy;
   if (strategy == Strategy::kAuto) {
     if (uniformLeft_ > 0) {
@@ -273,16 +273,15 @@ int HybridPlanner::chooseLearning(std::size_t s) {
       }
     }
   }
-  const std::vector<int> units = learningCandidates(s, strategy);
-  if (units.empty()) return -1;
+  const std::vector<LearningUnitId> units = learningCandidates(s, strategy);
+  if (units.empty()) return std::nullopt;
   std::vector<double> w;
   double total = 0.0;
-  for (int l : units) {
-    const LearningUnit& lu = model_->learningUnits()[static_cast<std::size_t>(l)];
+  for (LearningUnitId l : units) {
+    const LearningUnit& lu = model_->learningUnit(l);
     double rate = (static_cast<double>(lu.useful) + 1.0) / (static_cast<double>(lu.calls) + 2.0);
     // Productive units more often, much-used ones less (diminishing returns).
-    double weight =
-        (tuning::kUnitWeightBase + rate) / (1.0 + tuning::kUnitWeightDecay * static_cast<double>(lu.calls));
+    double weight = (tuning::kUnitWeightBase + rate) / (1.0 + tuning::kUnitWeightDecay * static_cast<double>(lu.calls));
     w.push_back(weight);
     total += weight;
   }

@@ -60,19 +60,19 @@ int GeometricModel::objectIndex(geo::RobotId object) const {
   return it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
 }
 
-int GeometricModel::transferUnit(int c, int grasp) const {
+int GeometricModel::transferUnit(EntityId c, int grasp) const {
   auto it = transfer_.find({c, grasp});
   return it == transfer_.end() ? -1 : it->second;
 }
 
-std::vector<int> GeometricModel::unitsOf(int entity) const {
+std::vector<int> GeometricModel::unitsOf(EntityId entity) const {
   std::vector<int> out;
   for (std::size_t u = 0; u < units_.size(); ++u)
     if (units_[u]->entity == entity) out.push_back(static_cast<int>(u));
   return out;
 }
 
-int GeometricModel::addUnit(int entity, int robotIndex, int grasp) {
+int GeometricModel::addUnit(EntityId entity, int robotIndex, int grasp) {
   const auto& worldPtr = problem_->linked.world;
   auto u = std::make_unique<Unit>();
   u->entity = entity;
@@ -80,7 +80,7 @@ int GeometricModel::addUnit(int entity, int robotIndex, int grasp) {
   u->grasp = grasp;
   const geo::RobotId robot = world().robotIds()[static_cast<std::size_t>(robotIndex)];
   u->robot = geo::ComposedRobot(robot);
-  const std::string base = entity >= 0 ? problem_->entity(entity).name : world().robot(robot).name();
+  const std::string base = entity.valid() ? problem_->entity(entity).name : world().robot(robot).name();
   if (grasp >= 0) {
     const EntityInfo& c = problem_->entity(entity);
     u->object = c.load;
@@ -127,7 +127,7 @@ void GeometricModel::buildUnits() {
   const auto& robots = w.robotIds();
   transit_.assign(robots.size(), -1);
   for (std::size_t i = 0; i < robots.size(); ++i) {
-    int e = problem_->robotEntity(robots[i]);
+    const EntityId e = problem_->robotEntity(robots[i]);
     int u = addUnit(e, static_cast<int>(i), -1);
     transit_[i] = u;
     Unit& un = unit(u);
@@ -144,7 +144,8 @@ void GeometricModel::buildUnits() {
     const EntityInfo& c = problem_->entities[e];
     if (c.kind != io::EntityKind::kComposition) continue;
     int ri = robotIndex(c.robot);
-    for (int g : c.grasps) transfer_[{static_cast<int>(e), g}] = addUnit(static_cast<int>(e), ri, g);
+    const EntityId ce(static_cast<std::int32_t>(e));
+    for (int g : c.grasps) transfer_[{ce, g}] = addUnit(ce, ri, g);
     motion::GraspPlacementOptions o;
     o.grasps = c.grasps;
     try {
@@ -184,7 +185,7 @@ void GeometricModel::buildUnits() {
   }
   // Learning units.
   for (std::size_t u = 0; u < units_.size(); ++u) {
-    if (units_[u]->entity < 0) continue;
+    if (!units_[u]->entity.valid()) continue;
     LearningUnit lu;
     lu.kind = LearningUnit::Kind::kRoadmap;
     lu.unit = static_cast<int>(u);
@@ -199,7 +200,7 @@ void GeometricModel::buildUnits() {
         LearningUnit lu;
         lu.kind = LearningUnit::Kind::kRegion;
         lu.unit = u;
-        lu.position = static_cast<int>(p);
+        lu.position = PositionId(static_cast<std::int32_t>(p));
         lu.name = "region " + pos.links->name + " in " + unit(u).name;
         learning_.push_back(lu);
       }
@@ -209,8 +210,8 @@ void GeometricModel::buildUnits() {
         if (!samplers_[c] || problem_->entities[c].load != e.robot) continue;
         LearningUnit lu;
         lu.kind = LearningUnit::Kind::kGraspPlacement;
-        lu.position = static_cast<int>(p);
-        lu.composition = static_cast<int>(c);
+        lu.position = PositionId(static_cast<std::int32_t>(p));
+        lu.composition = EntityId(static_cast<std::int32_t>(c));
         lu.name = "grasp-placement " + problem_->entities[c].name + " at " + pos.links->name;
         learning_.push_back(lu);
       }
@@ -243,7 +244,7 @@ void GeometricModel::addGraspsAt(int p) {
     for (int g : comp.grasps) {
       std::optional<Config> q = samplers_[c]->configFor(rec.pose, g, rng_);
       if (!q) continue;
-      const int fu = transferUnit(static_cast<int>(c), g);
+      const int fu = transferUnit(EntityId(static_cast<std::int32_t>(c)), g);
       Unit& T = unit(tu);
       Unit& F = unit(fu);
       if (!T.validator->isValid(*q) || !F.validator->isValid(*q)) continue;
@@ -314,7 +315,7 @@ void GeometricModel::applyEffects(GeoState& s, task::StateView facts) const {
   }
 }
 
-bool GeometricModel::placementSatisfies(int placement, int p) const {
+bool GeometricModel::placementSatisfies(int placement, PositionId p) const {
   const PlacementRecord& rec = placements_.at(static_cast<std::size_t>(placement));
   const io::PositionSpec& at = problem_->position(p).links->at;
   if (problem_->entity(problem_->position(p).entity).robot != rec.object) return false;
@@ -334,7 +335,7 @@ bool GeometricModel::placementSatisfies(int placement, int p) const {
   }
 }
 
-bool GeometricModel::nodeSatisfies(int u, NodeId n, int p, const GeoState& s) const {
+bool GeometricModel::nodeSatisfies(int u, NodeId n, PositionId p, const GeoState& s) const {
   const Unit& un = unit(u);
   const io::PositionSpec& at = problem_->position(p).links->at;
   switch (at.kind) {
@@ -376,7 +377,7 @@ bool GeometricModel::nodeSatisfies(int u, NodeId n, int p, const GeoState& s) co
   }
 }
 
-std::vector<NodeId> GeometricModel::accessible(int u, NodeId from, int p, const GeoState& s) const {
+std::vector<NodeId> GeometricModel::accessible(int u, NodeId from, PositionId p, const GeoState& s) const {
   const Unit& un = unit(u);
   std::vector<NodeId> out;
   const motion::ComponentId comp = un.roadmap->componentOf(from);
@@ -397,7 +398,7 @@ std::vector<NodeId> GeometricModel::accessible(int u, NodeId from, int p, const 
   return out;
 }
 
-bool GeometricModel::anyNodeSatisfies(int u, int p, const GeoState& s) const {
+bool GeometricModel::anyNodeSatisfies(int u, PositionId p, const GeoState& s) const {
   const Unit& un = unit(u);
   const K kind = problem_->position(p).links->at.kind;
   if (kind == K::kGraspPlacement) {
@@ -594,15 +595,16 @@ bool GeometricModel::placementFree(int placement, const GeoState& s, int exceptR
   return !objectChecker_.collidesWithObstacles(geo::ComposedRobot(rec.object), rec.config, set);
 }
 
-std::vector<int> GeometricModel::roadmapLearning(int u) const {
-  std::vector<int> out;
+std::vector<LearningUnitId> GeometricModel::roadmapLearning(int u) const {
+  std::vector<LearningUnitId> out;
   for (std::size_t i = 0; i < learning_.size(); ++i)
-    if (learning_[i].kind == LearningUnit::Kind::kRoadmap && learning_[i].unit == u) out.push_back(static_cast<int>(i));
+    if (learning_[i].kind == LearningUnit::Kind::kRoadmap && learning_[i].unit == u)
+      out.push_back(LearningUnitId(static_cast<std::int32_t>(i)));
   return out;
 }
 
-std::vector<int> GeometricModel::learningFor(int entity, int p) const {
-  std::vector<int> out;
+std::vector<LearningUnitId> GeometricModel::learningFor(EntityId entity, PositionId p) const {
+  std::vector<LearningUnitId> out;
   const PositionInfo& pos = problem_->position(p);
   const EntityInfo& owner = problem_->entity(pos.entity);
   if (owner.kind == io::EntityKind::kObject) {
@@ -610,22 +612,22 @@ std::vector<int> GeometricModel::learningFor(int entity, int p) const {
     for (std::size_t i = 0; i < learning_.size(); ++i)
       if (learning_[i].kind == LearningUnit::Kind::kGraspPlacement && learning_[i].position == p &&
           learning_[i].composition == entity)
-        out.push_back(static_cast<int>(i));
+        out.push_back(LearningUnitId(static_cast<std::int32_t>(i)));
     for (int u : unitsOf(entity))
-      for (int l : roadmapLearning(u)) out.push_back(l);
+      for (LearningUnitId l : roadmapLearning(u)) out.push_back(l);
     return out;
   }
   for (int u : unitsOf(pos.entity)) {
-    for (int l : roadmapLearning(u)) out.push_back(l);
+    for (LearningUnitId l : roadmapLearning(u)) out.push_back(l);
     for (std::size_t i = 0; i < learning_.size(); ++i)
       if (learning_[i].kind == LearningUnit::Kind::kRegion && learning_[i].unit == u && learning_[i].position == p)
-        out.push_back(static_cast<int>(i));
+        out.push_back(LearningUnitId(static_cast<std::int32_t>(i)));
   }
   return out;
 }
 
-LearningOutcome GeometricModel::learn(int l) {
-  LearningUnit& lu = learning_.at(static_cast<std::size_t>(l));
+LearningOutcome GeometricModel::learn(LearningUnitId l) {
+  LearningUnit& lu = learning_.at(l.index());
   LearningOutcome out;
   Timer timer;
   const std::uint64_t checks = collisionChecks();
@@ -682,7 +684,7 @@ bool GeometricModel::learnRegion(LearningUnit& lu, LearningOutcome& out) {
 bool GeometricModel::learnGraspPlacement(LearningUnit& lu, LearningOutcome& out) {
   const EntityInfo& c = problem_->entity(lu.composition);
   const io::PositionSpec& at = problem_->position(lu.position).links->at;
-  motion::GraspPlacementSampler& sampler = *samplers_[static_cast<std::size_t>(lu.composition)];
+  motion::GraspPlacementSampler& sampler = *samplers_[lu.composition.index()];
   for (std::size_t i = 0; i < options_.placementsPerLearning; ++i) {
     std::optional<motion::GraspPlacementSample> s;
     for (int tries = 0; tries < 200 && !s; ++tries) {

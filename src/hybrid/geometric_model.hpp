@@ -83,7 +83,7 @@ struct GeoState {
 // A roadmap of one (composed) robot.
 struct Unit {
   std::string name;          // "forklift-1/transit", "forklift-1-with-flat-box/transfer/end-a"
-  int entity = -1;           // the robot or composition entity
+  EntityId entity;           // the robot or composition entity (invalid: a world robot no entity names)
   int robotIndex = -1;       // index into World::robotIds()
   int grasp = -1;            // transfer roadmaps: the grasp
   geometry::RobotId object;  // transfer roadmaps: the load
@@ -140,8 +140,8 @@ struct LearningUnit {
   Kind kind = Kind::kRoadmap;
   std::string name;
   int unit = -1;         // kRoadmap, kRegion: the roadmap
-  int position = -1;     // kRegion: the robot position; kGraspPlacement: the object's position
-  int composition = -1;  // kGraspPlacement: the composition entity
+  PositionId position;   // kRegion: the robot position; kGraspPlacement: the object's position
+  EntityId composition;  // kGraspPlacement: the composition entity
   std::uint64_t calls = 0;
   std::uint64_t useful = 0;  // calls that added a node with a new component, a merge or a grasp
   double seconds = 0.0;
@@ -167,8 +167,8 @@ struct MotionPath {
 // What stood in the way of a motion: names for the explanation, indices for adaptation.
 struct Blockers {
   std::vector<std::string> names;
-  std::vector<int> objects;  // World::objectIds() indices
-  std::vector<int> robots;   // World::robotIds() indices
+  std::vector<int> objects;    // World::objectIds() indices
+  std::vector<int> robots;     // World::robotIds() indices
   bool searchLimited = false;  // the lazy search ran out of its searches
   // Adds another answer's blockers (a name once; indices as they come).
   void add(const Blockers& other);
@@ -197,12 +197,13 @@ class GeometricModel {
   const Unit& unit(int u) const { return *units_.at(static_cast<std::size_t>(u)); }
   int transitUnit(int robotIndex) const { return transit_.at(static_cast<std::size_t>(robotIndex)); }
   // The transfer roadmap of composition entity `c` for `grasp`, -1 when it has none.
-  int transferUnit(int c, int grasp) const;
+  int transferUnit(EntityId c, int grasp) const;
   // Roadmaps of an entity (one for a robot, one per grasp for a composition).
-  std::vector<int> unitsOf(int entity) const;
+  std::vector<int> unitsOf(EntityId entity) const;
   const std::vector<PlacementRecord>& placements() const { return placements_; }
   const std::vector<GraspRecord>& grasps() const { return grasps_; }
   const std::vector<LearningUnit>& learningUnits() const { return learning_; }
+  const LearningUnit& learningUnit(LearningUnitId l) const { return learning_.at(l.index()); }
   int robotIndex(geometry::RobotId robot) const;    // index into World::robotIds(), -1
   int objectIndex(geometry::RobotId object) const;  // index into World::objectIds(), -1
 
@@ -214,13 +215,13 @@ class GeometricModel {
   // ---- symbolic positions
   // Does node n of unit u satisfy robot/composition position p, in state `s` (a robot's
   // grasp∩placement position needs the grasped object to rest where the node grasps it)?
-  bool nodeSatisfies(int u, motion::NodeId n, int p, const GeoState& s) const;
+  bool nodeSatisfies(int u, motion::NodeId n, PositionId p, const GeoState& s) const;
   // Does placement `placement` satisfy object position p?
-  bool placementSatisfies(int placement, int p) const;
+  bool placementSatisfies(int placement, PositionId p) const;
   // The accessibility list: nodes of u satisfying p in the component of `from`.
-  std::vector<motion::NodeId> accessible(int u, motion::NodeId from, int p, const GeoState& s) const;
+  std::vector<motion::NodeId> accessible(int u, motion::NodeId from, PositionId p, const GeoState& s) const;
   // Does any node of u satisfy p in state s, anywhere (for the heuristic)?
-  bool anyNodeSatisfies(int u, int p, const GeoState& s) const;
+  bool anyNodeSatisfies(int u, PositionId p, const GeoState& s) const;
 
   // ---- validation against the others (§5.4)
   // The cheapest path in unit u from `from` to one of `targets`, free of every robot and object
@@ -243,11 +244,11 @@ class GeometricModel {
   bool placementFree(int placement, const GeoState& s, int exceptRobot);
 
   // ---- learning
-  LearningOutcome learn(int learningUnit);
+  LearningOutcome learn(LearningUnitId learningUnit);
   // Learning units useful for a motion of `entity` to position `p`, or a place at object
   // position `p` by composition `entity` (its kind says which).
-  std::vector<int> learningFor(int entity, int p) const;
-  std::vector<int> roadmapLearning(int unit) const;
+  std::vector<LearningUnitId> learningFor(EntityId entity, PositionId p) const;
+  std::vector<LearningUnitId> roadmapLearning(int unit) const;
 
   // Every roadmap as a drawing (the viewer's toggles).
   std::vector<RoadmapDrawing> drawings() const;
@@ -267,7 +268,7 @@ class GeometricModel {
 
  private:
   void buildUnits();
-  int addUnit(int entity, int robotIndex, int grasp);
+  int addUnit(EntityId entity, int robotIndex, int grasp);
   int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface);
   void addGraspsAt(int placement);
   void addApproach(Unit& transit, motion::NodeId node, const motion::Config& q, geometry::RobotId object, int grasp);
@@ -282,8 +283,8 @@ class GeometricModel {
   GeometricOptions options_;
   Rng rng_;
   std::vector<std::unique_ptr<Unit>> units_;
-  std::vector<int> transit_;                     // per robot index
-  std::map<std::pair<int, int>, int> transfer_;  // (composition entity, grasp) -> unit
+  std::vector<int> transit_;                          // per robot index
+  std::map<std::pair<EntityId, int>, int> transfer_;  // (composition entity, grasp) -> unit
   std::vector<PlacementRecord> placements_;
   std::vector<GraspRecord> grasps_;
   std::vector<LearningUnit> learning_;

@@ -20,7 +20,7 @@ HybridHeuristic::HybridHeuristic(const HybridProblem& problem, const GeometricMo
   removingFact_.resize(objectIds.size());
   for (int f = 0; f < problem.task.numFacts(); ++f) {
     auto [e, p] = problem.onFacts[static_cast<std::size_t>(f)];
-    if (e < 0 || problem.entity(e).kind != io::EntityKind::kObject) continue;
+    if (!e.valid() || problem.entity(e).kind != io::EntityKind::kObject) continue;
     const int k = model.objectIndex(problem.entity(e).robot);
     if (k >= 0 && problem.position(p).links->at.kind != K::kInitial)
       awayFacts_[static_cast<std::size_t>(k)].push_back(task::FactId(f));
@@ -41,8 +41,8 @@ std::vector<OperatorId> HybridHeuristic::relaxedPlan(const std::vector<std::uint
 // when it is in that roadmap and the motion applies, else from anywhere in its roadmaps?
 bool HybridHeuristic::motionPossible(task::StateView view, const GeoState& geo, OperatorId op) const {
   const ActionGeometry& a = problem_.actions[op.index()];
-  const int e = problem_.entityOfObject[static_cast<std::size_t>(a.entity)];
-  const int p2 = problem_.positionOfObject[static_cast<std::size_t>(a.to)];
+  const EntityId e = problem_.entityOfObject[static_cast<std::size_t>(a.entity)];
+  const PositionId p2 = problem_.positionOfObject[static_cast<std::size_t>(a.to)];
   const int r = model_.robotIndex(problem_.entity(e).robot);
   const RobotAt& at = geo.robots[static_cast<std::size_t>(r)];
   const bool here = model_.unit(at.unit).entity == e && view.containsAll(problem_.task.preconditions(op));
@@ -64,8 +64,8 @@ int HybridHeuristic::connectivityTerm(const std::vector<std::uint64_t>& facts, c
     if (a.kind == ActionKind::kMotion) {
       if (!motionPossible(view, geo, op)) ++missing;
     } else if (a.kind == ActionKind::kDecomposition) {
-      const int c = problem_.entityOfObject[static_cast<std::size_t>(a.composed)];
-      const int po = problem_.positionOfObject[static_cast<std::size_t>(a.objectPosition)];
+      const EntityId c = problem_.entityOfObject[static_cast<std::size_t>(a.composed)];
+      const PositionId po = problem_.positionOfObject[static_cast<std::size_t>(a.objectPosition)];
       bool ok = false;
       for (int u : model_.unitsOf(c))
         for (int g : model_.unit(u).graspNodes)

@@ -182,7 +182,8 @@ void HybridPlanner::start() {
   if (!options_.learning) {
     Timer t;
     for (std::size_t l = 0; l < model_->learningUnits().size(); ++l)
-      for (std::size_t i = 0; i < options_.staticLearning; ++i) model_->learn(static_cast<int>(l));
+      for (std::size_t i = 0; i < options_.staticLearning; ++i)
+        model_->learn(LearningUnitId(static_cast<std::int32_t>(l)));
     stats_.staticSeconds = t.seconds();
   }
   task::FactSet init(problem_->task, problem_->task.initialFacts());
@@ -213,8 +214,7 @@ void HybridPlanner::evaluateOption(std::size_t s, Option& o) {
     scoreOption(o);
   } else if (o.eval.status == Evaluation::Status::kPending) {
     const ActionGeometry& a = problem_->actions[o.op.index()];
-    int e = a.kind == ActionKind::kMotion ? problem_->entityOfObject[static_cast<std::size_t>(a.entity)]
-                                          : problem_->entityOfObject[static_cast<std::size_t>(a.composed)];
+    const EntityId e = problem_->entityOfTaskObject(a.kind == ActionKind::kMotion ? a.entity : a.composed);
     const int r = model_->robotIndex(problem_->entity(e).robot);
     const RobotAt at = st.geo.robots[static_cast<std::size_t>(r)];
     auto comp = model_->unit(at.unit).roadmap->componentOf(at.node);

@@ -8,10 +8,9 @@
 // heuristic with a random part that never vanishes. See docs/hybrid.md and, for where each part
 // lives, docs/architecture.md.
 //
-//   auto problem = std::make_shared<const HybridProblem>(HybridProblem::load("examples/forklifts/problem1.links.yaml"));
-//   HybridPlanner planner(problem, PlannerOptions{});
-//   PlannerResult r = planner.solve(StopCondition::timeLimit(10.0));
-//   if (hasPlan(r.status)) ...
+//   auto problem = std::make_shared<const
+//   HybridProblem>(HybridProblem::load("examples/forklifts/problem1.links.yaml")); HybridPlanner planner(problem,
+//   PlannerOptions{}); PlannerResult r = planner.solve(StopCondition::timeLimit(10.0)); if (hasPlan(r.status)) ...
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -95,8 +94,8 @@ class HybridPlanner {
   // The motions of state `s`'s history, in order.
   std::vector<MotionPath> motionsOf(std::size_t s) const;
   // The learning units a learning action of state `s` draws from with `strategy` (plan or
-  // uniform; indices into model().learningUnits()), sorted, without repeats.
-  std::vector<int> learningCandidates(std::size_t s, Strategy strategy);
+  // uniform), sorted, without repeats.
+  std::vector<LearningUnitId> learningCandidates(std::size_t s, Strategy strategy);
 
  private:
   struct State;
@@ -123,11 +122,11 @@ class HybridPlanner {
     double score;
   };
   std::vector<Choice> actionChoices(State& state);
-  double learningCost(int learningUnit) const;
-  int chooseLearning(std::size_t s);
+  double learningCost(LearningUnitId learningUnit) const;
+  std::optional<LearningUnitId> chooseLearning(std::size_t s);
   std::size_t pickSoftmin(const std::vector<Choice>& choices);
   void traceChoice(std::size_t s, const State& st, const std::vector<Choice>& choices, std::size_t pick,
-                   int learning) const;
+                   std::optional<LearningUnitId> learning) const;
 
   // ---- the result (planner_output.cpp)
   Solution solutionOf(const History& history, const GeoState& finalGeo) const;
@@ -151,7 +150,7 @@ class HybridPlanner {
   // Pending actions by (unit, component): (state, operator).
   std::map<std::pair<int, std::int32_t>, std::vector<std::pair<std::size_t, std::int32_t>>> pending_;
   std::vector<std::size_t> woken_;
-  std::vector<bool> reached_;  // per fact: true in some state
+  std::vector<bool> reached_;                          // per fact: true in some state
   std::map<std::string, std::size_t> disconnections_;  // for the explanation
   // auto strategy
   std::size_t fruitlessPlanLearning_ = 0;

@@ -81,7 +81,8 @@ void HybridPlanner::fillResult(PlannerResult& result, const std::optional<Reache
   result.stats.collisionChecks = model_->collisionChecks();
   for (std::size_t u = 0; u < model_->unitCount(); ++u) {
     const Unit& un = model_->unit(static_cast<int>(u));
-    result.roadmaps.push_back({un.name, un.roadmap->nodeCount(), un.roadmap->edgeCount(), un.roadmap->componentCount()});
+    result.roadmaps.push_back(
+        {un.name, un.roadmap->nodeCount(), un.roadmap->edgeCount(), un.roadmap->componentCount()});
   }
   if (!plan) {
     result.status = PlannerStatus::kLimit;

@@ -29,10 +29,10 @@ struct HybridPlanner::State {
   GeoState geo;
   History history;
   std::size_t parent = 0;
-  int h = 0;                                // the heuristic, refined once the state's actions are evaluated
-  int h0 = 0;                               // the heuristic before its actions were evaluated
+  int h = 0;                               // the heuristic, refined once the state's actions are evaluated
+  int h0 = 0;                              // the heuristic before its actions were evaluated
   std::vector<task::OperatorId> excluded;  // the actions the refined heuristic leaves out
-  std::uint64_t hVersion = 0;               // HybridHeuristic::version() when h0 and h were computed
+  std::uint64_t hVersion = 0;              // HybridHeuristic::version() when h0 and h were computed
   bool evaluated = false;
   bool left = false;  // its history crosses a condemned edge (leaveCondemned)
   std::vector<Option> options;

@@ -32,8 +32,8 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
 
   const auto& objects = hp.task.objectNames();
   const io::Links& links = hp.linked.links;
-  hp.entityOfObject.assign(objects.size(), -1);
-  hp.positionOfObject.assign(objects.size(), -1);
+  hp.entityOfObject.assign(objects.size(), EntityId());
+  hp.positionOfObject.assign(objects.size(), PositionId());
   for (const io::LinksEntity& e : links.entities) {
     EntityInfo info;
     info.object = indexOf(objects, e.name);
@@ -48,13 +48,14 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
       info.grasps = c->grasps;
     }
     if (info.object >= 0)
-      hp.entityOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.entities.size());
+      hp.entityOfObject[static_cast<std::size_t>(info.object)] =
+          EntityId(static_cast<std::int32_t>(hp.entities.size()));
     hp.entities.push_back(std::move(info));
   }
   // Compositions the links declare but the entity list does not hold (validateLinks adds them;
   // this keeps the tables whole either way).
   for (const io::LinksComposition& c : links.compositions) {
-    if (hp.entityNamed(c.name) >= 0) continue;
+    if (hp.entityNamed(c.name).valid()) continue;
     EntityInfo info;
     info.object = indexOf(objects, c.name);
     info.name = c.name;
@@ -63,7 +64,8 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
     info.load = c.objectId;
     info.grasps = c.grasps;
     if (info.object >= 0)
-      hp.entityOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.entities.size());
+      hp.entityOfObject[static_cast<std::size_t>(info.object)] =
+          EntityId(static_cast<std::int32_t>(hp.entities.size()));
     hp.entities.push_back(std::move(info));
   }
   for (const io::LinksPosition& p : links.positions) {
@@ -71,20 +73,22 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
     info.object = indexOf(objects, p.name);
     info.entity = hp.entityNamed(p.entity);
     info.links = &p;
-    if (info.entity < 0) throw InputError(p.where, "position '" + p.name + "' names unknown entity '" + p.entity + "'");
+    if (!info.entity.valid())
+      throw InputError(p.where, "position '" + p.name + "' names unknown entity '" + p.entity + "'");
     if (info.object >= 0)
-      hp.positionOfObject[static_cast<std::size_t>(info.object)] = static_cast<int>(hp.positions.size());
+      hp.positionOfObject[static_cast<std::size_t>(info.object)] =
+          PositionId(static_cast<std::int32_t>(hp.positions.size()));
     hp.positions.push_back(info);
   }
 
   const int on = indexOf(hp.task.predicateNames(), "on");
-  hp.onFacts.assign(static_cast<std::size_t>(hp.task.numFacts()), {-1, -1});
+  hp.onFacts.assign(static_cast<std::size_t>(hp.task.numFacts()), {EntityId(), PositionId()});
   for (int f = 0; f < hp.task.numFacts(); ++f) {
     const auto& info = hp.task.fact(task::FactId(f));
     if (info.predicate != on || info.negated || info.arguments.size() != 2) continue;
-    int e = hp.entityOfObject[static_cast<std::size_t>(info.arguments[0])];
-    int p = hp.positionOfObject[static_cast<std::size_t>(info.arguments[1])];
-    if (e < 0 || p < 0) continue;
+    const EntityId e = hp.entityOfObject[static_cast<std::size_t>(info.arguments[0])];
+    const PositionId p = hp.positionOfObject[static_cast<std::size_t>(info.arguments[1])];
+    if (!e.valid() || !p.valid()) continue;
     hp.onFacts[static_cast<std::size_t>(f)] = {e, p};
   }
 
@@ -116,31 +120,32 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
   return hp;
 }
 
-int HybridProblem::entityNamed(const std::string& name) const {
+EntityId HybridProblem::entityNamed(const std::string& name) const {
   for (std::size_t i = 0; i < entities.size(); ++i)
-    if (entities[i].name == name) return static_cast<int>(i);
-  return -1;
+    if (entities[i].name == name) return EntityId(static_cast<std::int32_t>(i));
+  return EntityId();
 }
 
-int HybridProblem::positionNamed(const std::string& name) const {
+PositionId HybridProblem::positionNamed(const std::string& name) const {
   for (std::size_t i = 0; i < positions.size(); ++i)
-    if (positions[i].links->name == name) return static_cast<int>(i);
-  return -1;
+    if (positions[i].links->name == name) return PositionId(static_cast<std::int32_t>(i));
+  return PositionId();
 }
 
-int HybridProblem::compositionOf(int robotEntity, int objectEntity) const {
+EntityId HybridProblem::compositionOf(EntityId robotEntity, EntityId objectEntity) const {
   const EntityInfo& r = entity(robotEntity);
   const EntityInfo& o = entity(objectEntity);
   for (std::size_t i = 0; i < entities.size(); ++i)
     if (entities[i].kind == io::EntityKind::kComposition && entities[i].robot == r.robot && entities[i].load == o.robot)
-      return static_cast<int>(i);
-  return -1;
+      return EntityId(static_cast<std::int32_t>(i));
+  return EntityId();
 }
 
-int HybridProblem::robotEntity(geometry::RobotId robot) const {
+EntityId HybridProblem::robotEntity(geometry::RobotId robot) const {
   for (std::size_t i = 0; i < entities.size(); ++i)
-    if (entities[i].kind == io::EntityKind::kRobot && entities[i].robot == robot) return static_cast<int>(i);
-  return -1;
+    if (entities[i].kind == io::EntityKind::kRobot && entities[i].robot == robot)
+      return EntityId(static_cast<std::int32_t>(i));
+  return EntityId();
 }
 
 }  // namespace asymov::hybrid

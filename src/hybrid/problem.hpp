@@ -15,6 +15,7 @@
 
 #include "geometry/world.hpp"
 #include "hybrid/action_kinds.hpp"
+#include "hybrid/ids.hpp"
 #include "io/links.hpp"
 #include "io/links_loader.hpp"
 #include "task/task.hpp"
@@ -34,7 +35,7 @@ struct EntityInfo {
 // A symbolic position (belongs-to p entity road) and its geometric meaning.
 struct PositionInfo {
   int object = -1;  // task object index
-  int entity = -1;  // index into HybridProblem::entities
+  EntityId entity;
   const io::LinksPosition* links = nullptr;
 };
 
@@ -75,21 +76,24 @@ class HybridProblem {
   std::vector<EntityInfo> entities;
   std::vector<PositionInfo> positions;
   std::vector<EffectInfo> effects;
-  std::vector<int> entityOfObject;    // task object -> entity index or -1
-  std::vector<int> positionOfObject;  // task object -> position index or -1
-  // Per task fact: (entity, position) for an `on` fact, else (-1, -1).
-  std::vector<std::pair<int, int>> onFacts;
+  std::vector<EntityId> entityOfObject;      // task object -> entity (invalid: none)
+  std::vector<PositionId> positionOfObject;  // task object -> position (invalid: none)
+  // Per task fact: (entity, position) for an `on` fact, else invalid ids.
+  std::vector<std::pair<EntityId, PositionId>> onFacts;
 
   const geometry::World& world() const { return *linked.world; }
   const io::Links& links() const { return linked.links; }
-  const EntityInfo& entity(int e) const { return entities.at(static_cast<std::size_t>(e)); }
-  const PositionInfo& position(int p) const { return positions.at(static_cast<std::size_t>(p)); }
-  int entityNamed(const std::string& name) const;    // -1 when unknown
-  int positionNamed(const std::string& name) const;  // -1 when unknown
-  // The entity index of a composition of `robot` (entity) holding `object` (entity), or -1.
-  int compositionOf(int robotEntity, int objectEntity) const;
-  // The robot entity of a world robot, -1 when the problem has none.
-  int robotEntity(geometry::RobotId robot) const;
+  const EntityInfo& entity(EntityId e) const { return entities.at(e.index()); }
+  const PositionInfo& position(PositionId p) const { return positions.at(p.index()); }
+  // The entity of a task object (invalid when it is none), and likewise its position.
+  EntityId entityOfTaskObject(int object) const { return entityOfObject.at(static_cast<std::size_t>(object)); }
+  PositionId positionOfTaskObject(int object) const { return positionOfObject.at(static_cast<std::size_t>(object)); }
+  EntityId entityNamed(const std::string& name) const;      // invalid when unknown
+  PositionId positionNamed(const std::string& name) const;  // invalid when unknown
+  // The composition of `robot` (entity) holding `object` (entity), invalid when none.
+  EntityId compositionOf(EntityId robotEntity, EntityId objectEntity) const;
+  // The robot entity of a world robot, invalid when the problem has none.
+  EntityId robotEntity(geometry::RobotId robot) const;
 };
 
 }  // namespace asymov::hybrid

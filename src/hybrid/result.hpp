@@ -33,8 +33,8 @@ constexpr bool hasPlan(PlannerStatus status) {
 }
 
 struct PlannerStats {
-  std::uint64_t steps = 0;           // search steps (one selection and one choice each)
-  std::size_t states = 0;            // hybrid states created
+  std::uint64_t steps = 0;  // search steps (one selection and one choice each)
+  std::size_t states = 0;   // hybrid states created
   std::uint64_t learningActions = 0;
   std::uint64_t usefulLearning = 0;  // learning actions that added a node, a merge or a placement
   std::uint64_t actionsApplied = 0;

@@ -7,6 +7,7 @@
 
 #include "hybrid/action_kind.hpp"
 #include "hybrid/geometric_model.hpp"
+#include "hybrid/ids.hpp"
 #include "task/task.hpp"
 
 namespace asymov::hybrid {
@@ -16,9 +17,9 @@ struct Step {
   task::OperatorId op;
   ActionKind kind = ActionKind::kSymbolic;
   int robotIndex = -1;
-  int position = -1;   // motion: the target position; decomposition: the object's position
-  MotionPath path;     // motion
-  int placement = -1;  // composition: taken from; decomposition: left at
+  PositionId position;  // motion: the target position; decomposition: the object's position
+  MotionPath path;      // motion
+  int placement = -1;   // composition: taken from; decomposition: left at
   int grasp = -1;
   GeoState before;
   std::vector<std::uint64_t> factsAfter;

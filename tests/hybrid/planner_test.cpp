@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <memory>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -40,10 +40,10 @@ TEST(HybridProblem, MapsEntitiesPositionsAndOnFacts) {
   const HybridProblem& p = *sp;
   EXPECT_EQ(p.entities.size(), 8u);  // 2 forklifts, 2 boxes, 4 compositions
   EXPECT_EQ(p.positions.size(), 20u);
-  const int box = p.entityNamed("flat-box");
-  const int start = p.positionNamed("flat-box-start");
-  ASSERT_GE(box, 0);
-  ASSERT_GE(start, 0);
+  const EntityId box = p.entityNamed("flat-box");
+  const PositionId start = p.positionNamed("flat-box-start");
+  ASSERT_TRUE(box.valid());
+  ASSERT_TRUE(start.valid());
   bool found = false;
   for (int f = 0; f < p.task.numFacts(); ++f)
     if (p.task.factName(task::FactId(f)) == "(on flat-box flat-box-start)") {
@@ -51,7 +51,7 @@ TEST(HybridProblem, MapsEntitiesPositionsAndOnFacts) {
       found = true;
     }
   EXPECT_TRUE(found);
-  const int f2 = p.entityNamed("forklift-2");
+  const EntityId f2 = p.entityNamed("forklift-2");
   EXPECT_EQ(p.compositionOf(f2, box), p.entityNamed("forklift-2-with-flat-box"));
   for (const ActionGeometry& a : p.actions) EXPECT_NE(a.kind, ActionKind::kSymbolic);  // goto, pick, place only
 }
@@ -170,7 +170,7 @@ TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
   EXPECT_NEAR(rec.pose.translation().x(), 3.0, 1e-9);
   // Both forklifts can take it by either end where it starts.
   EXPECT_EQ(rec.grasps.size(), 4u);
-  const int at = p.positionNamed("forklift-2-at-flat-box");
+  const PositionId at = p.positionNamed("forklift-2-at-flat-box");
   for (int gi : rec.grasps) {
     const GraspRecord& gr = model.grasps()[static_cast<std::size_t>(gi)];
     EXPECT_TRUE(model.nodeSatisfies(
@@ -186,7 +186,7 @@ TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
   moved.objects[static_cast<std::size_t>(box)].holder = 0;
   EXPECT_FALSE(model.nodeSatisfies(any.transitUnit, any.transitNode, at, moved));
   // The initial position is the initial node only.
-  const int start = p.positionNamed("forklift-2-start");
+  const PositionId start = p.positionNamed("forklift-2-start");
   const Unit& t2 = model.unit(model.transitUnit(1));
   EXPECT_TRUE(model.nodeSatisfies(model.transitUnit(1), t2.initialNode, start, g));
   EXPECT_FALSE(model.nodeSatisfies(model.transitUnit(1), any.transitNode, start, g));
@@ -294,7 +294,7 @@ TEST(HybridPlanner, PlaceReinstantiatesTheCarrierNode) {
   const std::string place =
       "(place forklift-2 flat-box forklift-2-with-flat-box forklift-2-with-flat-box-put "
       "forklift-2-at-flat-box flat-box-on-sill)";
-  std::vector<int> units =
+  std::vector<LearningUnitId> units =
       planner.model().learningFor(p.entityNamed("forklift-2-with-flat-box"), p.positionNamed("flat-box-on-sill"));
   ASSERT_FALSE(units.empty());
   const auto reinstantiations = planner.stats().reinstantiations;
@@ -385,13 +385,34 @@ TEST(HybridPlanner, SolvesProblemOneWithValidPlansAndTheSameResultForTheSameSeed
 TEST(HybridPlanner, UnreachableGoalEndsWithinItsLimitAndSaysWhy) {
   auto sp = HybridProblem::share(HybridProblem::load(example("problem1-unreachable.links.yaml")));
   PlannerOptions o;
-  o.timeLimit = 2.0;
+  o.stepLimit = 300;
   PlannerResult r = HybridPlanner(sp, o).solve();
   EXPECT_EQ(r.status, PlannerResult::Status::kLimit);
-  EXPECT_EQ(r.stopReason, "time limit");
-  EXPECT_LT(r.stats.searchSeconds, 4.0);
+  EXPECT_EQ(r.stopReason, "step limit");
+  EXPECT_EQ(r.stats.steps, 300u);
   ASSERT_FALSE(r.explanation.empty());
   EXPECT_NE(r.explanation[0].find("was never reached"), std::string::npos) << r.explanation[0];
+}
+
+TEST(HybridPlanner, SolveStopsWhenItsConditionSaysSoAndClearStartsAfresh) {
+  const auto& sp = sharedProblem1();
+  PlannerOptions o;
+  o.seed = 3;
+  HybridPlanner planner(sp, o);
+  std::uint64_t polls = 0;
+  PlannerResult stopped = planner.solve(StopCondition::when([&] { return ++polls > 5; }, "told to stop"));
+  EXPECT_EQ(stopped.status, PlannerStatus::kLimit);
+  EXPECT_EQ(stopped.stopReason, "told to stop");
+  EXPECT_EQ(stopped.stats.steps, 5u);
+  // After clear(), the planner gives what a new one with the same seed gives.
+  planner.clear();
+  EXPECT_EQ(planner.stateCount(), 0u);
+  PlannerResult again = planner.solve(StopCondition::stepLimit(20000));
+  PlannerResult fresh = HybridPlanner(sp, o).solve(StopCondition::stepLimit(20000));
+  ASSERT_TRUE(hasPlan(fresh.status)) << fresh.stopReason;
+  EXPECT_EQ(again.status, fresh.status);
+  EXPECT_EQ(again.plan, fresh.plan);
+  EXPECT_EQ(again.stats.steps, fresh.stats.steps);
 }
 
 // The paper's example of adaptation (§5.4, §6): forklift-1 puts the big-box aside, forklift-2
@@ -436,7 +457,7 @@ std::optional<std::pair<std::vector<std::size_t>, std::vector<std::size_t>>> app
 TEST(HybridPlanner, LearningForAHeldLoadGrowsTheRoadmapOfItsGrasp) {
   const auto& sp = sharedProblem1();
   const HybridProblem& p = *sp;
-  const int carrier = p.entityNamed("forklift-2-with-flat-box");
+  const EntityId carrier = p.entityNamed("forklift-2-with-flat-box");
   for (std::uint64_t seed : {1, 2, 3}) {
     SCOPED_TRACE(seed);
     PlannerOptions o;
@@ -452,8 +473,8 @@ TEST(HybridPlanner, LearningForAHeldLoadGrowsTheRoadmapOfItsGrasp) {
     // The carrier's roadmaps among the candidates of a state.
     auto carrierRoadmaps = [&](std::size_t s, Strategy strategy) {
       std::vector<int> out;
-      for (int l : planner.learningCandidates(s, strategy)) {
-        const LearningUnit& lu = planner.model().learningUnits()[static_cast<std::size_t>(l)];
+      for (LearningUnitId l : planner.learningCandidates(s, strategy)) {
+        const LearningUnit& lu = planner.model().learningUnit(l);
         if (lu.kind == LearningUnit::Kind::kRoadmap && planner.model().unit(lu.unit).entity == carrier)
           out.push_back(lu.unit);
       }
@@ -541,8 +562,8 @@ TEST(HybridPlanner, AdaptationReinstantiatesWhatBlocksAPlace) {
       "big-box-aside)"};
   prefix.insert(prefix.end(), kForklift2Carries.begin(), kForklift2Carries.end());
   const auto place = operatorNamed(p, kPlaceFlatBoxAtGoal);
-  const int bigBox = p.entityNamed("big-box");
-  ASSERT_GE(bigBox, 0);
+  const EntityId bigBox = p.entityNamed("big-box");
+  ASSERT_TRUE(bigBox.valid());
   bool seen = false;
   for (std::uint64_t seed = 1; seed <= 40 && !seen; ++seed) {
     SCOPED_TRACE(seed);
