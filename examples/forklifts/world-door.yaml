@@ -121,9 +121,18 @@ objects:
       - {name: runner-right,  box: {size: [1.6, 0.1, 0.15]}, pose: {xyz: [0, -0.4, 0.075]}}
       - {name: board,         box: {size: [1.6, 0.9, 0.05]}, pose: {xyz: [0, 0, 0.175]}}
     pose: {xyz: [3.0, -2.6, 0]}
+    # Each grasp's approach (docs/world-format.md): the forks come in along the fork frame's x
+    # axis, so the approach node backs the forklift off 1.3 m along -x; the tines may touch the
+    # load while the fork frame is within 1.5 m and 0.2 rad of the grasp.
     grasps:
-      - {name: end-a, frame: fork, pose: {xyz: [0.25, 0, -0.15]}}
-      - {name: end-b, frame: fork, pose: {xyz: [0.25, 0, -0.15], rpy: [0, 0, 3.141592653589793]}}
+      - name: end-a
+        frame: fork
+        pose: {xyz: [0.25, 0, -0.15]}
+        approach: {direction: [-1, 0, 0], distance: 1.3, touch_links: [forks], radius: 1.5, max_angle: 0.2}
+      - name: end-b
+        frame: fork
+        pose: {xyz: [0.25, 0, -0.15], rpy: [0, 0, 3.141592653589793]}
+        approach: {direction: [-1, 0, 0], distance: 1.3, touch_links: [forks], radius: 1.5, max_angle: 0.2}
     placements:
       - {on: floor}
       - {on: window-sill, offset: {xyz: [0, 0, 0.001]}}   # 1 mm above: the sill collides
@@ -140,6 +149,9 @@ objects:
       - {name: crate,         box: {size: [1.0, 1.0, 0.8]},  pose: {xyz: [0, 0, 0.55]}}
     pose: {xyz: [-4.5, 3.2, 0]}      # aside in room A, clear of the door position
     grasps:
-      - {name: on-forks, frame: fork, pose: {xyz: [0, 0, -0.15]}}
+      - name: on-forks
+        frame: fork
+        pose: {xyz: [0, 0, -0.15]}
+        approach: {direction: [-1, 0, 0], distance: 1.3, touch_links: [forks], radius: 1.5, max_angle: 0.2}
     placements:
       - {on: floor}

@@ -99,8 +99,14 @@ objects:
       - {name: runner-right,  box: {size: [0.8, 0.1, 0.17]}, pose: {xyz: [0, -0.4, 0.085]}}
       - {name: crate,         box: {size: [0.8, 0.9, 0.5]},  pose: {xyz: [0, 0, 0.42]}}
     pose: {xyz: [-2, -2, 0]}
+    # Each grasp's approach (docs/world-format.md): the forks come in along the fork frame's x
+    # axis, so the approach node backs the forklift off 1.3 m along -x; the tines may touch the
+    # load while the fork frame is within 1.5 m and 0.2 rad of the grasp.
     grasps:
-      - {name: on-forks, frame: fork, pose: {xyz: [0, 0, -0.17]}}
+      - name: on-forks
+        frame: fork
+        pose: {xyz: [0, 0, -0.17]}
+        approach: {direction: [-1, 0, 0], distance: 1.3, touch_links: [forks], radius: 1.5, max_angle: 0.2}
     placements:
       - {on: floor, offset: {xyz: [0, 0, 0]}}
       - {on: shelf, offset: {xyz: [0, 0, 0.001]}}   # 1 mm above: resting contact would count as collision

@@ -1,5 +1,6 @@
 #include "geometry/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <unordered_set>
@@ -13,6 +14,10 @@ Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& pl
                               double yaw) {
   Eigen::Isometry3d shift = planarPose(u, v, yaw);
   return surface.pose * shift * placement.offset;
+}
+
+bool approachSupported(const Robot& robot) {
+  return robot.joints()[static_cast<std::size_t>(robot.baseJoint())].type == JointType::kPlanar;
 }
 
 World::World(WorldDescription description) : d_(std::move(description)) {
@@ -68,7 +73,45 @@ World::World(WorldDescription description) : d_(std::move(description)) {
           fail("object '" + name + "': a placement names an invalid surface");
     }
   }
+  touchLinks_.resize(d_.robots.size());
+  for (std::size_t i = 0; i < d_.robots.size(); ++i)
+    for (Grasp& g : d_.robots[i].grasps) touchLinks_[i].push_back(checkApproach(d_.robots[i].robot.name(), g));
   geometry_ = detail::buildCollisionGeometry(d_);
+}
+
+World::LinksByRobot World::checkApproach(const std::string& object, Grasp& grasp) const {
+  LinksByRobot links(d_.robots.size());
+  if (!grasp.approach) return links;
+  GraspApproach& a = *grasp.approach;
+  const std::string what = "object '" + object + "': grasp '" + grasp.name + "' approach";
+  auto fail = [&](const std::string& text) { throw std::invalid_argument(what + ": " + text); };
+  if (!a.direction.allFinite() || a.direction.norm() < 1e-9) fail("the direction is zero or not finite");
+  a.direction.normalize();
+  for (double v : {a.distance, a.radius, a.maxAngle})
+    if (!(v >= 0.0) || !std::isfinite(v)) fail("the distance, radius and max angle must be finite and not negative");
+  for (std::size_t r = 0; r < d_.robots.size(); ++r) {
+    const Robot& robot = d_.robots[r].robot;
+    if (!robot.controlled() || (grasp.robot.valid() && grasp.robot.index() != r)) continue;
+    const std::optional<int> frame = robot.findFrame(grasp.frame);
+    if (!frame) continue;
+    if (!approachSupported(robot))
+      fail("approach is supported for planar bases only, and robot '" + robot.name() + "' can use this grasp");
+    std::vector<int>& mine = links[r];
+    const AttachmentFrame& f = robot.frame(*frame);
+    if (!a.touchLinks) {
+      mine.push_back(f.link);
+      mine.insert(mine.end(), f.touchLinks.begin(), f.touchLinks.end());
+    } else {
+      for (const std::string& name : *a.touchLinks) {
+        const std::optional<int> link = robot.findLink(name);
+        if (!link) fail("robot '" + robot.name() + "' has no link '" + name + "' (touch_links)");
+        mine.push_back(*link);
+      }
+    }
+    std::sort(mine.begin(), mine.end());
+    mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+  }
+  return links;
 }
 
 std::optional<BodyId> World::findStatic(std::string_view name) const {
@@ -95,6 +138,13 @@ std::optional<int> World::graspFrame(RobotId robot, RobotId object, int grasp) c
   const Grasp& g = gs[static_cast<std::size_t>(grasp)];
   if (g.robot.valid() && g.robot != robot) return std::nullopt;
   return this->robot(robot).findFrame(g.frame);
+}
+
+std::span<const int> World::approachTouchLinks(RobotId robot, RobotId object, int grasp) const {
+  const std::vector<LinksByRobot>& byGrasp = touchLinks_.at(object.index());
+  if (grasp < 0 || static_cast<std::size_t>(grasp) >= byGrasp.size())
+    throw std::out_of_range("grasp index out of range");
+  return byGrasp[static_cast<std::size_t>(grasp)].at(robot.index());
 }
 
 WorldState World::initialState() const {

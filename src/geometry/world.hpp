@@ -41,12 +41,32 @@ struct SupportSurface {
   Eigen::Vector2d size = Eigen::Vector2d::Zero();
 };
 
+// How a robot comes to a grasp of a resting object, and what of it may touch the object on the
+// way (docs/world-format.md, "Approach"). Planar bases only: the search adds, next to a grasp
+// node, an approach node with the base moved `distance` along the horizontal part of
+// `direction` (turned into the world by the attachment frame at the grasp), joined to it by a
+// straight edge. While the attachment frame is within `radius` of the pose the grasp needs and
+// turned less than `maxAngle` from it, the touch links may touch the object; nothing else may.
+struct GraspApproach {
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // in the attachment frame; unit once in a World
+  double distance = 0.0;                                // metres; 0: no approach node
+  // Link names, looked up in each robot that can use the grasp; nullopt: the attachment frame's
+  // link and its touch links.
+  std::optional<std::vector<std::string>> touchLinks;
+  double radius = 0.0;    // metres between the frame's position and the grasp's (the loader's default: distance)
+  double maxAngle = 0.2;  // radians between their orientations
+};
+
+// True when `robot` can take an approach: its base joint is planar (arms come next).
+bool approachSupported(const Robot& robot);
+
 // One way to hold an object: the object's pose in an attachment frame.
 struct Grasp {
   std::string name;
   std::string frame;  // attachment frame name
   RobotId robot;      // only this robot; invalid(): any robot with a frame of that name
   Eigen::Isometry3d frameToObject = Eigen::Isometry3d::Identity();
+  std::optional<GraspApproach> approach;  // none: no approach node, and nothing may touch the object
 };
 
 // One stable way to rest an object: on any of `surfaces`, the object's pose in the surface frame
@@ -90,8 +110,10 @@ struct CollisionGeometryCache;  // FCL geometries, built once per world (collisi
 class World {
  public:
   // Validates (unique names across static bodies, robots and objects; initial configurations
-  // of the right size within limits; grasps and placements that refer to existing things; a
-  // non-empty workspace) and throws std::invalid_argument when something is wrong.
+  // of the right size within limits; grasps and placements that refer to existing things;
+  // approaches with a non-zero direction, no negative size and only for planar bases whose
+  // links they name; a non-empty workspace) and throws std::invalid_argument when something is
+  // wrong. Normalises approach directions.
   explicit World(WorldDescription description);
 
   const std::string& name() const { return d_.name; }
@@ -120,6 +142,10 @@ class World {
   std::span<const Placement> placements(RobotId object) const { return entry(object).placements; }
   // The attachment frame of `robot` that grasp `grasp` of `object` uses, if the robot can use it.
   std::optional<int> graspFrame(RobotId robot, RobotId object, int grasp) const;
+  // The links of `robot` that may touch `object` during the approach of its grasp `grasp`
+  // (Grasp::approach, resolved for that robot; sorted); empty when the grasp has no approach or
+  // the robot cannot use it.
+  std::span<const int> approachTouchLinks(RobotId robot, RobotId object, int grasp) const;
 
   // Every robot and object at its initial configuration.
   WorldState initialState() const;
@@ -129,7 +155,13 @@ class World {
  private:
   const RobotEntry& entry(RobotId id) const { return d_.robots.at(id.index()); }
 
+  using LinksByRobot = std::vector<std::vector<int>>;  // by RobotId index
+  // Checks and normalises the approach of grasp `grasp` of the object `object`, and returns
+  // the touch links of each robot that can use it.
+  LinksByRobot checkApproach(const std::string& object, Grasp& grasp) const;
+
   WorldDescription d_;
+  std::vector<std::vector<LinksByRobot>> touchLinks_;  // [object RobotId index][grasp]
   std::vector<RobotId> robotIds_;
   std::vector<RobotId> objectIds_;
   std::shared_ptr<const detail::CollisionGeometryCache> geometry_;

@@ -267,20 +267,23 @@ void GeometricModel::addGraspsAt(int p) {
 }
 
 void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::RobotId object, int g) {
-  // The way in under a resting load: the same configuration backed off along the grasp frame's
-  // x axis (the tines' direction) by approachDistance, joined to the grasp node by a straight
-  // edge when that motion is free of the static world. Without it the edges out of a grasp node
-  // may lower the forks while they are still under the load.
-  if (options_.approachDistance <= 0.0) return;
+  // The way in to a resting object, as its grasp declares it (geometry::GraspApproach): the same
+  // configuration with the base moved `distance` along the horizontal part of the approach
+  // direction, joined to the grasp node by a straight edge when that motion is free of the
+  // static world. Without it the edges out of a grasp node may lower the forks while they are
+  // still under the load. The world admits approaches for planar bases only.
   const geo::World& w = world();
+  const std::optional<geo::GraspApproach>& approach = w.grasps(object)[static_cast<std::size_t>(g)].approach;
+  if (!approach || approach->distance <= 0.0) return;
   const geo::Robot& robot = w.robot(T.robot.robot());
   const geo::Joint& base = robot.joints()[static_cast<std::size_t>(robot.baseJoint())];
-  if (base.type != geo::JointType::kPlanar) return;
+  if (base.type != geo::JointType::kPlanar)
+    throw std::logic_error("GeometricModel: an approach for robot '" + robot.name() + "', which has no planar base");
   auto frame = w.graspFrame(T.robot.robot(), object, g);
   if (!frame) return;
   const auto v = toStd(q);
-  const Eigen::Isometry3d f = robot.framePose(*frame, v);
-  Eigen::Vector2d dir(f.linear()(0, 0), f.linear()(1, 0));
+  const Eigen::Vector3d out = robot.framePose(*frame, v).linear() * approach->direction;
+  Eigen::Vector2d dir(out.x(), out.y());
   if (dir.norm() < 1e-6) return;
   dir.normalize();
   // The base's x, y are in the planar joint's frame: turn the world direction into it.
@@ -288,8 +291,8 @@ void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::Ro
   const Eigen::Vector3d local = r * Eigen::Vector3d(dir.x(), dir.y(), 0.0);
   Config back = q;
   const int x = robot.firstVariable(robot.baseJoint());
-  back[x] -= options_.approachDistance * local.x();
-  back[x + 1] -= options_.approachDistance * local.y();
+  back[x] += approach->distance * local.x();
+  back[x + 1] += approach->distance * local.y();
   if (!T.space->satisfiesBounds(back) || !T.validator->isValid(back)) return;
   if (!T.validator->checkMotion(back, q)) return;
   motion::AddResult a = T.grower->addConfiguration(back);
@@ -435,7 +438,7 @@ motion::ValidityChecker* GeometricModel::objectObstacleFor(Unit& un, int placeme
   if (it == un.bodies.end()) {
     it = un.bodies
              .emplace(key, std::make_unique<motion::BodyObstacle>(un.checker->collisionChecker(), un.robot, rec.object,
-                                                                  rec.pose, options_.approach))
+                                                                  rec.pose))
              .first;
     it->second->setSweepTest(*un.space, un.kappa);
   }

@@ -18,7 +18,6 @@
 
 #include "core/rng.hpp"
 #include "geometry/collision.hpp"
-#include "geometry/contact.hpp"
 #include "hybrid/problem.hpp"
 #include "motion/grasp_sampler.hpp"
 #include "motion/lazy_validation.hpp"
@@ -39,12 +38,6 @@ struct GeometricOptions {
   std::size_t samplesPerLearning = 10;    // region draws of one learning action
   std::size_t placementsPerLearning = 1;  // grasp∩placement draws of one learning action
   double maxConnectionDistance = 6.0;
-  // Where forks may touch a resting load near its grasps (geometry/contact.hpp); the final
-  // check of the trajectories (post) applies the same rule.
-  geometry::ApproachRule approach;
-  // A grasp node of a robot alone gets an approach node this far back along its grasp frame's x
-  // axis, joined by a straight edge (0: none).
-  double approachDistance = 1.3;
   std::size_t pathSearches = 100;  // lazy re-searches of one motion validation
   // Validation checks every edge of a path the search would use, against the movable
   // obstacles and once more against the static world, so that no point of the robot (or its

@@ -6,6 +6,7 @@ add_library(asymov_io
   links.cpp
   links_loader.cpp
   mesh_reader.cpp
+  world_approach.cpp
   world_loader.cpp
   yaml_reader.cpp)
 target_link_libraries(asymov_io PUBLIC asymov_geometry asymov_pddl yaml-cpp)

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "geometry/pose.hpp"
 #include "io/mesh_reader.hpp"
+#include "io/world_approach.hpp"
 #include "io/yaml_reader.hpp"
 
 namespace asymov::io {
@@ -595,6 +596,38 @@ class Loader {
     return out;
   }
 
+  Grasp readGrasp(const YAML::Node& gn, const RobotEntry& entry, const std::string& what) const {
+    Map gm(doc_, gn, "grasp", {"name", "frame", "pose", "approach"});
+    Grasp g;
+    g.name = gm.has("name") ? name(gm.get("name"), "grasp name") : "grasp-" + std::to_string(entry.grasps.size());
+    for (const auto& other : entry.grasps)
+      if (other.name == g.name) doc_.fail(gm.get("name"), what + " has two grasps named '" + g.name + "'");
+    const YAML::Node& frameNode = gm.require("frame");
+    std::string frame = doc_.string(frameNode, "grasp frame");
+    auto slash = frame.find('/');
+    if (slash != std::string::npos) {
+      std::string robotName = frame.substr(0, slash);
+      g.frame = frame.substr(slash + 1);
+      std::optional<RobotId> rid;
+      for (std::size_t i = 0; i < d_.robots.size(); ++i)
+        if (d_.robots[i].robot.name() == robotName && d_.robots[i].robot.controlled())
+          rid = RobotId(static_cast<int>(i));
+      if (!rid) doc_.fail(frameNode, "grasp frame '" + frame + "': no robot named '" + robotName + "'");
+      if (!d_.robots[rid->index()].robot.findFrame(g.frame))
+        doc_.fail(frameNode, "robot '" + robotName + "' has no attachment frame '" + g.frame + "'");
+      g.robot = *rid;
+    } else {
+      g.frame = frame;
+      bool found = false;
+      for (const auto& e : d_.robots)
+        if (e.robot.controlled() && e.robot.findFrame(frame)) found = true;
+      if (!found) doc_.fail(frameNode, "no robot has an attachment frame named '" + frame + "'");
+    }
+    g.frameToObject = pose(gm.require("pose"), "grasp '" + g.name + "' pose", false);
+    if (gm.has("approach")) g.approach = detail::readApproach(doc_, gm, {lengthScale_, angleScale_}, g, d_.robots);
+    return g;
+  }
+
   void readObject(const YAML::Node& n) {
     Map m(doc_, n, "object", {"name", "base", "shapes", "color", "pose", "grasps", "placements"});
     const YAML::Node& nameNode = m.require("name");
@@ -641,36 +674,8 @@ class Loader {
     if (!entry.robot.withinLimits(entry.initial))
       doc_.fail(poseNode, what + ": the initial position is outside the workspace");
 
-    for (const auto& gn : doc_.sequence(m.get("grasps"), what + " grasps", true)) {
-      Map gm(doc_, gn, "grasp", {"name", "frame", "pose"});
-      Grasp g;
-      g.name = gm.has("name") ? name(gm.get("name"), "grasp name") : "grasp-" + std::to_string(entry.grasps.size());
-      for (const auto& other : entry.grasps)
-        if (other.name == g.name) doc_.fail(gm.get("name"), what + " has two grasps named '" + g.name + "'");
-      const YAML::Node& frameNode = gm.require("frame");
-      std::string frame = doc_.string(frameNode, "grasp frame");
-      auto slash = frame.find('/');
-      if (slash != std::string::npos) {
-        std::string robotName = frame.substr(0, slash);
-        g.frame = frame.substr(slash + 1);
-        std::optional<RobotId> rid;
-        for (std::size_t i = 0; i < d_.robots.size(); ++i)
-          if (d_.robots[i].robot.name() == robotName && d_.robots[i].robot.controlled())
-            rid = RobotId(static_cast<int>(i));
-        if (!rid) doc_.fail(frameNode, "grasp frame '" + frame + "': no robot named '" + robotName + "'");
-        if (!d_.robots[rid->index()].robot.findFrame(g.frame))
-          doc_.fail(frameNode, "robot '" + robotName + "' has no attachment frame '" + g.frame + "'");
-        g.robot = *rid;
-      } else {
-        g.frame = frame;
-        bool found = false;
-        for (const auto& e : d_.robots)
-          if (e.robot.controlled() && e.robot.findFrame(frame)) found = true;
-        if (!found) doc_.fail(frameNode, "no robot has an attachment frame named '" + frame + "'");
-      }
-      g.frameToObject = pose(gm.require("pose"), "grasp '" + g.name + "' pose", false);
-      entry.grasps.push_back(g);
-    }
+    for (const auto& gn : doc_.sequence(m.get("grasps"), what + " grasps", true))
+      entry.grasps.push_back(readGrasp(gn, entry, what));
 
     for (const auto& pn : doc_.sequence(m.get("placements"), what + " placements", true)) {
       Map pm(doc_, pn, "placement", {"on", "offset"});

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "geometry/contact.hpp"
+
 namespace asymov::motion {
 
 namespace geo = asymov::geometry;
@@ -310,12 +312,7 @@ BodyObstacle::BodyObstacle(geo::CollisionChecker& checker, geo::ComposedRobot ro
   key_ = obstacleKey(object, pose);
   const Eigen::Vector3d t = pose.translation();
   name_ = fmt::format("{} at ({:.3f}, {:.3f}, {:.3f})", checker.world().robot(object).name(), t.x(), t.y(), t.z());
-}
-
-BodyObstacle::BodyObstacle(geo::CollisionChecker& checker, geo::ComposedRobot robot, geo::RobotId object,
-                           const Eigen::Isometry3d& pose, const geo::ApproachRule& approach)
-    : BodyObstacle(checker, std::move(robot), object, pose) {
-  approach_ = approach;
+  approachable_ = geo::mayApproach(checker.world(), robot_.robot(), object);
   object_ = object;
   pose_ = pose;
 }
@@ -350,12 +347,12 @@ bool BodyObstacle::segmentClear(const Config& a, const Config& b) {
 
 bool BodyObstacle::isValid(const Config& q) {
   const std::span<const double> v(q.data(), static_cast<std::size_t>(q.size()));
-  if (!approach_) return !checker_->collidesWithObstacles(robot_, v, set_);
+  if (!approachable_) return !checker_->collidesWithObstacles(robot_, v, set_);
   const geo::World& world = checker_->world();
   const geo::Robot& robot = world.robot(robot_.robot());
   linkPoses_.resize(static_cast<std::size_t>(robot.linkCount()));
   robot.forwardKinematics(v, linkPoses_);
-  const std::vector<int> links = geo::approachLinks(world, robot_.robot(), linkPoses_, object_, pose_, *approach_);
+  const std::vector<int> links = geo::approachLinks(world, robot_.robot(), linkPoses_, object_, pose_);
   if (links.empty()) return !checker_->collidesWithObstacles(robot_, v, set_);
   report_.clear();
   if (!checker_->collidesWithObstacles(robot_, v, set_, &report_)) return true;

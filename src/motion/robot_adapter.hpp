@@ -17,7 +17,6 @@
 
 #include "geometry/collision.hpp"
 #include "geometry/composed_robot.hpp"
-#include "geometry/contact.hpp"
 #include "geometry/world.hpp"
 #include "motion/certify.hpp"
 #include "motion/config_space.hpp"
@@ -104,11 +103,10 @@ class BodyObstacle final : public ValidityChecker {
  public:
   BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot, const geometry::ComposedRobot& other,
                std::span<const double> otherConfig);
+  // A resting object: the robot may touch it only as the approaches of its grasps allow
+  // (geometry/contact.hpp).
   BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot, geometry::RobotId object,
                const Eigen::Isometry3d& pose);
-  // An object at a pose that the robot's forks may touch near its grasps (geometry/contact.hpp).
-  BodyObstacle(geometry::CollisionChecker& checker, geometry::ComposedRobot robot, geometry::RobotId object,
-               const Eigen::Isometry3d& pose, const geometry::ApproachRule& approach);
 
   bool isValid(const Config& q) override;
   // With a sweep test set (setSweepTest): true when the robot's bounds, at k + 1 evenly spaced
@@ -131,7 +129,7 @@ class BodyObstacle final : public ValidityChecker {
   geometry::ObstacleSet set_;
   std::uint64_t key_ = 0;
   std::string name_;
-  std::optional<geometry::ApproachRule> approach_;
+  bool approachable_ = false;  // a resting object with an approach the robot can take
   geometry::RobotId object_;
   Eigen::Isometry3d pose_ = Eigen::Isometry3d::Identity();
   std::vector<Eigen::Isometry3d> linkPoses_;

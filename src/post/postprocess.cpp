@@ -93,7 +93,6 @@ struct Model {
   std::vector<Config> initialConfigs;
   std::vector<ObjectState> initialObjects;
   std::vector<StepModel> steps;
-  geo::ApproachRule approach;  // where forks may touch a resting load (geometry/contact.hpp)
 };
 
 [[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("postprocess: " + what); }
@@ -153,10 +152,9 @@ void checkSnapshot(const Model& m, const hybrid::Snapshot& snap, const std::stri
     }
 }
 
-Model buildModel(const geo::World& world, const hybrid::Solution& solution, const geo::ApproachRule& approach) {
+Model buildModel(const geo::World& world, const hybrid::Solution& solution) {
   Model m;
   m.world = &world;
-  m.approach = approach;
   m.robots = world.robotIds();
   m.objects = world.objectIds();
   for (std::size_t k = 0; k < m.robots.size(); ++k) m.robotIndex[m.robots[k]] = static_cast<int>(k);
@@ -401,10 +399,11 @@ void sceneAt(const Model& m, const Timeline& tl, double t, Scene& scene) {
   poseRobots(m, scene);
 }
 
-// The links of robot r that may touch resting object o in `scene`: its forks near a grasp of it
-// (the search's approach rule, geometry/contact.hpp); empty when none may.
+// The links of robot r that may touch resting object o in `scene`: the touch links of a grasp's
+// approach that r is near (the world's rule, the search's too: geometry/contact.hpp); empty
+// when none may.
 std::vector<int> approachLinks(const Model& m, const Scene& scene, std::size_t r, std::size_t o) {
-  return geo::approachLinks(*m.world, m.robots[r], scene.linkPoses[r], m.objects[o], scene.objects[o].pose, m.approach);
+  return geo::approachLinks(*m.world, m.robots[r], scene.linkPoses[r], m.objects[o], scene.objects[o].pose);
 }
 
 // Robot r (with its loads) against resting object o alone, when some of r's links may touch it:
@@ -443,7 +442,7 @@ class PairChecker {
   explicit PairChecker(std::shared_ptr<const geo::World> world) : checker_(world), set_(*world) {}
 
   // Robot r (with its loads) against the other robots (except `skipRobots`) and the resting
-  // objects (those its forks approach by the approach rule).
+  // objects (those it approaches by the approach rule of a grasp).
   bool robotCollides(const Model& m, const Scene& scene, std::size_t r, const std::vector<bool>& skipRobots,
                      geo::CollisionReport* report) {
     approached_.clear();
@@ -848,7 +847,7 @@ double automaticTimeStep(const geo::World& world, const hybrid::Solution& soluti
 std::vector<Track> makeTracks(const geo::World& world, const hybrid::Solution& solution,
                               const std::vector<TimedStep>& schedule, double timeStep) {
   if (!(timeStep > 0.0)) fail("the time step must be positive");
-  const Model m = buildModel(world, solution, {});
+  const Model m = buildModel(world, solution);
   checkSchedule(m, schedule);
   return tracksOf(m, schedule, timeStep);
 }
@@ -860,12 +859,12 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   if (!(o.speed > 0.0) || !(o.resolution > 0.0) || !(o.graspDuration >= 0.0) || !(o.symbolicDuration >= 0.0) ||
       !(o.fineTimeStep >= 0.0) || !(o.startStep >= 0.0))
     fail("speed and resolution must be positive; durations, the fine time step and the start step >= 0");
-  buildModel(*world, solution, o.approach);  // validates the input before any work
+  buildModel(*world, solution);  // validates the input before any work
 
   Trajectories out;
   hybrid::Solution shorter = solution;
   std::tie(out.pathLengthBefore, out.pathLengthAfter) = shortcutMotions(world, shorter, o);
-  const Model m = buildModel(*world, shorter, o.approach);
+  const Model m = buildModel(*world, shorter);
   const double dt = timeStepFor(*world, shorter, o);
 
   out.sequential = sequentialSchedule(m, o);
@@ -876,16 +875,16 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   out.absences = absencesOf(m, out.coordinated);
   for (const hybrid::SolutionStep& s : shorter.steps)
     out.paths.push_back(s.kind == ActionKind::kMotion ? s.path : decltype(s.path){});
-  out.check = checkTrajectories(world, shorter, out, dt, o.approach);
+  out.check = checkTrajectories(world, shorter, out, dt);
   return out;
 }
 
 FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybrid::Solution& solution,
-                            const Trajectories& t, double timeStep, const geo::ApproachRule& approach) {
+                            const Trajectories& t, double timeStep) {
   if (!world) fail("no world");
   if (!(timeStep > 0.0)) fail("the fine check's time step must be positive");
   const geo::World& w = *world;
-  const Model m = buildModel(w, solution, approach);
+  const Model m = buildModel(w, solution);
   checkSchedule(m, t.coordinated);
   Timeline tl(m);
   for (const TimedStep& ts : t.coordinated) tl.add(ts.step, ts.start, ts.end);
@@ -952,7 +951,7 @@ FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybri
         if (links.empty())
           set.addObject(m.objects[o], scene.objects[o].pose);
         else
-          approached.emplace_back(o, std::move(links));  // its forks near a grasp of it
+          approached.emplace_back(o, std::move(links));  // near a grasp of it with an approach
       }
       if (!set.parts().empty()) checker.collidesWithObstacles(robot, qr, set, &report);
       for (const auto& [o, links] : approached) approachCollides(m, scene, r, o, links, checker, set, &report);

@@ -18,9 +18,10 @@
 // Timing conventions for a step [start, end): a composition's object is held from the
 // composition's start, a decomposition's object rests from the decomposition's end; an object
 // that a symbolic step removes (a door opened) is an obstacle until that step's end, one that
-// it brings back from that step's start. A robot waits at its last configuration. A robot's
-// forks may touch a resting object near a grasp of it, nothing else may: the approach rule of
-// the search (geometry/contact.hpp; forks slide in under a pallet and touch it at the grasp).
+// it brings back from that step's start. A robot waits at its last configuration. A robot may
+// touch a resting object only as the approach of a grasp of it allows, the rule the search
+// applies too (the world's Grasp::approach, geometry/contact.hpp; forks slide in under a
+// pallet and touch it at the grasp).
 //
 //   auto t = post::postprocess(world, solution);
 //   fmt::print("makespan {:.1f} s -> {:.1f} s, fine check {}\n", t.makespanSequential,
@@ -30,7 +31,6 @@
 #include <memory>
 #include <vector>
 
-#include "geometry/contact.hpp"
 #include "geometry/world.hpp"
 #include "hybrid/solution.hpp"
 #include "post/trajectory.hpp"
@@ -55,9 +55,6 @@ struct PostprocessOptions {
   // Every new shortcut segment proven free by clearance (motion::SegmentCertifier), not only at
   // its sampled points: a shortcut then never cuts a corner that the fine check would find.
   bool certifyShortcuts = true;
-  // Where forks may touch a resting load: the search's rule (hybrid::GeometricOptions::approach).
-  // Shortcuts ignore it (they never touch), coordination and the fine check apply it.
-  geometry::ApproachRule approach;
 };
 
 // Throws std::invalid_argument when the solution does not fit the world (snapshot sizes, path
@@ -76,7 +73,7 @@ Trajectories postprocess(std::shared_ptr<const geometry::World> world, const hyb
 // kinds, robots and snapshots of `solution` are used: the original or the shortcut solution.
 // Collisions are listed once per pair of parts, at the first time seen, at most 20.
 FineCheck checkTrajectories(std::shared_ptr<const geometry::World> world, const hybrid::Solution& solution,
-                            const Trajectories& t, double timeStep, const geometry::ApproachRule& approach = {});
+                            const Trajectories& t, double timeStep);
 
 // The tracks of a schedule (one TimedStep per step of `solution`; each robot's steps and each
 // object's steps in plan order and not overlapping): each motion follows its path in

@@ -17,7 +17,7 @@ World makeWorld() {
   WorldDescription d = testing::emptyWorld();
   d.robots.push_back(entry(testing::planarArm("arm", {1, 1})));
   RobotEntry cup = entry(testing::freeObject("cup", {box(0.1, 0.1, 0.2)}), {2, 0, 0, 0, 0, 0});
-  cup.grasps.push_back(Grasp{"side", "tip", RobotId(), poseFromXyzRpy(0.05, 0, 0, 0, 0, 0)});
+  cup.grasps.push_back(Grasp{"side", "tip", RobotId(), poseFromXyzRpy(0.05, 0, 0, 0, 0, 0), std::nullopt});
   d.robots.push_back(cup);
   d.robots.push_back(entry(testing::freeObject("plate", {box(0.3, 0.3, 0.02)}), {0, 2, 0, 0, 0, 0}));
   return World(std::move(d));

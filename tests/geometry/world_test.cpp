@@ -25,7 +25,7 @@ WorldDescription sample() {
   RobotDescription arm = testing::planarArm("arm", {1, 1});
   d.robots.push_back(entry(arm));
   RobotEntry cup = entry(testing::freeObject("cup", {box(0.1, 0.1, 0.2)}), {2, 0, 0.85, 0, 0, 0});
-  cup.grasps.push_back(Grasp{"side", "tip", RobotId(), poseFromXyzRpy(0.05, 0, 0, 0, 0, 0)});
+  cup.grasps.push_back(Grasp{"side", "tip", RobotId(), poseFromXyzRpy(0.05, 0, 0, 0, 0, 0), std::nullopt});
   cup.placements.push_back(Placement{{0}, poseFromXyzRpy(0, 0, 0.1, 0, 0, 0)});
   d.robots.push_back(cup);
   return d;
