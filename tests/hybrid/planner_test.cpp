@@ -187,6 +187,59 @@ TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
   EXPECT_FALSE(model.nodeSatisfies(model.transitUnit(1), any.transitNode, start, g));
 }
 
+// The grasp nodes of the forklifts (alone) whose roadmap joins them to an approach node: the
+// same configuration with the base 1.3 m back along the fork frame's -x axis.
+int graspNodesWithAnApproach(const HybridProblem& p) {
+  GeometricModel model(p, {});
+  task::FactSet init(p.task, p.task.initialFacts());
+  model.initialState(init);
+  int count = 0;
+  for (const GraspRecord& gr : model.grasps()) {
+    const Unit& T = model.unit(gr.transitUnit);
+    const motion::Config& q = T.roadmap->config(gr.transitNode);
+    const geometry::Robot& robot = p.world().robot(T.robot.robot());
+    const std::vector<double> v(q.data(), q.data() + q.size());
+    const Eigen::Vector3d x = robot.framePose(*robot.findFrame("fork"), v).linear().col(0);
+    const Eigen::Vector2d back = q.head<2>() - 1.3 * x.head<2>().normalized();
+    for (const motion::Neighbor& n : T.roadmap->neighbors(gr.transitNode)) {
+      const motion::Config& b = T.roadmap->config(n.node);
+      if ((b.head<2>() - back).norm() < 1e-9 && b.tail(2) == q.tail(2)) {
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+// Approach nodes come from the world's grasps: problem1's world declares them, and without its
+// `approach:` lines (the default: no approach) no grasp node gets one.
+TEST(GeometricModel, ApproachNodesAreTheGraspsDeclaredApproaches) {
+  const HybridProblem& declared = problem1();
+  EXPECT_GE(graspNodesWithAnApproach(declared), 4);  // both forklifts, both ends of the flat-box
+  const auto dir = std::filesystem::temp_directory_path() / "asymov_hybrid_no_approach";
+  std::filesystem::create_directories(dir);
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  std::string world = read(example("world.yaml"));
+  int removed = 0;
+  for (std::size_t at; (at = world.find("        approach: {")) != std::string::npos; ++removed)
+    world.erase(at, world.find('\n', at) + 1 - at);
+  ASSERT_EQ(removed, 3);
+  std::ofstream(dir / "world.yaml") << world;
+  std::string links = read(example("problem1.links.yaml"));
+  auto replace = [&](const std::string& a, const std::string& b) { links.replace(links.find(a), a.size(), b); };
+  replace("domain: domain.pddl", "domain: " + example("domain.pddl"));
+  replace("problem: problem1.pddl", "problem: " + example("problem1.pddl"));
+  std::ofstream(dir / "problem1.links.yaml") << links;
+  const HybridProblem none = HybridProblem::load(dir / "problem1.links.yaml");
+  for (geometry::RobotId object : none.world().objectIds())
+    for (const geometry::Grasp& g : none.world().grasps(object)) EXPECT_FALSE(g.approach.has_value());
+  EXPECT_EQ(graspNodesWithAnApproach(none), 0);
+}
+
 // A goal state whose plan crosses an edge later condemned (as certification does to an edge it
 // cannot prove free) is left, with every state whose history crosses it; the search goes on and
 // reaches a goal whose motions avoid it.

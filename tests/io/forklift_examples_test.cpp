@@ -227,5 +227,34 @@ TEST_F(ForkliftExamples, KeyAndDoorPositionsAreFree) {
   }
 }
 
+// Every grasp of the forklift worlds states the approach the search and the fine check used
+// to hard-code: back off 1.3 m along the fork frame's -x (the tines point along +x), the forks
+// may touch the load within 1.5 m and 0.2 rad of the grasp.
+TEST(ForkliftWorlds, EveryGraspStatesTheForkApproach) {
+  for (const char* file : {"world.yaml", "world-no-window.yaml", "world-door.yaml"}) {
+    SCOPED_TRACE(file);
+    auto world = loadWorld(example(file));
+    int grasps = 0;
+    for (RobotId object : world->objectIds()) {
+      for (std::size_t g = 0; g < world->grasps(object).size(); ++g) {
+        const Grasp& grasp = world->grasps(object)[g];
+        SCOPED_TRACE(grasp.name);
+        ASSERT_TRUE(grasp.approach.has_value());
+        EXPECT_EQ(grasp.approach->direction, Eigen::Vector3d(-1, 0, 0));
+        EXPECT_EQ(grasp.approach->distance, 1.3);
+        EXPECT_EQ(grasp.approach->radius, 1.5);
+        EXPECT_EQ(grasp.approach->maxAngle, 0.2);
+        for (RobotId robot : world->robotIds()) {
+          const auto links = world->approachTouchLinks(robot, object, static_cast<int>(g));
+          ASSERT_EQ(links.size(), 1u);
+          EXPECT_EQ(links[0], *world->robot(robot).findLink("forks"));
+        }
+        ++grasps;
+      }
+    }
+    EXPECT_GE(grasps, 3);  // the flat-box's two ends, the big-box
+  }
+}
+
 }  // namespace
 }  // namespace asymov::io

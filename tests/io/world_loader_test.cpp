@@ -485,6 +485,96 @@ objects:
   EXPECT_EQ(world->grasps(*world->findRobot("cube"))[0].robot, *world->findRobot("r1"));
 }
 
+// A grasp's approach: read in the file's units, with its defaults, and checked against every
+// robot that can use the grasp.
+TEST(WorldLoader, GraspApproaches) {
+  const char* text = R"(asymov_world: 1
+units: {length: cm, angle: deg}
+workspace: {min: [-500, -500, 0], max: [500, 500, 300]}
+models:
+  - name: cart
+    links: [{name: body}, {name: blade}]
+    joints:
+      - {name: base, type: planar, parent: world, child: body}
+      - {name: blade, type: fixed, parent: body, child: blade}
+    frames: [{name: fork, link: blade, touch_links: [body]}]
+robots:
+  - {name: c1, model: cart}
+  - {name: c2, model: cart}
+objects:
+  - name: crate
+    shapes: [{box: {size: [20, 20, 20]}}]
+    pose: {xyz: [0, 0, 10]}
+    grasps:
+      - name: declared
+        frame: fork
+        pose: {xyz: [10, 0, 0]}
+        approach: {direction: [-3, 4, 0], distance: 130, touch_links: [blade], radius: 150, max_angle: 10}
+      - name: defaults
+        frame: c2/fork
+        pose: {xyz: [10, 0, 0]}
+        approach: {direction: [0, 0, 2], distance: 50}
+      - {name: none, frame: fork, pose: {xyz: [10, 0, 0]}}
+)";
+  const std::string t = text;
+  auto world = loadWorldFromString(t, "ok.yaml");
+  const RobotId crate = *world->findRobot("crate"), c1 = *world->findRobot("c1"), c2 = *world->findRobot("c2");
+  const auto grasps = world->grasps(crate);
+  ASSERT_EQ(grasps.size(), 3u);
+  ASSERT_TRUE(grasps[0].approach.has_value());
+  const GraspApproach& a = *grasps[0].approach;
+  EXPECT_TRUE(a.direction.isApprox(Eigen::Vector3d(-0.6, 0.8, 0), 1e-12));  // normalised
+  EXPECT_DOUBLE_EQ(a.distance, 1.3);
+  EXPECT_DOUBLE_EQ(a.radius, 1.5);
+  EXPECT_NEAR(a.maxAngle, 10 * kPi / 180, 1e-12);
+  auto touch = [&](RobotId r, int g) {
+    const std::span<const int> links = world->approachTouchLinks(r, crate, g);
+    return std::vector<int>(links.begin(), links.end());
+  };
+  const int body = 0, blade = 1;
+  for (RobotId r : {c1, c2}) EXPECT_EQ(touch(r, 0), std::vector<int>{blade});
+  // Defaults: radius = distance, 0.2 rad, the frame's link and its touch links; only c2 may use it.
+  const GraspApproach& d = *grasps[1].approach;
+  EXPECT_DOUBLE_EQ(d.distance, 0.5);
+  EXPECT_DOUBLE_EQ(d.radius, 0.5);
+  EXPECT_DOUBLE_EQ(d.maxAngle, 0.2);
+  EXPECT_FALSE(d.touchLinks.has_value());
+  EXPECT_EQ(touch(c2, 1), (std::vector<int>{body, blade}));
+  EXPECT_TRUE(touch(c1, 1).empty());
+  // No approach: nothing may touch.
+  EXPECT_FALSE(grasps[2].approach.has_value());
+  EXPECT_TRUE(touch(c1, 2).empty());
+  // touch_links: [] lets nothing touch, yet the approach node stays.
+  world = loadWorldFromString(replaced(t, "touch_links: [blade]", "touch_links: []"), "ok.yaml");
+  EXPECT_TRUE(touch(c1, 0).empty());
+
+  expectErrorAt(replaced(t, "direction: [-3, 4, 0]", "direction: [0, 0, 0]"), "direction: [0, 0, 0]",
+                "grasp 'declared' approach: the direction is zero");
+  expectErrorAt(replaced(t, "distance: 130", "distance: -1"), "distance: -1",
+                "grasp 'declared' approach distance must not be negative, got -1");
+  expectErrorAt(replaced(t, "radius: 150", "radius: -5"), "radius: -5", "radius must not be negative");
+  expectErrorAt(replaced(t, "touch_links: [blade]", "touch_links: [blade, wheel]"), "touch_links: [blade, wheel]",
+                "names link 'wheel' which robot 'c1' does not have (its links: body, blade)");
+  expectErrorAt(replaced(t, "distance: 50}", "distance: 50, speed: 2}"), "speed: 2", "unknown key 'speed'");
+  expectErrorAt(replaced(t, "approach: {direction: [0, 0, 2], distance: 50}", "approach: {distance: 50}"),
+                "approach: {distance: 50}", "missing required key 'direction'");
+  // An arm (fixed base) with a frame of the same name could use the grasp: not supported yet.
+  const std::string arm = replaced(t, "robots:\n", R"(robots:
+  - name: arm
+    links: [{name: link}]
+    joints: [{name: bolt, type: fixed, parent: world, child: link}]
+    frames: [{name: fork, link: link}]
+    initial: {}
+)");
+  expectErrorAt(arm, "approach: {direction: [-3",
+                "approach is supported for planar bases only; robot 'arm', which can use this grasp, has a fixed base");
+  // Naming the planar robot's frame keeps the approach to it.
+  EXPECT_NO_THROW(loadWorldFromString(
+      replaced(arm, "frame: fork\n        pose: {xyz: [10, 0, 0]}\n        approach: {direction: [-3",
+               "frame: c1/fork\n        pose: {xyz: [10, 0, 0]}\n        approach: {direction: [-3"),
+      "ok.yaml"));
+}
+
 TEST(WorldLoader, EmptyAndNonMapFiles) {
   EXPECT_EQ(loadError(""), "bad.yaml: error: the world file is empty");
   EXPECT_EQ(loadError("# only a comment\n"), "bad.yaml: error: the world file is empty");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -398,6 +399,44 @@ TEST(PostProcess, OnlyTheForksMayTouchALoadTheyApproach) {
   }
   EXPECT_NE(pushes.check.collisions.front().find("forklift-1/mast"), std::string::npos)
       << pushes.check.collisions.front();
+}
+
+// The fine check takes the contact rule from the world, grasp by grasp: the tines pressing on the
+// crate's bottom are allowed by the approach of grasp `on-forks` (the one forklift-1, facing +x,
+// takes), not by that of `on-forks-turned`; without the first, the same trajectory collides.
+TEST(PostProcess, TheFineCheckAppliesEachGraspsApproach) {
+  std::ifstream in(std::string(ASYMOV_SOURCE_DIR) + "/tests/post/data/two-forklifts.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto variant = [&](const std::string& from, const std::string& to) {
+    std::string t = text;
+    const std::size_t at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) t.replace(at, from.size(), to);
+    return io::loadWorldFromString(t, "variant.yaml");
+  };
+  auto slideIn = [](std::shared_ptr<const geo::World> world) {
+    SolutionBuilder b(world);
+    b.present("door", false);
+    b.place("forklift-1", {-5.5, -5, 0, 0});
+    b.motion("forklift-1", {{-3.35, -5, 0, 0}, {-3.35, -5, 0, 0.03}});  // the tines 1 cm into the crate's bottom
+    const hybrid::Solution solution = b.done();
+    return postprocess(world, solution);
+  };
+  const std::string first = "        pose: {xyz: [0, 0, -0.17]}\n        approach: {";
+  ASSERT_NE(text.find(first), std::string::npos);
+  EXPECT_TRUE(slideIn(testWorld()).check.ok);
+  // Without the approach of `on-forks` (the turned grasp keeps its own): the forks touch the box.
+  const auto without = variant(first, "        pose: {xyz: [0, 0, -0.17]}\n        # {");
+  ASSERT_FALSE(without->grasps(*without->findRobot("box"))[0].approach.has_value());
+  ASSERT_TRUE(without->grasps(*without->findRobot("box"))[1].approach.has_value());
+  const Trajectories touching = slideIn(without);
+  EXPECT_FALSE(touching.check.ok);
+  ASSERT_FALSE(touching.check.collisions.empty());
+  EXPECT_NE(touching.check.collisions.front().find("forklift-1/forks"), std::string::npos)
+      << touching.check.collisions.front();
+  // With it, but only the mast allowed to touch: the forks may not.
+  const auto mast = variant("touch_links: [forks]", "touch_links: [mast]");
+  EXPECT_FALSE(slideIn(mast).check.ok);
 }
 
 TEST(PostProcess, HandOverThroughTheWindowOfTheForkliftExample) {
