@@ -432,6 +432,11 @@ class Loader {
         doc_.fail(linkNodes_[linkNodes_.size() - r.links.size() + l],
                   "link '" + r.links[l].name + "' is not the child of any joint");
 
+    readFrames(m, r);
+  }
+
+  // The attachment frames and allowed collisions of a robot (from the robot or its model).
+  void readFrames(const Map& m, RobotDescription& r) const {
     for (const auto& fn : doc_.sequence(m.get("frames"), "frames", true)) {
       Map fm(doc_, fn, "attachment frame", {"name", "link", "pose", "touch_links"});
       const YAML::Node& fnName = fm.require("name");
