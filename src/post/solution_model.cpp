@@ -13,16 +13,6 @@ namespace geo = asymov::geometry;
 using hybrid::ActionKind;
 using motion::Config;
 
-const char* kindName(ActionKind kind) {
-  switch (kind) {
-    case ActionKind::kSymbolic: return "symbolic";
-    case ActionKind::kMotion: return "motion";
-    case ActionKind::kComposition: return "composition";
-    case ActionKind::kDecomposition: return "decomposition";
-  }
-  return "?";
-}
-
 Config toConfig(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
@@ -38,7 +28,7 @@ bool operator==(const ObjectState& a, const ObjectState& b) {
 void fail(const std::string& what) { throw std::invalid_argument("postprocess: " + what); }
 
 std::string stepName(std::size_t i, const hybrid::SolutionStep& s) {
-  return fmt::format("step {} ({})", i, s.label.empty() ? kindName(s.kind) : s.label);
+  return fmt::format("step {} ({})", i, s.label.empty() ? hybrid::toString(s.kind) : s.label);
 }
 
 namespace {
@@ -101,7 +91,7 @@ int stepRobot(const Model& m, const hybrid::SolutionStep& s, const std::string& 
     if (it == m.robotIndex.end()) fail(name + ": its robot is not a robot of the world");
     return it->second;
   }
-  if (s.kind != ActionKind::kSymbolic) fail(name + ": a " + std::string(kindName(s.kind)) + " needs its robot");
+  if (s.kind != ActionKind::kSymbolic) fail(name + ": a " + std::string(hybrid::toString(s.kind)) + " needs its robot");
   return -1;
 }
 

@@ -18,8 +18,6 @@
 
 namespace asymov::post::detail {
 
-const char* kindName(hybrid::ActionKind kind);
-
 motion::Config toConfig(const std::vector<double>& v);
 std::vector<double> toVector(const motion::Config& q);
 std::span<const double> span(const motion::Config& q);
