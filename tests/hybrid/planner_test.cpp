@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <memory>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -119,7 +119,7 @@ TEST(HybridProblem, AnObjectStartingInAWallIsReportedAtItsLine) {
   std::ofstream(file) << links;
   try {
     auto sp = HybridProblem::share(HybridProblem::load(file));
-  const HybridProblem& p = *sp;
+    const HybridProblem& p = *sp;
     GeometricModel model(sp, {});
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
@@ -196,8 +196,9 @@ TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
 
 // The grasp nodes of the forklifts (alone) whose roadmap joins them to an approach node: the
 // same configuration with the base 1.3 m back along the fork frame's -x axis.
-int graspNodesWithAnApproach(const HybridProblem& p) {
-  GeometricModel model(p, {});
+int graspNodesWithAnApproach(const std::shared_ptr<const HybridProblem>& sp) {
+  const HybridProblem& p = *sp;
+  GeometricModel model(sp, {});
   task::FactSet init(p.task, p.task.initialFacts());
   model.initialState(init);
   int count = 0;
@@ -222,8 +223,7 @@ int graspNodesWithAnApproach(const HybridProblem& p) {
 // Approach nodes come from the world's grasps: problem1's world declares them, and without its
 // `approach:` lines (the default: no approach) no grasp node gets one.
 TEST(GeometricModel, ApproachNodesAreTheGraspsDeclaredApproaches) {
-  const HybridProblem& declared = problem1();
-  EXPECT_GE(graspNodesWithAnApproach(declared), 4);  // both forklifts, both ends of the flat-box
+  EXPECT_GE(graspNodesWithAnApproach(sharedProblem1()), 4);  // both forklifts, both ends of the flat-box
   const auto dir = std::filesystem::temp_directory_path() / "asymov_hybrid_no_approach";
   std::filesystem::create_directories(dir);
   auto read = [](const std::string& path) {
@@ -241,9 +241,9 @@ TEST(GeometricModel, ApproachNodesAreTheGraspsDeclaredApproaches) {
   replace("domain: domain.pddl", "domain: " + example("domain.pddl"));
   replace("problem: problem1.pddl", "problem: " + example("problem1.pddl"));
   std::ofstream(dir / "problem1.links.yaml") << links;
-  const HybridProblem none = HybridProblem::load(dir / "problem1.links.yaml");
-  for (geometry::RobotId object : none.world().objectIds())
-    for (const geometry::Grasp& g : none.world().grasps(object)) EXPECT_FALSE(g.approach.has_value());
+  const auto none = HybridProblem::share(HybridProblem::load(dir / "problem1.links.yaml"));
+  for (geometry::RobotId object : none->world().objectIds())
+    for (const geometry::Grasp& g : none->world().grasps(object)) EXPECT_FALSE(g.approach.has_value());
   EXPECT_EQ(graspNodesWithAnApproach(none), 0);
 }
 
