@@ -20,6 +20,7 @@
 #include "motion/path.hpp"
 #include "motion/robot_adapter.hpp"
 #include "motion/shortcut.hpp"
+#include "post/solution_model.hpp"
 
 namespace asymov::post {
 
@@ -28,238 +29,7 @@ namespace {
 namespace geo = asymov::geometry;
 using hybrid::ActionKind;
 using motion::Config;
-
-Config toConfig(const std::vector<double>& v) {
-  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
-}
-std::vector<double> toVector(const Config& q) { return std::vector<double>(q.data(), q.data() + q.size()); }
-std::span<const double> span(const Config& q) { return {q.data(), static_cast<std::size_t>(q.size())}; }
-
-// Where an object is, reduced to what the timelines need.
-struct ObjectState {
-  enum class Kind { kAbsent, kResting, kHeld } kind = Kind::kResting;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // resting (or absent: where it would be)
-  int holder = -1;                                         // robot index when held
-};
-
-bool operator==(const ObjectState& a, const ObjectState& b) {
-  if (a.kind != b.kind) return false;
-  if (a.kind == ObjectState::Kind::kHeld) return a.holder == b.holder;
-  return a.pose.matrix() == b.pose.matrix();
-}
-
-// One step of the solution, with what the timelines need precomputed.
-struct StepModel {
-  ActionKind kind = ActionKind::kSymbolic;
-  std::string label;
-  int robot = -1;  // index into World::robotIds(), -1 for none
-  // The robot's composition during [start, end) and after, and its configuration (motions
-  // follow `path`; every other step keeps `config`).
-  geo::ComposedRobot during, after;
-  Config config, configAfter;
-  // Motions: the mover's space, the path, cumulative arc lengths.
-  std::shared_ptr<const motion::ConfigurationSpace> space;
-  std::vector<Config> path;
-  std::vector<double> arc;
-  double length = 0.0;
-  // Objects whose state the step changes.
-  struct Change {
-    int object = 0;
-    ObjectState during, after;
-  };
-  std::vector<Change> changes;
-  std::set<int> touched;  // objects the step changes, carries, takes or leaves
-  const hybrid::SolutionStep* source = nullptr;
-
-  bool moves() const { return kind == ActionKind::kMotion && length > 0.0; }
-};
-
-// The solution checked against the world and precomputed once.
-struct Model {
-  const geo::World* world = nullptr;
-  std::vector<geo::RobotId> robots, objects;
-  std::map<geo::RobotId, int> robotIndex, objectIndex;
-  std::vector<geo::ComposedRobot> initialRobots;
-  std::vector<Config> initialConfigs;
-  std::vector<ObjectState> initialObjects;
-  std::vector<StepModel> steps;
-  geo::ApproachRule approach;  // where forks may touch a resting load (geometry/contact.hpp)
-};
-
-[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("postprocess: " + what); }
-
-std::string stepName(std::size_t i, const hybrid::SolutionStep& s) {
-  return fmt::format("step {} ({})", i, s.label.empty() ? hybrid::toString(s.kind) : s.label);
-}
-
-ObjectState objectState(const Model& m, const hybrid::ObjectWhere& w, const std::string& where) {
-  ObjectState s;
-  s.pose = w.pose;
-  if (w.held) {
-    auto it = m.robotIndex.find(w.holder);
-    if (it == m.robotIndex.end())
-      fail(fmt::format("{}: object '{}' is held by something that is not a robot of the world", where,
-                       m.world->robot(w.object).name()));
-    s.kind = ObjectState::Kind::kHeld;
-    s.holder = it->second;
-  } else {
-    s.kind = w.present ? ObjectState::Kind::kResting : ObjectState::Kind::kAbsent;
-  }
-  return s;
-}
-
-void checkSnapshot(const Model& m, const hybrid::Snapshot& snap, const std::string& where) {
-  const geo::World& world = *m.world;
-  if (snap.robots.size() != m.robots.size() || snap.objects.size() != m.objects.size())
-    fail(fmt::format("{}: the snapshot has {} robots and {} objects, the world {} and {}", where, snap.robots.size(),
-                     snap.objects.size(), m.robots.size(), m.objects.size()));
-  for (std::size_t k = 0; k < m.robots.size(); ++k) {
-    const auto& r = snap.robots[k];
-    if (r.robot.robot() != m.robots[k])
-      fail(fmt::format("{}: snapshot robot {} is not '{}'", where, k, world.robot(m.robots[k]).name()));
-    if (static_cast<int>(r.config.size()) != world.robot(m.robots[k]).variableCount())
-      fail(fmt::format("{}: the configuration of '{}' has {} values, not {}", where, world.robot(m.robots[k]).name(),
-                       r.config.size(), world.robot(m.robots[k]).variableCount()));
-  }
-  for (std::size_t k = 0; k < m.objects.size(); ++k) {
-    const hybrid::ObjectWhere& o = snap.objects[k];
-    if (o.object != m.objects[k])
-      fail(fmt::format("{}: snapshot object {} is not '{}'", where, k, world.robot(m.objects[k]).name()));
-    const ObjectState s = objectState(m, o, where);
-    const bool composed =
-        s.kind == ObjectState::Kind::kHeld && snap.robots[static_cast<std::size_t>(s.holder)].robot.holds(o.object);
-    if ((s.kind == ObjectState::Kind::kHeld) != composed)
-      fail(fmt::format("{}: object '{}' is {} but its holder's composed robot {}", where, world.robot(o.object).name(),
-                       s.kind == ObjectState::Kind::kHeld ? "held" : "not held",
-                       composed ? "does not hold it" : "holds it"));
-  }
-  for (std::size_t k = 0; k < m.robots.size(); ++k)
-    for (const geo::Attachment& a : snap.robots[k].robot.attachments()) {
-      auto it = m.objectIndex.find(a.object);
-      if (it == m.objectIndex.end() || !snap.objects[static_cast<std::size_t>(it->second)].held ||
-          snap.objects[static_cast<std::size_t>(it->second)].holder != m.robots[k])
-        fail(fmt::format("{}: '{}' holds '{}' but the snapshot does not say so", where, world.robot(m.robots[k]).name(),
-                         world.robot(a.object).name()));
-    }
-}
-
-Model buildModel(const geo::World& world, const hybrid::Solution& solution, const geo::ApproachRule& approach) {
-  Model m;
-  m.world = &world;
-  m.approach = approach;
-  m.robots = world.robotIds();
-  m.objects = world.objectIds();
-  for (std::size_t k = 0; k < m.robots.size(); ++k) m.robotIndex[m.robots[k]] = static_cast<int>(k);
-  for (std::size_t k = 0; k < m.objects.size(); ++k) m.objectIndex[m.objects[k]] = static_cast<int>(k);
-
-  const std::size_t n = solution.steps.size();
-  auto snapshot = [&](std::size_t i) -> const hybrid::Snapshot& {
-    return i < n ? solution.steps[i].before : solution.final;
-  };
-  checkSnapshot(m, snapshot(0), n ? stepName(0, solution.steps[0]) : "the final snapshot");
-  for (std::size_t k = 0; k < m.robots.size(); ++k) {
-    m.initialRobots.push_back(snapshot(0).robots[k].robot);
-    m.initialConfigs.push_back(toConfig(snapshot(0).robots[k].config));
-  }
-  for (const hybrid::ObjectWhere& o : snapshot(0).objects)
-    m.initialObjects.push_back(objectState(m, o, "the first snapshot"));
-
-  std::vector<Config> current = m.initialConfigs;
-  for (std::size_t i = 0; i < n; ++i) {
-    const hybrid::SolutionStep& s = solution.steps[i];
-    const std::string name = stepName(i, s);
-    const hybrid::Snapshot& before = snapshot(i);
-    const hybrid::Snapshot& after = snapshot(i + 1);
-    checkSnapshot(m, after, i + 1 < n ? stepName(i + 1, solution.steps[i + 1]) : "the final snapshot");
-    StepModel st;
-    st.kind = s.kind;
-    st.label = s.label;
-    st.source = &s;
-    if (s.robot.valid()) {
-      auto it = m.robotIndex.find(s.robot);
-      if (it == m.robotIndex.end()) fail(name + ": its robot is not a robot of the world");
-      st.robot = it->second;
-    } else if (s.kind != ActionKind::kSymbolic) {
-      fail(name + ": a " + std::string(hybrid::toString(s.kind)) + " needs its robot");
-    }
-    const std::size_t r = static_cast<std::size_t>(std::max(st.robot, 0));
-    if (st.robot >= 0) {
-      st.after = after.robots[r].robot;
-      st.config = current[r];
-      st.configAfter = current[r];
-    }
-    switch (s.kind) {
-      case ActionKind::kMotion: {
-        if (s.mover.robot() != s.robot) fail(name + ": the mover is not the step's robot");
-        if (!(s.mover == before.robots[r].robot))
-          fail(name + ": the mover is not the robot as the snapshot composes it (" +
-               before.robots[r].robot.describe(world) + ")");
-        if (s.path.size() < 2) fail(name + ": a motion needs a path of at least 2 configurations");
-        const int dims = world.robot(s.robot).variableCount();
-        for (const auto& q : s.path)
-          if (static_cast<int>(q.size()) != dims)
-            fail(fmt::format("{}: a path configuration has {} values, not {}", name, q.size(), dims));
-        st.during = s.mover;
-        st.space = motion::robotSpace(world, s.mover);
-        for (const auto& q : s.path) st.path.push_back(toConfig(q));
-        st.arc.push_back(0.0);
-        for (std::size_t k = 1; k < st.path.size(); ++k)
-          st.arc.push_back(st.arc.back() + st.space->distance(st.path[k - 1], st.path[k]));
-        st.length = st.arc.back();
-        if (st.space->distance(st.path.front(), current[r]) > 1e-6)
-          fail(name + ": the path does not start where the robot is (" + st.space->format(current[r]) + ")");
-        st.config = st.path.front();
-        st.configAfter = st.path.back();
-        current[r] = st.path.back();
-        for (const geo::Attachment& a : s.mover.attachments()) st.touched.insert(m.objectIndex.at(a.object));
-        break;
-      }
-      case ActionKind::kComposition:
-      case ActionKind::kDecomposition: {
-        auto it = m.objectIndex.find(s.object);
-        if (it == m.objectIndex.end()) fail(name + ": its object is not an object of the world");
-        st.touched.insert(it->second);
-        const bool composition = s.kind == ActionKind::kComposition;
-        st.during = composition ? after.robots[r].robot : before.robots[r].robot;
-        if (!st.during.holds(s.object))
-          fail(fmt::format("{}: '{}' does not hold '{}' {} the step", name, world.robot(s.robot).name(),
-                           world.robot(s.object).name(), composition ? "after" : "before"));
-        break;
-      }
-      case ActionKind::kSymbolic:
-        if (st.robot >= 0) st.during = before.robots[r].robot;
-        break;
-    }
-    // Robots other than the step's own keep their composition.
-    for (std::size_t k = 0; k < m.robots.size(); ++k)
-      if (static_cast<int>(k) != st.robot && !(before.robots[k].robot == after.robots[k].robot))
-        fail(fmt::format("{}: '{}' changes its loads in a step that is not its own", name,
-                         world.robot(m.robots[k]).name()));
-    for (std::size_t o = 0; o < m.objects.size(); ++o) {
-      const ObjectState b = objectState(m, before.objects[o], name);
-      const ObjectState a = objectState(m, after.objects[o], name);
-      if (b == a) continue;
-      StepModel::Change c;
-      c.object = static_cast<int>(o);
-      c.after = a;
-      using K = ObjectState::Kind;
-      if (b.kind == K::kHeld || a.kind == K::kHeld) {
-        c.during.kind = K::kHeld;
-        c.during.holder = b.kind == K::kHeld ? b.holder : a.holder;
-        if (c.during.holder != st.robot || !st.during.holds(m.objects[o]))
-          fail(fmt::format("{}: '{}' is taken or left by a step that does not hold it", name,
-                           world.robot(m.objects[o]).name()));
-      } else {
-        c.during.kind = (b.kind == K::kResting || a.kind == K::kResting) ? K::kResting : K::kAbsent;
-        c.during.pose = b.kind == K::kResting ? b.pose : a.pose;
-      }
-      st.changes.push_back(c);
-      st.touched.insert(static_cast<int>(o));
-    }
-    m.steps.push_back(std::move(st));
-  }
-  return m;
-}
+using namespace detail;  // the solution model (solution_model.hpp)
 
 // Which things are where under a (partial) schedule. Steps are added in plan order; each
 // robot's steps and each object's changing steps must not overlap (coordination's constraints).
@@ -391,10 +161,11 @@ void sceneAt(const Model& m, const Timeline& tl, double t, Scene& scene) {
   poseRobots(m, scene);
 }
 
-// The links of robot r that may touch resting object o in `scene`: its forks near a grasp of it
-// (the search's approach rule, geometry/contact.hpp); empty when none may.
+// The links of robot r that may touch resting object o in `scene`: the touch links of a grasp's
+// approach that r is near (the world's rule, the search's too: geometry/contact.hpp); empty
+// when none may.
 std::vector<int> approachLinks(const Model& m, const Scene& scene, std::size_t r, std::size_t o) {
-  return geo::approachLinks(*m.world, m.robots[r], scene.linkPoses[r], m.objects[o], scene.objects[o].pose, m.approach);
+  return geo::approachLinks(*m.world, m.robots[r], scene.linkPoses[r], m.objects[o], scene.objects[o].pose);
 }
 
 // Robot r (with its loads) against resting object o alone, when some of r's links may touch it:
@@ -433,7 +204,7 @@ class PairChecker {
   explicit PairChecker(std::shared_ptr<const geo::World> world) : checker_(world), set_(*world) {}
 
   // Robot r (with its loads) against the other robots (except `skipRobots`) and the resting
-  // objects (those its forks approach by the approach rule).
+  // objects (those it approaches by the approach rule of a grasp).
   bool robotCollides(const Model& m, const Scene& scene, std::size_t r, const std::vector<bool>& skipRobots,
                      geo::CollisionReport* report) {
     approached_.clear();
@@ -838,7 +609,7 @@ double automaticTimeStep(const geo::World& world, const hybrid::Solution& soluti
 std::vector<Track> makeTracks(const geo::World& world, const hybrid::Solution& solution,
                               const std::vector<TimedStep>& schedule, double timeStep) {
   if (!(timeStep > 0.0)) fail("the time step must be positive");
-  const Model m = buildModel(world, solution, {});
+  const Model m = buildModel(world, solution);
   checkSchedule(m, schedule);
   return tracksOf(m, schedule, timeStep);
 }
@@ -850,12 +621,12 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   if (!(o.speed > 0.0) || !(o.resolution > 0.0) || !(o.graspDuration >= 0.0) || !(o.symbolicDuration >= 0.0) ||
       !(o.fineTimeStep >= 0.0) || !(o.startStep >= 0.0))
     fail("speed and resolution must be positive; durations, the fine time step and the start step >= 0");
-  buildModel(*world, solution, o.approach);  // validates the input before any work
+  buildModel(*world, solution);  // validates the input before any work
 
   Trajectories out;
   hybrid::Solution shorter = solution;
   std::tie(out.pathLengthBefore, out.pathLengthAfter) = shortcutMotions(world, shorter, o);
-  const Model m = buildModel(*world, shorter, o.approach);
+  const Model m = buildModel(*world, shorter);
   const double dt = timeStepFor(*world, shorter, o);
 
   out.sequential = sequentialSchedule(m, o);
@@ -866,16 +637,16 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   out.absences = absencesOf(m, out.coordinated);
   for (const hybrid::SolutionStep& s : shorter.steps)
     out.paths.push_back(s.kind == ActionKind::kMotion ? s.path : decltype(s.path){});
-  out.check = checkTrajectories(world, shorter, out, dt, o.approach);
+  out.check = checkTrajectories(world, shorter, out, dt);
   return out;
 }
 
 FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybrid::Solution& solution,
-                            const Trajectories& t, double timeStep, const geo::ApproachRule& approach) {
+                            const Trajectories& t, double timeStep) {
   if (!world) fail("no world");
   if (!(timeStep > 0.0)) fail("the fine check's time step must be positive");
   const geo::World& w = *world;
-  const Model m = buildModel(w, solution, approach);
+  const Model m = buildModel(w, solution);
   checkSchedule(m, t.coordinated);
   Timeline tl(m);
   for (const TimedStep& ts : t.coordinated) tl.add(ts.step, ts.start, ts.end);
@@ -942,7 +713,7 @@ FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybri
         if (links.empty())
           set.addObject(m.objects[o], scene.objects[o].pose);
         else
-          approached.emplace_back(o, std::move(links));  // its forks near a grasp of it
+          approached.emplace_back(o, std::move(links));  // near a grasp of it with an approach
       }
       if (!set.parts().empty()) checker.collidesWithObstacles(robot, qr, set, &report);
       for (const auto& [o, links] : approached) approachCollides(m, scene, r, o, links, checker, set, &report);
