@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "task/heuristics.hpp"
+#include "task/registry.hpp"
 
 namespace asymov::task {
 
@@ -39,12 +40,7 @@ Cost Heuristic::evaluate(std::span<const FactId> trueFacts, std::vector<Operator
 }
 
 std::unique_ptr<Heuristic> createHeuristic(const Task& task, std::string_view name, CostType costType) {
-  if (name == "goalcount") return std::make_unique<GoalCountHeuristic>(task, costType);
-  if (name == "max") return std::make_unique<MaxHeuristic>(task, costType);
-  if (name == "add") return std::make_unique<AdditiveHeuristic>(task, costType);
-  if (name == "ff") return std::make_unique<FFHeuristic>(task, costType);
-  throw std::invalid_argument("unknown heuristic \"" + std::string(name) +
-                              "\" (expected one of: ff, add, max, goalcount)");
+  return heuristicRegistry().at(name).value.create(task, costType);
 }
 
 GoalCountHeuristic::GoalCountHeuristic(const Task& task, CostType costType)

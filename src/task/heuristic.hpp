@@ -68,7 +68,8 @@ class Heuristic {
   FactSet scratch_;
 };
 
-// "goalcount", "max", "add" or "ff"; throws std::invalid_argument for another name.
+// A heuristic of the registry (task/registry.hpp: ff, add, max, goalcount); throws
+// std::invalid_argument naming the registered ones for another name.
 std::unique_ptr<Heuristic> createHeuristic(const Task& task, std::string_view name, CostType costType);
 
 }  // namespace asymov::task

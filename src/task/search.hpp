@@ -140,8 +140,8 @@ std::unique_ptr<SearchEngine> makeEnforcedHillClimbing(const Task& task, Heurist
 // ---------------------------------------------------------------- configuration by name
 
 struct SearchConfig {
-  std::string search = "lazy-gbfs";     // lazy-gbfs | eager-gbfs | ehc | wastar | astar
-  std::string heuristic = "ff";         // ff | add | max | goalcount
+  std::string search = "lazy-gbfs";     // a name of searchRegistry() (task/registry.hpp)
+  std::string heuristic = "ff";         // a name of heuristicRegistry()
   CostType costType = CostType::kUnit;  // for heuristic and g; plans report the task's costs
   double weight = 5.0;                  // wastar only, >= 1
   // Preferred operators (helpful actions). Unset: on for lazy-gbfs, eager-gbfs and ehc with ff
