@@ -29,11 +29,7 @@ void registerAll(CLI::App& app, int& exitCode) {
 
 int main(int argc, char** argv) {
   using asymov::ExitCode;
-  CLI::App app{
-      "asymov: task and motion planning for several robots and movable objects.\n"
-      "Exit codes: 0 success, 1 internal error, 2 usage error, 3 input error,\n"
-      "4 unsupported input, 10 proven unsolvable, 11 no plan within the limit,\n"
-      "12 invalid plan, 13 collisions in the initial world (see docs/exit-codes.md)."};
+  CLI::App app{"asymov: task and motion planning for several robots and movable objects.\n" + asymov::exitCodesHelp()};
   app.require_subcommand(1);
   app.set_version_flag("--version", "asymov 0.1.0");
   int exitCode = 0;

@@ -2,6 +2,23 @@
 
 namespace asymov {
 
+namespace {
+constexpr ExitCodeInfo kExitCodes[] = {
+#define ASYMOV_EXIT_CODE_INFO(id, number, name, meaning) {ExitCode::id, name, meaning},
+    ASYMOV_EXIT_CODES(ASYMOV_EXIT_CODE_INFO)
+#undef ASYMOV_EXIT_CODE_INFO
+};
+}  // namespace
+
+std::span<const ExitCodeInfo> exitCodes() { return kExitCodes; }
+
+std::string exitCodesHelp() {
+  std::string out = "Exit codes (docs/exit-codes.md):";
+  for (const ExitCodeInfo& c : kExitCodes)
+    out += "\n  " + std::to_string(toInt(c.code)) + " " + c.name + ": " + c.meaning;
+  return out;
+}
+
 std::string SourceLocation::str() const {
   std::string out = file;
   if (line > 0) {

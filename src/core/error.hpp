@@ -5,6 +5,7 @@
 // reported by throwing InputError, which carries the source location when there is one. Its
 // what() is the complete message the user sees: "file:line:col: error: text".
 
+#include <span>
 #include <stdexcept>
 #include <string>
 
@@ -20,19 +21,36 @@ struct SourceLocation {
   std::string str() const;
 };
 
-// Exit codes of the asymov program (documented in docs/exit-codes.md).
+// Exit codes of the asymov program, one line each: X(enumerator, number, name, meaning). `asymov
+// --help` lists them from here, and docs/exit-codes.md documents each (a test checks both).
+#define ASYMOV_EXIT_CODES(X)                                                                               \
+  X(kSuccess, 0, "success", "solved; plan valid; world loaded without collision")                          \
+  X(kInternalError, 1, "internal error", "a bug in asymov: please report it")                              \
+  X(kUsageError, 2, "usage error", "bad command line")                                                     \
+  X(kInputError, 3, "input error", "a file is missing, malformed or inconsistent")                         \
+  X(kUnsupported, 4, "unsupported", "the input uses a language feature asymov does not support")           \
+  X(kUnsolvable, 10, "proven unsolvable", "search space exhausted, or goal unreachable in the relaxation") \
+  X(kLimitReached, 11, "limit reached", "no plan within the time or expansion limit")                      \
+  X(kPlanInvalid, 12, "plan invalid", "validate-plan: the plan does not solve the problem")                \
+  X(kInitialCollision, 13, "initial collision", "check: the world's initial state has collisions")         \
+  X(kTrajectoryCollision, 14, "trajectory collision", "solve: a plan, but its final trajectories collide")
+
 enum class ExitCode : int {
-  kSuccess = 0,              // solved, plan valid, world loaded without problem
-  kInternalError = 1,        // a bug: please report it
-  kUsageError = 2,           // bad command line
-  kInputError = 3,           // a file is missing, malformed or inconsistent
-  kUnsupported = 4,          // the input uses a language feature asymov does not support
-  kUnsolvable = 10,          // proven unsolvable (search space exhausted or goal relaxed-unreachable)
-  kLimitReached = 11,        // no plan within the time or expansion limit
-  kPlanInvalid = 12,         // validate-plan: the plan does not solve the problem
-  kInitialCollision = 13,    // check: the world's initial state has collisions
-  kTrajectoryCollision = 14  // solve: a plan, but the fine check of its final trajectories found a collision
+#define ASYMOV_EXIT_CODE_ENUMERATOR(id, number, name, meaning) id = number,
+  ASYMOV_EXIT_CODES(ASYMOV_EXIT_CODE_ENUMERATOR)
+#undef ASYMOV_EXIT_CODE_ENUMERATOR
 };
+
+struct ExitCodeInfo {
+  ExitCode code;
+  const char* name;     // "limit reached", as in docs/exit-codes.md
+  const char* meaning;  // one line
+};
+
+// Every exit code, in increasing order.
+std::span<const ExitCodeInfo> exitCodes();
+// "Exit codes:\n  0 success: solved; ...\n  1 internal error: ...": the text of `asymov --help`.
+std::string exitCodesHelp();
 
 inline int toInt(ExitCode code) { return static_cast<int>(code); }
 

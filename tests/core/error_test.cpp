@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+#include <string>
+
 namespace asymov {
 
 TEST(InputError, MessageCarriesFileLineAndColumn) {
@@ -21,6 +24,25 @@ TEST(InputError, LocationWithoutLineIsJustTheFile) {
   EXPECT_STREQ(e.what(), "missing.pddl: error: cannot open file");
   InputError bare({}, "no file");
   EXPECT_STREQ(bare.what(), "error: no file");
+}
+
+TEST(ExitCodes, TheTableHasEveryCodeOnceInIncreasingOrderWithANameAndAMeaning) {
+  std::set<std::string> names;
+  int previous = -1;
+  for (const ExitCodeInfo& c : exitCodes()) {
+    EXPECT_GT(toInt(c.code), previous);
+    previous = toInt(c.code);
+    EXPECT_TRUE(names.insert(c.name).second) << c.name;
+    EXPECT_NE(std::string(c.meaning), "");
+  }
+  EXPECT_EQ(toInt(exitCodes().front().code), 0);
+}
+
+TEST(ExitCodes, TheHelpTextListsEveryCode) {
+  const std::string help = exitCodesHelp();
+  for (const ExitCodeInfo& c : exitCodes())
+    EXPECT_NE(help.find("\n  " + std::to_string(toInt(c.code)) + " " + c.name + ": " + c.meaning), std::string::npos)
+        << c.name;
 }
 
 }  // namespace asymov
