@@ -15,6 +15,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
+#include "cli/verbosity.hpp"
 #include "core/error.hpp"
 #include "task/pipeline.hpp"
 
@@ -130,6 +131,7 @@ void addBenchPddlCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("--csv", opts->csv, "CSV file to write, one row per run")->capture_default_str();
   cmd->add_option("--repeat", opts->repeat, "runs per instance")->check(CLI::Range(1, 1000))->capture_default_str();
   addSearchOptions(*cmd, opts->search);
+  addVerbosityOptions(*cmd);
   cmd->callback([opts, &exitCode] {
     const auto instances = findInstances(opts->dir);
     const task::PipelineOptions options = toPipelineOptions(opts->search);

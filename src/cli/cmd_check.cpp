@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/verbosity.hpp"
 #include "core/error.hpp"
 #include "geometry/collision.hpp"
 #include "io/world_loader.hpp"
@@ -49,7 +50,7 @@ void addCheckCommand(CLI::App& app, int& exitCode) {
                          "against the static world, against each other, and self-collisions.\n"
                          "Exit codes: 0 nothing collides, 13 something collides, 3 input error.");
   cmd->add_option("world", opts->world, "world file (YAML, docs/world-format.md)")->required();
-  cmd->add_flag("--quiet,-q", opts->quiet, "print the collisions only");
+  addVerbosityOptions(*cmd, &opts->quiet, "print the collisions only");
   cmd->callback([opts, &exitCode] {
     auto world = io::loadWorld(opts->world);
     if (!opts->quiet) printSummary(*world);

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/verbosity.hpp"
 #include "core/error.hpp"
 #include "io/generate.hpp"
 
@@ -27,6 +28,7 @@ void addGenerateCommand(CLI::App& app, int& exitCode) {
                          "the world before they are written.\nExit codes: 0 written, 3 input error.");
   cmd->add_option("meta", opts->meta, "meta-description (YAML, docs/links-format.md)")->required();
   cmd->add_flag("--dry-run,-n", opts->dryRun, "check and print the file names, write nothing");
+  addVerbosityOptions(*cmd);
   cmd->callback([opts, &exitCode] {
     auto generated = io::generateBasicProblem(opts->meta);
     if (!opts->dryRun) io::writeGeneratedProblem(generated);

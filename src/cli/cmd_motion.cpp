@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/verbosity.hpp"
 #include "core/error.hpp"
 #include "geometry/collision.hpp"
 #include "io/world_loader.hpp"
@@ -171,7 +172,7 @@ void addMotionCommand(CLI::App& app, int& exitCode) {
   cmd->add_flag("--no-shortcut", opts->noShortcut, "print the roadmap path as found");
   cmd->add_flag("--no-certify", opts->noCertify,
                 "check paths at --resolution only (faster; a finer re-check may then find contacts)");
-  cmd->add_flag("--quiet,-q", opts->quiet, "print the result and the path only");
+  addVerbosityOptions(*cmd, &opts->quiet, "print the result and the path only");
   cmd->callback([opts, &exitCode] { exitCode = runMotion(*opts); });
 }
 

@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
+#include "cli/verbosity.hpp"
 #include "core/error.hpp"
 #include "task/pipeline.hpp"
 
@@ -38,7 +39,7 @@ void addPlanCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("domain", opts->domain, "PDDL domain file")->required();
   cmd->add_option("problem", opts->problem, "PDDL problem file")->required();
   cmd->add_option("--plan-file", opts->planFile, "also write the plan (without statistics) to this file");
-  cmd->add_flag("--quiet,-q", opts->quiet, "print the plan only, no statistics");
+  addVerbosityOptions(*cmd, &opts->quiet, "print the plan only, no statistics");
   addSearchOptions(*cmd, opts->search);
   cmd->callback([opts, &exitCode] {
     const task::PipelineOptions pipelineOptions = toPipelineOptions(opts->search);

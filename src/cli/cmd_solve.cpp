@@ -10,6 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/solve_common.hpp"
+#include "cli/verbosity.hpp"
 #include "core/error.hpp"
 
 namespace asymov::cli {
@@ -27,7 +28,7 @@ void addSolveCommand(CLI::App& app, int& exitCode) {
   addSolveOptions(*cmd, *opts);
   cmd->add_option("--out", opts->out, "folder for plan.txt and result.json (created)");
   cmd->add_option("--html", opts->html, "write a self-contained 3D replay page (docs/viewer.md)");
-  cmd->add_flag("--quiet,-q", opts->quiet, "no progress on stderr; print the plan and one status line");
+  addVerbosityOptions(*cmd, &opts->quiet, "no progress on stderr; print the plan and one status line");
   cmd->callback([opts, &exitCode] { exitCode = runSolve(*opts); });
 }
 

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/verbosity.hpp"
 #include "core/error.hpp"
 #include "pddl/parser.hpp"
 #include "task/validator.hpp"
@@ -24,6 +25,7 @@ void addValidatePlanCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("domain", opts->domain, "PDDL domain file")->required();
   cmd->add_option("problem", opts->problem, "PDDL problem file")->required();
   cmd->add_option("plan", opts->plan, "plan file, one (action arg ...) a line")->required();
+  addVerbosityOptions(*cmd);
   cmd->callback([opts, &exitCode] {
     const pddl::Domain domain = pddl::parseDomainFile(opts->domain);
     const pddl::Problem problem = pddl::parseProblemFile(opts->problem, domain);

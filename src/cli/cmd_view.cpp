@@ -9,6 +9,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/verbosity.hpp"
 #include "core/error.hpp"
 #include "io/html_export.hpp"
 #include "io/world_loader.hpp"
@@ -38,6 +39,7 @@ void addViewCommand(CLI::App& app, int& exitCode) {
   cmd->add_option("-o,--output", opts->output, "the HTML file to write")->required();
   cmd->add_option("--replay", opts->replay, "motions to replay (asymov_replay JSON, docs/viewer.md)");
   cmd->add_option("--title", opts->title, "title of the page (default: the world's name)");
+  addVerbosityOptions(*cmd);
   cmd->callback([opts, &exitCode] {
     std::shared_ptr<const geometry::World> world;
     io::ViewContent content;

@@ -4,11 +4,10 @@
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
-#include <fstream>
-
 #include "core/error.hpp"
 #include "core/timer.hpp"
 #include "io/html_export.hpp"
+#include "post/plan_file.hpp"
 #include "post/postprocess.hpp"
 #include "post/report.hpp"
 #include "task/plan.hpp"
@@ -17,55 +16,10 @@ namespace asymov::cli {
 
 void addSolveOptions(CLI::App& cmd, SolveOptions& o) {
   cmd.add_option("problem", o.problem, "links file (docs/links-format.md), or a folder holding one")->required();
-  cmd.add_option("--seed", o.seed, "random seed (same seed, same plan)")->capture_default_str();
-  cmd.add_option("--time-limit", o.timeLimit, "seconds of search at most")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--step-limit", o.stepLimit, "search steps at most (0: no limit)")->capture_default_str();
-  cmd.add_option("--heuristic", o.heuristic,
-                 "hybrid (relaxed plan + roadmap connectivity), symbolic (relaxed plan) or none")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"hybrid", "symbolic", "none"}));
-  cmd.add_option("--strategy", o.strategy, "learning strategy: plan, uniform or auto (docs/hybrid.md)")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"plan", "uniform", "auto"}));
-  cmd.add_option("--static", o.staticLearning,
-                 "static roadmaps: N learning actions per learning unit first, then search without learning")
-      ->capture_default_str();
-  cmd.add_option("--resolution", o.resolution, "collision checking step along paths (m)")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  cmd.add_option("--fine-resolution", o.fineResolution,
-                 "validation checks the edges of the paths it uses so that no robot point moves more than this "
-                 "between checks (m; 0: at --resolution only, the static world not checked again)")
-      ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
-  cmd.add_option("--prm-steps", o.prmSteps, "visibility-PRM steps of one learning action (default 20)");
-  cmd.add_option("--connection-distance", o.connectionDistance,
-                 "longest local path tried when growing roadmaps, in metric units (default 6)");
+  addPlannerOptions(cmd, o, PlannerCommand::kSolve);
   cmd.add_flag("--no-shortcut", o.noShortcut, "post-processing: keep the search's paths (no shortcuts)");
   cmd.add_flag("--no-coordination", o.noCoordination,
                "post-processing: the steps one after another (no overlap in time between robots)");
-  cmd.add_flag("--certify", o.certify,
-               "certify every roadmap edge by clearance as well (about 4x slower; the final trajectories are "
-               "re-checked finely either way)");
-}
-
-hybrid::PlannerOptions toPlannerOptions(const SolveOptions& o) {
-  hybrid::PlannerOptions p;
-  p.seed = o.seed;
-  p.timeLimit = o.timeLimit;
-  p.stepLimit = o.stepLimit;
-  p.heuristic = *hybrid::heuristicModeFromName(o.heuristic);
-  p.strategy = *hybrid::strategyFromName(o.strategy);
-  p.learning = o.staticLearning == 0;
-  if (!p.learning) p.staticLearning = o.staticLearning;
-  p.geometry.resolution = o.resolution;
-  p.geometry.fineResolution = o.fineResolution;
-  p.geometry.certify = o.certify;
-  if (o.prmSteps) p.geometry.prmStepsPerLearning = o.prmSteps;
-  if (o.connectionDistance > 0) p.geometry.maxConnectionDistance = o.connectionDistance;
-  return p;
 }
 
 std::filesystem::path findLinksFile(const std::string& problem) {
@@ -90,20 +44,10 @@ std::filesystem::path findLinksFile(const std::string& problem) {
   return p;
 }
 
-int runSolve(const SolveOptions& o) {
-  const auto linksFile = findLinksFile(o.problem);
-  auto problem = hybrid::HybridProblem::load(linksFile);
-  hybrid::PlannerOptions options = toPlannerOptions(o);
-  const bool terminal = !o.quiet && isatty(STDERR_FILENO);
-  if (terminal) {
-    options.progress = [](const hybrid::PlannerOptions::Progress& p) {
-      fmt::print(stderr, "\r{:7.2f} s  {:6} steps  front {:5} states  {:6} roadmap nodes  best h {:3}   ", p.seconds,
-                 p.steps, p.states, p.nodes, p.bestHeuristic);
-    };
-  }
-  hybrid::HybridPlanner planner(problem, options);
-  hybrid::PlannerResult r = planner.solve();
-  if (terminal) fmt::print(stderr, "\r{:80}\r", "");
+namespace {
+
+// The status line, the plan and, unless quiet, the search's statistics; why when not solved.
+void printSearchResult(const hybrid::PlannerResult& r, bool quiet) {
   const auto& s = r.stats;
   fmt::print("status: {} ({} steps, {:.3f} s search{})\n", hybrid::toString(r.status), s.steps, s.searchSeconds,
              r.stopReason.empty() ? "" : ", " + r.stopReason);
@@ -111,7 +55,7 @@ int runSolve(const SolveOptions& o) {
     fmt::print("plan ({} actions):\n", r.plan.size());
     for (const auto& line : r.plan) fmt::print("  {}\n", line);
   }
-  if (!o.quiet) {
+  if (!quiet) {
     fmt::print(
         "search: {} steps, {} states, {} learning actions ({} useful), {} actions applied, {} evaluations, "
         "{} pending re-tried after a merge, {} blocked motions, {} adaptations, {} re-instantiations\n",
@@ -138,25 +82,83 @@ int runSolve(const SolveOptions& o) {
       fmt::print("  {:45} {:5} nodes {:5} edges {:4} components\n", m.name, m.nodes, m.edges, m.components);
   }
   for (const auto& line : r.explanation) fmt::print("why: {}\n", line);
-  std::optional<post::Trajectories> trajectories;
-  if (r.solution) {
-    post::PostprocessOptions post;
-    post.seed = o.seed;
-    post.shortcut = !o.noShortcut;
-    post.coordinate = !o.noCoordination;
-    Timer postTimer;
-    trajectories = post::postprocess(problem.linked.world, *r.solution, post);
-    const double postSeconds = postTimer.seconds();
-    const auto& t = *trajectories;
-    fmt::print(
-        "trajectories: path length {:.2f} -> {:.2f} after shortcuts; makespan {:.1f} s sequential, {:.1f} s "
-        "coordinated; fine check {} ({} samples every {:.4f} s)\n",
-        t.pathLengthBefore, t.pathLengthAfter, t.makespanSequential, t.makespanCoordinated,
-        t.check.ok ? "collision-free" : "FAILED", t.check.samples, t.check.timeStep);
-    for (const auto& c : t.check.collisions) fmt::print("  collision: {}\n", c);
-    for (const auto& n : t.notes) fmt::print("  note: {}\n", n);
-    if (!o.quiet) fmt::print("time: post-processing {:.3f} s\n", postSeconds);
+}
+
+// Post-processing of a solution, with its summary line.
+post::Trajectories postprocessSolution(const hybrid::HybridProblem& problem, const hybrid::Solution& solution,
+                                       const SolveOptions& o) {
+  post::PostprocessOptions post;
+  post.seed = o.seed;
+  post.shortcut = !o.noShortcut;
+  post.coordinate = !o.noCoordination;
+  Timer postTimer;
+  post::Trajectories t = post::postprocess(problem.linked.world, solution, post);
+  const double postSeconds = postTimer.seconds();
+  fmt::print(
+      "trajectories: path length {:.2f} -> {:.2f} after shortcuts; makespan {:.1f} s sequential, {:.1f} s "
+      "coordinated; fine check {} ({} samples every {:.4f} s)\n",
+      t.pathLengthBefore, t.pathLengthAfter, t.makespanSequential, t.makespanCoordinated,
+      t.check.ok ? "collision-free" : "FAILED", t.check.samples, t.check.timeStep);
+  for (const auto& c : t.check.collisions) fmt::print("  collision: {}\n", c);
+  for (const auto& n : t.notes) fmt::print("  note: {}\n", n);
+  if (!o.quiet) fmt::print("time: post-processing {:.3f} s\n", postSeconds);
+  return t;
+}
+
+// --out (plan.txt and result.json) and --html.
+void writeOutputs(const SolveOptions& o, const hybrid::HybridProblem& problem, const hybrid::PlannerResult& r,
+                  const post::SolveReport& report) {
+  if (!o.out.empty()) {
+    const std::filesystem::path dir(o.out);
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw InputError(SourceLocation{o.out, 0, 0}, "cannot create the folder: " + ec.message());
+    if (r.solution) post::writePlanFile(dir / "plan.txt", r.plan);
+    post::writeResultJson(dir / "result.json", problem.world(), report);
+    if (!o.quiet)
+      fmt::print("wrote {}{}\n", r.solution ? (dir / "plan.txt").string() + ", " : "", (dir / "result.json").string());
   }
+  if (!o.html.empty()) {
+    io::writeViewHtml(o.html, problem.world(), post::viewContentOf(problem.world(), report));
+    if (!o.quiet) fmt::print("wrote {}\n", o.html);
+  }
+}
+
+int exitCodeOf(const hybrid::PlannerResult& r, const std::optional<post::Trajectories>& trajectories) {
+  if (trajectories && !trajectories->check.ok) {
+    fmt::print(stderr,
+               "error: the final trajectories collide (fine check above); the plan is written, but do not execute "
+               "these trajectories (--certify proves every roadmap edge free of the static world, at about 4x the "
+               "search time)\n");
+    return toInt(ExitCode::kTrajectoryCollision);
+  }
+  switch (r.status) {
+    case hybrid::PlannerResult::Status::kSolved: return toInt(ExitCode::kSuccess);
+    case hybrid::PlannerResult::Status::kUnsolvable: return toInt(ExitCode::kUnsolvable);
+    case hybrid::PlannerResult::Status::kLimit: return toInt(ExitCode::kLimitReached);
+  }
+  return toInt(ExitCode::kInternalError);
+}
+
+}  // namespace
+
+int runSolve(const SolveOptions& o) {
+  const auto linksFile = findLinksFile(o.problem);
+  auto problem = hybrid::HybridProblem::load(linksFile);
+  hybrid::PlannerOptions options = toPlannerOptions(o);
+  const bool terminal = !o.quiet && isatty(STDERR_FILENO);
+  if (terminal) {
+    options.progress = [](const hybrid::PlannerOptions::Progress& p) {
+      fmt::print(stderr, "\r{:7.2f} s  {:6} steps  front {:5} states  {:6} roadmap nodes  best h {:3}   ", p.seconds,
+                 p.steps, p.states, p.nodes, p.bestHeuristic);
+    };
+  }
+  hybrid::HybridPlanner planner(problem, options);
+  hybrid::PlannerResult r = planner.solve();
+  if (terminal) fmt::print(stderr, "\r{:80}\r", "");
+  printSearchResult(r, o.quiet);
+  std::optional<post::Trajectories> trajectories;
+  if (r.solution) trajectories = postprocessSolution(problem, *r.solution, o);
   post::SolveReport report;
   report.linksFile = linksFile.string();
   report.worldFile = problem.links().world.string();
@@ -185,38 +187,8 @@ int runSolve(const SolveOptions& o) {
       report.roadmaps.push_back(std::move(d));
     }
   }
-  if (!o.out.empty()) {
-    const std::filesystem::path dir(o.out);
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw InputError(SourceLocation{o.out, 0, 0}, "cannot create the folder: " + ec.message());
-    if (r.solution) {
-      std::ofstream f(dir / "plan.txt");
-      for (const auto& line : r.plan) f << line << "\n";
-      f << "; cost = " << r.plan.size() << " (unit cost)\n";
-      if (!f) throw InputError(SourceLocation{(dir / "plan.txt").string(), 0, 0}, "cannot write the plan");
-    }
-    post::writeResultJson(dir / "result.json", problem.world(), report);
-    if (!o.quiet)
-      fmt::print("wrote {}{}\n", r.solution ? (dir / "plan.txt").string() + ", " : "", (dir / "result.json").string());
-  }
-  if (!o.html.empty()) {
-    io::writeViewHtml(o.html, problem.world(), post::viewContentOf(problem.world(), report));
-    if (!o.quiet) fmt::print("wrote {}\n", o.html);
-  }
-  if (trajectories && !trajectories->check.ok) {
-    fmt::print(stderr,
-               "error: the final trajectories collide (fine check above); the plan is written, but do not execute "
-               "these trajectories (--certify proves every roadmap edge free of the static world, at about 4x the "
-               "search time)\n");
-    return toInt(ExitCode::kTrajectoryCollision);
-  }
-  switch (r.status) {
-    case hybrid::PlannerResult::Status::kSolved: return toInt(ExitCode::kSuccess);
-    case hybrid::PlannerResult::Status::kUnsolvable: return toInt(ExitCode::kUnsolvable);
-    case hybrid::PlannerResult::Status::kLimit: return toInt(ExitCode::kLimitReached);
-  }
-  return toInt(ExitCode::kInternalError);
+  writeOutputs(o, problem, r, report);
+  return exitCodeOf(r, trajectories);
 }
 
 }  // namespace asymov::cli

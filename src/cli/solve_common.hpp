@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 
+#include "cli/planner_options.hpp"
 #include "hybrid/planner.hpp"
 
 namespace CLI {
@@ -12,29 +13,17 @@ class App;
 
 namespace asymov::cli {
 
-struct SolveOptions {
+// `solve`'s options: the planner's (shared with `bench`), then post-processing and output.
+struct SolveOptions : PlannerCommandOptions {
   std::string problem;
-  std::uint64_t seed = 1;
-  double timeLimit = 60.0;
-  std::uint64_t stepLimit = 0;
-  std::string heuristic = "hybrid";
-  std::string strategy = "auto";
-  std::size_t staticLearning = 0;  // > 0: static roadmaps of that many learning actions per unit
-  double resolution = 0.02;
-  double fineResolution = 0.01;
-  bool certify = false;
   bool noShortcut = false, noCoordination = false;  // post-processing steps left out
-  std::size_t prmSteps = 0;                         // 0: the planner's default
-  double connectionDistance = 0;                    // 0: the planner's default
   std::string out;
   std::string html;
   bool quiet = false;
 };
 
-// The planner options (--seed, --time-limit, --step-limit, --heuristic, --strategy, --static,
-// --resolution, --no-certify).
+// PROBLEM, the planner options (addPlannerOptions) and the post-processing flags.
 void addSolveOptions(CLI::App& cmd, SolveOptions& options);
-hybrid::PlannerOptions toPlannerOptions(const SolveOptions& options);
 // PROBLEM is a links file, or a folder with exactly one *.links.yaml; throws InputError.
 std::filesystem::path findLinksFile(const std::string& problem);
 int runSolve(const SolveOptions& options);

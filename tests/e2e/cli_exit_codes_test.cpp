@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/error.hpp"
 #include "run_program.hpp"
 
 namespace asymov {
@@ -35,6 +36,37 @@ TEST(CliExitCodes, HelpOnEverySubcommandExitsZero) {
   auto r = runAsymov({"--help"});
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_NE(r.out.find("plan"), std::string::npos);
+}
+
+// Every ExitCode is in `asymov --help` and has its row in docs/exit-codes.md.
+TEST(CliExitCodes, HelpAndDocsListEveryExitCode) {
+  const auto help = runAsymov({"--help"});
+  ASSERT_EQ(help.exitCode, 0);
+  const std::string docs = testing::readFile(std::string(ASYMOV_SOURCE_DIR) + "/docs/exit-codes.md");
+  for (const ExitCodeInfo& c : exitCodes()) {
+    const std::string number = std::to_string(toInt(c.code));
+    EXPECT_NE(help.out.find("\n  " + number + " " + c.name + ": "), std::string::npos) << c.name << "\n" << help.out;
+    EXPECT_NE(docs.find("\n| " + number + " | " + c.name + " | "), std::string::npos) << c.name;
+  }
+}
+
+// -v and -q on every subcommand: -v logs at debug level on stderr, -q and -v together are a
+// usage error.
+TEST(CliExitCodes, EverySubcommandTakesVerboseAndQuiet) {
+  for (const char* cmd :
+       {"plan", "validate-plan", "bench-pddl", "check", "generate", "motion", "solve", "bench", "view"}) {
+    auto r = runAsymov({cmd, "--help"});
+    EXPECT_NE(r.out.find("-v,--verbose"), std::string::npos) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("-q,--quiet"), std::string::npos) << cmd << ": " << r.out;
+  }
+  const std::string domain = kPddl + "gripper/domain.pddl", problem = kPddl + "gripper/prob01.pddl";
+  auto verbose = runAsymov({"plan", "-v", domain, problem});
+  EXPECT_EQ(verbose.exitCode, 0) << verbose.err;
+  EXPECT_NE(verbose.err.find("[debug] log level debug"), std::string::npos) << verbose.err;
+  auto quiet = runAsymov({"plan", "-q", domain, problem});
+  EXPECT_EQ(quiet.exitCode, 0) << quiet.err;
+  EXPECT_EQ(quiet.out.find("; expanded"), std::string::npos) << quiet.out;  // -q keeps its meaning: the plan only
+  EXPECT_EQ(runAsymov({"plan", "-q", "-v", domain, problem}).exitCode, 2);
 }
 
 TEST(CliExitCodes, UsageErrorsExitTwo) {

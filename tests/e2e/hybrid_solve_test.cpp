@@ -194,6 +194,28 @@ TEST(HybridBench, PrintsTheTableAndOneCsvRowPerRun) {
   EXPECT_EQ(bad.exitCode, 2);
 }
 
+// bench takes solve's planner options (one mapping for both) and says in its first line the ones
+// not at their defaults; --static-learning still works, with a warning, for old scripts.
+TEST(HybridBench, TakesThePlannerOptionsOfSolve) {
+  const std::string problem = kForklifts + "problem1-window-closed.links.yaml";
+  auto r = runAsymov({"bench", problem, "--runs", "1", "--configs", "none-learning,none-static", "--step-limit", "20",
+                      "--resolution", "0.03", "--fine-resolution", "0.015", "--connection-distance", "5", "--certify",
+                      "--static", "2", "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.err;
+  EXPECT_TRUE(has(r.out,
+                  "static roadmaps: 2 learning actions per unit, step limit 20, resolution 0.03 m, fine "
+                  "resolution 0.015 m, connection distance 5, roadmap edges certified\n"))
+      << r.out;
+  EXPECT_TRUE(has(r.out, "| none-learning |")) << r.out;
+  auto old = runAsymov({"bench", problem, "--runs", "1", "--configs", "none-static", "--step-limit", "5",
+                        "--static-learning", "2", "-q"});
+  ASSERT_EQ(old.exitCode, 0) << old.err;
+  EXPECT_TRUE(has(old.err, "warning: --static-learning is deprecated; use --static 2\n")) << old.err;
+  EXPECT_TRUE(has(old.out, "static roadmaps: 2 learning actions per unit")) << old.out;
+  EXPECT_EQ(runAsymov({"bench", problem, "--static", "0"}).exitCode, 2);
+  EXPECT_EQ(runAsymov({"bench", problem, "--heuristic", "none"}).exitCode, 2);  // --configs says it
+}
+
 // A configuration may name its learning strategy; its runs are then those of `solve` with that
 // strategy, and the table says the gain of every heuristic configuration over every one without.
 TEST(HybridBench, AConfigurationNamesItsStrategyAndTheGainIsPrinted) {
