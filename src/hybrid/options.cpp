@@ -1,5 +1,7 @@
 #include "hybrid/options.hpp"
 
+#include "hybrid/registry.hpp"
+
 namespace asymov::hybrid {
 
 const char* toString(HeuristicMode mode) {
@@ -20,16 +22,15 @@ const char* toString(Strategy strategy) {
   return "?";
 }
 
+// The registries (hybrid/registry.hpp) hold the one list of each.
 std::optional<HeuristicMode> heuristicModeFromName(const std::string& name) {
-  for (auto m : {HeuristicMode::kHybrid, HeuristicMode::kSymbolic, HeuristicMode::kNone})
-    if (name == toString(m)) return m;
-  return std::nullopt;
+  const auto* entry = heuristicModeRegistry().find(name);
+  return entry ? std::optional(entry->value) : std::nullopt;
 }
 
 std::optional<Strategy> strategyFromName(const std::string& name) {
-  for (auto s : {Strategy::kPlan, Strategy::kUniform, Strategy::kAuto})
-    if (name == toString(s)) return s;
-  return std::nullopt;
+  const auto* entry = strategyRegistry().find(name);
+  return entry ? std::optional(entry->value) : std::nullopt;
 }
 
 }  // namespace asymov::hybrid
