@@ -1,0 +1,142 @@
+#include "hybrid/geometric_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/error.hpp"
+#include "forklift_problems.hpp"
+#include "hybrid/planner.hpp"
+
+namespace asymov::hybrid {
+namespace {
+
+using examples::example;
+using examples::sharedProblem1;
+
+// An edge that cannot be proven free of the static world (one through the middle wall, put in
+// the roadmap by hand) is condemned: validation holds it blocked. A free one is certified.
+TEST(GeometricModel, AnEdgeNotCertifiedFreeIsCondemned) {
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
+  GeometricModel model(sp, {});
+  task::FactSet init(p.task, p.task.initialFacts());
+  const GeoState g = model.initialState(init);
+  const int u = model.transitUnit(0);
+  Unit& un = model.unit(u);
+  auto node = [&](double x, double y) {
+    motion::Config q = model.config(u, un.initialNode);
+    q[0] = x;
+    q[1] = y;
+    return un.roadmap->addNode(q);
+  };
+  // Either side of the middle wall (x in [-0.1, 0.1], y in [-1.0, 1.5]; the tines reach 1.9 m
+  // ahead of the base), and a free pair.
+  const motion::NodeId west = node(-3.0, 0.5), east = node(3.0, 0.5), west2 = node(-3.0, -0.5);
+  un.roadmap->addEdge(west, east);
+  un.roadmap->addEdge(west, west2);
+  const std::array<motion::NodeId, 1> toWest2{west2};
+  EXPECT_TRUE(model.certifyStatic(MotionPath{u, {west, west2}, 1.0}));
+  EXPECT_FALSE(model.certifyStatic(MotionPath{u, {west, east}, 6.0}));
+  // Validation sees the verdict, whatever it found before.
+  EXPECT_EQ(un.lazy->knownEdge(un.roadmap->findEdge(west, east), un.staticFine.key), false);
+  EXPECT_NE(un.lazy->knownEdge(un.roadmap->findEdge(west, west2), un.staticFine.key), false);
+  EXPECT_TRUE(model.findPath(u, west, toWest2, g).path);
+}
+
+TEST(GeometricModel, GraspsOfTheInitialPlacementsAndTheirPositions) {
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
+  GeometricModel model(sp, {});
+  task::FactSet init(p.task, p.task.initialFacts());
+  GeoState g = model.initialState(init);
+  const int box = model.objectIndex(*p.world().findRobot("flat-box"));
+  const int placement = g.objects[static_cast<std::size_t>(box)].placement;
+  ASSERT_GE(placement, 0);
+  const PlacementRecord& rec = model.placements()[static_cast<std::size_t>(placement)];
+  EXPECT_NEAR(rec.pose.translation().x(), 3.0, 1e-9);
+  // Both forklifts can take it by either end where it starts.
+  EXPECT_EQ(rec.grasps.size(), 4u);
+  const PositionId at = p.positionNamed("forklift-2-at-flat-box");
+  for (int gi : rec.grasps) {
+    const GraspRecord& gr = model.grasps()[static_cast<std::size_t>(gi)];
+    EXPECT_TRUE(model.nodeSatisfies(
+        gr.transitUnit, gr.transitNode,
+        p.positionNamed(gr.robotIndex == 0 ? "forklift-1-at-flat-box" : "forklift-2-at-flat-box"), g));
+    EXPECT_EQ(model.placements()[static_cast<std::size_t>(gr.placement)].object, rec.object);
+  }
+  // A grasp position of a robot is where the object rests now: not once it rests elsewhere.
+  const GraspRecord& any = model.grasps()[static_cast<std::size_t>(rec.grasps.back())];
+  GeoState moved = g;
+  moved.objects[static_cast<std::size_t>(box)].placement = model.placements().size() > 2 ? 1 : -1;
+  moved.objects[static_cast<std::size_t>(box)].placement = -1;
+  moved.objects[static_cast<std::size_t>(box)].holder = 0;
+  EXPECT_FALSE(model.nodeSatisfies(any.transitUnit, any.transitNode, at, moved));
+  // The initial position is the initial node only.
+  const PositionId start = p.positionNamed("forklift-2-start");
+  const Unit& t2 = model.unit(model.transitUnit(1));
+  EXPECT_TRUE(model.nodeSatisfies(model.transitUnit(1), t2.initialNode, start, g));
+  EXPECT_FALSE(model.nodeSatisfies(model.transitUnit(1), any.transitNode, start, g));
+}
+
+// The grasp nodes of the forklifts (alone) whose roadmap joins them to an approach node: the
+// same configuration with the base 1.3 m back along the fork frame's -x axis.
+int graspNodesWithAnApproach(const std::shared_ptr<const HybridProblem>& sp) {
+  const HybridProblem& p = *sp;
+  GeometricModel model(sp, {});
+  task::FactSet init(p.task, p.task.initialFacts());
+  model.initialState(init);
+  int count = 0;
+  for (const GraspRecord& gr : model.grasps()) {
+    const Unit& T = model.unit(gr.transitUnit);
+    const motion::Config& q = T.roadmap->config(gr.transitNode);
+    const geometry::Robot& robot = p.world().robot(T.robot.robot());
+    const std::vector<double> v(q.data(), q.data() + q.size());
+    const Eigen::Vector3d x = robot.framePose(*robot.findFrame("fork"), v).linear().col(0);
+    const Eigen::Vector2d back = q.head<2>() - 1.3 * x.head<2>().normalized();
+    for (const motion::Neighbor& n : T.roadmap->neighbors(gr.transitNode)) {
+      const motion::Config& b = T.roadmap->config(n.node);
+      if ((b.head<2>() - back).norm() < 1e-9 && b.tail(2) == q.tail(2)) {
+        ++count;
+        break;
+      }
+    }
+  }
+  return count;
+}
+
+// Approach nodes come from the world's grasps: problem1's world declares them, and without its
+// `approach:` lines (the default: no approach) no grasp node gets one.
+TEST(GeometricModel, ApproachNodesAreTheGraspsDeclaredApproaches) {
+  EXPECT_GE(graspNodesWithAnApproach(sharedProblem1()), 4);  // both forklifts, both ends of the flat-box
+  const auto dir = std::filesystem::temp_directory_path() / "asymov_hybrid_no_approach";
+  std::filesystem::create_directories(dir);
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  std::string world = read(example("world.yaml"));
+  int removed = 0;
+  for (std::size_t at; (at = world.find("        approach: {")) != std::string::npos; ++removed)
+    world.erase(at, world.find('\n', at) + 1 - at);
+  ASSERT_EQ(removed, 3);
+  std::ofstream(dir / "world.yaml") << world;
+  std::string links = read(example("problem1.links.yaml"));
+  auto replace = [&](const std::string& a, const std::string& b) { links.replace(links.find(a), a.size(), b); };
+  replace("domain: domain.pddl", "domain: " + example("domain.pddl"));
+  replace("problem: problem1.pddl", "problem: " + example("problem1.pddl"));
+  std::ofstream(dir / "problem1.links.yaml") << links;
+  const auto none = HybridProblem::share(HybridProblem::load(dir / "problem1.links.yaml"));
+  for (geometry::RobotId object : none->world().objectIds())
+    for (const geometry::Grasp& g : none->world().grasps(object)) EXPECT_FALSE(g.approach.has_value());
+  EXPECT_EQ(graspNodesWithAnApproach(none), 0);
+}
+
+}  // namespace
+}  // namespace asymov::hybrid
