@@ -138,5 +138,35 @@ TEST(GeometricModel, ApproachNodesAreTheGraspsDeclaredApproaches) {
   EXPECT_EQ(graspNodesWithAnApproach(none), 0);
 }
 
+// The motion question's answer names what blocks: a target node where the other forklift stands
+// is taken by it (its name for the explanation, its index for adaptation), and no path is given.
+TEST(GeometricModel, AMotionToWhereAnotherRobotStandsIsBlockedByIt) {
+  const auto& sp = sharedProblem1();
+  const HybridProblem& p = *sp;
+  GeometricModel model(sp, {});
+  task::FactSet init(p.task, p.task.initialFacts());
+  const GeoState g = model.initialState(init);
+  const int u = model.transitUnit(0);
+  Unit& un = model.unit(u);
+  const motion::Config other = model.config(model.transitUnit(1), model.unit(model.transitUnit(1)).initialNode);
+  const motion::NodeId taken = un.roadmap->addNode(other);
+  const std::array<motion::NodeId, 1> targets{taken};
+  const MotionAnswer answer = model.findPath(u, un.initialNode, targets, g);
+  EXPECT_FALSE(answer.path);
+  ASSERT_EQ(answer.blockers.robots, std::vector<int>{1});
+  EXPECT_TRUE(answer.blockers.objects.empty());
+  ASSERT_EQ(answer.blockers.names.size(), 1u);
+  EXPECT_NE(answer.blockers.names[0].find("forklift-2"), std::string::npos) << answer.blockers.names[0];
+}
+
+TEST(Blockers, AddKeepsEachNameOnceAndEveryIndex) {
+  Blockers a{{"door-1"}, {0}, {}, false};
+  a.add(Blockers{{"door-1", "forklift-2"}, {0}, {1}, true});
+  EXPECT_EQ(a.names, (std::vector<std::string>{"door-1", "forklift-2"}));
+  EXPECT_EQ(a.objects, (std::vector<int>{0, 0}));
+  EXPECT_EQ(a.robots, std::vector<int>{1});
+  EXPECT_TRUE(a.searchLimited);
+}
+
 }  // namespace
 }  // namespace asymov::hybrid
