@@ -218,18 +218,26 @@ struct BasicFacts {
   }
 };
 
+// The start position of `name` (where it is at first) and its goal position when it has one; the
+// positions it owns.
+std::vector<std::string> addStartAndGoal(const std::string& name, const std::string& road, const std::string& goal,
+                                         BasicFacts& f) {
+  std::vector<std::string> own{name + "-start"};
+  f.positions.push_back({name + "-start", name, road, "initial"});
+  f.specific.push_back("(is-specific-pos " + name + "-start init)");
+  f.initial.push_back("(on " + name + " " + name + "-start)");
+  if (!goal.empty()) {
+    f.positions.push_back({name + "-goal", name, road, goal});
+    f.specific.push_back("(is-specific-pos " + name + "-goal goal)");
+    f.goals.push_back("(on " + name + " " + name + "-goal)");
+    own.push_back(name + "-goal");
+  }
+  return own;
+}
+
 // A robot's start and goal, and for every movable object where it takes it and the composition.
 void addRobot(const MetaRobot& r, const std::vector<MetaObject>& objects, BasicFacts& f) {
-  std::vector<std::string> own{r.name + "-start"};
-  f.positions.push_back({r.name + "-start", r.name, "transit", "initial"});
-  f.specific.push_back("(is-specific-pos " + r.name + "-start init)");
-  f.initial.push_back("(on " + r.name + " " + r.name + "-start)");
-  if (!r.goal.empty()) {
-    f.positions.push_back({r.name + "-goal", r.name, "transit", r.goal});
-    f.specific.push_back("(is-specific-pos " + r.name + "-goal goal)");
-    f.goals.push_back("(on " + r.name + " " + r.name + "-goal)");
-    own.push_back(r.name + "-goal");
-  }
+  std::vector<std::string> own = addStartAndGoal(r.name, "transit", r.goal, f);
   for (const auto& o : objects) {
     if (!o.movable) continue;
     std::string c = r.name + "-with-" + o.name;
@@ -249,16 +257,7 @@ void addRobot(const MetaRobot& r, const std::vector<MetaObject>& objects, BasicF
 
 // An object's start, goal, aside and extra placements, each joined to every composition of it.
 void addObject(const MetaObject& o, BasicFacts& f) {
-  std::vector<std::string> own{o.name + "-start"};
-  f.positions.push_back({o.name + "-start", o.name, "placement", "initial"});
-  f.specific.push_back("(is-specific-pos " + o.name + "-start init)");
-  f.initial.push_back("(on " + o.name + " " + o.name + "-start)");
-  if (!o.goal.empty()) {
-    f.positions.push_back({o.name + "-goal", o.name, "placement", o.goal});
-    f.specific.push_back("(is-specific-pos " + o.name + "-goal goal)");
-    f.goals.push_back("(on " + o.name + " " + o.name + "-goal)");
-    own.push_back(o.name + "-goal");
-  }
+  std::vector<std::string> own = addStartAndGoal(o.name, "placement", o.goal, f);
   if (o.movable) {
     f.positions.push_back({o.name + "-aside", o.name, "placement", "any"});
     own.push_back(o.name + "-aside");
