@@ -27,6 +27,90 @@ std::size_t expectedLimitCount(JointType type) {
   }
   return 0;
 }
+
+void validateLinks(const RobotDescription& d) {
+  std::unordered_set<std::string> names;
+  for (std::size_t i = 0; i < d.links.size(); ++i) {
+    const Body& link = d.links[i];
+    if (link.name.empty()) fail(d.name, "link " + std::to_string(i) + " has no name");
+    if (!names.insert(link.name).second) fail(d.name, "two links are named '" + link.name + "'");
+    for (std::size_t s = 0; s < link.shapes.size(); ++s)
+      validateShape(link.shapes[s], "robot '" + d.name + "', link '" + link.name + "', shape " + std::to_string(s));
+  }
+}
+
+// The checks of one joint that do not concern the link tree: origin, axis (made a unit vector), limits.
+void validateJointMotion(const std::string& rn, Joint& joint) {
+  const std::string what = "joint '" + joint.name + "'";
+  if (!joint.origin.matrix().allFinite()) fail(rn, what + " has a non-finite origin");
+  if (joint.type == JointType::kPrismatic || joint.type == JointType::kRevolute) {
+    double n = joint.axis.norm();
+    if (!std::isfinite(n) || n < 1e-9) fail(rn, what + " has a zero axis");
+    joint.axis /= n;
+  }
+  std::size_t expected = expectedLimitCount(joint.type);
+  bool optional = joint.type == JointType::kRevolute;
+  if (joint.limits.size() != expected && !(optional && joint.limits.empty()))
+    fail(rn, what + " (" + jointTypeName(joint.type) + ") needs " + std::to_string(expected) + " limit pair(s), got " +
+                 std::to_string(joint.limits.size()));
+  for (const auto& [lo, hi] : joint.limits)
+    if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
+      fail(rn, what + " has limits with lower > upper or not finite");
+}
+
+// The configuration variables of one joint, appended to `variables`.
+void appendJointVariables(const Joint& joint, std::vector<Variable>& variables) {
+  auto add = [&](const std::string& suffix, VariableKind kind, double lo, double hi) {
+    variables.push_back(Variable{suffix.empty() ? joint.name : joint.name + "." + suffix, kind, lo, hi});
+  };
+  const auto& lim = joint.limits;
+  switch (joint.type) {
+    case JointType::kFixed: break;
+    case JointType::kPlanar:
+      add("x", VariableKind::kLinear, lim[0].first, lim[0].second);
+      add("y", VariableKind::kLinear, lim[1].first, lim[1].second);
+      add("yaw", VariableKind::kWrappingAngle, -kPi, kPi);
+      break;
+    case JointType::kFree:
+      add("x", VariableKind::kLinear, lim[0].first, lim[0].second);
+      add("y", VariableKind::kLinear, lim[1].first, lim[1].second);
+      add("z", VariableKind::kLinear, lim[2].first, lim[2].second);
+      add("roll", VariableKind::kWrappingAngle, -kPi, kPi);
+      add("pitch", VariableKind::kAngle, -kPi / 2, kPi / 2);
+      add("yaw", VariableKind::kWrappingAngle, -kPi, kPi);
+      break;
+    case JointType::kPrismatic: add("", VariableKind::kLinear, lim[0].first, lim[0].second); break;
+    case JointType::kRevolute:
+      if (lim.empty())
+        add("", VariableKind::kWrappingAngle, -kPi, kPi);
+      else
+        add("", VariableKind::kAngle, lim[0].first, lim[0].second);
+      break;
+  }
+}
+
+void validateFrames(const RobotDescription& d) {
+  const std::string& rn = d.name;
+  const int nLinks = static_cast<int>(d.links.size());
+  std::unordered_set<std::string> names;
+  for (const auto& frame : d.frames) {
+    if (frame.name.empty()) fail(rn, "an attachment frame has no name");
+    if (!names.insert(frame.name).second) fail(rn, "two attachment frames are named '" + frame.name + "'");
+    if (frame.link < 0 || frame.link >= nLinks) fail(rn, "attachment frame '" + frame.name + "' is on no valid link");
+    for (int t : frame.touchLinks)
+      if (t < 0 || t >= nLinks) fail(rn, "attachment frame '" + frame.name + "' names an invalid touch link");
+    if (!frame.pose.matrix().allFinite()) fail(rn, "attachment frame '" + frame.name + "' has a non-finite pose");
+  }
+}
+
+// Checks the allowed collision pairs and puts each in the order (a < b).
+void normalizeAllowedCollisions(RobotDescription& d) {
+  const int nLinks = static_cast<int>(d.links.size());
+  for (auto& [a, b] : d.allowedCollisions) {
+    if (a < 0 || a >= nLinks || b < 0 || b >= nLinks) fail(d.name, "an allowed collision pair names an invalid link");
+    if (a > b) std::swap(a, b);
+  }
+}
 }  // namespace
 
 const char* jointTypeName(JointType type) {
@@ -71,21 +155,27 @@ Eigen::Isometry3d jointMotion(const Joint& joint, const double* v) {
 }
 
 Robot::Robot(RobotDescription description) : d_(std::move(description)) {
-  const std::string& rn = d_.name;
-  if (rn.empty()) throw std::invalid_argument("a robot needs a name");
-  const int nLinks = linkCount();
-  if (nLinks == 0) fail(rn, "has no links");
-
-  std::unordered_set<std::string> names;
-  for (int i = 0; i < nLinks; ++i) {
-    const Body& link = d_.links[static_cast<std::size_t>(i)];
-    if (link.name.empty()) fail(rn, "link " + std::to_string(i) + " has no name");
-    if (!names.insert(link.name).second) fail(rn, "two links are named '" + link.name + "'");
-    for (std::size_t s = 0; s < link.shapes.size(); ++s)
-      validateShape(link.shapes[s], "robot '" + rn + "', link '" + link.name + "', shape " + std::to_string(s));
+  if (d_.name.empty()) throw std::invalid_argument("a robot needs a name");
+  if (linkCount() == 0) fail(d_.name, "has no links");
+  validateLinks(d_);
+  const std::vector<std::vector<int>> childJoints = connectJoints();
+  for (const Joint& joint : d_.joints)
+    originIsIdentity_.push_back(joint.origin.matrix() == Eigen::Matrix4d::Identity());
+  orderJoints(childJoints);
+  for (const Joint& joint : d_.joints) {
+    firstVariable_.push_back(static_cast<int>(variables_.size()));
+    appendJointVariables(joint, variables_);
   }
+  validateFrames(d_);
+  normalizeAllowedCollisions(d_);
+  indexShapes();
+  collectSelfCollisionPairs();
+}
 
-  names.clear();
+std::vector<std::vector<int>> Robot::connectJoints() {
+  const std::string& rn = d_.name;
+  const int nLinks = linkCount();
+  std::unordered_set<std::string> names;
   parentJoint_.assign(static_cast<std::size_t>(nLinks), -1);
   std::vector<std::vector<int>> childJoints(static_cast<std::size_t>(nLinks));
   std::vector<int> rootJoints;
@@ -104,20 +194,7 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
       rootJoints.push_back(static_cast<int>(j));
     else
       childJoints[static_cast<std::size_t>(joint.parent)].push_back(static_cast<int>(j));
-    if (!joint.origin.matrix().allFinite()) fail(rn, what + " has a non-finite origin");
-    if (joint.type == JointType::kPrismatic || joint.type == JointType::kRevolute) {
-      double n = joint.axis.norm();
-      if (!std::isfinite(n) || n < 1e-9) fail(rn, what + " has a zero axis");
-      joint.axis /= n;
-    }
-    std::size_t expected = expectedLimitCount(joint.type);
-    bool optional = joint.type == JointType::kRevolute;
-    if (joint.limits.size() != expected && !(optional && joint.limits.empty()))
-      fail(rn, what + " (" + jointTypeName(joint.type) + ") needs " + std::to_string(expected) +
-                   " limit pair(s), got " + std::to_string(joint.limits.size()));
-    for (const auto& [lo, hi] : joint.limits)
-      if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi)
-        fail(rn, what + " has limits with lower > upper or not finite");
+    validateJointMotion(rn, joint);
   }
   if (rootJoints.size() != 1)
     fail(rn, "needs exactly one joint whose parent is the world, has " + std::to_string(rootJoints.size()));
@@ -125,70 +202,31 @@ Robot::Robot(RobotDescription description) : d_(std::move(description)) {
   for (int l = 0; l < nLinks; ++l)
     if (parentJoint_[static_cast<std::size_t>(l)] == -1)
       fail(rn, "link '" + d_.links[static_cast<std::size_t>(l)].name + "' is not the child of any joint");
+  return childJoints;
+}
 
+void Robot::orderJoints(const std::vector<std::vector<int>>& childJoints) {
   // Parents before children; links not reached from the world are on a cycle.
-  for (const Joint& joint : d_.joints)
-    originIsIdentity_.push_back(joint.origin.matrix() == Eigen::Matrix4d::Identity());
   jointOrder_.push_back(baseJoint_);
   for (std::size_t k = 0; k < jointOrder_.size(); ++k) {
     int child = d_.joints[static_cast<std::size_t>(jointOrder_[k])].child;
     for (int j : childJoints[static_cast<std::size_t>(child)]) jointOrder_.push_back(j);
   }
   if (jointOrder_.size() != d_.joints.size())
-    fail(rn, "its joints form a cycle (some links are not connected to the world)");
+    fail(d_.name, "its joints form a cycle (some links are not connected to the world)");
+}
 
-  for (std::size_t j = 0; j < d_.joints.size(); ++j) {
-    const Joint& joint = d_.joints[j];
-    firstVariable_.push_back(static_cast<int>(variables_.size()));
-    auto add = [&](const std::string& suffix, VariableKind kind, double lo, double hi) {
-      variables_.push_back(Variable{suffix.empty() ? joint.name : joint.name + "." + suffix, kind, lo, hi});
-    };
-    const auto& lim = joint.limits;
-    switch (joint.type) {
-      case JointType::kFixed: break;
-      case JointType::kPlanar:
-        add("x", VariableKind::kLinear, lim[0].first, lim[0].second);
-        add("y", VariableKind::kLinear, lim[1].first, lim[1].second);
-        add("yaw", VariableKind::kWrappingAngle, -kPi, kPi);
-        break;
-      case JointType::kFree:
-        add("x", VariableKind::kLinear, lim[0].first, lim[0].second);
-        add("y", VariableKind::kLinear, lim[1].first, lim[1].second);
-        add("z", VariableKind::kLinear, lim[2].first, lim[2].second);
-        add("roll", VariableKind::kWrappingAngle, -kPi, kPi);
-        add("pitch", VariableKind::kAngle, -kPi / 2, kPi / 2);
-        add("yaw", VariableKind::kWrappingAngle, -kPi, kPi);
-        break;
-      case JointType::kPrismatic: add("", VariableKind::kLinear, lim[0].first, lim[0].second); break;
-      case JointType::kRevolute:
-        if (lim.empty())
-          add("", VariableKind::kWrappingAngle, -kPi, kPi);
-        else
-          add("", VariableKind::kAngle, lim[0].first, lim[0].second);
-        break;
-    }
-  }
-
-  names.clear();
-  for (auto& frame : d_.frames) {
-    if (frame.name.empty()) fail(rn, "an attachment frame has no name");
-    if (!names.insert(frame.name).second) fail(rn, "two attachment frames are named '" + frame.name + "'");
-    if (frame.link < 0 || frame.link >= nLinks) fail(rn, "attachment frame '" + frame.name + "' is on no valid link");
-    for (int t : frame.touchLinks)
-      if (t < 0 || t >= nLinks) fail(rn, "attachment frame '" + frame.name + "' names an invalid touch link");
-    if (!frame.pose.matrix().allFinite()) fail(rn, "attachment frame '" + frame.name + "' has a non-finite pose");
-  }
-  for (auto& [a, b] : d_.allowedCollisions) {
-    if (a < 0 || a >= nLinks || b < 0 || b >= nLinks) fail(rn, "an allowed collision pair names an invalid link");
-    if (a > b) std::swap(a, b);
-  }
-
-  for (int l = 0; l < nLinks; ++l) {
+void Robot::indexShapes() {
+  for (int l = 0; l < linkCount(); ++l) {
     int first = static_cast<int>(shapes_.size());
     const auto& link = d_.links[static_cast<std::size_t>(l)];
     for (std::size_t s = 0; s < link.shapes.size(); ++s) shapes_.push_back(RobotShapeRef{l, static_cast<int>(s)});
     linkShapes_.emplace_back(first, static_cast<int>(shapes_.size()));
   }
+}
+
+void Robot::collectSelfCollisionPairs() {
+  const int nLinks = linkCount();
   for (int a = 0; a < nLinks; ++a) {
     if (d_.links[static_cast<std::size_t>(a)].shapes.empty()) continue;
     for (int b = a + 1; b < nLinks; ++b) {

@@ -164,6 +164,13 @@ class Robot {
   const RobotDescription& description() const { return d_; }
 
  private:
+  // Steps of the constructor, in this order. connectJoints checks each joint and its place in the
+  // link tree (parentJoint_, baseJoint_) and returns the joints under each link.
+  std::vector<std::vector<int>> connectJoints();
+  void orderJoints(const std::vector<std::vector<int>>& childJoints);  // jointOrder_, or a cycle error
+  void indexShapes();                                                  // shapes_, linkShapes_
+  void collectSelfCollisionPairs();                                    // selfPairs_, selfShapePairs_
+
   RobotDescription d_;
   std::vector<Variable> variables_;
   std::vector<int> firstVariable_;
