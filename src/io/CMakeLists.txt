@@ -5,6 +5,7 @@ add_library(asymov_io
   generate.cpp
   links.cpp
   links_loader.cpp
+  links_validation.cpp
   mesh_reader.cpp
   world_approach.cpp
   world_loader.cpp
