@@ -23,6 +23,10 @@
 // applies too (the world's Grasp::approach, geometry/contact.hpp; forks slide in under a
 // pallet and touch it at the grasp).
 //
+// postprocess.cpp runs the steps above; the checked solution is solution_model.hpp, where
+// things are under a schedule timeline.hpp, steps 2-5 are in shortcut_motions.cpp,
+// coordination.cpp and tracks.cpp (stages.hpp), step 6 in fine_check.cpp.
+//
 //   auto t = post::postprocess(world, solution);
 //   fmt::print("makespan {:.1f} s -> {:.1f} s, fine check {}\n", t.makespanSequential,
 //              t.makespanCoordinated, t.check.ok ? "ok" : t.check.collisions.front());
