@@ -114,78 +114,67 @@ void checkReport(const World& world, const SolveReport& report) {
   for (std::size_t k = 0; k < t.tracks.size(); ++k) nameOf(world, t.tracks[k].thing, "track " + std::to_string(k));
 }
 
-ojson document(const World& world, const SolveReport& report, const std::optional<fs::path>& relativeTo) {
-  checkReport(world, report);
-  const PlannerResult& r = *report.result;
-  auto path = [&](const std::string& p) -> std::string {
-    if (p.empty() || !relativeTo) return p;
-    std::error_code ec;
-    const fs::path absolute = fs::absolute(p, ec).lexically_normal();
-    if (ec) return p;
-    const fs::path folder = fs::absolute(*relativeTo, ec).lexically_normal();
-    if (ec) return absolute.generic_string();
-    // Relative when the two share more than the root ("/work/a/x.yaml" from "/work/b":
-    // "../a/x.yaml"), else absolute ("/usr/share/x.yaml" from "/tmp/out").
-    auto a = absolute.begin(), b = folder.begin();
-    std::size_t shared = 0;
-    for (; a != absolute.end() && b != folder.end() && *a == *b; ++a, ++b) ++shared;
-    const fs::path relative = absolute.lexically_relative(folder);
-    if (shared <= 1 || relative.empty()) return absolute.generic_string();
-    return relative.generic_string();
-  };
+// `p` as the result file shows it: relative to `relativeTo` when given and the two share more
+// than the root ("/work/a/x.yaml" from "/work/b": "../a/x.yaml"), else absolute
+// ("/usr/share/x.yaml" from "/tmp/out").
+std::string shownPath(const std::string& p, const std::optional<fs::path>& relativeTo) {
+  if (p.empty() || !relativeTo) return p;
+  std::error_code ec;
+  const fs::path absolute = fs::absolute(p, ec).lexically_normal();
+  if (ec) return p;
+  const fs::path folder = fs::absolute(*relativeTo, ec).lexically_normal();
+  if (ec) return absolute.generic_string();
+  auto a = absolute.begin(), b = folder.begin();
+  std::size_t shared = 0;
+  for (; a != absolute.end() && b != folder.end() && *a == *b; ++a, ++b) ++shared;
+  const fs::path relative = absolute.lexically_relative(folder);
+  if (shared <= 1 || relative.empty()) return absolute.generic_string();
+  return relative.generic_string();
+}
 
-  ojson doc;
-  doc["asymov_result"] = kResultVersion;
-  doc["problem"] = {{"links", path(report.linksFile)},
-                    {"world", path(report.worldFile.empty() ? world.source() : report.worldFile)},
-                    {"domain", path(report.domainFile)},
-                    {"problem", path(report.problemFile)}};
-  doc["seed"] = report.seed;
-  doc["configuration"] = {
-      {"heuristic", report.heuristic}, {"strategy", report.strategy}, {"learning", report.learning}};
-  doc["status"] = hybrid::toString(r.status);
-  doc["stop_reason"] = r.stopReason;
-  doc["plan"] = r.plan;
-
-  const Trajectories* t = report.trajectories;
+// "steps": one entry per step of the solution, with its times when there are trajectories.
+ojson stepsJson(const World& world, const PlannerResult& r, const Trajectories* t) {
   const std::vector<TimedStep> coordinated = t != nullptr ? byStep(t->coordinated) : std::vector<TimedStep>{};
   const std::vector<TimedStep> sequential = t != nullptr ? byStep(t->sequential) : std::vector<TimedStep>{};
   ojson steps = ojson::array();
-  if (r.solution) {
-    for (std::size_t i = 0; i < r.solution->steps.size(); ++i) {
-      const hybrid::SolutionStep& s = r.solution->steps[i];
-      const std::string what = "step " + std::to_string(i) + " '" + s.label + "'";
-      ojson j;
-      j["index"] = i;
-      j["action"] = s.label;
-      j["kind"] = hybrid::toString(s.kind);
-      j["robot"] = nameOrNull(world, s.robot, what + " robot");
-      const bool grasp = s.kind == ActionKind::kComposition || s.kind == ActionKind::kDecomposition;
-      j["object"] = grasp ? nameOrNull(world, s.object, what + " object") : ojson(nullptr);
-      if (t != nullptr) {
-        j["start"] = rounded(coordinated[i].start);
-        j["end"] = rounded(coordinated[i].end);
-        j["sequential_start"] = rounded(sequential[i].start);
-        j["sequential_end"] = rounded(sequential[i].end);
-      } else {
-        j["start"] = j["end"] = j["sequential_start"] = j["sequential_end"] = nullptr;
-      }
-      double length = 0.0;
-      if (s.kind == ActionKind::kMotion)
-        length = metricLength(world, s, t != nullptr && !t->paths.empty() ? t->paths[i] : s.path);
-      j["path_length"] = rounded(length);
-      steps.push_back(std::move(j));
+  if (!r.solution) return steps;
+  for (std::size_t i = 0; i < r.solution->steps.size(); ++i) {
+    const hybrid::SolutionStep& s = r.solution->steps[i];
+    const std::string what = "step " + std::to_string(i) + " '" + s.label + "'";
+    ojson j;
+    j["index"] = i;
+    j["action"] = s.label;
+    j["kind"] = hybrid::toString(s.kind);
+    j["robot"] = nameOrNull(world, s.robot, what + " robot");
+    const bool grasp = s.kind == ActionKind::kComposition || s.kind == ActionKind::kDecomposition;
+    j["object"] = grasp ? nameOrNull(world, s.object, what + " object") : ojson(nullptr);
+    if (t != nullptr) {
+      j["start"] = rounded(coordinated[i].start);
+      j["end"] = rounded(coordinated[i].end);
+      j["sequential_start"] = rounded(sequential[i].start);
+      j["sequential_end"] = rounded(sequential[i].end);
+    } else {
+      j["start"] = j["end"] = j["sequential_start"] = j["sequential_end"] = nullptr;
     }
+    double length = 0.0;
+    if (s.kind == ActionKind::kMotion)
+      length = metricLength(world, s, t != nullptr && !t->paths.empty() ? t->paths[i] : s.path);
+    j["path_length"] = rounded(length);
+    steps.push_back(std::move(j));
   }
-  doc["steps"] = std::move(steps);
+  return steps;
+}
 
+ojson robotsJson(const World& world) {
   ojson robots = ojson::array();
   for (int i = 0; i < world.robotCount(); ++i) {
     const auto& robot = world.robot(RobotId(i));
     robots.push_back({{"name", robot.name()}, {"object", robot.isObject()}});
   }
-  doc["robots"] = std::move(robots);
+  return robots;
+}
 
+ojson tracksJson(const World& world, const Trajectories* t) {
   ojson tracks = ojson::array();
   if (t != nullptr) {
     for (const Track& track : t->tracks) {
@@ -196,16 +185,21 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
                         {"configurations", std::move(qs)}});
     }
   }
-  doc["trajectories"] = std::move(tracks);
+  return tracks;
+}
 
+ojson absencesJson(const World& world, const Trajectories* t) {
   ojson absences = ojson::array();
   if (t != nullptr)
     for (const Absence& a : t->absences)
       absences.push_back({{"object", world.robot(a.thing).name()},
                           {"from", rounded(a.from)},
                           {"to", std::isfinite(a.to) ? ojson(rounded(a.to)) : ojson(nullptr)}});
-  doc["absences"] = std::move(absences);
+  return absences;
+}
 
+// "makespan", "path_length", "fine_check" and "notes" (null, null, null and [] without trajectories).
+void addTrajectorySummary(ojson& doc, const Trajectories* t) {
   if (t != nullptr) {
     doc["makespan"] = {{"sequential", rounded(t->makespanSequential)},
                        {"coordinated", rounded(t->makespanCoordinated)}};
@@ -220,7 +214,9 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
     doc["makespan"] = doc["path_length"] = doc["fine_check"] = nullptr;
     doc["notes"] = ojson::array();
   }
+}
 
+ojson statisticsJson(const PlannerResult& r) {
   const hybrid::PlannerStats& s = r.stats;
   ojson stats = {{"steps", s.steps},
                  {"states", s.states},
@@ -243,24 +239,50 @@ ojson document(const World& world, const SolveReport& report, const std::optiona
   for (const hybrid::RoadmapSummary& m : r.roadmaps)
     summaries.push_back({{"name", m.name}, {"nodes", m.nodes}, {"edges", m.edges}, {"components", m.components}});
   stats["roadmaps"] = std::move(summaries);
-  doc["statistics"] = std::move(stats);
-  doc["explanation"] = r.explanation;
+  return stats;
+}
 
-  if (!report.roadmaps.empty()) {
-    ojson drawings = ojson::array();
-    for (std::size_t k = 0; k < report.roadmaps.size(); ++k) {
-      const RoadmapDrawing& d = report.roadmaps[k];
-      ojson nodes = ojson::array();
-      for (const auto& q : d.nodes) nodes.push_back(roundedArray(q));
-      ojson edges = ojson::array();
-      for (const auto& [a, b] : d.edges) edges.push_back({a, b});
-      drawings.push_back({{"name", d.name},
-                          {"robot", nameOf(world, d.robot, "roadmap " + std::to_string(k) + " '" + d.name + "'")},
-                          {"nodes", std::move(nodes)},
-                          {"edges", std::move(edges)}});
-    }
-    doc["roadmaps"] = std::move(drawings);
+ojson roadmapsJson(const World& world, const std::vector<RoadmapDrawing>& roadmaps) {
+  ojson drawings = ojson::array();
+  for (std::size_t k = 0; k < roadmaps.size(); ++k) {
+    const RoadmapDrawing& d = roadmaps[k];
+    ojson nodes = ojson::array();
+    for (const auto& q : d.nodes) nodes.push_back(roundedArray(q));
+    ojson edges = ojson::array();
+    for (const auto& [a, b] : d.edges) edges.push_back({a, b});
+    drawings.push_back({{"name", d.name},
+                        {"robot", nameOf(world, d.robot, "roadmap " + std::to_string(k) + " '" + d.name + "'")},
+                        {"nodes", std::move(nodes)},
+                        {"edges", std::move(edges)}});
   }
+  return drawings;
+}
+
+ojson document(const World& world, const SolveReport& report, const std::optional<fs::path>& relativeTo) {
+  checkReport(world, report);
+  const PlannerResult& r = *report.result;
+  auto path = [&](const std::string& p) { return shownPath(p, relativeTo); };
+  ojson doc;
+  doc["asymov_result"] = kResultVersion;
+  doc["problem"] = {{"links", path(report.linksFile)},
+                    {"world", path(report.worldFile.empty() ? world.source() : report.worldFile)},
+                    {"domain", path(report.domainFile)},
+                    {"problem", path(report.problemFile)}};
+  doc["seed"] = report.seed;
+  doc["configuration"] = {
+      {"heuristic", report.heuristic}, {"strategy", report.strategy}, {"learning", report.learning}};
+  doc["status"] = hybrid::toString(r.status);
+  doc["stop_reason"] = r.stopReason;
+  doc["plan"] = r.plan;
+  const Trajectories* t = report.trajectories;
+  doc["steps"] = stepsJson(world, r, t);
+  doc["robots"] = robotsJson(world);
+  doc["trajectories"] = tracksJson(world, t);
+  doc["absences"] = absencesJson(world, t);
+  addTrajectorySummary(doc, t);
+  doc["statistics"] = statisticsJson(r);
+  doc["explanation"] = r.explanation;
+  if (!report.roadmaps.empty()) doc["roadmaps"] = roadmapsJson(world, report.roadmaps);
   return doc;
 }
 
