@@ -100,22 +100,30 @@ void Exploration::buildPlans() {
   }
 }
 
-Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
-  const normal::Schema& schema = task_.schemas[static_cast<std::size_t>(schemaIndex)];
-  const normal::Action& action = task_.actions[static_cast<std::size_t>(schema.action)];
-  Plan plan;
-  plan.schema = schemaIndex;
-  plan.delta = delta;
-  std::vector<std::uint8_t> bound(action.varDomain.size(), 0);
-  auto needsTypeCheck = [&](int var) {
-    return !task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])].all;
-  };
-  auto domainOf = [&](int var) { return action.varDomain[static_cast<std::size_t>(var)]; };
-  auto isBound = [&](Term t) { return !isVariable(t) || bound[static_cast<std::size_t>(variableOf(t))]; };
+// The join plan of one schema while buildPlan makes it: the variables bound so far, and which
+// of the schema's equalities, distinctions and negative static literals have their check.
+struct Exploration::PlanBuilder {
+  PlanBuilder(Exploration& exploration, int schemaIndex, int delta)
+      : ex(exploration),
+        schema(ex.task_.schemas[static_cast<std::size_t>(schemaIndex)]),
+        action(ex.task_.actions[static_cast<std::size_t>(schema.action)]),
+        bound(action.varDomain.size(), 0),
+        equalDone(schema.equal.size(), 0),
+        distinctDone(schema.distinct.size(), 0),
+        negativeDone(schema.negative.size(), 0) {
+    plan.schema = schemaIndex;
+    plan.delta = delta;
+  }
+
+  bool needsTypeCheck(int var) const {
+    return !ex.task_.domains[static_cast<std::size_t>(action.varDomain[static_cast<std::size_t>(var)])].all;
+  }
+  std::int32_t domainOf(int var) const { return action.varDomain[static_cast<std::size_t>(var)]; }
+  bool isBound(Term t) const { return !isVariable(t) || bound[static_cast<std::size_t>(variableOf(t))]; }
 
   // Unification of a literal's arguments with an atom: what to do per position.
-  auto argActions = [&](const normal::Atom& a, std::vector<ArgAction>& out,
-                        std::vector<std::pair<std::int32_t, std::int32_t>>& checks) {
+  void argActions(const normal::Atom& a, std::vector<ArgAction>& out,
+                  std::vector<std::pair<std::int32_t, std::int32_t>>& checks) {
     out.clear();
     for (Term t : a.args) {
       if (!isVariable(t)) {
@@ -133,11 +141,11 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
         }
       }
     }
-  };
+  }
 
-  if (delta >= 0) {
-    // Every variable of the delta literal is bound by the delta atom itself.
-    const normal::Atom& a = schema.positive[static_cast<std::size_t>(delta)];
+  // Every variable of the delta literal is bound by the delta atom itself.
+  void bindDelta() {
+    const normal::Atom& a = schema.positive[static_cast<std::size_t>(plan.delta)];
     plan.deltaArgs.clear();
     for (Term t : a.args) {
       if (!isVariable(t)) {
@@ -155,81 +163,91 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
     }
   }
 
-  std::vector<std::uint8_t> equalDone(schema.equal.size(), 0), distinctDone(schema.distinct.size(), 0),
-      negativeDone(schema.negative.size(), 0);
-  auto flushChecks = [&] {
+  // Places every check whose terms are bound, until an assignment binds nothing more.
+  void flushChecks() {
     bool progress = true;
     while (progress) {
-      progress = false;
-      for (std::size_t i = 0; i < schema.equal.size(); ++i) {
-        if (equalDone[i]) continue;
-        auto [a, b] = schema.equal[i];
-        if (isBound(a) && isBound(b)) {
-          Step s;
-          s.kind = Step::kCheckEqual;
-          s.a = a;
-          s.b = b;
-          plan.steps.push_back(std::move(s));
-          equalDone[i] = 1;
-        } else if (isBound(a) || isBound(b)) {
-          if (!isBound(a)) std::swap(a, b);  // b is now the unbound variable
-          Step s;
-          s.kind = Step::kAssign;
-          s.var = variableOf(b);
-          s.domain = needsTypeCheck(s.var) ? domainOf(s.var) : -1;
-          s.b = a;
-          plan.steps.push_back(std::move(s));
-          bound[static_cast<std::size_t>(variableOf(b))] = 1;
-          equalDone[i] = 1;
-          progress = true;
-        }
-      }
-      for (std::size_t i = 0; i < schema.distinct.size(); ++i) {
-        if (distinctDone[i]) continue;
-        auto [a, b] = schema.distinct[i];
-        if (isBound(a) && isBound(b)) {
-          Step s;
-          s.kind = Step::kCheckDistinct;
-          s.a = a;
-          s.b = b;
-          plan.steps.push_back(std::move(s));
-          distinctDone[i] = 1;
-        }
-      }
-      for (std::size_t i = 0; i < schema.negative.size(); ++i) {
-        const normal::Atom& a = schema.negative[i];
-        if (negativeDone[i] || !task_.isStatic[static_cast<std::size_t>(a.predicate)]) continue;
-        if (std::all_of(a.args.begin(), a.args.end(), isBound)) {
-          Step s;
-          s.kind = Step::kCheckNotStatic;
-          s.literal = static_cast<std::int32_t>(i);
-          for (Term t : a.args)
-            s.args.push_back(isVariable(t) ? ArgAction{ArgAction::kBound, variableOf(t)}
-                                           : ArgAction{ArgAction::kConst, t});
-          plan.steps.push_back(std::move(s));
-          negativeDone[i] = 1;
-        }
+      progress = placeEqualities();
+      placeDistinctions();
+      placeNegativeStatics();
+    }
+  }
+
+  // An equality of two bound terms is checked, one with a single bound term assigns the other;
+  // true when a variable got bound.
+  bool placeEqualities() {
+    bool progress = false;
+    for (std::size_t i = 0; i < schema.equal.size(); ++i) {
+      if (equalDone[i]) continue;
+      auto [a, b] = schema.equal[i];
+      if (isBound(a) && isBound(b)) {
+        Step s;
+        s.kind = Step::kCheckEqual;
+        s.a = a;
+        s.b = b;
+        plan.steps.push_back(std::move(s));
+        equalDone[i] = 1;
+      } else if (isBound(a) || isBound(b)) {
+        if (!isBound(a)) std::swap(a, b);  // b is now the unbound variable
+        Step s;
+        s.kind = Step::kAssign;
+        s.var = variableOf(b);
+        s.domain = needsTypeCheck(s.var) ? domainOf(s.var) : -1;
+        s.b = a;
+        plan.steps.push_back(std::move(s));
+        bound[static_cast<std::size_t>(variableOf(b))] = 1;
+        equalDone[i] = 1;
+        progress = true;
       }
     }
-  };
+    return progress;
+  }
+
+  void placeDistinctions() {
+    for (std::size_t i = 0; i < schema.distinct.size(); ++i) {
+      if (distinctDone[i]) continue;
+      auto [a, b] = schema.distinct[i];
+      if (isBound(a) && isBound(b)) {
+        Step s;
+        s.kind = Step::kCheckDistinct;
+        s.a = a;
+        s.b = b;
+        plan.steps.push_back(std::move(s));
+        distinctDone[i] = 1;
+      }
+    }
+  }
+
+  void placeNegativeStatics() {
+    for (std::size_t i = 0; i < schema.negative.size(); ++i) {
+      const normal::Atom& a = schema.negative[i];
+      if (negativeDone[i] || !ex.task_.isStatic[static_cast<std::size_t>(a.predicate)]) continue;
+      if (std::all_of(a.args.begin(), a.args.end(), [this](Term t) { return isBound(t); })) {
+        Step s;
+        s.kind = Step::kCheckNotStatic;
+        s.literal = static_cast<std::int32_t>(i);
+        for (Term t : a.args)
+          s.args.push_back(isVariable(t) ? ArgAction{ArgAction::kBound, variableOf(t)}
+                                         : ArgAction{ArgAction::kConst, t});
+        plan.steps.push_back(std::move(s));
+        negativeDone[i] = 1;
+      }
+    }
+  }
 
   // Selectivity estimates from the init: atoms per predicate, distinct values per position.
-  auto estimate = [&](const normal::Atom& a) {
+  double estimate(const normal::Atom& a) const {
     const auto p = static_cast<std::size_t>(a.predicate);
-    double est = std::max<double>(1.0, static_cast<double>(predicateSize_[p]));
+    double est = std::max<double>(1.0, static_cast<double>(ex.predicateSize_[p]));
     for (std::size_t i = 0; i < a.args.size(); ++i)
-      if (isBound(a.args[i])) est /= std::max<double>(1.0, static_cast<double>(distinctValues_[p][i]));
-    if (!task_.isStatic[p]) est = est * 2.0 + 1.0;  // fluent extents grow during the fixpoint
+      if (isBound(a.args[i])) est /= std::max<double>(1.0, static_cast<double>(ex.distinctValues_[p][i]));
+    if (!ex.task_.isStatic[p]) est = est * 2.0 + 1.0;  // fluent extents grow during the fixpoint
     return est;
-  };
+  }
 
-  std::vector<int> remaining;
-  for (std::size_t j = 0; j < schema.positive.size(); ++j)
-    if (static_cast<int>(j) != delta) remaining.push_back(static_cast<int>(j));
-
-  flushChecks();
-  while (!remaining.empty()) {
-    // Pick the next literal: fully bound first, then connected ones, then by estimated size.
+  // The next literal of `remaining` to join: fully bound first, then connected ones, then by
+  // estimated size.
+  std::size_t pickNext(const std::vector<int>& remaining) const {
     std::size_t best = 0;
     double bestScore = std::numeric_limits<double>::infinity();
     for (std::size_t r = 0; r < remaining.size(); ++r) {
@@ -251,13 +269,17 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
         best = r;
       }
     }
-    const int j = remaining[best];
-    remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(best));
+    return best;
+  }
+
+  // The step joining positive literal j: a look-up when all its arguments are bound, else a
+  // match through the index of its predicate over the bound positions.
+  void addLiteralStep(int j) {
     const normal::Atom& a = schema.positive[static_cast<std::size_t>(j)];
     Step s;
     s.literal = j;
-    s.fluent = !task_.isStatic[static_cast<std::size_t>(a.predicate)];
-    if (s.fluent && delta >= 0) s.orderLimit = j < delta ? 1 : 2;
+    s.fluent = !ex.task_.isStatic[static_cast<std::size_t>(a.predicate)];
+    if (s.fluent && plan.delta >= 0) s.orderLimit = j < plan.delta ? 1 : 2;
     argActions(a, s.args, s.typeChecks);
     bool allBound = true;
     for (std::size_t i = 0; i < s.args.size(); ++i) {
@@ -270,33 +292,59 @@ Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
       s.kind = Step::kLookup;
     } else {
       s.kind = Step::kMatch;
-      // Find or make the index of this predicate over these positions.
-      const auto p = static_cast<std::size_t>(a.predicate);
-      std::int32_t found = -1;
-      for (int idx : predicateIndexOwners_[p])
-        if (indexes_[static_cast<std::size_t>(idx)].positions() == s.keyPositions) found = idx;
-      if (found < 0) {
-        found = static_cast<std::int32_t>(indexes_.size());
-        indexes_.emplace_back(s.keyPositions);
-        predicateIndexOwners_[p].push_back(found);
-        if (s.fluent) predicateIndexes_[p].push_back(found);
-      }
-      s.index = found;
+      s.index = indexFor(static_cast<std::size_t>(a.predicate), s.keyPositions, s.fluent);
     }
     plan.steps.push_back(std::move(s));
-    flushChecks();
   }
-  for (int v : schema.parameters) {
-    if (bound[static_cast<std::size_t>(v)]) continue;
+
+  // The index of predicate p over these positions, made when there is none yet.
+  std::int32_t indexFor(std::size_t p, const std::vector<std::int32_t>& positions, bool fluent) {
+    std::int32_t found = -1;
+    for (int idx : ex.predicateIndexOwners_[p])
+      if (ex.indexes_[static_cast<std::size_t>(idx)].positions() == positions) found = idx;
+    if (found < 0) {
+      found = static_cast<std::int32_t>(ex.indexes_.size());
+      ex.indexes_.emplace_back(positions);
+      ex.predicateIndexOwners_[p].push_back(found);
+      if (fluent) ex.predicateIndexes_[p].push_back(found);
+    }
+    return found;
+  }
+
+  Exploration& ex;
+  const normal::Schema& schema;
+  const normal::Action& action;
+  Plan plan;
+  std::vector<std::uint8_t> bound;
+  std::vector<std::uint8_t> equalDone, distinctDone, negativeDone;
+};
+
+Exploration::Plan Exploration::buildPlan(int schemaIndex, int delta) {
+  PlanBuilder b(*this, schemaIndex, delta);
+  if (delta >= 0) b.bindDelta();
+  std::vector<int> remaining;
+  for (std::size_t j = 0; j < b.schema.positive.size(); ++j)
+    if (static_cast<int>(j) != delta) remaining.push_back(static_cast<int>(j));
+
+  b.flushChecks();
+  while (!remaining.empty()) {
+    const std::size_t best = b.pickNext(remaining);
+    const int j = remaining[best];
+    remaining.erase(remaining.begin() + static_cast<std::ptrdiff_t>(best));
+    b.addLiteralStep(j);
+    b.flushChecks();
+  }
+  for (int v : b.schema.parameters) {
+    if (b.bound[static_cast<std::size_t>(v)]) continue;
     Step s;
     s.kind = Step::kEnumerate;
     s.var = v;
-    s.domain = domainOf(v);
-    plan.steps.push_back(std::move(s));
-    bound[static_cast<std::size_t>(v)] = 1;
-    flushChecks();
+    s.domain = b.domainOf(v);
+    b.plan.steps.push_back(std::move(s));
+    b.bound[static_cast<std::size_t>(v)] = 1;
+    b.flushChecks();
   }
-  return plan;
+  return std::move(b.plan);
 }
 
 // ---- the fixpoint

@@ -73,6 +73,7 @@ class Exploration {
 
  private:
   struct Plan;
+  struct PlanBuilder;  // buildPlan's state (ground_reach.cpp)
   struct Rule {
     std::int32_t remaining;
     std::int32_t target;  // candidate, or the literal to reach
