@@ -515,95 +515,9 @@ class TaskBuilder {
 
     const std::size_t numFacts = 2 * numAtoms_ + 2;  // + the internal goal fact and its unused pair
     factId_.assign(numFacts, FactId());
-    auto addFact = [&](Lit f) {
-      Task::FactInfo info;
-      if (f == goalFact_) {
-        info.name = "(asymov-internal-goal)";
-      } else {
-        info.name = factName(f);
-        info.predicate = n_.atoms.key(litAtom(f));
-        const auto args = n_.atoms.values(litAtom(f));
-        info.arguments.assign(args.begin(), args.end());
-        info.negated = litNegated(f);
-      }
-      factId_[static_cast<std::size_t>(f)] = task.addFact(std::move(info));
-    };
     for (std::size_t f = 0; f < numFacts; ++f)
-      if (keptFact(static_cast<Lit>(f))) addFact(static_cast<Lit>(f));
-
-    // Operators: drop what is unreachable or constant, simplify again, remove duplicates.
-    auto factComplement = [&](Lit f) { return keptFact(f ^ 1) ? (f ^ 1) : -1; };
-    OpScratch t;
-    grounding::TupleTable seen;  // signatures of the operators already in the task
-    std::vector<std::int32_t> signature;
-    std::vector<FactId> pre;
-    std::vector<Task::EffectSpec> effects;
-    std::vector<std::size_t> live;
-    for (std::size_t o = 0; o < factOps_.ops.size(); ++o) {
-      if (!opReached_[o]) continue;
-      factOps_.load(o, t);
-      std::erase_if(t.pre, [&](Lit f) { return constantTrue(f); });
-      const OpStore::Op& op = factOps_.ops[o];
-      for (std::size_t i = 0; i < t.count; ++i) {
-        EffectScratch& e = t.effects[i];
-        if (effectWaiting_[op.effBegin + i] > 0 || !factReached_[static_cast<std::size_t>(e.fact)] ||
-            constantTrue(e.fact)) {
-          e.dead = true;
-          continue;
-        }
-        std::erase_if(e.cond, [&](Lit f) { return constantTrue(f); });
-      }
-      if (!simplifyOperator(t, factComplement)) continue;
-      // Signature for duplicate detection: instance, preconditions, effects.
-      signature.clear();
-      signature.push_back(op.instance);
-      signature.insert(signature.end(), t.pre.begin(), t.pre.end());
-      live.clear();
-      for (std::size_t i = 0; i < t.count; ++i)
-        if (!t.effects[i].dead) live.push_back(i);
-      std::sort(live.begin(), live.end(), [&](std::size_t a, std::size_t b) {
-        const EffectScratch& x = t.effects[a];
-        const EffectScratch& y = t.effects[b];
-        if (x.fact != y.fact) return x.fact < y.fact;
-        if (x.add != y.add) return x.add > y.add;
-        return x.cond < y.cond;
-      });
-      for (std::size_t i : live) {
-        const EffectScratch& e = t.effects[i];
-        signature.push_back(-1);
-        signature.push_back(e.fact * 2 + (e.add ? 1 : 0));
-        signature.insert(signature.end(), e.cond.begin(), e.cond.end());
-      }
-      bool isNew = false;
-      seen.intern(0, signature, &isNew);
-      if (!isNew) continue;
-
-      pre.clear();
-      for (Lit f : t.pre) pre.push_back(factId_[static_cast<std::size_t>(f)]);
-      effects.clear();
-      for (std::size_t i : live) {
-        const EffectScratch& e = t.effects[i];
-        Task::EffectSpec spec;
-        spec.fact = factId_[static_cast<std::size_t>(e.fact)];
-        spec.isAdd = e.add;
-        for (Lit c : e.cond) spec.conditions.push_back(factId_[static_cast<std::size_t>(c)]);
-        effects.push_back(std::move(spec));
-      }
-      if (op.instance < 0) {
-        task.addOperator("(asymov-internal-goal-" + std::to_string(-1 - op.instance) + ")", 0, pre, effects, -1, {});
-        continue;
-      }
-      const grounding::Instance& inst = ex_.instances()[static_cast<std::size_t>(op.instance)];
-      const auto args = ex_.instanceArguments(op.instance);
-      std::string name = "(" + n_.actions[static_cast<std::size_t>(inst.action)].name;
-      for (std::int32_t obj : args) {
-        name += ' ';
-        name += n_.objects[static_cast<std::size_t>(obj)];
-      }
-      name += ')';
-      task.addOperator(std::move(name), n_.minimizeCost ? op.cost : 1, pre, effects, inst.action,
-                       std::vector<std::int32_t>(args.begin(), args.end()));
-    }
+      if (keptFact(static_cast<Lit>(f))) addFact(task, static_cast<Lit>(f));
+    addOperators(task);
 
     // Initial state.
     std::vector<FactId> init;
@@ -611,11 +525,132 @@ class TaskBuilder {
       if (initTrue_[f] && keptFact(static_cast<Lit>(f))) init.push_back(factId_[f]);
     task.setInitial(std::move(init));
 
-    // Goal.
+    const bool reachable = setGoal(task);
+    result.goalReachable = reachable;
+    if (!reachable) result.unreachableGoals = unreachableGoalNames();
+
+    std::int64_t reachableFluents = 0;
+    for (std::size_t a = 0; a < numAtoms_; ++a) reachableFluents += factReached_[2 * a];
+    result.reachableAtoms = reachableFluents + n_.staticInitAtoms;
+    result.staticAtoms = n_.staticInitAtoms;
+    result.groundedOperators = task.numOperators();
+    return result;
+  }
+
+  void addFact(Task& task, Lit f) {
+    Task::FactInfo info;
+    if (f == goalFact_) {
+      info.name = "(asymov-internal-goal)";
+    } else {
+      info.name = factName(f);
+      info.predicate = n_.atoms.key(litAtom(f));
+      const auto args = n_.atoms.values(litAtom(f));
+      info.arguments.assign(args.begin(), args.end());
+      info.negated = litNegated(f);
+    }
+    factId_[static_cast<std::size_t>(f)] = task.addFact(std::move(info));
+  }
+
+  // Operators: drop what is unreachable or constant, simplify again, remove duplicates.
+  void addOperators(Task& task) {
+    OpScratch t;
+    grounding::TupleTable seen;  // signatures of the operators already in the task
+    std::vector<std::int32_t> signature;
+    std::vector<std::size_t> live;
+    for (std::size_t o = 0; o < factOps_.ops.size(); ++o) {
+      if (!opReached_[o] || !reducedOperator(o, t)) continue;
+      liveEffects(t, live);
+      operatorSignature(factOps_.ops[o], t, live, signature);
+      bool isNew = false;
+      seen.intern(0, signature, &isNew);
+      if (isNew) addOperator(task, factOps_.ops[o], t, live);
+    }
+  }
+
+  // Fact operator o into `t` without its constant preconditions and conditions and without its
+  // dead effects (never enabled, unreachable or constant), simplified again; false when nothing
+  // is left of it.
+  bool reducedOperator(std::size_t o, OpScratch& t) {
+    auto factComplement = [&](Lit f) { return keptFact(f ^ 1) ? (f ^ 1) : -1; };
+    factOps_.load(o, t);
+    std::erase_if(t.pre, [&](Lit f) { return constantTrue(f); });
+    const OpStore::Op& op = factOps_.ops[o];
+    for (std::size_t i = 0; i < t.count; ++i) {
+      EffectScratch& e = t.effects[i];
+      if (effectWaiting_[op.effBegin + i] > 0 || !factReached_[static_cast<std::size_t>(e.fact)] ||
+          constantTrue(e.fact)) {
+        e.dead = true;
+        continue;
+      }
+      std::erase_if(e.cond, [&](Lit f) { return constantTrue(f); });
+    }
+    return simplifyOperator(t, factComplement);
+  }
+
+  // The live effects of `t`, sorted by fact, adds first, then conditions.
+  static void liveEffects(const OpScratch& t, std::vector<std::size_t>& live) {
+    live.clear();
+    for (std::size_t i = 0; i < t.count; ++i)
+      if (!t.effects[i].dead) live.push_back(i);
+    std::sort(live.begin(), live.end(), [&](std::size_t a, std::size_t b) {
+      const EffectScratch& x = t.effects[a];
+      const EffectScratch& y = t.effects[b];
+      if (x.fact != y.fact) return x.fact < y.fact;
+      if (x.add != y.add) return x.add > y.add;
+      return x.cond < y.cond;
+    });
+  }
+
+  // Signature for duplicate detection: instance, preconditions, effects.
+  static void operatorSignature(const OpStore::Op& op, const OpScratch& t, const std::vector<std::size_t>& live,
+                                std::vector<std::int32_t>& signature) {
+    signature.clear();
+    signature.push_back(op.instance);
+    signature.insert(signature.end(), t.pre.begin(), t.pre.end());
+    for (std::size_t i : live) {
+      const EffectScratch& e = t.effects[i];
+      signature.push_back(-1);
+      signature.push_back(e.fact * 2 + (e.add ? 1 : 0));
+      signature.insert(signature.end(), e.cond.begin(), e.cond.end());
+    }
+  }
+
+  // The task operator of `op` (reduced into `t`, its live effects `live`), named after its instance.
+  void addOperator(Task& task, const OpStore::Op& op, const OpScratch& t, const std::vector<std::size_t>& live) {
+    std::vector<FactId> pre;
+    for (Lit f : t.pre) pre.push_back(factId_[static_cast<std::size_t>(f)]);
+    std::vector<Task::EffectSpec> effects;
+    for (std::size_t i : live) {
+      const EffectScratch& e = t.effects[i];
+      Task::EffectSpec spec;
+      spec.fact = factId_[static_cast<std::size_t>(e.fact)];
+      spec.isAdd = e.add;
+      for (Lit c : e.cond) spec.conditions.push_back(factId_[static_cast<std::size_t>(c)]);
+      effects.push_back(std::move(spec));
+    }
+    if (op.instance < 0) {
+      task.addOperator("(asymov-internal-goal-" + std::to_string(-1 - op.instance) + ")", 0, pre, effects, -1, {});
+      return;
+    }
+    const grounding::Instance& inst = ex_.instances()[static_cast<std::size_t>(op.instance)];
+    const auto args = ex_.instanceArguments(op.instance);
+    std::string name = "(" + n_.actions[static_cast<std::size_t>(inst.action)].name;
+    for (std::int32_t obj : args) {
+      name += ' ';
+      name += n_.objects[static_cast<std::size_t>(obj)];
+    }
+    name += ')';
+    task.addOperator(std::move(name), n_.minimizeCost ? op.cost : 1, pre, effects, inst.action,
+                     std::vector<std::int32_t>(args.begin(), args.end()));
+  }
+
+  // The task's goal; false when it is unreachable (its unreachable facts are added to the task
+  // then, for honesty).
+  bool setGoal(Task& task) {
     std::vector<FactId> goal;
     bool reachable = true;
     auto goalFactId = [&](Lit f) {
-      if (!factId_[static_cast<std::size_t>(f)].valid()) addFact(f);  // unreachable: kept for honesty
+      if (!factId_[static_cast<std::size_t>(f)].valid()) addFact(task, f);  // unreachable: kept for honesty
       return factId_[static_cast<std::size_t>(f)];
     };
     if (goal_.size() > 1) {
@@ -636,15 +671,7 @@ class TaskBuilder {
       goal.push_back(goalFactId(goalFact_));
     }
     task.setGoal(std::move(goal));
-    result.goalReachable = reachable;
-    if (!reachable) result.unreachableGoals = unreachableGoalNames();
-
-    std::int64_t reachableFluents = 0;
-    for (std::size_t a = 0; a < numAtoms_; ++a) reachableFluents += factReached_[2 * a];
-    result.reachableAtoms = reachableFluents + n_.staticInitAtoms;
-    result.staticAtoms = n_.staticInitAtoms;
-    result.groundedOperators = task.numOperators();
-    return result;
+    return reachable;
   }
 
   // The goal's literals that cannot be reached, by name: static literals that are false, fluent
