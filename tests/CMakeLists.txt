@@ -22,3 +22,8 @@ foreach(layer support core pddl task geometry motion io hybrid post cli e2e view
     add_subdirectory(${layer})
   endif()
 endforeach()
+
+# The size rules of docs/architecture.md: no function in src/ over 100 lines, no file over 800.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+add_test(NAME style.sizes COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/check_sizes.py
+                                  ${PROJECT_SOURCE_DIR}/src)

@@ -23,8 +23,9 @@ void addSolveCommand(CLI::App& app, int& exitCode) {
       "Solve a task-and-motion problem with the hybrid planner (aSyMov): PROBLEM is a links file "
       "(docs/links-format.md) or a folder holding exactly one *.links.yaml. Prints the plan and "
       "statistics; with --out writes plan.txt (IPC format) and result.json (docs/result-format.md).\n"
-      "Exit codes: 0 solved, 10 unsolvable, 11 no plan within the limits, 3 input error, 4 unsupported input, 14 a "
-      "plan whose final trajectories failed the fine collision check.");
+      "Exit codes: 0 solved (every motion certified), 10 unsolvable, 11 no plan within the limits, 3 input error, 4 "
+      "unsupported input, 14 a plan whose final trajectories failed the fine collision check, 15 a plan with a motion "
+      "not certified free of the static world.");
   addSolveOptions(*cmd, *opts);
   cmd->add_option("--out", opts->out, "folder for plan.txt and result.json (created)");
   cmd->add_option("--html", opts->html, "write a self-contained 3D replay page (docs/viewer.md)");
