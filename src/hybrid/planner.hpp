@@ -8,9 +8,10 @@
 // heuristic with a random part that never vanishes. See docs/hybrid.md and, for where each part
 // lives, docs/architecture.md.
 //
-//   auto problem = std::make_shared<const
-//   HybridProblem>(HybridProblem::load("examples/forklifts/problem1.links.yaml")); HybridPlanner planner(problem,
-//   PlannerOptions{}); PlannerResult r = planner.solve(StopCondition::timeLimit(10.0)); if (hasPlan(r.status)) ...
+//   auto problem = HybridProblem::share(HybridProblem::load("examples/forklifts/problem1.links.yaml"));
+//   HybridPlanner planner(problem, PlannerOptions{});
+//   PlannerResult r = planner.solve(StopCondition::timeLimit(10.0));
+//   if (hasPlan(r.status)) ...
 #include <cstdint>
 #include <map>
 #include <memory>
