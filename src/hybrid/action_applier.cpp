@@ -10,16 +10,6 @@ using motion::NodeId;
 using task::OperatorId;
 using Status = ActionEvaluation::Status;
 
-namespace {
-
-// The grasp record of node n of unit u, -1 when the node grasps nothing.
-int graspOfNode(const GeometricModel& model, int u, NodeId n) {
-  const Unit& un = model.unit(u);
-  return n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
-}
-
-}  // namespace
-
 ActionApplier::ActionApplier(const HybridProblem& problem, GeometricModel& model, const PlannerOptions& options,
                              Rng& rng, PlannerStats& stats)
     : problem_(problem), model_(model), options_(options), rng_(rng), stats_(stats) {}
@@ -162,7 +152,7 @@ std::optional<Reached> ActionApplier::applyComposition(Draft& d, const History& 
   const RobotAt at = geo.robots[static_cast<std::size_t>(r)];
   const ObjectAt ob = geo.objects[static_cast<std::size_t>(k)];
   const Unit& un = model_.unit(at.unit);
-  const int g = graspOfNode(model_, at.unit, at.node);
+  const int g = model_.graspAt(at.unit, at.node);
   const bool fits = g >= 0 && ob.holder < 0 && model_.grasps()[static_cast<std::size_t>(g)].placement == ob.placement;
   if (!fits) {
     if (!adapt || ob.holder >= 0) {
@@ -172,7 +162,7 @@ std::optional<Reached> ActionApplier::applyComposition(Draft& d, const History& 
     }
     // Progressive instantiation: choose another node of the robot's last position.
     auto accept = [&](int u, NodeId n) {
-      const int gg = graspOfNode(model_, u, n);
+      const int gg = model_.graspAt(u, n);
       return gg >= 0 && model_.grasps()[static_cast<std::size_t>(gg)].placement == ob.placement;
     };
     auto re2 = reinstantiate(history, r, accept);
@@ -216,7 +206,7 @@ std::optional<Reached> ActionApplier::applyDecomposition(Draft& d, const History
   d.step.robotIndex = r;
   d.step.position = po;
   const RobotAt at = geo.robots[static_cast<std::size_t>(r)];
-  const int g = graspOfNode(model_, at.unit, at.node);
+  const int g = model_.graspAt(at.unit, at.node);
   if (g >= 0 && model_.placementSatisfies(model_.grasps()[static_cast<std::size_t>(g)].placement, po)) {
     const GraspRecord& gr = model_.grasps()[static_cast<std::size_t>(g)];
     GeoState next = geo;
@@ -245,7 +235,7 @@ std::optional<Reached> ActionApplier::adaptDecomposition(const History& history,
                                                          int r, PositionId po, ActionEvaluation& eval) {
   const std::string& unitName = model_.unit(geo.robots[static_cast<std::size_t>(r)].unit).name;
   auto accept = [&](int u, NodeId n) {
-    const int gg = graspOfNode(model_, u, n);
+    const int gg = model_.graspAt(u, n);
     return gg >= 0 && model_.placementSatisfies(model_.grasps()[static_cast<std::size_t>(gg)].placement, po);
   };
   bool noCandidate = false;

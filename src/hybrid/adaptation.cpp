@@ -42,8 +42,7 @@ std::optional<Reached> ActionApplier::adaptBlockers(const History& history, cons
     const int holder = history[static_cast<std::size_t>(d)]->robotIndex;
     History prefix(history.begin(), history.begin() + d + 1);
     auto accept = [&, po](int u, NodeId n) {
-      const Unit& un = model_.unit(u);
-      int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
+      const int g = model_.graspAt(u, n);
       return g >= 0 && model_.grasps()[static_cast<std::size_t>(g)].placement != o.placement &&
              model_.placementSatisfies(model_.grasps()[static_cast<std::size_t>(g)].placement, po);
     };

@@ -361,7 +361,7 @@ bool GeometricModel::nodeSatisfies(int u, NodeId n, PositionId p, const GeoState
       return at.region->contains(b.x(), b.y(), b.z());
     }
     case K::kGraspPlacement: {
-      int g = n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
+      const int g = graspAt(u, n);
       if (g < 0) return false;
       const GraspRecord& gr = grasps_[static_cast<std::size_t>(g)];
       const PlacementRecord& rec = placements_[static_cast<std::size_t>(gr.placement)];

@@ -250,6 +250,11 @@ class GeometricModel {
   std::uint64_t collisionChecks() const;
   std::size_t totalNodes() const;
 
+  // The grasp record (index into grasps()) of node n of unit u, -1 when the node grasps nothing.
+  int graspAt(int u, motion::NodeId n) const {
+    const Unit& un = unit(u);
+    return n.index() < un.nodeGrasp.size() ? un.nodeGrasp[n.index()] : -1;
+  }
   // The world configuration of a robot at (unit, node).
   const motion::Config& config(int u, motion::NodeId n) const { return unit(u).roadmap->config(n); }
   // The snapshot of where everything is (for the solution).

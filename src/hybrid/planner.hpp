@@ -22,18 +22,20 @@
 
 #include "core/rng.hpp"
 #include "core/stop_condition.hpp"
-#include "hybrid/action_applier.hpp"
 #include "hybrid/evaluation.hpp"
 #include "hybrid/geometric_model.hpp"
-#include "hybrid/hybrid_heuristic.hpp"
 #include "hybrid/options.hpp"
-#include "hybrid/plan_reduction.hpp"
 #include "hybrid/problem.hpp"
 #include "hybrid/result.hpp"
+#include "hybrid/search_types.hpp"
 #include "hybrid/solution.hpp"
 #include "task/successor_generator.hpp"
 
 namespace asymov::hybrid {
+
+class ActionApplier;
+class HybridHeuristic;
+class PlanReducer;
 
 class HybridPlanner {
  public:

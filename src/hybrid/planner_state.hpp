@@ -5,6 +5,9 @@
 #include <optional>
 #include <vector>
 
+#include "hybrid/action_applier.hpp"
+#include "hybrid/hybrid_heuristic.hpp"
+#include "hybrid/plan_reduction.hpp"
 #include "hybrid/planner.hpp"
 
 namespace asymov::hybrid {
