@@ -525,6 +525,10 @@ const Shape& Robot::shape(int flatIndex) const {
   return d_.links[static_cast<std::size_t>(ref.link)].shapes[static_cast<std::size_t>(ref.shape)];
 }
 
+Eigen::Isometry3d Robot::basePose(std::span<const double> q) const {
+  return linkPoses(q)[static_cast<std::size_t>(joints()[static_cast<std::size_t>(baseJoint())].child)];
+}
+
 std::vector<double> Robot::configurationForBasePose(const Eigen::Isometry3d& pose, double tolerance) const {
   const Joint& base = d_.joints[static_cast<std::size_t>(baseJoint_)];
   if (base.type != JointType::kPlanar && base.type != JointType::kFree)

@@ -210,6 +210,8 @@ class Robot {
   // std::invalid_argument for other robots, or when a planar base cannot reach the pose
   // (the pose leaves the plane of the joint).
   std::vector<double> configurationForBasePose(const Eigen::Isometry3d& pose, double tolerance = 1e-6) const;
+  // The pose of the base link (the child of the base joint) at configuration q.
+  Eigen::Isometry3d basePose(std::span<const double> q) const;
 
   const RobotDescription& description() const { return d_; }
 

@@ -10,10 +10,25 @@
 
 namespace asymov::geometry {
 
-Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& placement, double u, double v,
+Eigen::Isometry3d restingPose(const Eigen::Isometry3d& surfacePose, const Placement& placement, double u, double v,
                               double yaw) {
   Eigen::Isometry3d shift = planarPose(u, v, yaw);
-  return surface.pose * shift * placement.offset;
+  return surfacePose * shift * placement.offset;
+}
+
+Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& placement, double u, double v,
+                              double yaw) {
+  return restingPose(surface.pose, placement, u, v, yaw);
+}
+
+bool restsOn(const Eigen::Isometry3d& surfacePose, const Eigen::Vector2d& size, const Placement& placement,
+             const Eigen::Isometry3d& objectPose, double tolerance) {
+  // The shift (u, v, 0) * Rz(yaw) of the object in the surface frame.
+  const Eigen::Isometry3d local = surfacePose.inverse() * objectPose * placement.offset.inverse();
+  const Eigen::Vector3d t = local.translation();
+  if (std::abs(t.z()) > tolerance) return false;
+  if (std::abs(t.x()) > size.x() / 2 + tolerance || std::abs(t.y()) > size.y() / 2 + tolerance) return false;
+  return local.linear().col(2).z() > 1.0 - 1e-4;  // no tilt: a turn about the normal only
 }
 
 bool approachSupported(const Robot& robot) {
@@ -43,8 +58,10 @@ World::World(WorldDescription description) : d_(std::move(description)) {
   }
   std::unordered_set<std::string> surfaceNames;
   for (const auto& s : d_.surfaces) {
-    if (!s.body.valid() || s.body.index() >= d_.statics.size())
-      fail("support surface '" + s.name + "' is on no static body");
+    const bool onStatic = s.body.valid() && s.body.index() < d_.statics.size();
+    const bool onObject = s.object.valid() && s.object.index() < d_.robots.size() &&
+                          !d_.robots[s.object.index()].robot.controlled();
+    if (onStatic == onObject) fail("support surface '" + s.name + "' is on no static body or object");
     if (!surfaceNames.insert(s.name).second) fail("two support surfaces are named '" + s.name + "'");
     if (!(s.size.x() >= 0 && s.size.y() >= 0) || !s.pose.matrix().allFinite())
       fail("support surface '" + s.name + "' has a negative size or a non-finite pose");
@@ -71,6 +88,10 @@ World::World(WorldDescription description) : d_(std::move(description)) {
       for (int s : p.surfaces)
         if (s < 0 || static_cast<std::size_t>(s) >= d_.surfaces.size())
           fail("object '" + name + "': a placement names an invalid surface");
+        else if (d_.surfaces[static_cast<std::size_t>(s)].onObject() &&
+                 &d_.robots[d_.surfaces[static_cast<std::size_t>(s)].object.index()] == &e)
+          fail("object '" + name + "' cannot rest on its own surface '" + d_.surfaces[static_cast<std::size_t>(s)].name +
+               "'");
     }
   }
   touchLinks_.resize(d_.robots.size());

@@ -32,13 +32,21 @@ struct StaticBody {
   bool collides = true;  // false: drawn and usable as a support surface, never collides (a floor)
 };
 
-// A rectangle objects can rest on. Its frame's origin is the rectangle's centre and its z axis
-// the upward normal; `size` is the full extent along the frame's x and y.
+// A rectangle objects can rest on, on a static body or on a movable object (stacking). Its
+// frame's origin is the rectangle's centre and its z axis the upward normal; `size` is the full
+// extent along the frame's x and y.
 struct SupportSurface {
-  std::string name;  // "<body>/<surface>"
-  BodyId body;
+  std::string name;  // "<body>/<surface>" or "<object>/<surface>"
+  BodyId body;       // a static body's surface: `pose` in the world
+  RobotId object;    // a movable object's surface: `pose` in the object's frame (its base pose)
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   Eigen::Vector2d size = Eigen::Vector2d::Zero();
+  bool onObject() const { return object.valid(); }
+  // The surface frame in the world: `pose` itself for a static body; for an object, `pose`
+  // after the object's frame at `objectPose`.
+  Eigen::Isometry3d worldPose(const Eigen::Isometry3d& objectPose) const {
+    return onObject() ? objectPose * pose : pose;
+  }
 };
 
 // How a robot comes to a grasp of a resting object, and what of it may touch the object on the
@@ -77,8 +85,17 @@ struct Placement {
   Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();
 };
 
+// The object's pose resting by `placement` at (u, v, yaw) on a surface whose frame is
+// `surfacePose` in the world (SupportSurface::worldPose), or on a static surface.
+Eigen::Isometry3d restingPose(const Eigen::Isometry3d& surfacePose, const Placement& placement, double u, double v,
+                              double yaw);
 Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& placement, double u, double v,
                               double yaw);
+// Does an object at `objectPose` rest by `placement` on the surface of frame `surfacePose` and
+// extent `size`: its offset frame within `tolerance` of the surface plane, upright on it (the
+// offset's orientation up to a turn about the normal) and inside the rectangle?
+bool restsOn(const Eigen::Isometry3d& surfacePose, const Eigen::Vector2d& size, const Placement& placement,
+             const Eigen::Isometry3d& objectPose, double tolerance = 2e-3);
 
 // Where every robot and object is: one configuration per RobotId; an empty vector means the
 // robot or object is absent (not checked).

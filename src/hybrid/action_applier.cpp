@@ -159,6 +159,14 @@ std::optional<Reached> ActionApplier::applyComposition(Draft& d, const History& 
     ++stats_.reinstantiations;
     return apply(re2->history, re2->geo, re2->facts, d.step.op, eval, false);
   }
+  if (answer.verdict == ActionAnswer::Verdict::kSupporting) {
+    eval.status = Status::kBlocked;
+    eval.blockingObjects = {answer.object};
+    eval.why = problem_.entity(oe).name + " cannot be taken: '" +
+               model_.world().robot(model_.world().objectIds()[static_cast<std::size_t>(answer.object)]).name() +
+               "' rests on it";
+    return std::nullopt;
+  }
   if (answer.verdict == ActionAnswer::Verdict::kMismatch) {
     eval.status = Status::kInvalid;
     eval.why = "grasp roadmap mismatch";
@@ -212,7 +220,9 @@ std::optional<Reached> ActionApplier::adaptDecomposition(const History& history,
   const std::string& unitName = model_.unit(geo.robots[static_cast<std::size_t>(r)].unit).name;
   auto accept = [&](int u, NodeId n) {
     const int gg = model_.graspAt(u, n);
-    return gg >= 0 && model_.placementSatisfies(model_.grasps()[static_cast<std::size_t>(gg)].placement, po);
+    if (gg < 0) return false;
+    const int placement = model_.grasps()[static_cast<std::size_t>(gg)].placement;
+    return model_.placementSatisfies(placement, po) && model_.supported(placement, geo);
   };
   bool noCandidate = false;
   Blockers blockers;

@@ -40,7 +40,7 @@ bool HybridPlanner::step() {
   traceChoice(s, st, choices, pick, learning);
   if (choices[pick].option < 0) {
     Timer t;
-    LearningOutcome out = model_->learn(*learning);
+    LearningOutcome out = model_->learn(*learning, &st.geo);
     stats_.learningSeconds += t.seconds();
     ++stats_.learningActions;
     if (out.useful()) ++stats_.usefulLearning;

@@ -50,6 +50,11 @@ ActionAnswer take(GeometricModel& model, const GeoState& s, int robotIndex, int 
     answer.verdict = Verdict::kMismatch;
     return answer;
   }
+  if (const int above = model.restingOn(ob.placement, s); above >= 0) {
+    answer.verdict = Verdict::kSupporting;
+    answer.object = above;
+    return answer;
+  }
   answer.next = s;
   answer.next.robots[static_cast<std::size_t>(robotIndex)] = {gr.transferUnit, gr.transferNode};
   answer.next.objects[static_cast<std::size_t>(objectIndex)] = {-1, robotIndex, gr.grasp};
@@ -63,7 +68,8 @@ ActionAnswer leave(GeometricModel& model, const GeoState& s, int robotIndex, int
   ActionAnswer answer;
   const RobotAt where = s.robots[static_cast<std::size_t>(robotIndex)];
   const int g = model.graspAt(where.unit, where.node);
-  if (g < 0 || !model.placementSatisfies(model.grasps()[static_cast<std::size_t>(g)].placement, at)) {
+  if (g < 0 || !model.placementSatisfies(model.grasps()[static_cast<std::size_t>(g)].placement, at) ||
+      !model.supported(model.grasps()[static_cast<std::size_t>(g)].placement, s)) {
     answer.verdict = Verdict::kMisplaced;
     return answer;
   }

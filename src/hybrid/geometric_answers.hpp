@@ -21,6 +21,7 @@ struct ActionAnswer {
     kMisplaced,     // pick: the node grasps nothing of the object where it rests; place: the node
                     // leaves nothing where the position wants it
     kMismatch,      // pick: the grasp's transfer roadmap belongs to another composition
+    kSupporting,    // pick: another object rests on it (`object`); it cannot be taken first
     kBlocked,       // in the way: `blockers` (motion), the robot where it takes the object (pick),
                     // the placement (place), an object that would come back on something (symbolic)
   };
@@ -30,7 +31,8 @@ struct ActionAnswer {
   std::optional<MotionPath> path;  // motion: the validated path
   int placement = -1;              // pick: where the object rested; place: where it rests now
   int grasp = -1;                  // pick and place: the grasp (index into the world's grasps)
-  int object = -1;                 // symbolic: the object (index into World::objectIds()) in the way
+  int object = -1;                 // symbolic: the object (index into World::objectIds()) in the way;
+                                   // pick (kSupporting): the object resting on it
   Blockers blockers;               // motion: what blocked every path
 };
 
@@ -40,10 +42,12 @@ struct ActionAnswer {
 ActionAnswer moveTo(GeometricModel& model, const GeoState& s, int robotIndex, PositionId to,
                     Rng* randomTarget = nullptr);
 // Robot `robotIndex` takes object `objectIndex` where it rests: its node must be a
-// grasp∩placement node of that placement, whose transfer roadmap belongs to `composition`.
+// grasp∩placement node of that placement, whose transfer roadmap belongs to `composition`, and
+// nothing may rest on it.
 ActionAnswer take(GeometricModel& model, const GeoState& s, int robotIndex, int objectIndex, EntityId composition);
 // The composed robot `robotIndex` leaves the object `objectIndex` it holds, satisfying the
-// object position `at`: its node's placement must satisfy it and be free of the others.
+// object position `at`: its node's placement must satisfy it, be free of the others and, on a
+// movable object, have that object resting where the placement needs it.
 ActionAnswer leave(GeometricModel& model, const GeoState& s, int robotIndex, int objectIndex, PositionId at);
 // A purely symbolic action whose effects (links) lead from s to `factsAfter`: no object that
 // comes back may come back on something.

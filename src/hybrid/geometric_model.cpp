@@ -1,7 +1,9 @@
 #include "hybrid/geometric_model.hpp"
+#include "hybrid/geometric_model_detail.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -24,21 +26,8 @@ Config toConfig(const std::vector<double>& v) {
   return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-Eigen::Isometry3d basePose(const geo::Robot& robot, const std::vector<double>& q) {
-  auto poses = robot.linkPoses(q);
-  int link = robot.joints()[static_cast<std::size_t>(robot.baseJoint())].child;
-  return poses[static_cast<std::size_t>(link)];
-}
-
-double yawOf(const Eigen::Isometry3d& pose) {
-  Eigen::Vector3d x = pose.linear().col(0);
-  return std::atan2(x.y(), x.x());
-}
-
-bool surfaceAllowed(const std::vector<int>& allowed, int surface) {
-  if (allowed.empty()) return true;
-  return std::find(allowed.begin(), allowed.end(), surface) != allowed.end();
-}
+using detail::surfaceAllowed;
+using detail::yawOf;
 
 }  // namespace
 
@@ -171,15 +160,7 @@ void GeometricModel::buildUnits() {
     }
   }
   // Initial placements, and the poses that positions name.
-  initialPlacement_.assign(w.objectIds().size(), -1);
-  for (std::size_t k = 0; k < w.objectIds().size(); ++k) {
-    geo::RobotId o = w.objectIds()[k];
-    Eigen::Isometry3d pose = basePose(w.robot(o), w.initialConfiguration(o));
-    initialPlacement_[k] = addPlacement(o, pose, -1);
-    if (initialPlacement_[k] < 0)
-      throw InputError(SourceLocation{w.source(), w.sourceLine(o), 0},
-                       "object '" + w.robot(o).name() + "' collides with the static world where it starts");
-  }
+  addInitialPlacements();
   for (std::size_t p = 0; p < problem_->positions.size(); ++p) {
     const PositionInfo& pos = problem_->positions[p];
     if (pos.links->at.kind != K::kPose) continue;
@@ -223,12 +204,13 @@ void GeometricModel::buildUnits() {
   }
 }
 
-int GeometricModel::addPlacement(geo::RobotId object, const Eigen::Isometry3d& pose, int surface) {
+int GeometricModel::addPlacement(geo::RobotId object, const Eigen::Isometry3d& pose, int surface, int support) {
   PlacementRecord rec;
   rec.object = object;
   rec.objectIndex = objectIndex(object);
   rec.pose = pose;
   rec.surface = surface;
+  rec.support = support;
   rec.config = world().robot(object).configurationForBasePose(pose, 1e-3);
   ++objectChecks_;
   if (objectChecker_.inCollision(geo::ComposedRobot(object), rec.config)) return -1;
@@ -328,26 +310,6 @@ void GeometricModel::applyEffects(GeoState& s, task::StateView facts) const {
   }
 }
 
-bool GeometricModel::placementSatisfies(int placement, PositionId p) const {
-  const PlacementRecord& rec = placements_.at(static_cast<std::size_t>(placement));
-  const io::PositionSpec& at = problem_->position(p).links->at;
-  if (problem_->entity(problem_->position(p).entity).robot != rec.object) return false;
-  switch (at.kind) {
-    case K::kInitial: return placement == initialPlacement_[static_cast<std::size_t>(rec.objectIndex)];
-    case K::kAny: return rec.surface >= 0 ? surfaceAllowed(at.surfaces, rec.surface) : at.surfaces.empty();
-    case K::kPose: {
-      double d = (rec.pose.translation() - at.pose.translation()).norm();
-      Eigen::AngleAxisd aa(rec.pose.linear().transpose() * at.pose.linear());
-      return d <= at.tolerance + 1e-6 && std::abs(aa.angle()) <= at.tolerance + 1e-6;
-    }
-    case K::kRegion: {
-      if (!at.region->contains(rec.pose.translation().x(), rec.pose.translation().y(), yawOf(rec.pose))) return false;
-      return rec.surface >= 0 ? surfaceAllowed(at.surfaces, rec.surface) : at.surfaces.empty();
-    }
-    default: return false;
-  }
-}
-
 bool GeometricModel::nodeSatisfies(int u, NodeId n, PositionId p, const GeoState& s) const {
   const Unit& un = unit(u);
   const io::PositionSpec& at = problem_->position(p).links->at;
@@ -379,6 +341,7 @@ bool GeometricModel::nodeSatisfies(int u, NodeId n, PositionId p, const GeoState
       if (at.region && !at.region->contains(rec.pose.translation().x(), rec.pose.translation().y(), yawOf(rec.pose)))
         return false;
       if (!at.surfaces.empty() && !surfaceAllowed(at.surfaces, rec.surface)) return false;
+      if (!supported(gr.placement, s)) return false;
       // A robot alone grasps the object where it rests now.
       if (un.grasp < 0) {
         const ObjectAt& o = s.objects[static_cast<std::size_t>(rec.objectIndex)];
@@ -639,7 +602,7 @@ std::vector<LearningUnitId> GeometricModel::learningFor(EntityId entity, Positio
   return out;
 }
 
-LearningOutcome GeometricModel::learn(LearningUnitId l) {
+LearningOutcome GeometricModel::learn(LearningUnitId l, const GeoState* context) {
   LearningUnit& lu = learning_.at(l.index());
   LearningOutcome out;
   Timer timer;
@@ -655,7 +618,7 @@ LearningOutcome GeometricModel::learn(LearningUnitId l) {
       break;
     }
     case LearningUnit::Kind::kRegion: learnRegion(lu, out); break;
-    case LearningUnit::Kind::kGraspPlacement: learnGraspPlacement(lu, out); break;
+    case LearningUnit::Kind::kGraspPlacement: learnGraspPlacement(lu, out, context); break;
   }
   out.seconds = timer.seconds();
   out.checks = collisionChecks() - checks;
@@ -692,37 +655,6 @@ bool GeometricModel::learnRegion(LearningUnit& lu, LearningOutcome& out) {
   }
   out.merges = un.roadmap->mergeCount() - merges;
   return out.nodesAdded > 0;
-}
-
-bool GeometricModel::learnGraspPlacement(LearningUnit& lu, LearningOutcome& out) {
-  const EntityInfo& c = problem_->entity(lu.composition);
-  const io::PositionSpec& at = problem_->position(lu.position).links->at;
-  motion::GraspPlacementSampler& sampler = *samplers_[lu.composition.index()];
-  for (std::size_t i = 0; i < options_.placementsPerLearning; ++i) {
-    std::optional<motion::GraspPlacementSample> s;
-    for (int tries = 0; tries < 200 && !s; ++tries) {
-      s = sampler.sampleDetailed(rng_);
-      if (!s) continue;
-      if (!surfaceAllowed(at.surfaces, s->surface)) {
-        s.reset();
-        continue;
-      }
-      if (at.region &&
-          !at.region->contains(s->objectPose.translation().x(), s->objectPose.translation().y(), yawOf(s->objectPose)))
-        s.reset();
-    }
-    if (!s) continue;
-    const std::size_t before = placements_.size();
-    int p = addPlacement(c.load, s->objectPose, s->surface);
-    if (p < 0) continue;
-    if (placements_[static_cast<std::size_t>(p)].grasps.empty()) {
-      placements_.resize(before);  // nobody can hold it there: forget it
-      continue;
-    }
-    ++out.placements;
-    ++version_;
-  }
-  return out.placements > 0;
 }
 
 std::uint64_t GeometricModel::collisionChecks() const {

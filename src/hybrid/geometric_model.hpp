@@ -111,7 +111,11 @@ struct PlacementRecord {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   std::vector<double> config;  // the object's configuration for the pose
   int surface = -1;            // -1: the initial pose
-  std::vector<int> grasps;     // grasp records at this placement
+  // Stacking: the placement (index into GeometricModel::placements()) of the object this one
+  // rests on, -1 when it rests on the static world. It is where the object can be only while
+  // that object rests there.
+  int support = -1;
+  std::vector<int> grasps;  // grasp records at this placement
 };
 
 // A grasp∩placement configuration: robot `robotIndex` holds the object of `placement` with
@@ -211,6 +215,12 @@ class GeometricModel {
   bool nodeSatisfies(int u, motion::NodeId n, PositionId p, const GeoState& s) const;
   // Does placement `placement` satisfy object position p?
   bool placementSatisfies(int placement, PositionId p) const;
+  // Stacking (the paper's constraint lists): is the object a placement rests on (if any) there in
+  // s, resting where the placement needs it? And the first object (index into
+  // World::objectIds()) resting on placement `placement` in s, -1 when none: an object with
+  // something on it cannot be taken.
+  bool supported(int placement, const GeoState& s) const;
+  int restingOn(int placement, const GeoState& s) const;
   // The accessibility list: nodes of u satisfying p in the component of `from`.
   std::vector<motion::NodeId> accessible(int u, motion::NodeId from, PositionId p, const GeoState& s) const;
   // Does any node of u satisfy p in state s, anywhere (for the heuristic)?
@@ -237,7 +247,9 @@ class GeometricModel {
   bool placementFree(int placement, const GeoState& s, int exceptRobot);
 
   // ---- learning
-  LearningOutcome learn(LearningUnitId learningUnit);
+  // `context`: the state the search learns from; placements on movable objects are sampled on
+  // them where they rest there (without it, where they start).
+  LearningOutcome learn(LearningUnitId learningUnit, const GeoState* context = nullptr);
   // Learning units useful for a motion of `entity` to position `p`, or a place at object
   // position `p` by composition `entity` (its kind says which).
   std::vector<LearningUnitId> learningFor(EntityId entity, PositionId p) const;
@@ -267,11 +279,12 @@ class GeometricModel {
  private:
   void buildUnits();
   int addUnit(EntityId entity, int robotIndex, int grasp);
-  int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface);
+  int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface, int support = -1);
+  void addInitialPlacements();
   void addGraspsAt(int placement);
   void addApproach(Unit& transit, motion::NodeId node, const motion::Config& q, geometry::RobotId object, int grasp);
   bool learnRegion(LearningUnit& lu, LearningOutcome& out);
-  bool learnGraspPlacement(LearningUnit& lu, LearningOutcome& out);
+  bool learnGraspPlacement(LearningUnit& lu, LearningOutcome& out, const GeoState* context);
   motion::ValidityChecker* obstacleFor(Unit& unit, const geometry::ComposedRobot& other, const motion::Config& q,
                                        std::uint64_t& key, std::string& name);
   motion::ValidityChecker* objectObstacleFor(Unit& unit, int placement, std::uint64_t& key, std::string& name);

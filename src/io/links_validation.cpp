@@ -198,16 +198,21 @@ class Validator {
         continue;
       }
       auto body = world().findStatic(s);
-      if (!body)
-        fail(p.atWhere, "position '" + p.name + "': no support surface or static body '" + s + "' in the world");
+      auto object = world().findRobot(s);
+      if (object && world().robot(*object).controlled()) object.reset();
+      if (!body && !object)
+        fail(p.atWhere,
+             "position '" + p.name + "': no support surface, static body or object '" + s + "' in the world");
       bool any = false;
-      for (int i = 0; i < static_cast<int>(world().surfaces().size()); ++i)
-        if (world().surfaces()[static_cast<std::size_t>(i)].body == *body) {
+      for (int i = 0; i < static_cast<int>(world().surfaces().size()); ++i) {
+        const geometry::SupportSurface& surface = world().surfaces()[static_cast<std::size_t>(i)];
+        if ((body && surface.body == *body) || (object && surface.object == *object)) {
           out.push_back(i);
           any = true;
         }
+      }
       if (!any)
-        fail(p.atWhere, "position '" + p.name + "': static body '" + s +
+        fail(p.atWhere, "position '" + p.name + "': '" + s +
                             "' has no support surface (declare `surfaces:` in the world, or name "
                             "it in an object's placements)");
     }

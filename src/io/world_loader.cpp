@@ -13,6 +13,7 @@
 #include "io/mesh_reader.hpp"
 #include "io/world_approach.hpp"
 #include "io/world_grasp_family.hpp"
+#include "io/world_surfaces.hpp"
 #include "io/world_urdf.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -52,6 +53,8 @@ class Loader {
     for (const auto& n : doc_.sequence(top.get("models"), "models", true)) readModel(n);
     for (const auto& n : doc_.sequence(top.get("robots"), "robots", true)) readRobot(n);
     for (const auto& n : doc_.sequence(top.get("objects"), "objects", true)) readObject(n);
+    // Placements last: an object may rest on an object declared after it.
+    for (const auto& [entry, node] : placementNodes_) readPlacements(d_.robots[entry], node);
     try {
       return std::make_shared<const World>(std::move(d_));
     } catch (const std::invalid_argument& e) {
@@ -116,6 +119,11 @@ class Loader {
     auto v = doc_.numbers(n, what, 2);
     if (v[0] > v[1]) doc_.fail(n, what + ": lower limit " + num(v[0]) + " > upper limit " + num(v[1]));
     return {v[0] * angleScale_, v[1] * angleScale_};
+  }
+
+  detail::Units units() const { return {lengthScale_, angleScale_}; }
+  detail::PoseReader poseReader() const {
+    return [this](const YAML::Node& n, const std::string& what) { return pose(n, what, false); };
   }
 
   std::string name(const YAML::Node& n, const std::string& what) const {
@@ -321,24 +329,9 @@ class Loader {
     const BodyId id(static_cast<int>(d_.statics.size()));
     d_.statics.push_back(body);
     frames_[body.name] = body.pose;
-    for (const auto& sn : doc_.sequence(m.get("surfaces"), what + " surfaces", true)) {
-      Map sm(doc_, sn, "support surface", {"name", "pose", "size"});
-      const YAML::Node& snName = sm.require("name");
-      SupportSurface surface;
-      surface.name = body.name + "/" + name(snName, "surface name");
-      surface.body = id;
-      if (frames_.count(surface.name)) doc_.fail(snName, "two surfaces are named '" + surface.name + "'");
-      Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
-      if (sm.has("pose")) local = pose(sm.get("pose"), "surface '" + surface.name + "' pose", false);
-      surface.pose = body.pose * local;
-      const YAML::Node& size = sm.require("size");
-      auto v = doc_.numbers(size, "surface size", 2);
-      for (std::size_t i = 0; i < 2; ++i)
-        if (v[i] <= 0) doc_.fail(size[i], "surface size must be positive, got " + num(v[i]));
-      surface.size = Eigen::Vector2d(v[0], v[1]) * lengthScale_;
-      frames_[surface.name] = surface.pose;
-      d_.surfaces.push_back(surface);
-    }
+    SupportSurface owner;
+    owner.body = id;
+    detail::readSurfaces(doc_, m.get("surfaces"), body.name, owner, body.pose, what, units(), poseReader(), frames_, d_);
   }
 
   void readModel(const YAML::Node& n) {
@@ -609,37 +602,6 @@ class Loader {
 
   // ----- objects ------------------------------------------------------------------------------
 
-  std::vector<int> surfacesNamed(const YAML::Node& n) {
-    std::string s = doc_.string(n, "a support surface");
-    std::vector<int> out;
-    if (s.find('/') != std::string::npos) {
-      for (std::size_t i = 0; i < d_.surfaces.size(); ++i)
-        if (d_.surfaces[i].name == s) out.push_back(static_cast<int>(i));
-      if (out.empty()) doc_.fail(n, "unknown support surface '" + s + "'");
-      return out;
-    }
-    std::optional<std::size_t> body;
-    for (std::size_t b = 0; b < d_.statics.size(); ++b)
-      if (d_.statics[b].name == s) body = b;
-    if (!body) doc_.fail(n, "unknown static body '" + s + "' in placements");
-    for (std::size_t i = 0; i < d_.surfaces.size(); ++i)
-      if (d_.surfaces[i].body.index() == *body) out.push_back(static_cast<int>(i));
-    if (!out.empty()) return out;
-    // No declared surface: the top of the body's bounding box.
-    const StaticBody& sb = d_.statics[*body];
-    Eigen::AlignedBox3d box;
-    for (const auto& shape : sb.shapes) box.extend(transformBounds(shapeBounds(shape), sb.pose));
-    SupportSurface top;
-    top.name = sb.name + "/top";
-    top.body = BodyId(static_cast<int>(*body));
-    top.pose.translation() = Eigen::Vector3d(box.center().x(), box.center().y(), box.max().z());
-    top.size = Eigen::Vector2d(box.sizes().x(), box.sizes().y());
-    d_.surfaces.push_back(top);
-    frames_[top.name] = top.pose;
-    out.push_back(static_cast<int>(d_.surfaces.size() - 1));
-    return out;
-  }
-
   // One grasp, or the members of its family.
   std::vector<Grasp> readGrasp(const YAML::Node& gn, const RobotEntry& entry, const std::string& what) const {
     Map gm(doc_, gn, "grasp", {"name", "frame", "pose", "approach", "family"});
@@ -669,13 +631,13 @@ class Loader {
       if (!found) doc_.fail(frameNode, "no robot has an attachment frame named '" + frame + "'");
     }
     g.frameToObject = pose(gm.require("pose"), "grasp '" + g.name + "' pose", false);
-    if (gm.has("approach")) g.approach = detail::readApproach(doc_, gm, {lengthScale_, angleScale_}, g, d_.robots);
-    if (gm.has("family")) return detail::expandGraspFamily(doc_, gm.get("family"), g, {lengthScale_, angleScale_});
+    if (gm.has("approach")) g.approach = detail::readApproach(doc_, gm, units(), g, d_.robots);
+    if (gm.has("family")) return detail::expandGraspFamily(doc_, gm.get("family"), g, units());
     return {g};
   }
 
   void readObject(const YAML::Node& n) {
-    Map m(doc_, n, "object", {"name", "base", "shapes", "color", "pose", "grasps", "placements"});
+    Map m(doc_, n, "object", {"name", "base", "shapes", "color", "pose", "grasps", "placements", "surfaces"});
     const YAML::Node& nameNode = m.require("name");
     RobotDescription r;
     r.name = name(nameNode, "object name");
@@ -723,21 +685,39 @@ class Loader {
     for (const auto& gn : doc_.sequence(m.get("grasps"), what + " grasps", true))
       for (Grasp& g : readGrasp(gn, entry, what)) entry.grasps.push_back(std::move(g));
 
-    for (const auto& pn : doc_.sequence(m.get("placements"), what + " placements", true)) {
+    const RobotId id(static_cast<int>(d_.robots.size()));
+    SupportSurface owner;
+    owner.object = id;
+    detail::readSurfaces(doc_, m.get("surfaces"), entry.robot.name(), owner, initial, what, units(), poseReader(), frames_, d_);
+    if (!m.has("surfaces")) {
+      // The implicit top, as a frame for relative_to (a support surface once a placement names it).
+      const SupportSurface top = detail::implicitTop(entry.robot, id);
+      frames_[top.name] = initial * top.pose;
+    }
+    placementNodes_.emplace_back(d_.robots.size(), m.get("placements"));
+    d_.robots.push_back(std::move(entry));
+  }
+
+  void readPlacements(RobotEntry& entry, const YAML::Node& list) {
+    const std::string what = "object '" + entry.robot.name() + "'";
+    for (const auto& pn : doc_.sequence(list, what + " placements", true)) {
       Map pm(doc_, pn, "placement", {"on", "offset"});
       Placement p;
       const YAML::Node& on = pm.require("on");
       if (on.IsSequence()) {
         for (const auto& s : on)
-          for (int i : surfacesNamed(s)) p.surfaces.push_back(i);
+          for (int i : detail::surfacesNamed(doc_, s, frames_, d_)) p.surfaces.push_back(i);
         if (p.surfaces.empty()) doc_.fail(on, "a placement needs at least one surface in 'on'");
       } else {
-        p.surfaces = surfacesNamed(on);
+        p.surfaces = detail::surfacesNamed(doc_, on, frames_, d_);
       }
+      for (int i : p.surfaces)
+        if (d_.surfaces[static_cast<std::size_t>(i)].onObject() &&
+            d_.robots[d_.surfaces[static_cast<std::size_t>(i)].object.index()].robot.name() == entry.robot.name())
+          doc_.fail(on, what + " cannot rest on its own surface '" + d_.surfaces[static_cast<std::size_t>(i)].name + "'");
       if (pm.has("offset")) p.offset = pose(pm.get("offset"), "placement offset", false);
       entry.placements.push_back(p);
     }
-    d_.robots.push_back(std::move(entry));
   }
 
   const Document& doc_;
@@ -750,6 +730,7 @@ class Loader {
   std::map<std::string, YAML::Node> models_;
   std::map<std::tuple<std::string, double, double, double>, std::shared_ptr<const TriangleMesh>> meshes_;
   std::vector<YAML::Node> linkNodes_;
+  std::vector<std::pair<std::size_t, YAML::Node>> placementNodes_;  // (robot entry, its `placements`)
   CollisionModel robotModel_ = CollisionModel::kAuto;  // the collision_model of the robot being read
   HullCache hulls_;
 };

@@ -185,9 +185,31 @@ bool GraspPlacementSampler::closedForm() const {
   return std::all_of(grasps_.begin(), grasps_.end(), [](const GraspSolver& g) { return g.closed != nullptr; });
 }
 
-std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& rng) {
-  const Choice& choice = choices_[rng.below(choices_.size())];
+std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& rng,
+                                                                      std::span<const std::optional<Pose>> surfacePoses) {
+  // The surfaces' frames now: given, or where everything starts.
+  auto surfacePose = [&](int i) -> std::optional<Pose> {
+    if (!surfacePoses.empty()) return surfacePoses[static_cast<std::size_t>(i)];
+    const geo::SupportSurface& surface = world_->surfaces()[static_cast<std::size_t>(i)];
+    if (!surface.onObject()) return surface.pose;
+    const geo::Robot& holder = world_->robot(surface.object);
+    return surface.worldPose(holder.basePose(world_->initialConfiguration(surface.object)));
+  };
+  const Choice* drawn = nullptr;
+  if (surfacePoses.empty() || std::all_of(choices_.begin(), choices_.end(), [&](const Choice& c) {
+        return surfacePoses[static_cast<std::size_t>(c.surface)].has_value();
+      })) {
+    drawn = &choices_[rng.below(choices_.size())];
+  } else {
+    std::vector<const Choice*> available;
+    for (const Choice& c : choices_)
+      if (surfacePoses[static_cast<std::size_t>(c.surface)]) available.push_back(&c);
+    if (available.empty()) return std::nullopt;
+    drawn = available[rng.below(available.size())];
+  }
+  const Choice& choice = *drawn;
   const geo::SupportSurface& surface = world_->surfaces()[static_cast<std::size_t>(choice.surface)];
+  const Pose surfaceNow = *surfacePose(choice.surface);
   const geo::Placement& placement = world_->placements(object_)[static_cast<std::size_t>(choice.placement)];
   GraspPlacementSample s;
   s.placement = choice.placement;
@@ -201,13 +223,13 @@ std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& r
     const Config start = space_->sample(rng);
     const geo::Grasp& grasp = world_->grasps(object_)[static_cast<std::size_t>(solver.grasp)];
     const Pose implied = solver.model->forward(start) * grasp.frameToObject;
-    s.objectPose = nearestRestingPose(surface, placement, implied, rng);
+    s.objectPose = nearestRestingPose(surfaceNow, surface.size, placement, implied, rng);
     q = solveFrom(solver, s.objectPose, start);
   } else {
     const double u = rng.uniform(-surface.size.x() / 2, surface.size.x() / 2);
     const double v = rng.uniform(-surface.size.y() / 2, surface.size.y() / 2);
     const double yaw = rng.uniform(-std::numbers::pi, std::numbers::pi);
-    s.objectPose = geo::restingPose(surface, placement, u, v, yaw);
+    s.objectPose = geo::restingPose(surfaceNow, placement, u, v, yaw);
     const GraspSolver& solver = grasps_[rng.below(grasps_.size())];
     s.grasp = solver.grasp;
     q = solve(solver, s.objectPose, rng);
@@ -220,16 +242,16 @@ std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& r
 
 // The resting pose of `placement` on `surface` nearest `implied`: its yaw about the surface's
 // normal, and its shift when that lies within the rectangle (a random shift otherwise).
-Pose GraspPlacementSampler::nearestRestingPose(const geo::SupportSurface& surface, const geo::Placement& placement,
-                                               const Pose& implied, Rng& rng) const {
-  const Pose local = surface.pose.inverse() * implied * placement.offset.inverse();
+Pose GraspPlacementSampler::nearestRestingPose(const Pose& surfacePose, const Eigen::Vector2d& size,
+                                               const geo::Placement& placement, const Pose& implied, Rng& rng) const {
+  const Pose local = surfacePose.inverse() * implied * placement.offset.inverse();
   const double yaw = std::atan2(local.linear()(1, 0), local.linear()(0, 0));
   double u = local.translation().x(), v = local.translation().y();
-  if (std::abs(u) > surface.size.x() / 2 || std::abs(v) > surface.size.y() / 2) {
-    u = rng.uniform(-surface.size.x() / 2, surface.size.x() / 2);
-    v = rng.uniform(-surface.size.y() / 2, surface.size.y() / 2);
+  if (std::abs(u) > size.x() / 2 || std::abs(v) > size.y() / 2) {
+    u = rng.uniform(-size.x() / 2, size.x() / 2);
+    v = rng.uniform(-size.y() / 2, size.y() / 2);
   }
-  return geo::restingPose(surface, placement, u, v, yaw);
+  return geo::restingPose(surfacePose, placement, u, v, yaw);
 }
 
 std::optional<Config> GraspPlacementSampler::solveFrom(const GraspSolver& solver, const Pose& objectPose,

@@ -14,6 +14,7 @@
 // checker they need (the robot alone, or the robot holding the object).
 #include <memory>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "geometry/world.hpp"
@@ -89,7 +90,10 @@ class GraspPlacementSampler final : public Sampler {
   std::string name() const override;
   bool constrained() const override { return true; }
   // A sample with what it was made of (the object's pose for that configuration, ...).
-  std::optional<GraspPlacementSample> sampleDetailed(Rng& rng);
+  // `surfacePoses`, when given, has one entry per World::surfaces(): where the surface's frame is
+  // now (a surface on a movable object moves with it), or nullopt when it is not available (its
+  // object is held, or absent); without it, surfaces on objects are where their objects start.
+  std::optional<GraspPlacementSample> sampleDetailed(Rng& rng, std::span<const std::optional<Pose>> surfacePoses = {});
   // The configuration holding the object by grasp `grasp` (index into World::grasps) while the
   // object is at `objectPose`, within the space's bounds; nullopt when this robot does not use
   // that grasp or there is no solution. Draws from `rng` only for the DLS solver's restarts.
@@ -112,7 +116,7 @@ class GraspPlacementSampler final : public Sampler {
   std::optional<Config> solve(const GraspSolver& solver, const Pose& objectPose, Rng& rng) const;
   std::optional<Config> solveFrom(const GraspSolver& solver, const Pose& objectPose, const Config& start) const;
   std::optional<Config> withinBounds(const Config& q) const;
-  Pose nearestRestingPose(const geometry::SupportSurface& surface, const geometry::Placement& placement,
+  Pose nearestRestingPose(const Pose& surfacePose, const Eigen::Vector2d& size, const geometry::Placement& placement,
                           const Pose& implied, Rng& rng) const;
   struct GraspSolver {
     int grasp;

@@ -67,6 +67,12 @@ struct PostprocessOptions {
   // Every new shortcut segment proven free by clearance (motion::SegmentCertifier), not only at
   // its sampled points: a shortcut then never cuts a corner that the fine check would find.
   bool certifyShortcuts = true;
+  // Clearance queries of shortcut certification allowed per motion (0: no limit): once spent,
+  // no further shortcut is tried on that motion. The certifier bounds the motion of every point
+  // of a robot by one displacement bound, so an arm's segments near the table split finely: on
+  // examples/panda-stack (seed 1) its 14 motions took 2471 to 39050 queries each, 23 s in all;
+  // a forklift's motion of examples/forklifts about 800 to 1800.
+  std::uint64_t shortcutCertifyQueries = 4000;
   // The velocity and acceleration limits of a robot's variables (Robot::variables() layout), or
   // std::nullopt when it has none; asked once per robot that has a motion. A motion of a robot
   // with limits lasts what timeParameterize gives; one without keeps the constant metric

@@ -4,6 +4,7 @@
 #include "post/stages.hpp"
 
 #include "core/rng.hpp"
+#include "core/stop_condition.hpp"
 #include "motion/certify.hpp"
 #include "motion/motion_validator.hpp"
 #include "motion/path.hpp"
@@ -46,9 +47,16 @@ std::pair<double, double> shortcutMotions(std::shared_ptr<const geo::World> worl
     clearance.setObstacles(&obstacles);
     motion::CertifierOptions certifierOptions;
     certifierOptions.displacementBound = motion::displacementBound(w, s.mover, *space);
+    certifierOptions.maxQueriesPerSegment = o.shortcutCertifyQueries;
     motion::SegmentCertifier certifier(*space, clearance, certifierOptions);
     if (o.certifyShortcuts) options.certifier = &certifier;
-    const motion::Path shorter = motion::shortcutPath(path, validator, rng, options);
+    // A budget of clearance queries per motion: the certifier bounds every robot point's motion
+    // by one displacement bound, which near the table makes an arm's segments split finely.
+    const std::uint64_t budget = o.shortcutCertifyQueries;
+    const StopCondition stop = budget == 0 ? StopCondition::never()
+                                           : StopCondition::when([&] { return certifier.queries() >= budget; },
+                                                                 "shortcut certification budget");
+    const motion::Path shorter = motion::shortcutPath(path, validator, rng, options, stop);
     after += shorter.length(*space);
     s.path.clear();
     for (const Config& q : shorter.waypoints()) s.path.push_back(toVector(q));

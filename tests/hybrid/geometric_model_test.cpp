@@ -221,6 +221,98 @@ TEST(GeometricModel, AnswersTheQuestionsOfTheSearchAboutOneAction) {
   EXPECT_EQ(leave(model, crowded, r, boxA, p.positionNamed("box-a-start")).verdict, ActionAnswer::Verdict::kBlocked);
 }
 
+// Stacking (examples/panda-stack: block-c starts on block-a): the constraint lists. An object
+// with something on it cannot be taken; a placement on an object holds only while that object
+// rests there; learning samples placements on an object where it rests in the state.
+TEST(GeometricModel, WhatRestsOnAnObjectMustBeTakenFirst) {
+  const auto sp = HybridProblem::share(
+      HybridProblem::load(std::string(ASYMOV_SOURCE_DIR) + "/examples/panda-stack/problem.links.yaml"));
+  const HybridProblem& p = *sp;
+  GeometricOptions o;
+  o.seed = 3;
+  GeometricModel model(sp, o);
+  const geometry::World& w = model.world();
+  const int a = model.objectIndex(*w.findRobot("block-a")), b = model.objectIndex(*w.findRobot("block-b")),
+            c = model.objectIndex(*w.findRobot("block-c"));
+  task::FactSet init(p.task, p.task.initialFacts());
+  const GeoState g = model.initialState(init);
+  const int pa = g.objects[static_cast<std::size_t>(a)].placement;
+  const int pc = g.objects[static_cast<std::size_t>(c)].placement;
+  // c starts on a; a and b on the table.
+  EXPECT_EQ(model.placements()[static_cast<std::size_t>(pc)].support, pa);
+  EXPECT_EQ(model.placements()[static_cast<std::size_t>(pa)].support, -1);
+  EXPECT_EQ(model.placements()[static_cast<std::size_t>(g.objects[static_cast<std::size_t>(b)].placement)].support, -1);
+  EXPECT_EQ(model.restingOn(pa, g), c);
+  EXPECT_EQ(model.restingOn(pc, g), -1);
+  EXPECT_TRUE(model.supported(pc, g));
+  // With a held, c's placement has nothing under it.
+  GeoState held = g;
+  held.objects[static_cast<std::size_t>(a)] = {-1, 0, 0};
+  EXPECT_FALSE(model.supported(pc, held));
+
+  // The Panda at a grasp node of a where it starts: taking a is refused, naming c.
+  auto graspOf = [&](int placement) -> const GraspRecord* {
+    for (const GraspRecord& gr : model.grasps())
+      if (gr.placement == placement) return &gr;
+    return nullptr;
+  };
+  auto composition = [&](const std::string& name) { return p.entityNamed(name); };
+  const GraspRecord* ga = graspOf(pa);
+  const GraspRecord* gc = graspOf(pc);
+  ASSERT_TRUE(ga && gc) << "IK found no grasp of the initial placements";
+  GeoState atA = g;
+  atA.robots[0] = {ga->transitUnit, ga->transitNode};
+  const ActionAnswer refused = take(model, atA, 0, a, composition("panda-with-block-a"));
+  EXPECT_EQ(refused.verdict, ActionAnswer::Verdict::kSupporting);
+  EXPECT_EQ(refused.object, c);
+  // c can be taken; once it is held, a can.
+  GeoState atC = g;
+  atC.robots[0] = {gc->transitUnit, gc->transitNode};
+  const ActionAnswer tookC = take(model, atC, 0, c, composition("panda-with-block-c"));
+  ASSERT_EQ(tookC.verdict, ActionAnswer::Verdict::kFree);
+  EXPECT_EQ(model.restingOn(pa, tookC.next), -1);
+
+  // Learning from the state where a rests and c is held samples c's placements on a's top there
+  // (and on the table, and on b): some land on a, each supported by a's placement.
+  const PositionId cGoal = p.positionNamed("block-c-aside");
+  bool onA = false;
+  for (LearningUnitId l : model.learningFor(composition("panda-with-block-c"), cGoal)) {
+    if (model.learningUnit(l).kind != LearningUnit::Kind::kGraspPlacement) continue;
+    for (int i = 0; i < 60; ++i) model.learn(l, &tookC.next);
+  }
+  for (const PlacementRecord& rec : model.placements()) {
+    if (rec.objectIndex != c || rec.support < 0) continue;
+    const PlacementRecord& under = model.placements()[static_cast<std::size_t>(rec.support)];
+    EXPECT_TRUE(under.objectIndex == a || under.objectIndex == b);
+    // Centred on the 1 cm square of the top, 1 mm above it.
+    const Eigen::Vector3d d = under.pose.inverse() * rec.pose.translation();
+    EXPECT_LE(std::abs(d.x()), 0.005 + 1e-9);
+    EXPECT_LE(std::abs(d.y()), 0.005 + 1e-9);
+    EXPECT_NEAR(d.z(), 0.051, 1e-6);
+    onA = onA || under.objectIndex == a;
+  }
+  EXPECT_TRUE(onA) << "no placement of block-c sampled on block-a in 60 learning actions";
+
+  // Holding c at a grasp node whose placement is on a: it can be left there while a rests where
+  // the placement needs it, not once a is gone.
+  const GraspRecord* onTop = nullptr;
+  for (const GraspRecord& gr : model.grasps()) {
+    const PlacementRecord& rec = model.placements()[static_cast<std::size_t>(gr.placement)];
+    if (rec.objectIndex == c && rec.support == pa) onTop = &gr;
+  }
+  ASSERT_NE(onTop, nullptr);
+  GeoState carrying = tookC.next;
+  carrying.robots[0] = {onTop->transferUnit, onTop->transferNode};
+  EXPECT_TRUE(model.nodeSatisfies(onTop->transferUnit, onTop->transferNode, p.positionNamed("panda-with-block-c-put"),
+                                  carrying));
+  EXPECT_EQ(leave(model, carrying, 0, c, cGoal).verdict, ActionAnswer::Verdict::kFree);
+  GeoState gone = carrying;
+  gone.absent[static_cast<std::size_t>(a)] = true;
+  EXPECT_FALSE(model.nodeSatisfies(onTop->transferUnit, onTop->transferNode, p.positionNamed("panda-with-block-c-put"),
+                                   gone));
+  EXPECT_EQ(leave(model, gone, 0, c, cGoal).verdict, ActionAnswer::Verdict::kMisplaced);
+}
+
 TEST(Blockers, AddKeepsEachNameOnceAndEveryIndex) {
   Blockers a{{"door-1"}, {0}, {}, false};
   a.add(Blockers{{"door-1", "forklift-2"}, {0}, {1}, true});

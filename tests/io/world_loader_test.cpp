@@ -516,7 +516,7 @@ objects:
   expectErrorAt(replaced(t, "frame: hand,", "frame: r1/claw,"), "r1/claw", "robot 'r1' has no attachment frame 'claw'");
   expectErrorAt(replaced(t, "{on: table/top}", "{on: table/side}"), "table/side",
                 "unknown support surface 'table/side'");
-  expectErrorAt(replaced(t, "{on: table/top}", "{on: [table, shelf]}"), "shelf", "unknown static body 'shelf'");
+  expectErrorAt(replaced(t, "{on: table/top}", "{on: [table, shelf]}"), "shelf", "unknown static body or object 'shelf'");
   expectErrorAt(replaced(t, "xyz: [0, 0, 0.6]", "xyz: [0, 0, 9]"), "[0, 0, 9]", "outside the workspace");
   expectErrorAt(
       replaced(t, "    pose: {xyz: [0, 0, 0.6]}", "    base: planar\n    pose: {xyz: [0, 0, 0.6], rpy: [0.1, 0, 0]}"),
@@ -674,6 +674,72 @@ TEST(WorldLoader, TruncatedAndGarbageFilesNeverCrash) {
     attempt(garbage);
   }
   EXPECT_GT(errors, 100);
+}
+
+}  // namespace
+}  // namespace asymov::io
+
+namespace asymov::io {
+namespace {
+
+// Stacking (docs/world-format.md, "Stacking"): objects offer support surfaces, declared or an
+// implicit top, named in other objects' placements in any order; relative_to starts an object
+// on one; an object cannot rest on itself.
+const std::string kStack = std::string(kMinimal) + R"(objects:
+  - name: tray
+    shapes: [{box: {size: [0.4, 0.4, 0.02]}, pose: {xyz: [0, 0, 0.01]}}]
+    pose: {xyz: [-2, 0, 0]}
+    placements: [{on: [wall, crate], offset: {xyz: [0, 0, 0.001]}}]
+  - name: cup
+    shapes: [{cylinder: {radius: 0.03, length: 0.1}, pose: {xyz: [0, 0, 0.05]}}]
+    pose: {xyz: [0.1, 0, 0.001], relative_to: tray/top}
+    placements: [{on: [tray], offset: {xyz: [0, 0, 0.001]}}]
+  - name: crate
+    shapes: [{box: {size: [0.3, 0.3, 0.2]}, pose: {xyz: [0, 0, 0.1]}}]
+    surfaces: [{name: lid, pose: {xyz: [0, 0, 0.2]}, size: [0.1, 0.1]}]
+    pose: {xyz: [2, -2, 0]}
+)";
+
+TEST(WorldLoader, ObjectsOfferSupportSurfaces) {
+  auto world = loadWorldFromString(kStack, "stack.yaml");
+  const RobotId tray = *world->findRobot("tray"), cup = *world->findRobot("cup"), crate = *world->findRobot("crate");
+  // The tray's placement: the wall's implicit top and the crate's declared lid (declared after it).
+  ASSERT_EQ(world->placements(tray).size(), 1u);
+  std::vector<std::string> names;
+  for (int s : world->placements(tray)[0].surfaces) names.push_back(world->surfaces()[static_cast<std::size_t>(s)].name);
+  EXPECT_EQ(names, (std::vector<std::string>{"wall/top", "crate/lid"}));
+  const SupportSurface& lid = world->surfaces()[static_cast<std::size_t>(*world->findSurface("crate/lid"))];
+  EXPECT_EQ(lid.object, crate);
+  EXPECT_FALSE(lid.body.valid());
+  EXPECT_NEAR(lid.pose.translation().z(), 0.2, 1e-12);  // in the crate's frame
+  // The cup rests on the tray's implicit top (the top of its box, in its frame), where it starts.
+  ASSERT_EQ(world->placements(cup).size(), 1u);
+  ASSERT_EQ(world->placements(cup)[0].surfaces.size(), 1u);
+  const SupportSurface& top = world->surfaces()[static_cast<std::size_t>(world->placements(cup)[0].surfaces[0])];
+  EXPECT_EQ(top.name, "tray/top");
+  EXPECT_EQ(top.object, tray);
+  EXPECT_NEAR(top.pose.translation().z(), 0.02, 1e-12);
+  EXPECT_NEAR(top.size.x(), 0.4, 1e-12);
+  const Eigen::Isometry3d trayPose = world->robot(tray).basePose(world->initialConfiguration(tray));
+  const Eigen::Isometry3d cupPose = world->robot(cup).basePose(world->initialConfiguration(cup));
+  EXPECT_NEAR(cupPose.translation().x(), -1.9, 1e-9);
+  EXPECT_NEAR(cupPose.translation().z(), 0.021, 1e-9);
+  EXPECT_TRUE(restsOn(top.worldPose(trayPose), top.size, world->placements(cup)[0], cupPose));
+  // Moved 1 cm up, or off the rectangle, it does not rest on it.
+  Eigen::Isometry3d up = cupPose;
+  up.translation().z() += 0.01;
+  EXPECT_FALSE(restsOn(top.worldPose(trayPose), top.size, world->placements(cup)[0], up));
+  Eigen::Isometry3d off = cupPose;
+  off.translation().x() += 0.5;
+  EXPECT_FALSE(restsOn(top.worldPose(trayPose), top.size, world->placements(cup)[0], off));
+}
+
+TEST(WorldLoader, StackingErrors) {
+  expectErrorAt(replaced(kStack, "on: [tray]", "on: [cup]"), "on: [cup]", "object 'cup' cannot rest on its own surface 'cup/top'");
+  expectErrorAt(replaced(kStack, "on: [tray]", "on: [saucer]"), "on: [saucer]",
+                "unknown static body or object 'saucer' in placements");
+  expectErrorAt(replaced(kStack, "relative_to: tray/top", "relative_to: crate/top"), "relative_to: crate/top",
+                "unknown frame 'crate/top'");
 }
 
 }  // namespace

@@ -1,0 +1,63 @@
+// asymov solve on examples/panda-stack end to end: the Panda builds the tower a, b, c where c
+// starts on a, so c must be taken off first. The plan is valid for validate-plan, every block
+// ends where the goal wants it (the last placements of the plan: b on a, c on b), and the fine
+// check of the trajectories finds them free.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include "support/run_program.hpp"
+#include "support/temp_dir.hpp"
+
+namespace asymov {
+namespace {
+
+using testing::readFile;
+using testing::runAsymov;
+using testing::tempDir;
+
+const std::string kExample = std::string(ASYMOV_SOURCE_DIR) + "/examples/panda-stack/";
+
+bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+TEST(PandaStack, BuildsTheTowerWithAValidPlan) {
+  const int seed = 2;
+  const std::string dir = tempDir() + "/panda-stack";
+  auto r = runAsymov(
+      {"solve", kExample + "problem.links.yaml", "--seed", std::to_string(seed), "--time-limit", "60", "--out", dir, "-q"});
+  ASSERT_EQ(r.exitCode, 0) << r.output();
+  auto v = runAsymov({"validate-plan", kExample + "domain.pddl", kExample + "problem.pddl", dir + "/plan.txt"});
+  EXPECT_EQ(v.exitCode, 0) << v.output();
+  EXPECT_TRUE(has(v.out, "plan valid")) << v.out;
+  const std::string plan = readFile(dir + "/plan.txt");
+  // c rests on a at first: a cannot be taken before c has been.
+  const auto firstPickC = plan.find("(pick panda block-c");
+  const auto firstPickA = plan.find("(pick panda block-a");
+  ASSERT_NE(firstPickC, std::string::npos) << plan;
+  ASSERT_NE(firstPickA, std::string::npos) << plan;
+  EXPECT_LT(firstPickC, firstPickA) << plan;
+  // The last place of b puts it on a, the last of c on b.
+  EXPECT_NE(plan.rfind("block-b-goal)"), std::string::npos) << plan;
+  EXPECT_GT(plan.rfind("(place panda block-c panda-with-block-c panda-with-block-c-put panda-at-block-c block-c-goal)"),
+            plan.rfind("(place panda block-b")) << plan;
+  const std::string result = readFile(dir + "/result.json");
+  EXPECT_TRUE(std::regex_search(result, std::regex("\"fine_check\": \\{\\s*\"ok\": true"))) << dir;
+  EXPECT_TRUE(std::regex_search(result, std::regex("\"collisions\": \\[\\]"))) << dir;
+}
+
+// The committed files are what `asymov generate meta.yaml` writes.
+TEST(PandaStack, GeneratedFilesAreUpToDate) {
+  const std::string dir = tempDir() + "/panda-stack-generate/example";
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"meta.yaml", "world.yaml"}) std::filesystem::copy_file(kExample + f, dir + "/" + f);
+  std::filesystem::create_directory_symlink(std::filesystem::path(kExample) / "../robots", dir + "/../robots");
+  auto r = runAsymov({"generate", dir + "/meta.yaml"});
+  ASSERT_EQ(r.exitCode, 0) << r.output();
+  for (const char* f : {"domain.pddl", "problem.pddl", "problem.links.yaml"})
+    EXPECT_EQ(readFile(dir + "/" + f), readFile(kExample + f)) << f;
+}
+
+}  // namespace
+}  // namespace asymov
