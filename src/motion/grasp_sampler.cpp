@@ -189,6 +189,7 @@ std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& r
   const Choice& choice = choices_[rng.below(choices_.size())];
   const geo::SupportSurface& surface = world_->surfaces()[static_cast<std::size_t>(choice.surface)];
   const geo::Placement& placement = world_->placements(object_)[static_cast<std::size_t>(choice.placement)];
+  ++stats_.samples;
   GraspPlacementSample s;
   s.placement = choice.placement;
   s.surface = choice.surface;
@@ -196,6 +197,7 @@ std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& r
   if (grasps_.front().closed == nullptr && (robotFirst_ = !robotFirst_)) {
     // From the robot's side: a random configuration, the resting pose nearest the object's pose
     // it implies, and inverse kinematics from that configuration.
+    ++stats_.robotFirstSamples;
     const GraspSolver& solver = grasps_[rng.below(grasps_.size())];
     s.grasp = solver.grasp;
     const Config start = space_->sample(rng);
@@ -213,6 +215,7 @@ std::optional<GraspPlacementSample> GraspPlacementSampler::sampleDetailed(Rng& r
     q = solve(solver, s.objectPose, rng);
   }
   if (!q) return std::nullopt;
+  ++stats_.samplesFound;
   s.config = std::move(*q);
   last_ = s;
   return s;
@@ -236,7 +239,10 @@ std::optional<Config> GraspPlacementSampler::solveFrom(const GraspSolver& solver
                                                        const Config& start) const {
   const geo::Grasp& grasp = world_->grasps(object_)[static_cast<std::size_t>(solver.grasp)];
   IkResult r = solveIk(*solver.model, *space_, objectPose * grasp.frameToObject.inverse(), start, options_.ik);
+  ++stats_.ikCalls;
+  stats_.ikIterations += static_cast<std::uint64_t>(r.iterations);
   if (!r.converged) return std::nullopt;
+  ++stats_.ikConverged;
   return withinBounds(r.q);
 }
 
@@ -246,12 +252,17 @@ std::optional<Config> GraspPlacementSampler::solve(const GraspSolver& solver, co
   Config q;
   if (solver.closed) {
     std::optional<Config> closed = solver.closed->solve(target);
+    ++stats_.ikCalls;
     if (!closed) return std::nullopt;
+    ++stats_.ikConverged;
     q = std::move(*closed);
   } else {
     IkResult r =
         solveIkWithRestarts(*solver.model, *space_, target, space_->sample(rng), rng, options_.ikRestarts, options_.ik);
+    stats_.ikCalls += static_cast<std::uint64_t>(r.attempts);
+    stats_.ikIterations += static_cast<std::uint64_t>(r.totalIterations);
     if (!r.converged) return std::nullopt;
+    ++stats_.ikConverged;
     q = std::move(r.q);
   }
   return withinBounds(q);
@@ -267,6 +278,7 @@ std::optional<Config> GraspPlacementSampler::withinBounds(const Config& q) const
 }
 
 std::optional<Config> GraspPlacementSampler::configFor(const Pose& objectPose, int grasp, Rng& rng) const {
+  ++stats_.configForCalls;
   for (const GraspSolver& solver : grasps_)
     if (solver.grasp == grasp) return solve(solver, objectPose, rng);
   return std::nullopt;

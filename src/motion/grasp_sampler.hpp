@@ -12,6 +12,7 @@
 //     joints) gets nodes that way, where a random yaw almost never fits it.
 // The sampler does not check collisions: growers and callers check the candidate with the
 // checker they need (the robot alone, or the robot holding the object).
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -78,6 +79,19 @@ struct GraspPlacementOptions {
   int ikRestarts = 3;  // DLS only
 };
 
+// What a sampler has done since it was made (or since resetStats): counters only, no draw
+// depends on them.
+struct GraspPlacementStats {
+  std::uint64_t samples = 0;            // sampleDetailed calls (sample() included)
+  std::uint64_t robotFirstSamples = 0;  // of which started from the robot's side
+  std::uint64_t samplesFound = 0;       // of which returned a sample
+  std::uint64_t configForCalls = 0;
+  // IK solves of both calls: DLS runs (each restart counted) and closed-form solves.
+  std::uint64_t ikCalls = 0;
+  std::uint64_t ikIterations = 0;  // DLS iterations over those runs
+  std::uint64_t ikConverged = 0;   // solves that reached the target (before the bounds check)
+};
+
 class GraspPlacementSampler final : public Sampler {
  public:
   // `space` is the robot's (robotSpace). Throws std::invalid_argument when the object has no
@@ -100,6 +114,8 @@ class GraspPlacementSampler final : public Sampler {
   const GraspPlacementSample& last() const { return last_; }
   // True when the closed-form planar-lift solver is used for every grasp.
   bool closedForm() const;
+  const GraspPlacementStats& stats() const { return stats_; }
+  void resetStats() { stats_ = {}; }
 
  private:
   struct Choice {
@@ -129,6 +145,7 @@ class GraspPlacementSampler final : public Sampler {
   std::vector<GraspSolver> grasps_;
   GraspPlacementSample last_;
   bool robotFirst_ = false;  // DLS solvers: the next sample starts from the robot's side
+  mutable GraspPlacementStats stats_;
 };
 
 }  // namespace asymov::motion

@@ -51,6 +51,7 @@ IkResult solveIk(const KinematicModel& model, const ConfigurationSpace& space, c
     r.positionError = e.head<3>().norm();
     r.orientationError = e.tail<3>().norm();
     r.iterations = it;
+    r.totalIterations = it;
     if (r.positionError <= options.positionTolerance && r.orientationError <= options.orientationTolerance) {
       r.converged = true;
       return r;
@@ -80,11 +81,16 @@ IkResult solveIk(const KinematicModel& model, const ConfigurationSpace& space, c
 IkResult solveIkWithRestarts(const KinematicModel& model, const ConfigurationSpace& space, const Pose& target,
                              const Config& start, Rng& rng, int restarts, const IkOptions& options) {
   IkResult best = solveIk(model, space, target, start, options);
+  int attempts = 1, iterations = best.iterations;
   for (int i = 0; i < restarts && !best.converged; ++i) {
     IkResult r = solveIk(model, space, target, space.sample(rng), options);
+    ++attempts;
+    iterations += r.iterations;
     if (r.converged || r.positionError + r.orientationError < best.positionError + best.orientationError)
       best = std::move(r);
   }
+  best.attempts = attempts;
+  best.totalIterations = iterations;
   return best;
 }
 

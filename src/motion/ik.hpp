@@ -51,6 +51,9 @@ struct IkResult {
   int iterations = 0;
   double positionError = 0.0;  // weighted directions only
   double orientationError = 0.0;
+  // solveIkWithRestarts: the solveIk runs it made (restarts included) and their iterations.
+  int attempts = 1;
+  int totalIterations = 0;
 };
 
 // Pose error of `current` with respect to `target`: position difference then rotation vector,
