@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -67,6 +68,11 @@ struct Grasp {
   RobotId robot;      // only this robot; invalid(): any robot with a frame of that name
   Eigen::Isometry3d frameToObject = Eigen::Isometry3d::Identity();
   std::optional<GraspApproach> approach;  // none: no approach node, and nothing may touch the object
+  // The holder's finger joints while it holds the object (joint name, metres or radians; mimic
+  // joints follow): joints outside the group the robot moves. The search keeps them at their
+  // initial (open) values; post-processing closes them on the object at the composition and
+  // opens them at the decomposition (post/postprocess.hpp). Empty: nothing moves.
+  std::vector<std::pair<std::string, double>> fingers = {};
 };
 
 // One stable way to rest an object: on any of `surfaces`, the object's pose in the surface frame

@@ -39,6 +39,7 @@ add_library(asymov_io
   urdf_xml_check.cpp
   world_approach.cpp
   world_grasp_family.cpp
+  world_grasp_fingers.cpp
   world_loader.cpp
   world_urdf.cpp
   yaml_reader.cpp)

@@ -16,7 +16,8 @@ namespace asymov::io::detail {
 // "<name>-<k>" in order (k from 0): the object frame in the attachment frame is
 // grasp.frameToObject * Rotation(axis, angle_i) * Translation(slide_j * axis), axis in the
 // object frame, angles evenly over `angle` ([lo, hi]; a whole turn leaves out its end), slides
-// evenly over `slide` ([lo, hi]). Errors (a zero axis, counts below 1, lo > hi) at their lines.
+// evenly over `slide` ([lo, hi]); each member keeps the grasp's frame, robot, approach and
+// fingers. Errors (a zero axis, counts below 1, lo > hi) at their lines.
 std::vector<geometry::Grasp> expandGraspFamily(const yaml::Document& doc, const YAML::Node& family,
                                                const geometry::Grasp& grasp, const Units& units);
 

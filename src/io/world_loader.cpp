@@ -13,6 +13,7 @@
 #include "io/mesh_reader.hpp"
 #include "io/world_approach.hpp"
 #include "io/world_grasp_family.hpp"
+#include "io/world_grasp_fingers.hpp"
 #include "io/world_urdf.hpp"
 #include "io/yaml_reader.hpp"
 
@@ -642,7 +643,7 @@ class Loader {
 
   // One grasp, or the members of its family.
   std::vector<Grasp> readGrasp(const YAML::Node& gn, const RobotEntry& entry, const std::string& what) const {
-    Map gm(doc_, gn, "grasp", {"name", "frame", "pose", "approach", "family"});
+    Map gm(doc_, gn, "grasp", {"name", "frame", "pose", "approach", "fingers", "family"});
     Grasp g;
     g.name = gm.has("name") ? name(gm.get("name"), "grasp name") : "grasp-" + std::to_string(entry.grasps.size());
     for (const auto& other : entry.grasps)
@@ -670,6 +671,8 @@ class Loader {
     }
     g.frameToObject = pose(gm.require("pose"), "grasp '" + g.name + "' pose", false);
     if (gm.has("approach")) g.approach = detail::readApproach(doc_, gm, {lengthScale_, angleScale_}, g, d_.robots);
+    if (gm.has("fingers"))
+      g.fingers = detail::readFingers(doc_, gm.get("fingers"), {lengthScale_, angleScale_}, g, d_.robots);
     if (gm.has("family")) return detail::expandGraspFamily(doc_, gm.get("family"), g, {lengthScale_, angleScale_});
     return {g};
   }
