@@ -104,7 +104,7 @@ double stepDuration(const StepModel& s, const PostprocessOptions& o) {
   switch (s.kind) {
     case ActionKind::kMotion: return s.timed() ? s.timing.times.back() : s.length / o.speed;
     case ActionKind::kComposition:
-    case ActionKind::kDecomposition: return o.graspDuration;
+    case ActionKind::kDecomposition: return s.timed() ? s.timing.times.back() : o.graspDuration;
     case ActionKind::kSymbolic: return o.symbolicDuration;
   }
   return 0.0;

@@ -5,6 +5,7 @@
 #include "post/postprocess.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -19,16 +20,30 @@ using namespace detail;
 
 namespace {
 
-// The samples of every motion whose robot has limits (StepModel::timing).
+// True when some variable that `from` and `to` differ in has a velocity or acceleration limit.
+bool limited(const VariableLimits& limits, const Config& from, const Config& to) {
+  auto bounds = [](double v) { return v > 0.0 && std::isfinite(v); };
+  for (Eigen::Index k = 0; k < from.size(); ++k) {
+    const std::size_t u = static_cast<std::size_t>(k);
+    if (from[k] != to[k] && ((u < limits.velocity.size() && bounds(limits.velocity[u])) ||
+                             (u < limits.acceleration.size() && bounds(limits.acceleration[u]))))
+      return true;
+  }
+  return false;
+}
+
+// The samples of every motion, and every gripper step, whose robot has limits
+// (StepModel::timing); a gripper step whose fingers have none lasts graspDuration.
 void timeMotions(Model& m, const PostprocessOptions& o) {
   if (!o.limits) return;
   std::map<int, std::optional<VariableLimits>> limits;  // per robot index, asked once
   for (std::size_t i = 0; i < m.steps.size(); ++i) {
     StepModel& s = m.steps[i];
-    if (s.kind != ActionKind::kMotion) continue;
+    if (s.kind != ActionKind::kMotion && !s.gripper) continue;
     auto [it, fresh] = limits.try_emplace(s.robot);
     if (fresh) it->second = o.limits(m.robots[static_cast<std::size_t>(s.robot)]);
     if (!it->second) continue;
+    if (s.gripper && !limited(*it->second, s.config, s.configAfter)) continue;
     std::vector<std::vector<double>> path;
     for (const Config& q : s.path) path.push_back(toVector(q));
     TimingOptions timing;
@@ -110,6 +125,20 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
   out.absences = absencesOf(m, out.coordinated);
   for (const hybrid::SolutionStep& s : shorter.steps)
     out.paths.push_back(s.kind == ActionKind::kMotion ? s.path : decltype(s.path){});
+  for (std::size_t i = 0; i < m.steps.size(); ++i) {
+    const StepModel& s = m.steps[i];
+    if (!s.gripper) continue;
+    GripperStep g;
+    g.step = i;
+    g.close = s.kind == ActionKind::kComposition;
+    for (Eigen::Index k = 0; k < s.config.size(); ++k)
+      if (s.config[k] != s.configAfter[k]) {
+        g.variables.push_back(static_cast<int>(k));
+        g.from.push_back(s.config[k]);
+        g.to.push_back(s.configAfter[k]);
+      }
+    out.grippers.push_back(std::move(g));
+  }
   out.check = checkTrajectories(world, shorter, out, dt);
   return out;
 }

@@ -28,6 +28,18 @@
 // A motion under limits follows its path as the time parameterisation's samples say (linear in
 // time between samples); coordination, the tracks and the fine check all use those samples.
 //
+// Fingers (geometry::Grasp::fingers): the search plans with a robot's finger joints (outside
+// the group it moves) at their initial values, open for a parallel gripper. Post-processing
+// sets them to the grasp's values wherever the robot holds the object by that grasp: a
+// composition is then a gripper step, the fingers moving from their values before it to the
+// grasp's (closing on the object, which is held from the step's start: the attachment frame's
+// touch links may touch it, nothing else may), and a decomposition the step back (opening;
+// the object rests from its end). A gripper step follows the straight line between the two
+// configurations: timed like a motion (rest to rest) when its robot has limits and one of the
+// changing variables is limited, else linear over graspDuration. Every later stage (the tracks,
+// coordination, the fine check) sees the fingers where they are; Trajectories::grippers lists
+// the gripper steps.
+//
 // postprocess.cpp runs the steps above; the checked solution is solution_model.hpp, where
 // things are under a schedule timeline.hpp, steps 2-5 are in shortcut_motions.cpp,
 // coordination.cpp and tracks.cpp (stages.hpp), step 6 in fine_check.cpp.
@@ -51,7 +63,7 @@ namespace asymov::post {
 
 struct PostprocessOptions {
   double speed = 0.5;             // metric units per second along a motion (robotSpace metric)
-  double graspDuration = 1.0;     // seconds for a composition / decomposition
+  double graspDuration = 1.0;     // seconds for a composition / decomposition (but a timed gripper step)
   double symbolicDuration = 1.0;  // seconds for a symbolic action (its robot stays still)
   double resolution = 0.01;       // metric resolution of motion checks
   bool shortcut = true;

@@ -112,6 +112,16 @@ void checkReport(const World& world, const SolveReport& report) {
       seen[ts.step] = true;
     }
   }
+  for (const GripperStep& g : t.grippers) {
+    const bool fits = g.step < n && r.solution->steps[g.step].robot.valid() &&
+                      g.from.size() == g.variables.size() && g.to.size() == g.variables.size() &&
+                      std::all_of(g.variables.begin(), g.variables.end(), [&](int v) {
+                        return v >= 0 && v < world.robot(r.solution->steps[g.step].robot).variableCount();
+                      });
+    if (!fits)
+      throw std::invalid_argument("result report: the gripper step of step " + std::to_string(g.step) +
+                                  " does not fit the solution (step, robot or variables)");
+  }
   for (std::size_t k = 0; k < t.tracks.size(); ++k) {
     const std::string name = nameOf(world, t.tracks[k].thing, "track " + std::to_string(k));
     const std::size_t size = static_cast<std::size_t>(world.robot(t.tracks[k].thing).variableCount());
@@ -168,6 +178,18 @@ ojson stepsJson(const World& world, const PlannerResult& r, const Trajectories* 
     if (s.kind == ActionKind::kMotion)
       length = metricLength(world, s, t != nullptr && !t->paths.empty() ? t->paths[i] : s.path);
     j["path_length"] = rounded(length);
+    j["gripper"] = nullptr;
+    if (t != nullptr)
+      for (const GripperStep& g : t->grippers) {
+        if (g.step != i) continue;
+        const geometry::Robot& robot = world.robot(s.robot);
+        ojson names = ojson::array();
+        for (int v : g.variables) names.push_back(robot.variables()[static_cast<std::size_t>(v)].name);
+        j["gripper"] = {{"action", g.close ? "close" : "open"},
+                        {"variables", std::move(names)},
+                        {"from", roundedArray(g.from)},
+                        {"to", roundedArray(g.to)}};
+      }
     steps.push_back(std::move(j));
   }
   return steps;

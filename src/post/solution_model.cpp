@@ -31,6 +31,33 @@ std::string stepName(std::size_t i, const hybrid::SolutionStep& s) {
   return fmt::format("step {} ({})", i, s.label.empty() ? hybrid::toString(s.kind) : s.label);
 }
 
+const geo::Grasp* graspOf(const geo::World& world, const geo::ComposedRobot& robot, const geo::Attachment& a) {
+  const std::span<const geo::Grasp> grasps = world.grasps(a.object);
+  for (std::size_t k = 0; k < grasps.size(); ++k)
+    if (world.graspFrame(robot.robot(), a.object, static_cast<int>(k)) == a.frame &&
+        (grasps[k].frameToObject.matrix() - a.frameToObject.matrix()).cwiseAbs().maxCoeff() < 1e-9)
+      return &grasps[k];
+  return nullptr;
+}
+
+Config withFingers(const geo::World& world, const geo::ComposedRobot& robot, Config q) {
+  const geo::Robot& r = world.robot(robot.robot());
+  for (const geo::Attachment& a : robot.attachments()) {
+    const geo::Grasp* grasp = graspOf(world, robot, a);
+    if (!grasp) continue;
+    for (const auto& [joint, value] : grasp->fingers) {
+      // The loader checked that the joint exists and takes one value of its own.
+      const std::optional<int> j = r.findJoint(joint);
+      if (!j || r.ownVariableCount(*j) != 1)
+        throw std::invalid_argument(fmt::format("postprocess: grasp '{}' of '{}' names finger '{}', not a one-value "
+                                                "joint of '{}'",
+                                                grasp->name, world.robot(a.object).name(), joint, r.name()));
+      q[r.firstVariable(*j)] = value;
+    }
+  }
+  return q;
+}
+
 namespace {
 
 ObjectState objectState(const Model& m, const hybrid::ObjectWhere& w, const std::string& where) {
@@ -189,6 +216,20 @@ StepModel modelStep(const Model& m, const hybrid::SolutionStep& s, const std::st
       if (st.robot >= 0) st.during = before.robots[r].robot;
       break;
   }
+  if (st.robot >= 0) {
+    // The fingers of the grasps held before and after (those during a motion: its mover's).
+    st.config = withFingers(world, before.robots[r].robot, st.config);
+    st.configAfter = withFingers(world, after.robots[r].robot, st.configAfter);
+    for (Config& q : st.path) q = withFingers(world, st.during, q);
+    const bool grasp = s.kind == ActionKind::kComposition || s.kind == ActionKind::kDecomposition;
+    if (grasp && st.config != st.configAfter) {
+      st.gripper = true;
+      st.space = motion::robotSpace(world, st.during);
+      st.path = {st.config, st.configAfter};
+      st.arc = {0.0, st.space->distance(st.config, st.configAfter)};
+      st.length = st.arc.back();
+    }
+  }
   modelChanges(m, name, before, after, st);
   return st;
 }
@@ -210,12 +251,14 @@ Model buildModel(const geo::World& world, const hybrid::Solution& solution) {
   checkSnapshot(m, snapshot(0), n ? stepName(0, solution.steps[0]) : "the final snapshot");
   for (std::size_t k = 0; k < m.robots.size(); ++k) {
     m.initialRobots.push_back(snapshot(0).robots[k].robot);
-    m.initialConfigs.push_back(toConfig(snapshot(0).robots[k].config));
+    m.initialConfigs.push_back(withFingers(world, m.initialRobots.back(), toConfig(snapshot(0).robots[k].config)));
   }
   for (const hybrid::ObjectWhere& o : snapshot(0).objects)
     m.initialObjects.push_back(objectState(m, o, "the first snapshot"));
 
-  std::vector<Config> current = m.initialConfigs;
+  // Where every robot is in the solution's terms (fingers as the search has them).
+  std::vector<Config> current;
+  for (const auto& r : snapshot(0).robots) current.push_back(toConfig(r.config));
   for (std::size_t i = 0; i < n; ++i) {
     const hybrid::Snapshot& after = snapshot(i + 1);
     checkSnapshot(m, after, i + 1 < n ? stepName(i + 1, solution.steps[i + 1]) : "the final snapshot");

@@ -40,7 +40,10 @@ struct StepModel {
   // follow `path`; every other step keeps `config`).
   geometry::ComposedRobot during, after;
   motion::Config config, configAfter;
-  // Motions: the mover's space, the path, cumulative arc lengths.
+  // Motions: the mover's space, the path, cumulative arc lengths. A composition or
+  // decomposition whose grasp has fingers (Grasp::fingers) that change the robot's configuration
+  // is a gripper step: its path is {config, configAfter} (the fingers closing on the object, or
+  // opening), followed in time as a motion is.
   std::shared_ptr<const motion::ConfigurationSpace> space;
   std::vector<motion::Config> path;
   std::vector<double> arc;
@@ -61,11 +64,15 @@ struct StepModel {
   std::set<int> touched;  // objects the step changes, carries, takes or leaves
   const hybrid::SolutionStep* source = nullptr;
 
-  bool moves() const { return kind == hybrid::ActionKind::kMotion && length > 0.0; }
+  bool gripper = false;
+
+  bool moves() const { return (kind == hybrid::ActionKind::kMotion || gripper) && length > 0.0; }
   bool timed() const { return !timing.times.empty(); }
 };
 
-// The solution checked against the world and precomputed once.
+// The solution checked against the world and precomputed once. Configurations are the
+// solution's with the fingers of the grasps held set (withFingers): the search plans with the
+// fingers at their initial values, the trajectories hold the object with the grasp's.
 struct Model {
   const geometry::World* world = nullptr;
   std::vector<geometry::RobotId> robots, objects;
@@ -80,6 +87,14 @@ struct Model {
 [[noreturn]] void fail(const std::string& what);
 // "step i (label)" for messages.
 std::string stepName(std::size_t i, const hybrid::SolutionStep& s);
+
+// The grasp of the object that `robot`'s attachment `a` holds it by (the first grasp of the
+// object whose frame and transform are the attachment's), or nullptr when none is.
+const geometry::Grasp* graspOf(const geometry::World& world, const geometry::ComposedRobot& robot,
+                               const geometry::Attachment& a);
+// `q` (a configuration of robot.robot()) with the finger values (Grasp::fingers) of the grasps
+// `robot` holds its loads by.
+motion::Config withFingers(const geometry::World& world, const geometry::ComposedRobot& robot, motion::Config q);
 
 // Checks `solution` against `world` (snapshot sizes, path sizes, a motion without its robot, a
 // load changed by a step that does not hold it, ...; fail() saying which step) and builds its model.

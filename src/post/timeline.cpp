@@ -63,7 +63,7 @@ const geo::ComposedRobot& Timeline::robotAt(std::size_t r, double t, Config& q) 
     q = s.configAfter;
     return s.after;
   }
-  if (s.kind == ActionKind::kMotion) {
+  if (s.kind == ActionKind::kMotion || s.gripper) {
     pathPoint(s, ts.end > ts.start ? (t - ts.start) / (ts.end - ts.start) : 1.0, q);
   } else {
     q = s.config;

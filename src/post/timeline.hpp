@@ -47,8 +47,8 @@ class Timeline {
   const geo::ComposedRobot& compositionAt(std::size_t r, double t) const;
   ObjectState objectAt(std::size_t o, double t) const;
 
-  // The configuration at fraction f of step s's path: by arc length, or for a timed motion at
-  // fraction f of its duration (linear between its samples).
+  // The configuration at fraction f of step s's path (a motion's, or a gripper step's): by arc
+  // length, or for a timed one at fraction f of its duration (linear between its samples).
   static void pathPoint(const StepModel& s, double f, Config& q);
 
  private:

@@ -33,7 +33,7 @@ std::vector<Track> tracksOf(const Model& m, const std::vector<TimedStep>& schedu
   for (const TimedStep& ts : schedule) tl.add(ts.step, ts.start, ts.end);
   std::vector<Track> tracks;
   // Robots: keyframes at step boundaries and path waypoints (exact: a motion is linear in time
-  // along each straight segment), or a timed motion's samples.
+  // along each straight segment), or a timed motion's samples; a gripper step likewise.
   for (std::size_t r = 0; r < m.robots.size(); ++r) {
     bool moves = false;
     for (const StepModel& s : m.steps) moves = moves || (s.robot == static_cast<int>(r) && s.moves());
@@ -45,12 +45,12 @@ std::vector<Track> tracksOf(const Model& m, const std::vector<TimedStep>& schedu
     for (const TimedStep& ts : schedule) {
       const StepModel& s = m.steps[ts.step];
       if (s.robot != static_cast<int>(r)) continue;
-      if (s.kind == ActionKind::kMotion && s.length > 0.0 && s.timed()) {
+      if (s.moves() && s.timed()) {
         const std::vector<double>& times = s.timing.times;
         for (std::size_t k = 0; k < times.size(); ++k)
           appendKeyframe(robot, track, ts.start + (ts.end - ts.start) * times[k] / times.back(),
                          toVector(s.timing.configs[k]));
-      } else if (s.kind == ActionKind::kMotion && s.length > 0.0) {
+      } else if (s.moves()) {
         for (std::size_t k = 0; k < s.path.size(); ++k)
           appendKeyframe(robot, track, ts.start + (ts.end - ts.start) * s.arc[k] / s.length, toVector(s.path[k]));
       } else {

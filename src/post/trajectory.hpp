@@ -46,6 +46,16 @@ struct Absence {
   double to = 0.0;
 };
 
+// A gripper step (postprocess.hpp): a composition closing its robot's fingers on the object (to
+// the grasp's Grasp::fingers values), or a decomposition opening them (back to the values from
+// before); only the variables that change.
+struct GripperStep {
+  std::size_t step = 0;          // index into Solution::steps
+  bool close = false;            // a composition's
+  std::vector<int> variables;    // indices into Robot::variables() of the step's robot
+  std::vector<double> from, to;  // their values at the step's start and at its end
+};
+
 struct Trajectories {
   std::vector<TimedStep> sequential;   // one per step, one after the other (before coordination)
   std::vector<TimedStep> coordinated;  // one per step, after coordination
@@ -58,6 +68,7 @@ struct Trajectories {
   // One per step: the path the motion follows (after shortcutting; Robot::variables() layout of
   // the step's robot), empty for the other kinds.
   std::vector<std::vector<std::vector<double>>> paths;
+  std::vector<GripperStep> grippers;  // in step order
   FineCheck check;
   // What did not go as designed, for the user: a step coordination could not fit anywhere
   // collision-free on its fine grid (it then starts after everything before it, as in the

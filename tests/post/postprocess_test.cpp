@@ -639,6 +639,161 @@ TEST(PostProcess, LimitsThatBoundNothingAreAnError) {
   }
 }
 
+// A gantry hand (x, then a lift down) with two fingers that the search keeps open at 3 cm
+// (`moves: gantry`), above a table with a 2 cm block; the grasp closes them to 0.9 cm, 1 mm into
+// the block's sides (a firm grip). `touch` is the attachment frame's touch links.
+std::shared_ptr<const geo::World> gripperWorld(const std::string& touch = "[left, right]") {
+  const std::string text = R"(asymov_world: 1
+workspace: {min: [-2, -2, 0], max: [2, 2, 2]}
+static:
+  - name: table
+    shapes: [{box: {size: [2, 0.5, 0.04]}, pose: {xyz: [0, 0, 0.28]}}]
+robots:
+  - name: hand
+    links:
+      - {name: carriage}
+      - {name: palm, shapes: [{box: {size: [0.04, 0.1, 0.02]}, pose: {xyz: [0, 0, 0.01]}}]}
+      - {name: left, shapes: [{box: {size: [0.01, 0.01, 0.05]}, pose: {xyz: [0, 0.005, -0.025]}}]}
+      - {name: right, shapes: [{box: {size: [0.01, 0.01, 0.05]}, pose: {xyz: [0, -0.005, -0.025]}}]}
+    joints:
+      - {name: x, type: prismatic, parent: world, child: carriage, origin: {xyz: [0, 0, 1]}, axis: [1, 0, 0], limits: [-1, 1]}
+      - {name: lift, type: prismatic, parent: carriage, child: palm, axis: [0, 0, 1], limits: [-0.7, 0]}
+      - {name: left, type: prismatic, parent: palm, child: left, axis: [0, 1, 0], limits: [0, 0.03]}
+      - {name: right, type: prismatic, parent: palm, child: right, axis: [0, -1, 0], limits: [0, 0.03]}
+    allowed_collisions: [[palm, left], [palm, right]]
+    groups: {gantry: [x, lift]}
+    moves: gantry
+    frames: [{name: grip, link: palm, pose: {xyz: [0, 0, -0.04]}, touch_links: TOUCH}]
+    initial: {x: -0.5, lift: -0.3, left: 0.03, right: 0.03}
+objects:
+  - name: block
+    shapes: [{box: {size: [0.02, 0.02, 0.06]}, pose: {xyz: [0, 0, 0.03]}}]
+    pose: {xyz: [0.2, 0, 0.301]}
+    grasps:
+      - {name: pinch, frame: grip, pose: {xyz: [0, 0, -0.03]}, fingers: {left: 0.009, right: 0.009}}
+    placements: [{on: table, offset: {xyz: [0, 0, 0.001]}}]
+)";
+  std::string t = text;
+  t.replace(t.find("TOUCH"), 5, touch);
+  return io::loadWorldFromString(t, "gripper.yaml");
+}
+
+// The hand comes down over the block (its palm 1 cm above it), takes it, carries it 0.5 m to the
+// left, puts it down and goes up: steps 0-1 motions, 2 the pick, 3-4 motions, 5 the place, 6 a
+// motion. Configurations: x, lift, left, right (the fingers open, as the search has them).
+hybrid::Solution pickAndPlaceWithFingers(std::shared_ptr<const geo::World> world) {
+  SolutionBuilder b(std::move(world));
+  b.motion("hand", {{0.2, -0.3, 0.03, 0.03}});
+  b.motion("hand", {{0.2, -0.629, 0.03, 0.03}});
+  b.compose("hand", "block");
+  b.motion("hand", {{0.2, -0.3, 0.03, 0.03}});
+  b.motion("hand", {{-0.3, -0.3, 0.03, 0.03}, {-0.3, -0.629, 0.03, 0.03}});
+  b.decompose("hand");
+  b.motion("hand", {{-0.3, -0.3, 0.03, 0.03}});
+  return b.done();
+}
+
+TEST(PostProcess, TheFingersCloseAtThePickAndOpenAtThePlace) {
+  const auto world = gripperWorld();
+  const geo::RobotId hand = *world->findRobot("hand");
+  PostprocessOptions options;
+  options.shortcut = false;
+  const Trajectories t = postprocess(world, pickAndPlaceWithFingers(world), options);
+  EXPECT_TRUE(t.check.ok) << (t.check.collisions.empty() ? "" : t.check.collisions.front());
+  EXPECT_TRUE(t.notes.empty()) << t.notes.front();
+
+  // Two gripper steps: the pick closes both fingers, the place opens them.
+  ASSERT_EQ(t.grippers.size(), 2u);
+  EXPECT_EQ(t.grippers[0].step, 2u);
+  EXPECT_TRUE(t.grippers[0].close);
+  EXPECT_EQ(t.grippers[0].variables, (std::vector<int>{2, 3}));
+  EXPECT_EQ(t.grippers[0].from, (Q{0.03, 0.03}));
+  EXPECT_EQ(t.grippers[0].to, (Q{0.009, 0.009}));
+  EXPECT_EQ(t.grippers[1].step, 5u);
+  EXPECT_FALSE(t.grippers[1].close);
+  EXPECT_EQ(t.grippers[1].from, (Q{0.009, 0.009}));
+  EXPECT_EQ(t.grippers[1].to, (Q{0.03, 0.03}));
+
+  // Without limits each lasts graspDuration; the fingers move linearly in time over it, while
+  // the gantry stays where it took the block.
+  const Track* track = trackOf(t, hand);
+  ASSERT_TRUE(track);
+  const TimedStep& pick = t.coordinated[2];
+  const TimedStep& place = t.coordinated[5];
+  EXPECT_DOUBLE_EQ(pick.end - pick.start, options.graspDuration);
+  EXPECT_DOUBLE_EQ(place.end - place.start, options.graspDuration);
+  auto expectAt = [&](double time, Q expected, const char* what) {
+    const Q q = interpolate(*track, time);
+    ASSERT_EQ(q.size(), 4u);
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(q[k], expected[k], 1e-9) << what << " value " << k;
+  };
+  expectAt(t.coordinated[1].start + 0.5 * (t.coordinated[1].end - t.coordinated[1].start), {0.2, -0.4645, 0.03, 0.03},
+           "coming down, open");
+  expectAt(pick.start, {0.2, -0.629, 0.03, 0.03}, "at the pick's start, open");
+  expectAt(0.5 * (pick.start + pick.end), {0.2, -0.629, 0.0195, 0.0195}, "half closed");
+  expectAt(pick.end, {0.2, -0.629, 0.009, 0.009}, "closed");
+  expectAt(t.coordinated[3].end, {0.2, -0.3, 0.009, 0.009}, "carrying, closed");
+  expectAt(place.start, {-0.3, -0.629, 0.009, 0.009}, "at the place's start, closed");
+  expectAt(0.5 * (place.start + place.end), {-0.3, -0.629, 0.0195, 0.0195}, "half open");
+  expectAt(place.end, {-0.3, -0.629, 0.03, 0.03}, "open");
+  expectAt(t.coordinated[6].end, {-0.3, -0.3, 0.03, 0.03}, "leaving, open");
+  // Every keyframe between the pick's end and the place's start holds the block closed.
+  for (std::size_t k = 0; k < track->times.size(); ++k)
+    if (track->times[k] > pick.end && track->times[k] < place.start) {
+      EXPECT_EQ(track->configs[k][2], 0.009) << track->times[k];
+      EXPECT_EQ(track->configs[k][3], 0.009) << track->times[k];
+    }
+}
+
+TEST(PostProcess, AGripperStepIsTimedByTheFingersLimits) {
+  const auto world = gripperWorld();
+  const geo::RobotId hand = *world->findRobot("hand");
+  PostprocessOptions options;
+  options.shortcut = false;
+  // 0.05 m/s for the fingers (velocity only: they start and stop at once): 0.021 m in 0.42 s.
+  const VariableLimits limits = variableLimits(world->robot(hand), {{"x", {0.5, 1.0}}, {"lift", {0.5, 1.0}},
+                                                                     {"left", {0.05, 0.0}}, {"right", {0.05, 0.0}}});
+  options.limits = [&](geo::RobotId) -> std::optional<VariableLimits> { return limits; };
+  const Trajectories t = postprocess(world, pickAndPlaceWithFingers(world), options);
+  EXPECT_TRUE(t.check.ok) << (t.check.collisions.empty() ? "" : t.check.collisions.front());
+  for (std::size_t i : {2u, 5u}) {
+    SCOPED_TRACE(i);
+    EXPECT_NEAR(t.coordinated[i].end - t.coordinated[i].start, 0.42, 1e-9);
+    const auto [velocity, acceleration] = limitRatios(*trackOf(t, hand), t.coordinated[i].start,
+                                                      t.coordinated[i].end, {{0.5, 0.5, 0.05, 0.05}, {1e9, 1e9, 1e9, 1e9}});
+    EXPECT_NEAR(velocity, 1.0, 1e-6);  // as fast as the fingers may
+  }
+  // A composition without fingers lasts graspDuration, limits or not, and is no gripper step.
+  PostprocessOptions forklifts;
+  forklifts.limits = [](geo::RobotId) -> std::optional<VariableLimits> {
+    return VariableLimits{{0.4, 0.4, 0.3, 0.1}, {0.5, 0.5, 0.6, 0.2}};
+  };
+  const Trajectories carry = postprocess(testWorld(), carryTheBox(), forklifts);
+  EXPECT_DOUBLE_EQ(carry.coordinated[0].end - carry.coordinated[0].start, forklifts.graspDuration);
+  EXPECT_TRUE(carry.grippers.empty());
+}
+
+TEST(PostProcess, TheFineCheckChecksTheClosedFingers) {
+  // The same plan where the frame has no touch links: the closed fingers, 1 mm into the held
+  // block, collide with it, from the pick until the place (and only the closed fingers do: the
+  // open ones are 2 cm clear).
+  const auto world = gripperWorld("[]");
+  PostprocessOptions options;
+  options.shortcut = false;
+  options.coordinate = false;
+  const Trajectories t = postprocess(world, pickAndPlaceWithFingers(world), options);
+  EXPECT_FALSE(t.check.ok);
+  ASSERT_FALSE(t.check.collisions.empty());
+  for (const std::string& c : t.check.collisions) {
+    EXPECT_NE(c.find("block"), std::string::npos) << c;
+    EXPECT_TRUE(c.find("left") != std::string::npos || c.find("right") != std::string::npos) << c;
+  }
+  // The first collision is during the pick, once the fingers have closed the 1 cm gap.
+  const double first = std::stod(t.check.collisions.front().substr(2));
+  EXPECT_GT(first, t.sequential[2].start + 0.9 * options.graspDuration);
+  EXPECT_LE(first, t.sequential[2].end + 0.01);  // the message rounds to 0.01 s
+}
+
 TEST(PostProcess, RejectsASolutionThatDoesNotFitTheWorld) {
   hybrid::Solution solution = independentMotions();
   hybrid::Solution shortPath = solution;
