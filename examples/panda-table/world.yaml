@@ -27,7 +27,8 @@ static:
 robots:
   - name: panda
     # The Panda of ../robots/franka_description; its motions move the arm's seven joints
-    # (`moves: arm`), the fingers stay open at their initial 0.04 m.
+    # (`moves: arm`), the fingers stay open at their initial 0.04 m except while it holds the
+    # block (the grasps' `fingers`).
     urdf: ../robots/franka_description/robots/panda_arm_hand.urdf
     # The Panda's collision meshes are convex already (their hulls have their 2364 triangles);
     # hulls for the fingers too (32 triangles each, kept as meshes by `auto`) halved the
@@ -51,9 +52,13 @@ objects:
     pose: {xyz: [-0.05, -0.3, 0.001], relative_to: table/top}
     grasps:
       # From above: the gripper frame's z axis (out of the hand) points down, the tool centre
-      # point 0.015 m below the block's top, so the open fingers (0.08 m apart) hold its top
-      # 0.024 m and the hand's palm stays 0.022 m above it; two yaws 90 degrees apart.
-      - {name: top, frame: gripper, pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 0]}}
-      - {name: top-turned, frame: gripper, pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 1.5707963267949]}}
+      # point 0.015 m below the block's top, so the fingers hold its top 0.024 m and the hand's
+      # palm stays 0.022 m above it; two yaws 90 degrees apart. The search plans with the
+      # fingers open (0.04: 0.08 m apart); holding the block they are closed on its 0.03 m
+      # (0.015 each), closing after the pick and opening before the Panda leaves the place.
+      - {name: top, frame: gripper, pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 0]},
+         fingers: {panda_finger_joint1: 0.015}}
+      - {name: top-turned, frame: gripper, pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 1.5707963267949]},
+         fingers: {panda_finger_joint1: 0.015}}
     placements:
       - {on: table, offset: {xyz: [0, 0, 0.001]}}

@@ -1,13 +1,19 @@
 // asymov solve on examples/panda-table end to end: the Panda (from its URDF, its meshes' convex
 // hulls in the search) picks the block and puts it past the post; the plan is valid for
-// validate-plan and the fine check of the trajectories (the detailed meshes) finds them free.
+// validate-plan and the fine check of the trajectories (the detailed meshes) finds them free;
+// the fingers close on the block after the pick and open after the place (result.json and the
+// robot's CSV).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "support/run_program.hpp"
 #include "support/temp_dir.hpp"
@@ -22,6 +28,73 @@ using testing::tempDir;
 const std::string kExample = std::string(ASYMOV_SOURCE_DIR) + "/examples/panda-table/";
 
 bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+// The gripper steps of the run in `dir`: the pick closes panda_finger_joint1 from 0.04 (open, as
+// the search plans) to the grasp's 0.015 in 0.125 s (0.025 m at the URDF's 0.2 m/s), the place
+// opens it back; the CSV has the fingers open before the pick, closed from its end to the
+// place's start, open from the place's end.
+void expectFingersCloseAndOpen(const std::string& dir) {
+  const nlohmann::json result = nlohmann::json::parse(readFile(dir + "/result.json"));
+  const nlohmann::json* pick = nullptr;
+  const nlohmann::json* place = nullptr;
+  for (const nlohmann::json& step : result.at("steps")) {
+    if (step.at("kind") == "composition") pick = &step;
+    if (step.at("kind") == "decomposition") place = &step;
+    if (step.at("kind") == "motion") {
+      EXPECT_TRUE(step.at("gripper").is_null()) << step.dump();
+    }
+  }
+  ASSERT_TRUE(pick && place);
+  const nlohmann::json close = {{"action", "close"},
+                                {"variables", {"panda_finger_joint1"}},
+                                {"from", {0.04}},
+                                {"to", {0.015}}};
+  const nlohmann::json open = {{"action", "open"},
+                               {"variables", {"panda_finger_joint1"}},
+                               {"from", {0.015}},
+                               {"to", {0.04}}};
+  EXPECT_EQ(pick->at("gripper"), close) << pick->dump();
+  EXPECT_EQ(place->at("gripper"), open) << place->dump();
+  const double pickStart = pick->at("start"), pickEnd = pick->at("end");
+  const double placeStart = place->at("start"), placeEnd = place->at("end");
+  EXPECT_NEAR(pickEnd - pickStart, 0.125, 2e-6);
+  EXPECT_NEAR(placeEnd - placeStart, 0.125, 2e-6);
+
+  std::istringstream csv(readFile(dir + "/trajectory-panda.csv"));
+  std::string line;
+  ASSERT_TRUE(std::getline(csv, line));
+  std::vector<std::string> header;
+  std::istringstream h(line);
+  for (std::string name; std::getline(h, name, ',');) header.push_back(name);
+  std::size_t finger = 0;
+  while (finger < header.size() && header[finger] != "panda_finger_joint1") ++finger;
+  ASSERT_LT(finger, header.size()) << line;
+  EXPECT_EQ(header.front(), "time");
+  int open1 = 0, closed = 0, open2 = 0;
+  while (std::getline(csv, line)) {
+    std::vector<double> row;
+    std::istringstream r(line);
+    for (std::string v; std::getline(r, v, ',');) row.push_back(std::stod(v));
+    ASSERT_EQ(row.size(), header.size()) << line;
+    const double t = row[0], q = row[finger];
+    constexpr double kRounding = 1e-6;  // result.json's times have 6 decimals
+    if (t <= pickStart + kRounding) {
+      EXPECT_DOUBLE_EQ(q, 0.04) << "before the pick, t=" << t;
+      ++open1;
+    } else if (t >= pickEnd - kRounding && t <= placeStart + kRounding) {
+      EXPECT_DOUBLE_EQ(q, 0.015) << "holding, t=" << t;
+      ++closed;
+    } else if (t >= placeEnd - kRounding) {
+      EXPECT_DOUBLE_EQ(q, 0.04) << "after the place, t=" << t;
+      ++open2;
+    } else {
+      EXPECT_TRUE(q > 0.015 && q < 0.04) << "closing or opening, t=" << t;
+    }
+  }
+  EXPECT_GT(open1, 1);
+  EXPECT_GT(closed, 1);
+  EXPECT_GE(open2, 1);  // the place's end (the plan ends there)
+}
 
 // Seeds 1 and 2 take about a second each on the 2-core machine (seeds 1-5: 0.5-11 s).
 TEST(PandaTable, SolvesWithAValidPlanAndFreeTrajectories) {
@@ -43,6 +116,7 @@ TEST(PandaTable, SolvesWithAValidPlanAndFreeTrajectories) {
     // The fine check ran over the trajectories and found no collision.
     EXPECT_TRUE(std::regex_search(result, std::regex("\"fine_check\": \\{\\s*\"ok\": true"))) << dir;
     EXPECT_TRUE(std::regex_search(result, std::regex("\"collisions\": \\[\\]"))) << dir;
+    expectFingersCloseAndOpen(dir);
   }
 }
 
