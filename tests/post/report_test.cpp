@@ -408,6 +408,27 @@ TEST(ResultJson, RejectsAReportThatDoesNotFit) {
   EXPECT_THROW(writeResultJson(tempDir() / "missing" / "r.json", *forkliftWorld(), solved().report), InputError);
 }
 
+// A step's `gripper` is what Trajectories::grippers says of it (post-processing makes them from
+// a grasp's fingers: tests/post/postprocess_test.cpp), with the variables by name; null elsewhere.
+TEST(ResultJson, GripperStepsNameTheirVariables) {
+  Fixture f = solved();
+  f.report.result = &f.result;
+  f.report.trajectories = &f.trajectories;
+  ASSERT_TRUE(f.trajectories.grippers.empty());  // the forklifts' grasps have no fingers
+  for (const json& s : json::parse(resultJson(*forkliftWorld(), f.report))["steps"])
+    EXPECT_TRUE(s["gripper"].is_null()) << s.dump();
+  // As if the forks were a gripper that closes from 0 to 0.05 on the pick (step 1).
+  f.trajectories.grippers.push_back(GripperStep{1, true, {3}, {0.0}, {0.05}});
+  const json doc = json::parse(resultJson(*forkliftWorld(), f.report));
+  EXPECT_EQ(doc["steps"][1]["gripper"],
+            json({{"action", "close"}, {"variables", {"lift"}}, {"from", {0.0}}, {"to", {0.05}}}));
+  EXPECT_TRUE(doc["steps"][3]["gripper"].is_null());
+  f.trajectories.grippers.back().variables = {4};  // forklift-2 has 4 values
+  EXPECT_THROW(resultJson(*forkliftWorld(), f.report), std::invalid_argument);
+  f.trajectories.grippers.back() = GripperStep{6, false, {0}, {0.0}, {1.0}};  // step 6 has no robot
+  EXPECT_THROW(resultJson(*forkliftWorld(), f.report), std::invalid_argument);
+}
+
 TEST(ReadResultFile, BadJsonSaysLineAndColumn) {
   const InputError e =
       readError("bad-syntax.json", "{\"asymov_result\": 1,\n  \"problem\": {\n    \"world\": oops}}\n");
