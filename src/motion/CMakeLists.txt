@@ -22,6 +22,7 @@ if(NOT TARGET asymov::ompl)
 endif()
 
 set(motion_sources
+  cartesian_path.cpp
   certify.cpp
   config_space.cpp
   graph_search.cpp

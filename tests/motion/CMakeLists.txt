@@ -1,9 +1,9 @@
 # One test executable per *_test.cpp; disc_world.hpp and rover_world.hpp hold the shared test
 # scenes. The tests of the geometry glue (robot_adapter, grasp_sampler) are built once the
-# geometry layer exists; grasp_sampler_test and robot_adapter_test load bundled example worlds
-# through io.
+# geometry layer exists; grasp_sampler_test, robot_adapter_test and cartesian_path_test load
+# bundled example worlds through io.
 file(GLOB motion_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-set(geometry_tests robot_adapter_test grasp_sampler_test cmd_motion_test)
+set(geometry_tests robot_adapter_test grasp_sampler_test cartesian_path_test cmd_motion_test)
 foreach(src ${motion_tests})
   get_filename_component(name ${src} NAME_WE)
   if(name IN_LIST geometry_tests)
@@ -17,7 +17,7 @@ foreach(src ${motion_tests})
       endif()
       continue()
     endif()
-    if(name STREQUAL grasp_sampler_test OR name STREQUAL robot_adapter_test)
+    if(name STREQUAL grasp_sampler_test OR name STREQUAL robot_adapter_test OR name STREQUAL cartesian_path_test)
       if(NOT TARGET asymov_io)
         continue()
       endif()
