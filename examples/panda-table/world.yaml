@@ -52,8 +52,16 @@ objects:
     grasps:
       # From above: the gripper frame's z axis (out of the hand) points down, the tool centre
       # point 0.015 m below the block's top, so the open fingers (0.08 m apart) hold its top
-      # 0.024 m and the hand's palm stays 0.022 m above it; two yaws 90 degrees apart.
-      - {name: top, frame: gripper, pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 0]}}
-      - {name: top-turned, frame: gripper, pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 1.5707963267949]}}
+      # 0.024 m and the hand's palm stays 0.022 m above it; two yaws 90 degrees apart. The
+      # approach: the gripper comes down onto the block, and lifts it, along a straight vertical
+      # line 0.08 m long (backing off is -z of the gripper frame, up in the world).
+      - name: top
+        frame: gripper
+        pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 0]}
+        approach: {direction: [0, 0, -1], distance: 0.08}
+      - name: top-turned
+        frame: gripper
+        pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 1.5707963267949]}
+        approach: {direction: [0, 0, -1], distance: 0.08}
     placements:
       - {on: table, offset: {xyz: [0, 0, 0.001]}}

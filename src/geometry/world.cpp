@@ -16,10 +16,6 @@ Eigen::Isometry3d restingPose(const SupportSurface& surface, const Placement& pl
   return surface.pose * shift * placement.offset;
 }
 
-bool approachSupported(const Robot& robot) {
-  return robot.joints()[static_cast<std::size_t>(robot.baseJoint())].type == JointType::kPlanar;
-}
-
 World::World(WorldDescription description) : d_(std::move(description)) {
   auto fail = [](const std::string& text) { throw std::invalid_argument(text); };
   if (d_.workspace.isEmpty() || !d_.workspace.min().allFinite() || !d_.workspace.max().allFinite())
@@ -94,8 +90,6 @@ World::LinksByRobot World::checkApproach(const std::string& object, Grasp& grasp
     if (!robot.controlled() || (grasp.robot.valid() && grasp.robot.index() != r)) continue;
     const std::optional<int> frame = robot.findFrame(grasp.frame);
     if (!frame) continue;
-    if (!approachSupported(robot))
-      fail("approach is supported for planar bases only, and robot '" + robot.name() + "' can use this grasp");
     std::vector<int>& mine = links[r];
     const AttachmentFrame& f = robot.frame(*frame);
     if (!a.touchLinks) {

@@ -42,10 +42,13 @@ struct SupportSurface {
 };
 
 // How a robot comes to a grasp of a resting object, and what of it may touch the object on the
-// way (docs/world-format.md, "Approach"). Planar bases only: the search adds, next to a grasp
+// way (docs/world-format.md, "Approach"). For a planar base the search adds, next to a grasp
 // node, an approach node with the base moved `distance` along the horizontal part of
 // `direction` (turned into the world by the attachment frame at the grasp), joined to it by a
-// straight edge. While the attachment frame is within `radius` of the pose the grasp needs and
+// straight edge. For any other robot (an arm) the grasp node is reached only along the straight
+// line of the attachment frame `distance` along `direction`, same orientation, followed by
+// inverse kinematics, with the object (the lift after a pick, the way down to a place) and
+// without it. While the attachment frame is within `radius` of the pose the grasp needs and
 // turned less than `maxAngle` from it, the touch links may touch the object; nothing else may.
 struct GraspApproach {
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();  // in the attachment frame; unit once in a World
@@ -56,9 +59,6 @@ struct GraspApproach {
   double radius = 0.0;    // metres between the frame's position and the grasp's (the loader's default: distance)
   double maxAngle = 0.2;  // radians between their orientations
 };
-
-// True when `robot` can take an approach: its base joint is planar (arms come next).
-bool approachSupported(const Robot& robot);
 
 // One way to hold an object: the object's pose in an attachment frame.
 struct Grasp {
@@ -114,8 +114,8 @@ class World {
  public:
   // Validates (unique names across static bodies, robots and objects; initial configurations
   // of the right size within limits; grasps and placements that refer to existing things;
-  // approaches with a non-zero direction, no negative size and only for planar bases whose
-  // links they name; a non-empty workspace) and throws std::invalid_argument when something is
+  // approaches with a non-zero direction, no negative size and touch links that every robot
+  // able to use the grasp has; a non-empty workspace) and throws std::invalid_argument when something is
   // wrong. Normalises approach directions.
   explicit World(WorldDescription description);
 

@@ -9,6 +9,7 @@
 #include "core/error.hpp"
 #include "core/timer.hpp"
 #include "hybrid/tuning.hpp"
+#include "motion/cartesian_path.hpp"
 
 namespace asymov::hybrid {
 
@@ -253,22 +254,22 @@ void GeometricModel::addGraspsAt(int p) {
       Unit& T = unit(tu);
       Unit& F = unit(fu);
       std::optional<Config> q;
+      std::optional<std::vector<Config>> way;
       for (int k = 0; k < attempts && !q; ++k) {
         q = samplers_[c]->configFor(rec.pose, g, rng_);
         if (q && (!T.validator->isValid(*q) || !F.validator->isValid(*q))) q.reset();
+        if (q && !(way = armApproach(T, F, *q, rec.object, g))) q.reset();
       }
       if (!q) continue;
-      motion::AddResult a = T.grower->addConfiguration(*q);
-      if (!a.ok()) continue;
-      motion::AddResult b = F.grower->addConfiguration(*q);
-      if (!b.ok()) continue;
-      addApproach(T, a.node, *q, rec.object, g);
-      GraspRecord gr{p, ri, g, tu, a.node, fu, b.node};
+      const auto nodes = addGraspNodes(T, F, *q, *way, rec.object, g);
+      if (!nodes) continue;
+      const auto [aNode, bNode] = *nodes;
+      GraspRecord gr{p, ri, g, tu, aNode, fu, bNode};
       const int gi = static_cast<int>(grasps_.size());
       grasps_.push_back(gr);
       placements_[static_cast<std::size_t>(p)].grasps.push_back(gi);
       for (Unit* un : {&T, &F}) {
-        NodeId n = un == &T ? a.node : b.node;
+        NodeId n = un == &T ? aNode : bNode;
         if (un->nodeGrasp.size() <= n.index()) un->nodeGrasp.resize(n.index() + 1, -1);
         un->nodeGrasp[n.index()] = gi;
         un->graspNodes.push_back(gi);
@@ -282,14 +283,13 @@ void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::Ro
   // configuration with the base moved `distance` along the horizontal part of the approach
   // direction, joined to the grasp node by a straight edge when that motion is free of the
   // static world. Without it the edges out of a grasp node may lower the forks while they are
-  // still under the load. The world admits approaches for planar bases only.
+  // still under the load. Other robots (arms): armApproach.
   const geo::World& w = world();
   const std::optional<geo::GraspApproach>& approach = w.grasps(object)[static_cast<std::size_t>(g)].approach;
   if (!approach || approach->distance <= 0.0) return;
   const geo::Robot& robot = w.robot(T.robot.robot());
   const geo::Joint& base = robot.joints()[static_cast<std::size_t>(robot.baseJoint())];
-  if (base.type != geo::JointType::kPlanar)
-    throw std::logic_error("GeometricModel: an approach for robot '" + robot.name() + "', which has no planar base");
+  if (base.type != geo::JointType::kPlanar) return;
   auto frame = w.graspFrame(T.robot.robot(), object, g);
   if (!frame) return;
   const auto v = toStd(q);
@@ -309,6 +309,64 @@ void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::Ro
   motion::AddResult a = T.grower->addConfiguration(back);
   if (!a.ok()) return;
   T.roadmap->addEdge(a.node, grasp);
+}
+
+std::optional<std::vector<Config>> GeometricModel::armApproach(Unit& T, Unit& F, const Config& q, geo::RobotId object,
+                                                               int g) {
+  // The gripper of an arm backs off `distance` along the approach direction (in its own frame at
+  // the grasp) in a straight line, keeping its orientation (motion/cartesian_path.hpp: within
+  // 1 mm and 0.005 rad of the line). The same configurations serve the way in without the
+  // object (transit) and the lift with it (transfer): each is checked in both.
+  const geo::World& w = world();
+  const std::optional<geo::GraspApproach>& approach = w.grasps(object)[static_cast<std::size_t>(g)].approach;
+  if (!approach || approach->distance <= 0.0) return std::vector<Config>{};
+  const geo::Robot& robot = w.robot(T.robot.robot());
+  if (robot.joints()[static_cast<std::size_t>(robot.baseJoint())].type == geo::JointType::kPlanar)
+    return std::vector<Config>{};
+  const std::optional<int> frame = w.graspFrame(T.robot.robot(), object, g);
+  if (!frame) return std::vector<Config>{};
+  const motion::FrameKinematics kinematics(robot, *frame);
+  const Eigen::Vector3d out = kinematics.forward(q).linear() * approach->direction * approach->distance;
+  motion::StraightLine line = motion::followStraightLine(kinematics, *T.space, q, out);
+  if (!line.ok()) return std::nullopt;
+  for (Unit* u : {&T, &F})
+    for (std::size_t k = 1; k < line.waypoints.size(); ++k)
+      if (!u->validator->isValid(line.waypoints[k]) ||
+          !u->validator->checkMotion(line.waypoints[k - 1], line.waypoints[k]))
+        return std::nullopt;
+  return std::move(line.waypoints);
+}
+
+std::optional<std::pair<NodeId, NodeId>> GeometricModel::addGraspNodes(Unit& T, Unit& F, const Config& q,
+                                                                       const std::vector<Config>& way,
+                                                                       geo::RobotId object, int g) {
+  if (way.empty()) {
+    motion::AddResult a = T.grower->addConfiguration(q);
+    if (!a.ok()) return std::nullopt;
+    motion::AddResult b = F.grower->addConfiguration(q);
+    if (!b.ok()) return std::nullopt;
+    addApproach(T, a.node, q, object, g);
+    return std::pair{a.node, b.node};
+  }
+  // The way's far end joins the roadmap like any specific configuration; the way's other
+  // nodes, the grasp node among them, are approach nodes (motion::NodeRole::kApproach): the
+  // roadmap's growth never joins them to anything else, so that the grasp is reached along the
+  // way only.
+  auto chain = [&](Unit& u) {
+    motion::AddResult end = u.grower->addConfiguration(way.back());
+    if (!end.ok())
+      throw std::logic_error("GeometricModel: the approach's end, checked free, was rejected by " + u.name + ": " +
+                             end.failure);
+    NodeId next = end.node;
+    for (std::size_t k = way.size() - 1; k-- > 0;) {
+      const NodeId n = u.roadmap->addNode(way[k], motion::NodeRole::kApproach);
+      u.roadmap->addEdge(n, next);
+      next = n;
+    }
+    return next;
+  };
+  const NodeId a = chain(T);
+  return std::pair{a, chain(F)};
 }
 
 GeoState GeometricModel::initialState(const task::FactSet& facts) const {

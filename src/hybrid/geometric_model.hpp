@@ -270,6 +270,18 @@ class GeometricModel {
   int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface);
   void addGraspsAt(int placement);
   void addApproach(Unit& transit, motion::NodeId node, const motion::Config& q, geometry::RobotId object, int grasp);
+  // The approach of an arm (a robot without a planar base) to grasp `grasp` at q: the straight
+  // way out of it (q first), free of the static world in the transit unit and in the transfer
+  // unit; empty when the grasp has none for this robot (or the base is planar: addApproach);
+  // nullopt when it is blocked or inverse kinematics cannot follow it.
+  std::optional<std::vector<motion::Config>> armApproach(Unit& transit, Unit& transfer, const motion::Config& q,
+                                                         geometry::RobotId object, int grasp);
+  // The grasp nodes of q in the transit and the transfer unit, with the approach `way`
+  // (armApproach) or, when it is empty, joined to the roadmaps directly (and addApproach).
+  std::optional<std::pair<motion::NodeId, motion::NodeId>> addGraspNodes(Unit& transit, Unit& transfer,
+                                                                         const motion::Config& q,
+                                                                         const std::vector<motion::Config>& way,
+                                                                         geometry::RobotId object, int grasp);
   bool learnRegion(LearningUnit& lu, LearningOutcome& out);
   bool learnGraspPlacement(LearningUnit& lu, LearningOutcome& out);
   motion::ValidityChecker* obstacleFor(Unit& unit, const geometry::ComposedRobot& other, const motion::Config& q,

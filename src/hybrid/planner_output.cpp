@@ -55,6 +55,11 @@ Solution HybridPlanner::solutionOf(const History& history, const GeoState& final
       const Unit& un = model_->unit(step.path.unit);
       o.mover = un.robot;
       for (motion::NodeId n : step.path.nodes) o.path.push_back(model_->toVector(un.roadmap->config(n)));
+      // The approach nodes at either end, and the node where each approach ends.
+      auto onApproach = [&](motion::NodeId n) { return un.roadmap->node(n).role == motion::NodeRole::kApproach; };
+      const std::vector<motion::NodeId>& nodes = step.path.nodes;
+      while (o.keepStart + 1 < nodes.size() && onApproach(nodes[o.keepStart])) ++o.keepStart;
+      while (o.keepEnd + 1 < nodes.size() && onApproach(nodes[nodes.size() - 1 - o.keepEnd])) ++o.keepEnd;
     } else if (step.robotIndex >= 0) {
       const RobotAt& at = step.before.robots[static_cast<std::size_t>(step.robotIndex)];
       o.mover = model_->unit(at.unit).robot;

@@ -50,6 +50,11 @@ struct SolutionStep {
   // as they are in `before` at the validation resolution of the search.
   geometry::ComposedRobot mover;
   std::vector<std::vector<double>> path;
+  // Motion: the straight approach of a grasp at either end of `path` (docs/world-format.md
+  // "Approach"; an arm's way out of a grasp node, roadmap approach nodes): path[0 .. keepStart]
+  // and path[size - 1 - keepEnd .. size - 1] are on it, and post-processing keeps them as they
+  // are (0: no approach at that end).
+  std::size_t keepStart = 0, keepEnd = 0;
   // Composition / decomposition: the object taken or left, the grasp, and its resting pose
   // (where it was taken from / where it is left).
   geometry::RobotId object;

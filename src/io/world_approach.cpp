@@ -27,21 +27,15 @@ std::string linkList(const Robot& robot) {
   return list;
 }
 
-// Every robot that can use `grasp` must have a planar base and the touch links named.
-void checkRobots(const yaml::Document& doc, const yaml::Map& m, const YAML::Node& where, const GraspApproach& a,
-                 const geometry::Grasp& grasp, std::span<const geometry::RobotEntry> robots) {
+// Every robot that can use `grasp` must have the touch links named.
+void checkRobots(const yaml::Document& doc, const yaml::Map& m, const GraspApproach& a, const geometry::Grasp& grasp,
+                 std::span<const geometry::RobotEntry> robots) {
   const std::string what = "grasp '" + grasp.name + "' approach";
   const std::vector<YAML::Node> linkNodes = doc.sequence(m.get("touch_links"), what + " touch_links", true);
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const Robot& robot = robots[i].robot;
     if (!robot.controlled() || (grasp.robot.valid() && grasp.robot.index() != i)) continue;
     if (!robot.findFrame(grasp.frame)) continue;
-    if (!geometry::approachSupported(robot)) {
-      const geometry::Joint& base = robot.joints()[static_cast<std::size_t>(robot.baseJoint())];
-      doc.fail(where, what + ": approach is supported for planar bases only; robot '" + robot.name() +
-                          "', which can use this grasp, has a " + geometry::jointTypeName(base.type) +
-                          " base joint (name a planar robot's frame, 'robot/frame', or leave the approach out)");
-    }
     for (std::size_t k = 0; k < linkNodes.size(); ++k)
       if (!robot.findLink((*a.touchLinks)[k]))
         doc.fail(linkNodes[k], what + " touch_links names link '" + (*a.touchLinks)[k] + "' which robot '" +
@@ -68,7 +62,7 @@ GraspApproach readApproach(const yaml::Document& doc, const yaml::Map& graspMap,
     for (const auto& t : doc.sequence(m.get("touch_links"), what + " touch_links"))
       a.touchLinks->push_back(doc.string(t, what + " touch_links"));
   }
-  checkRobots(doc, m, graspMap.keyNode("approach"), a, grasp, robots);
+  checkRobots(doc, m, a, grasp, robots);
   return a;
 }
 

@@ -1,8 +1,7 @@
 #pragma once
 // Reading the `approach` of a grasp in a world file (docs/world-format.md, "Approach"), for
-// the world loader: the keys, their units and defaults, and the checks that need the robots
-// (planar bases only, touch links that each robot able to use the grasp has), every error
-// with file:line.
+// the world loader: the keys, their units and defaults, and the check that needs the robots
+// (touch links that each robot able to use the grasp has), every error with file:line.
 #include <span>
 
 #include "geometry/world.hpp"

@@ -73,9 +73,10 @@ StraightLine followStraightLine(const KinematicModel& model, const Configuration
     target.translation() = from + displacement * (static_cast<double>(k) / steps);
     const IkResult r = solveIk(model, space, target, solved.back(), options.ik);
     if (!r.converged)
-      return fail(fmt::format("inverse kinematics does not follow the line at {:.3f} m of {:.3f} m (left {:.2g} m, "
-                              "{:.2g} rad from it)",
-                              length * k / steps, length, r.positionError, r.orientationError));
+      return fail(
+          fmt::format("inverse kinematics does not follow the line at {:.3f} m of {:.3f} m (left {:.2g} m, "
+                      "{:.2g} rad from it)",
+                      length * k / steps, length, r.positionError, r.orientationError));
     solved.push_back(r.q);
   }
 
@@ -96,10 +97,10 @@ StraightLine followStraightLine(const KinematicModel& model, const Configuration
         break;
       }
       if (j == i + 1)
-        return fail(fmt::format("the frame leaves the line by {:.2g} m and {:.2g} rad between {:.3f} m and {:.3f} m "
-                                "of it (bounds {:.2g} m, {:.2g} rad)",
-                                d.distance, d.angle, i * stepLength, j * stepLength, options.maxDeviation,
-                                options.maxAngleDeviation));
+        return fail(fmt::format(
+            "the frame leaves the line by {:.2g} m and {:.2g} rad between {:.3f} m and {:.3f} m "
+            "of it (bounds {:.2g} m, {:.2g} rad)",
+            d.distance, d.angle, i * stepLength, j * stepLength, options.maxDeviation, options.maxAngleDeviation));
       j = i + (j - i) / 2;
     }
     out.waypoints.push_back(solved[static_cast<std::size_t>(j)]);

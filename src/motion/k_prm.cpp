@@ -18,6 +18,7 @@ void KNearestPrm::doStep(GrowthStats& stats) {
   const NodeId n = addNode(sample_, NodeRole::kSample, stats);
   for (const auto& nb : near) {
     if (nb.distance > options().maxConnectionDistance) break;
+    if (map.node(nb.node).role == NodeRole::kApproach) continue;  // joined along its way only
     if (!knn_.connectWithinComponent && map.sameComponent(n, nb.node)) continue;
     tryConnect(n, nb.node, stats);
   }

@@ -14,6 +14,7 @@ const char* toString(NodeRole role) {
     case NodeRole::kGuard: return "guard";
     case NodeRole::kConnector: return "connector";
     case NodeRole::kSample: return "sample";
+    case NodeRole::kApproach: return "approach";
   }
   return "?";
 }

@@ -39,6 +39,8 @@ enum class NodeRole : std::uint8_t {
   kGuard,      // visibility PRM guard
   kConnector,  // visibility PRM connector
   kSample,     // k-nearest PRM sample
+  kApproach,   // on the straight way in to a grasp (hybrid): joined along that way only, never
+               // by a grower (not a guard, not a neighbour for addConfiguration)
 };
 const char* toString(NodeRole role);
 

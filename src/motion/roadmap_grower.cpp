@@ -139,6 +139,7 @@ AddResult RoadmapGrower::addConfiguration(const Config& q, std::span<const Label
       if (!roadmap_->isComponentAlive(c) || c == roadmap_->componentOf(n)) continue;
       for (const auto& near : roadmap_->nearestInComponent(stored, c, options_.attemptsPerComponent)) {
         if (near.distance > options_.maxConnectionDistance) break;
+        if (roadmap_->node(near.node).role == NodeRole::kApproach) continue;  // joined along its way only
         if (tryConnect(n, near.node, s)) {
           ++result.edges;
           break;
@@ -151,6 +152,7 @@ AddResult RoadmapGrower::addConfiguration(const Config& q, std::span<const Label
       for (const auto& near :
            roadmap_->nearestInComponent(stored, roadmap_->componentOf(n), options_.usefulCycleAttempts + 1)) {
         if (near.node == n || roadmap_->findEdge(n, near.node).valid()) continue;
+        if (roadmap_->node(near.node).role == NodeRole::kApproach) continue;
         if (near.distance > options_.maxConnectionDistance || tried++ >= options_.usefulCycleAttempts) break;
         if (usefulCycle(n, near.node, near.distance) && tryConnect(n, near.node, s)) ++result.edges;
       }

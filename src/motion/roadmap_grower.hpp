@@ -89,7 +89,8 @@ class RoadmapGrower {
 
   // Adds a specific configuration (init, goal, a sampled grasp) as a node with the given labels
   // and tries to join it to every component: the attemptsPerComponent nearest nodes of each
-  // other component within maxConnectionDistance, nearest first, until one local path is valid.
+  // other component within maxConnectionDistance, nearest first, until one local path is valid
+  // (approach nodes, NodeRole::kApproach, are never tried).
   AddResult addConfiguration(const Config& q, std::span<const LabelId> labels = {});
 
   // Everything done so far by this grower (steps and addConfiguration calls).

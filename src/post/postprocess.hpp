@@ -4,7 +4,8 @@
 //
 //   1. extract each motion's path (plan order);
 //   2. shortcut it (motion::shortcutPath) against the static world and the other robots and
-//      objects where they are in that step's `before` snapshot; endpoints stay;
+//      objects where they are in that step's `before` snapshot; endpoints stay, and so do the
+//      straight approaches of grasps at its ends (SolutionStep::keepStart, keepEnd);
 //   3. the sequential schedule: steps one after another, a motion lasting length / speed, or, for a
 //      robot with limits (PostprocessOptions::limits), what the time parameterisation of its
 //      path under them gives (post/time_parameterization.hpp: rest to rest between corners);

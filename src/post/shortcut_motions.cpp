@@ -1,6 +1,7 @@
 // Shortcutting the motions of a solution (post-processing step 2, postprocess.hpp): each path
 // against the static world and the other robots and objects where that step's `before`
-// snapshot has them, every new segment certified free; endpoints stay.
+// snapshot has them, every new segment certified free; endpoints stay, and the straight
+// approaches of grasps at either end (SolutionStep::keepStart, keepEnd).
 #include "post/stages.hpp"
 
 #include "core/rng.hpp"
@@ -48,10 +49,23 @@ std::pair<double, double> shortcutMotions(std::shared_ptr<const geo::World> worl
     certifierOptions.displacementBound = motion::displacementBound(w, s.mover, *space);
     motion::SegmentCertifier certifier(*space, clearance, certifierOptions);
     if (o.certifyShortcuts) options.certifier = &certifier;
-    const motion::Path shorter = motion::shortcutPath(path, validator, rng, options);
-    after += shorter.length(*space);
-    s.path.clear();
-    for (const Config& q : shorter.waypoints()) s.path.push_back(toVector(q));
+    // The straight approaches of grasps at the ends stay (SolutionStep::keepStart, keepEnd):
+    // only the part between them is shortcut.
+    const std::size_t first = s.keepStart, last = s.path.size() - 1 - s.keepEnd;
+    if (first + 1 >= last) {
+      after += length;
+      continue;
+    }
+    motion::Path middle;
+    for (std::size_t k = first; k <= last; ++k) middle.append(path.waypoints()[k]);
+    const motion::Path shorter = motion::shortcutPath(middle, validator, rng, options);
+    std::vector<std::vector<double>> out(s.path.begin(), s.path.begin() + static_cast<std::ptrdiff_t>(first));
+    for (const Config& q : shorter.waypoints()) out.push_back(toVector(q));
+    out.insert(out.end(), s.path.begin() + static_cast<std::ptrdiff_t>(last) + 1, s.path.end());
+    s.path = std::move(out);
+    motion::Path result;
+    for (const auto& q : s.path) result.append(toConfig(q));
+    after += result.length(*space);
   }
   return {before, after};
 }

@@ -1,13 +1,17 @@
 // asymov solve on examples/panda-table end to end: the Panda (from its URDF, its meshes' convex
 // hulls in the search) picks the block and puts it past the post; the plan is valid for
-// validate-plan and the fine check of the trajectories (the detailed meshes) finds them free.
+// validate-plan, the fine check of the trajectories (the detailed meshes) finds them free, and
+// the block is lifted and put down along the straight approach its grasps declare.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <regex>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "support/run_program.hpp"
 #include "support/temp_dir.hpp"
@@ -22,6 +26,50 @@ using testing::tempDir;
 const std::string kExample = std::string(ASYMOV_SOURCE_DIR) + "/examples/panda-table/";
 
 bool has(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
+// The block's position (x, y, z) at every row of trajectory-block.csv.
+std::vector<std::array<double, 3>> blockPositions(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);  // time,base.x,base.y,base.z,...
+  std::vector<std::array<double, 3>> out;
+  while (std::getline(in, line)) {
+    std::istringstream row(line);
+    std::string cell;
+    std::getline(row, cell, ',');  // time
+    std::array<double, 3> p{};
+    for (double& v : p) {
+      std::getline(row, cell, ',');
+      v = std::stod(cell);
+    }
+    out.push_back(p);
+  }
+  return out;
+}
+
+// The grasps' approach (world.yaml: 0.08 m up from the block): after the pick the block rises
+// straight up, and before the place it comes straight down, within 1.5 mm of the vertical (the
+// gripper within 1 mm of its line, turned 0.005 rad at most, the block 0.065 m from it) for
+// 0.075 m of the way.
+void expectStraightLiftAndSetDown(const std::vector<std::array<double, 3>>& p) {
+  ASSERT_GE(p.size(), 3u);
+  auto horizontal = [](const std::array<double, 3>& a, const std::array<double, 3>& b) {
+    return std::hypot(a[0] - b[0], a[1] - b[1]);
+  };
+  std::size_t i = 1;
+  while (i < p.size() && p[i][2] < p[0][2] + 1e-3) ++i;  // held and rising
+  ASSERT_LT(i, p.size()) << "the block never rises";
+  const std::array<double, 3> pick = p[i - 1];
+  int rows = 0;
+  for (std::size_t k = i; k < p.size() && p[k][2] < pick[2] + 0.075; ++k, ++rows)
+    EXPECT_LT(horizontal(p[k], pick), 1.5e-3) << "row " << k << " of the lift";
+  EXPECT_GE(rows, 5);
+  const std::array<double, 3> put = p.back();
+  rows = 0;
+  for (std::size_t k = p.size() - 1; k > i && p[k][2] < put[2] + 0.075; --k, ++rows)
+    EXPECT_LT(horizontal(p[k], put), 1.5e-3) << "row " << k << " of the way down";
+  EXPECT_GE(rows, 5);
+}
 
 // Seeds 1 and 2 take about a second each on the 2-core machine (seeds 1-5: 0.5-11 s).
 TEST(PandaTable, SolvesWithAValidPlanAndFreeTrajectories) {
@@ -43,6 +91,7 @@ TEST(PandaTable, SolvesWithAValidPlanAndFreeTrajectories) {
     // The fine check ran over the trajectories and found no collision.
     EXPECT_TRUE(std::regex_search(result, std::regex("\"fine_check\": \\{\\s*\"ok\": true"))) << dir;
     EXPECT_TRUE(std::regex_search(result, std::regex("\"collisions\": \\[\\]"))) << dir;
+    expectStraightLiftAndSetDown(blockPositions(readFile(dir + "/trajectory-block.csv")));
   }
 }
 
@@ -50,8 +99,7 @@ TEST(PandaTable, SolvesWithAValidPlanAndFreeTrajectories) {
 TEST(PandaTable, GeneratedFilesAreUpToDate) {
   const std::string dir = tempDir() + "/panda-table-generate";
   std::filesystem::create_directories(dir);
-  for (const char* f : {"meta.yaml", "world.yaml"})
-    std::filesystem::copy_file(kExample + f, dir + "/" + f);
+  for (const char* f : {"meta.yaml", "world.yaml"}) std::filesystem::copy_file(kExample + f, dir + "/" + f);
   std::filesystem::create_directory_symlink(std::filesystem::path(kExample) / "../robots", dir + "/../robots");
   auto r = runAsymov({"generate", dir + "/meta.yaml"});
   ASSERT_EQ(r.exitCode, 0) << r.output();

@@ -80,14 +80,23 @@ TEST(Contact, TheWorldRejectsApproachesItCannotHonour) {
   GraspApproach unknown = forks();
   unknown.touchLinks = std::vector<std::string>{"wheel"};
   EXPECT_THROW(ForkAndCrate{unknown}, std::invalid_argument);
-  // An arm with a frame named "fork" could use the grasp: planar bases only.
+  // An arm with a frame named "fork" can use the grasp too (its approach is a straight line of
+  // the frame): the default touch links resolve to its frame's link, touch links it lacks are
+  // an error naming it.
   RobotDescription arm = testing::planarArm("arm", {1});
   arm.frames[0].name = "fork";
+  const ForkAndCrate f(forks(), arm);
+  const RobotId armId = *f.world->findRobot("arm"), crate = *f.world->findRobot("crate");
+  EXPECT_TRUE(mayApproach(*f.world, armId, crate));
+  const std::span<const int> armLinks = f.world->approachTouchLinks(armId, crate, 0);
+  EXPECT_EQ(std::vector<int>(armLinks.begin(), armLinks.end()), std::vector<int>{1});  // link1
+  GraspApproach mast = forks();
+  mast.touchLinks = std::vector<std::string>{"mast"};
   try {
-    ForkAndCrate f(forks(), arm);
+    ForkAndCrate g(mast, arm);
     FAIL() << "expected std::invalid_argument";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("approach is supported for planar bases only"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("robot 'arm' has no link 'mast'"), std::string::npos) << e.what();
   }
 }
 

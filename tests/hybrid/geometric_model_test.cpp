@@ -9,12 +9,14 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "forklift_problems.hpp"
 #include "hall_problems.hpp"
 #include "hybrid/geometric_answers.hpp"
 #include "hybrid/planner.hpp"
+#include "motion/cartesian_path.hpp"
 
 namespace asymov::hybrid {
 namespace {
@@ -138,6 +140,92 @@ TEST(GeometricModel, ApproachNodesAreTheGraspsDeclaredApproaches) {
   for (geometry::RobotId object : none->world().objectIds())
     for (const geometry::Grasp& g : none->world().grasps(object)) EXPECT_FALSE(g.approach.has_value());
   EXPECT_EQ(graspNodesWithAnApproach(none), 0);
+}
+
+// examples/panda-table in a temporary directory (beside a link to ../robots), with `extraStatic`
+// (world-file lines) added to its static bodies.
+std::shared_ptr<const HybridProblem> pandaTable(const std::string& name, const std::string& extraStatic) {
+  namespace fs = std::filesystem;
+  const fs::path example = fs::path(ASYMOV_SOURCE_DIR) / "examples";
+  const fs::path dir = fs::temp_directory_path() / name / "panda-table";
+  fs::create_directories(dir);
+  for (const char* f : {"domain.pddl", "problem.pddl", "problem.links.yaml", "world.yaml"})
+    fs::copy_file(example / "panda-table" / f, dir / f, fs::copy_options::overwrite_existing);
+  if (!fs::exists(dir.parent_path() / "robots"))
+    fs::create_directory_symlink(example / "robots", dir.parent_path() / "robots");
+  std::ifstream in(dir / "world.yaml");
+  std::string world((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = world.find("static:\n");
+  EXPECT_NE(at, std::string::npos);
+  world.insert(at + 8, extraStatic);
+  std::ofstream(dir / "world.yaml") << world;
+  return HybridProblem::share(HybridProblem::load(dir / "problem.links.yaml"));
+}
+
+// The Panda's grasps of the block declare an approach 0.08 m up (docs/world-format.md): every
+// grasp node, in the Panda's transit roadmap and in its transfer roadmap with the block, is an
+// approach node with one edge, on a chain of approach nodes that ends at a node 0.08 m straight
+// above, the gripper within 1 mm of the vertical line and 0.005 rad of its orientation all along
+// the chain's edges.
+TEST(GeometricModel, AnArmReachesItsGraspNodesAlongTheStraightApproach) {
+  const auto sp = pandaTable("asymov_hybrid_panda_approach", "");
+  GeometricModel model(sp, {});
+  const geometry::World& w = sp->world();
+  const geometry::RobotId panda = *w.findRobot("panda"), block = *w.findRobot("block");
+  ASSERT_FALSE(model.grasps().empty());
+  for (const GraspRecord& gr : model.grasps()) {
+    const motion::FrameKinematics kinematics(w.robot(panda), *w.graspFrame(panda, block, gr.grasp));
+    for (const auto& [u, grasp] :
+         {std::pair{gr.transitUnit, gr.transitNode}, std::pair{gr.transferUnit, gr.transferNode}}) {
+      SCOPED_TRACE(model.unit(u).name);
+      const motion::Roadmap& map = *model.unit(u).roadmap;
+      std::vector<motion::Config> way{map.config(grasp)};
+      motion::NodeId n = grasp, previous;
+      while (map.node(n).role == motion::NodeRole::kApproach) {
+        const auto next = map.neighbors(n);
+        ASSERT_EQ(next.size(), previous.valid() ? 2u : 1u);  // the way only
+        previous = std::exchange(n, next[0].node == previous ? next[1].node : next[0].node);
+        way.push_back(map.config(n));
+      }
+      EXPECT_EQ(map.node(n).role, motion::NodeRole::kSpecific);  // joined to the roadmap
+      ASSERT_GE(way.size(), 2u);
+      const motion::Pose start = kinematics.forward(way.front()), end = kinematics.forward(way.back());
+      const Eigen::Vector3d up = start.linear() * Eigen::Vector3d(0, 0, -1);
+      EXPECT_GT(up.z(), 0.999);
+      EXPECT_LT((end.translation() - start.translation() - 0.08 * up).norm(), 2e-4);
+      for (std::size_t k = 1; k < way.size(); ++k)
+        for (int s = 0; s <= 100; ++s) {
+          const motion::LineDeviation d =
+              motion::deviationFromLine(kinematics, map.space().interpolate(way[k - 1], way[k], s / 100.0),
+                                        start.translation(), up, start.linear());
+          EXPECT_LT(d.distance, 1.1e-3);
+          EXPECT_LT(d.angle, 0.0051);
+        }
+    }
+  }
+}
+
+// A static bar 0.03 m above the end of the hand (0.09-0.11 m from the gripper's axis), clear of
+// the Panda holding the block by grasp `top` (its fingers apart along the world's y axis), is in
+// the way of the hand rising: that grasp gets no node where the block starts, while
+// `top-turned` (the hand turned 90 degrees, clear of the bar) still does.
+TEST(GeometricModel, ABlockedApproachGivesNoGraspNode) {
+  const auto free = pandaTable("asymov_hybrid_panda_free", "");
+  const auto blocked = pandaTable("asymov_hybrid_panda_blocked", R"(  - name: bar
+    shapes: [{box: {size: [0.04, 0.02, 0.02]}, pose: {xyz: [0.55, -0.40, 0.495]}}]
+)");
+  GeometricModel open(free, {}), closed(blocked, {});
+  auto count = [](const GeometricModel& m, int grasp) {
+    return std::count_if(m.grasps().begin(), m.grasps().end(), [&](const GraspRecord& g) { return g.grasp == grasp; });
+  };
+  ASSERT_GT(count(open, 0), 0);
+  EXPECT_EQ(count(closed, 0), 0);
+  EXPECT_GT(count(closed, 1), 0);
+  // The grasps themselves are clear of the bar: their way up is not.
+  for (const GraspRecord& g : open.grasps())
+    if (g.grasp == 0) {
+      EXPECT_TRUE(closed.unit(g.transitUnit).validator->isValid(open.config(g.transitUnit, g.transitNode)));
+    }
 }
 
 // The motion question's answer names what blocks: a target node where the other forklift stands

@@ -603,7 +603,8 @@ objects:
   expectErrorAt(replaced(t, "distance: 50}", "distance: 50, speed: 2}"), "speed: 2", "unknown key 'speed'");
   expectErrorAt(replaced(t, "approach: {direction: [0, 0, 2], distance: 50}", "approach: {distance: 50}"),
                 "approach: {distance: 50}", "missing required key 'direction'");
-  // An arm (fixed base) with a frame of the same name could use the grasp: not supported yet.
+  // An arm (fixed base) with a frame of the same name can use the grasp too (its approach is a
+  // straight line of the frame), but it has no link 'blade'.
   const std::string arm = replaced(t, "robots:\n", R"(robots:
   - name: arm
     links: [{name: link}]
@@ -611,13 +612,17 @@ objects:
     frames: [{name: fork, link: link}]
     initial: {}
 )");
-  expectErrorAt(arm, "approach: {direction: [-3",
-                "approach is supported for planar bases only; robot 'arm', which can use this grasp, has a fixed base");
-  // Naming the planar robot's frame keeps the approach to it.
+  expectErrorAt(arm, "touch_links: [blade]", "names link 'blade' which robot 'arm' does not have (its links: link)");
+  // Naming the planar robot's frame keeps the approach to it; without touch_links the arm's
+  // frame link may touch.
   EXPECT_NO_THROW(loadWorldFromString(
       replaced(arm, "frame: fork\n        pose: {xyz: [10, 0, 0]}\n        approach: {direction: [-3",
                "frame: c1/fork\n        pose: {xyz: [10, 0, 0]}\n        approach: {direction: [-3"),
       "ok.yaml"));
+  world = loadWorldFromString(replaced(arm, ", touch_links: [blade]", ""), "ok.yaml");
+  const std::span<const int> armLinks =
+      world->approachTouchLinks(*world->findRobot("arm"), *world->findRobot("crate"), 0);
+  EXPECT_EQ(std::vector<int>(armLinks.begin(), armLinks.end()), std::vector<int>{0});
 }
 
 TEST(WorldLoader, EmptyAndNonMapFiles) {

@@ -20,9 +20,8 @@ struct PandaAtTheBlock {
     block = *world->findRobot("block");
     space = robotSpace(*world, geometry::ComposedRobot(panda));
     const geometry::Robot& b = world->robot(block);
-    const Eigen::Isometry3d pose =
-        b.linkPoses(world->initialConfiguration(block))[static_cast<std::size_t>(
-            b.joints()[static_cast<std::size_t>(b.baseJoint())].child)];
+    const Eigen::Isometry3d pose = b.linkPoses(world->initialConfiguration(
+        block))[static_cast<std::size_t>(b.joints()[static_cast<std::size_t>(b.baseJoint())].child)];
     GraspPlacementSampler sampler(world, panda, block, space);
     Rng rng(5);
     for (int k = 0; k < 20 && !grasp; ++k) grasp = sampler.configFor(pose, 0, rng);
