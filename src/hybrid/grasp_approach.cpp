@@ -1,0 +1,73 @@
+// The approach of an arm to a grasp node (GeometricModel::armApproach, addGraspNodes; a planar
+// base's is GeometricModel::addApproach, in geometric_model.cpp): docs/world-format.md
+// "Approach".
+#include <stdexcept>
+
+#include "hybrid/geometric_model.hpp"
+#include "motion/cartesian_path.hpp"
+
+namespace asymov::hybrid {
+
+namespace geo = asymov::geometry;
+using motion::Config;
+using motion::NodeId;
+
+std::optional<std::vector<Config>> GeometricModel::armApproach(Unit& T, Unit& F, const Config& q, geo::RobotId object,
+                                                               int g) {
+  // The gripper of an arm backs off `distance` along the approach direction (in its own frame at
+  // the grasp) in a straight line, keeping its orientation (motion/cartesian_path.hpp: within
+  // 1 mm and 0.005 rad of the line). The same configurations serve the way in without the
+  // object (transit) and the lift with it (transfer): each is checked in both.
+  const geo::World& w = world();
+  const std::optional<geo::GraspApproach>& approach = w.grasps(object)[static_cast<std::size_t>(g)].approach;
+  if (!approach || approach->distance <= 0.0) return std::vector<Config>{};
+  const geo::Robot& robot = w.robot(T.robot.robot());
+  if (robot.joints()[static_cast<std::size_t>(robot.baseJoint())].type == geo::JointType::kPlanar)
+    return std::vector<Config>{};
+  const std::optional<int> frame = w.graspFrame(T.robot.robot(), object, g);
+  if (!frame) return std::vector<Config>{};
+  const motion::FrameKinematics kinematics(robot, *frame);
+  const Eigen::Vector3d out = kinematics.forward(q).linear() * approach->direction * approach->distance;
+  motion::StraightLine line = motion::followStraightLine(kinematics, *T.space, q, out);
+  if (!line.ok()) return std::nullopt;
+  for (Unit* u : {&T, &F})
+    for (std::size_t k = 1; k < line.waypoints.size(); ++k)
+      if (!u->validator->isValid(line.waypoints[k]) ||
+          !u->validator->checkMotion(line.waypoints[k - 1], line.waypoints[k]))
+        return std::nullopt;
+  return std::move(line.waypoints);
+}
+
+std::optional<std::pair<NodeId, NodeId>> GeometricModel::addGraspNodes(Unit& T, Unit& F, const Config& q,
+                                                                       const std::vector<Config>& way,
+                                                                       geo::RobotId object, int g) {
+  if (way.empty()) {
+    motion::AddResult a = T.grower->addConfiguration(q);
+    if (!a.ok()) return std::nullopt;
+    motion::AddResult b = F.grower->addConfiguration(q);
+    if (!b.ok()) return std::nullopt;
+    addApproach(T, a.node, q, object, g);
+    return std::pair{a.node, b.node};
+  }
+  // The way's far end joins the roadmap like any specific configuration; the way's other
+  // nodes, the grasp node among them, are approach nodes (motion::NodeRole::kApproach): the
+  // roadmap's growth never joins them to anything else, so that the grasp is reached along the
+  // way only.
+  auto chain = [&](Unit& u) {
+    motion::AddResult end = u.grower->addConfiguration(way.back());
+    if (!end.ok())
+      throw std::logic_error("GeometricModel: the approach's end, checked free, was rejected by " + u.name + ": " +
+                             end.failure);
+    NodeId next = end.node;
+    for (std::size_t k = way.size() - 1; k-- > 0;) {
+      const NodeId n = u.roadmap->addNode(way[k], motion::NodeRole::kApproach);
+      u.roadmap->addEdge(n, next);
+      next = n;
+    }
+    return next;
+  };
+  const NodeId a = chain(T);
+  return std::pair{a, chain(F)};
+}
+
+}  // namespace asymov::hybrid
