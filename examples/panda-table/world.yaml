@@ -56,9 +56,17 @@ objects:
       # palm stays 0.022 m above it; two yaws 90 degrees apart. The search plans with the
       # fingers open (0.04: 0.08 m apart); holding the block they are closed on its 0.03 m
       # (0.015 each), closing after the pick and opening before the Panda leaves the place.
-      - {name: top, frame: gripper, pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 0]},
-         fingers: {panda_finger_joint1: 0.015}}
-      - {name: top-turned, frame: gripper, pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 1.5707963267949]},
-         fingers: {panda_finger_joint1: 0.015}}
+      # The approach: the gripper comes down onto the block, and lifts it, along a straight
+      # vertical line 0.08 m long (backing off is -z of the gripper frame, up in the world).
+      - name: top
+        frame: gripper
+        pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 0]}
+        approach: {direction: [0, 0, -1], distance: 0.08}
+        fingers: {panda_finger_joint1: 0.015}
+      - name: top-turned
+        frame: gripper
+        pose: {xyz: [0, 0, 0.065], rpy: [3.14159265358979, 0, 1.5707963267949]}
+        approach: {direction: [0, 0, -1], distance: 0.08}
+        fingers: {panda_finger_joint1: 0.015}
     placements:
       - {on: table, offset: {xyz: [0, 0, 0.001]}}

@@ -235,22 +235,22 @@ void GeometricModel::addGraspsAt(int p) {
       Unit& T = unit(tu);
       Unit& F = unit(fu);
       std::optional<Config> q;
+      std::optional<std::vector<Config>> way;
       for (int k = 0; k < attempts && !q; ++k) {
         q = samplers_[c]->configFor(rec.pose, g, rng_);
         if (q && (!T.validator->isValid(*q) || !F.validator->isValid(*q))) q.reset();
+        if (q && !(way = armApproach(T, F, *q, rec.object, g))) q.reset();
       }
       if (!q) continue;
-      motion::AddResult a = T.grower->addConfiguration(*q);
-      if (!a.ok()) continue;
-      motion::AddResult b = F.grower->addConfiguration(*q);
-      if (!b.ok()) continue;
-      addApproach(T, a.node, *q, rec.object, g);
-      GraspRecord gr{p, ri, g, tu, a.node, fu, b.node};
+      const auto nodes = addGraspNodes(T, F, *q, *way, rec.object, g);
+      if (!nodes) continue;
+      const auto [aNode, bNode] = *nodes;
+      GraspRecord gr{p, ri, g, tu, aNode, fu, bNode};
       const int gi = static_cast<int>(grasps_.size());
       grasps_.push_back(gr);
       placements_[static_cast<std::size_t>(p)].grasps.push_back(gi);
       for (Unit* un : {&T, &F}) {
-        NodeId n = un == &T ? a.node : b.node;
+        NodeId n = un == &T ? aNode : bNode;
         if (un->nodeGrasp.size() <= n.index()) un->nodeGrasp.resize(n.index() + 1, -1);
         un->nodeGrasp[n.index()] = gi;
         un->graspNodes.push_back(gi);
@@ -264,14 +264,13 @@ void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::Ro
   // configuration with the base moved `distance` along the horizontal part of the approach
   // direction, joined to the grasp node by a straight edge when that motion is free of the
   // static world. Without it the edges out of a grasp node may lower the forks while they are
-  // still under the load. The world admits approaches for planar bases only.
+  // still under the load. Other robots (arms): armApproach.
   const geo::World& w = world();
   const std::optional<geo::GraspApproach>& approach = w.grasps(object)[static_cast<std::size_t>(g)].approach;
   if (!approach || approach->distance <= 0.0) return;
   const geo::Robot& robot = w.robot(T.robot.robot());
   const geo::Joint& base = robot.joints()[static_cast<std::size_t>(robot.baseJoint())];
-  if (base.type != geo::JointType::kPlanar)
-    throw std::logic_error("GeometricModel: an approach for robot '" + robot.name() + "', which has no planar base");
+  if (base.type != geo::JointType::kPlanar) return;
   auto frame = w.graspFrame(T.robot.robot(), object, g);
   if (!frame) return;
   const auto v = toStd(q);
