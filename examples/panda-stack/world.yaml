@@ -46,8 +46,12 @@ objects:
     surfaces: [{name: top, pose: {xyz: [0, 0, 0.05]}, size: [0.01, 0.01]}]
     pose: {xyz: [-0.05, -0.3, 0.001], relative_to: table/top}
     grasps: &grasps
-      - {name: top, frame: gripper, pose: {xyz: [0, 0, 0.035], rpy: [3.14159265358979, 0, 0]}}
-      - {name: top-turned, frame: gripper, pose: {xyz: [0, 0, 0.035], rpy: [3.14159265358979, 0, 1.5707963267949]}}
+      # The fingers close on the block's 4 cm (0.02 each) while it is held; the gripper comes down
+      # onto the block, and lifts it, along a straight vertical line 6 cm long.
+      - {name: top, frame: gripper, pose: {xyz: [0, 0, 0.035], rpy: [3.14159265358979, 0, 0]},
+         approach: {direction: [0, 0, -1], distance: 0.06}, fingers: {panda_finger_joint1: 0.02}}
+      - {name: top-turned, frame: gripper, pose: {xyz: [0, 0, 0.035], rpy: [3.14159265358979, 0, 1.5707963267949]},
+         approach: {direction: [0, 0, -1], distance: 0.06}, fingers: {panda_finger_joint1: 0.02}}
     placements: [{on: [table, block-b, block-c], offset: {xyz: [0, 0, 0.001]}}]
   - name: block-b
     color: [0.2, 0.6, 0.25]

@@ -8,6 +8,7 @@
 #include <regex>
 #include <string>
 
+#include "support/generated_example.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_dir.hpp"
 
@@ -48,16 +49,7 @@ TEST(PandaStack, BuildsTheTowerWithAValidPlan) {
 }
 
 // The committed files are what `asymov generate meta.yaml` writes.
-TEST(PandaStack, GeneratedFilesAreUpToDate) {
-  const std::string dir = tempDir() + "/panda-stack-generate/example";
-  std::filesystem::create_directories(dir);
-  for (const char* f : {"meta.yaml", "world.yaml"}) std::filesystem::copy_file(kExample + f, dir + "/" + f);
-  std::filesystem::create_directory_symlink(std::filesystem::path(kExample) / "../robots", dir + "/../robots");
-  auto r = runAsymov({"generate", dir + "/meta.yaml"});
-  ASSERT_EQ(r.exitCode, 0) << r.output();
-  for (const char* f : {"domain.pddl", "problem.pddl", "problem.links.yaml"})
-    EXPECT_EQ(readFile(dir + "/" + f), readFile(kExample + f)) << f;
-}
+TEST(PandaStack, GeneratedFilesAreUpToDate) { testing::expectGeneratedFilesUpToDate(kExample, "panda-stack-generate"); }
 
 }  // namespace
 }  // namespace asymov

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/generated_example.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_dir.hpp"
 
@@ -167,16 +168,7 @@ TEST(PandaTable, SolvesWithAValidPlanAndFreeTrajectories) {
 }
 
 // The committed files are what `asymov generate meta.yaml` writes.
-TEST(PandaTable, GeneratedFilesAreUpToDate) {
-  const std::string dir = tempDir() + "/panda-table-generate";
-  std::filesystem::create_directories(dir);
-  for (const char* f : {"meta.yaml", "world.yaml"}) std::filesystem::copy_file(kExample + f, dir + "/" + f);
-  std::filesystem::create_directory_symlink(std::filesystem::path(kExample) / "../robots", dir + "/../robots");
-  auto r = runAsymov({"generate", dir + "/meta.yaml"});
-  ASSERT_EQ(r.exitCode, 0) << r.output();
-  for (const char* f : {"domain.pddl", "problem.pddl", "problem.links.yaml"})
-    EXPECT_EQ(readFile(dir + "/" + f), readFile(kExample + f)) << f;
-}
+TEST(PandaTable, GeneratedFilesAreUpToDate) { testing::expectGeneratedFilesUpToDate(kExample, "panda-table-generate"); }
 
 }  // namespace
 }  // namespace asymov
