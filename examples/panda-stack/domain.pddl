@@ -1,8 +1,9 @@
-; The domain of aSyMov's "basic" problems (geometry-only goals), written by asymov generate.
-; Only the fixed predicates of the paper (section 3) and the fluent `on`: the hybrid planner
-; derives from the `on` facts an action deletes and adds whether it is a motion in one roadmap
-; (goto), a composition (pick) or a decomposition (place).
-(define (domain asymov-basic)
+; The domain of aSyMov's basic problems with stacking, written by asymov generate: the basic
+; domain's goto, and pick and place with what rests on what. `(clear ?o)`: nothing rests on ?o;
+; `(under ?p ?u)`: object position ?p rests on object ?u; `(on-static ?p)`: on the static world.
+; The geometric layer holds the truth (an object with something on it cannot be taken); these
+; facts let the symbolic heuristic know it too.
+(define (domain asymov-stack)
   (:requirements :strips :typing)
   (:types robot position road-type pos-type - object
           obj - robot)
@@ -14,7 +15,10 @@
     (is-specific-pos ?p - position ?t - pos-type)
     (path ?p1 ?p2 - position)
     (connection ?p1 ?p2 - position)
-    (on ?r - robot ?p - position))
+    (on ?r - robot ?p - position)
+    (clear ?o - obj)
+    (under ?p - position ?u - obj)
+    (on-static ?p - position))
 
   ; A motion of ?r within one of its roadmaps.
   (:action goto
@@ -22,21 +26,35 @@
     :precondition (and (on ?r ?from) (belongs-to ?to ?r ?t) (path ?from ?to))
     :effect (and (not (on ?r ?from)) (on ?r ?to)))
 
-  ; Composition: ?r, at a grasp-placement position, takes ?o where it rests; the composed
-  ; robot ?c is then at a position ?pc of its transfer roadmap (the same configuration).
+  ; Composition of ?r and ?o, with nothing on ?o, resting on the static world...
   (:action pick
     :parameters (?r - robot ?o - obj ?c - robot ?pr ?po ?pc - position)
-    :precondition (and (compose ?r ?o ?c) (on ?r ?pr) (on ?o ?po)
+    :precondition (and (compose ?r ?o ?c) (on ?r ?pr) (on ?o ?po) (clear ?o) (on-static ?po)
                        (belongs-to ?pc ?c transfer)
                        (connection ?pr ?pc) (connection ?po ?pc))
     :effect (and (not (on ?r ?pr)) (not (on ?o ?po)) (on ?c ?pc)))
 
-  ; Decomposition: the inverse of pick, from a grasp-placement position of ?c (a transfer
-  ; configuration where the load rests), so that a goto of ?c lies between a pick and a place.
+  ; ... or on the object ?u, which is clear once ?o is taken.
+  (:action pick-from
+    :parameters (?r - robot ?o - obj ?c - robot ?pr ?po ?pc - position ?u - obj)
+    :precondition (and (compose ?r ?o ?c) (on ?r ?pr) (on ?o ?po) (clear ?o) (under ?po ?u)
+                       (belongs-to ?pc ?c transfer)
+                       (connection ?pr ?pc) (connection ?po ?pc))
+    :effect (and (not (on ?r ?pr)) (not (on ?o ?po)) (on ?c ?pc) (clear ?u)))
+
+  ; Decomposition: ?o left on the static world...
   (:action place
     :parameters (?r - robot ?o - obj ?c - robot ?pc ?pr ?po - position)
-    :precondition (and (compose ?r ?o ?c) (on ?c ?pc)
+    :precondition (and (compose ?r ?o ?c) (on ?c ?pc) (on-static ?po)
                        (belongs-to ?pr ?r grasp-placement) (belongs-to ?po ?o placement)
                        (connection ?pc ?pr) (connection ?pc ?po))
     :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po)))
+
+  ; ... or on the clear object ?u, which is then no longer clear.
+  (:action place-on
+    :parameters (?r - robot ?o - obj ?c - robot ?pc ?pr ?po - position ?u - obj)
+    :precondition (and (compose ?r ?o ?c) (on ?c ?pc) (under ?po ?u) (clear ?u)
+                       (belongs-to ?pr ?r grasp-placement) (belongs-to ?po ?o placement)
+                       (connection ?pc ?pr) (connection ?pc ?po))
+    :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po) (not (clear ?u))))
 )

@@ -20,10 +20,10 @@ positions:
   - {name: panda-with-block-c-carry, entity: panda-with-block-c, road: transfer, at: any}
   - {name: block-a-start, entity: block-a, road: placement, at: initial}
   - {name: block-a-goal, entity: block-a, road: placement, at: {region: {min: [0.5, 0.2], max: [0.6, 0.3]}, on: table}}
-  - {name: block-a-aside, entity: block-a, road: placement, at: any}
+  - {name: block-a-aside, entity: block-a, road: placement, at: {on: [table/top]}}
   - {name: block-b-start, entity: block-b, road: placement, at: initial}
   - {name: block-b-goal, entity: block-b, road: placement, at: {on: block-a}}
-  - {name: block-b-aside, entity: block-b, road: placement, at: any}
+  - {name: block-b-aside, entity: block-b, road: placement, at: {on: [table/top]}}
   - {name: block-c-start, entity: block-c, road: placement, at: initial}
   - {name: block-c-goal, entity: block-c, road: placement, at: {on: block-b}}
-  - {name: block-c-aside, entity: block-c, road: placement, at: any}
+  - {name: block-c-aside, entity: block-c, road: placement, at: {on: [table/top]}}

@@ -90,7 +90,13 @@ void ObstacleSet::add(const ComposedRobot& robot, std::span<const double> q) {
       throw std::invalid_argument("ObstacleSet::add: '" + world_->robot(a.object).name() + "' is already in the set");
   const Robot& r = world_->robot(id);
   scratch_.resize(static_cast<std::size_t>(r.linkCount()));
-  r.forwardKinematics(q, scratch_);
+  if (robot.setsHolderValues()) {
+    std::vector<double> held;
+    robot.holderConfiguration(q, held);
+    r.forwardKinematics(held, scratch_);
+  } else {
+    r.forwardKinematics(q, scratch_);
+  }
   addPosedRobot(id, scratch_);
   for (std::size_t k = 0; k < robot.attachments().size(); ++k) {
     Eigen::Isometry3d pose = robot.loadPose(*world_, k, scratch_);
@@ -230,6 +236,7 @@ struct CollisionChecker::Impl {
   std::vector<std::size_t> staticCandidates;      // scratch: statics overlapping the mover
   std::vector<RobotSlot> robots;
   std::vector<MoverShape> mover;
+  std::vector<double> held;  // scratch: the mover's configuration with its holder values (ComposedRobot)
   Eigen::AlignedBox3d moverBounds;
   std::uint64_t stamp = 0;  // bumped by every poseMover
   CheckStats stats;
@@ -347,7 +354,12 @@ struct CollisionChecker::Impl {
     checkRobotId(m.robot());
     RobotSlot& slot = robots[m.robot().index()];
     const Robot& robot = world->robot(m.robot());
-    robot.forwardKinematics(q, slot.linkPoses);
+    if (m.setsHolderValues()) {
+      m.holderConfiguration(q, held);
+      robot.forwardKinematics(held, slot.linkPoses);
+    } else {
+      robot.forwardKinematics(q, slot.linkPoses);
+    }
     mover.clear();
     moverBounds.setEmpty();
     ++stamp;

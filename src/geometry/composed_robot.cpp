@@ -43,7 +43,36 @@ ComposedRobot ComposedRobot::withGrasp(const World& world, RobotId object, int g
   if (!frame)
     throw std::invalid_argument("cannot compose: '" + world.robot(robot_).name() + "' cannot use grasp " +
                                 std::to_string(grasp) + " of '" + world.robot(object).name() + "'");
-  return with(world, *frame, object, world.grasps(object)[static_cast<std::size_t>(grasp)].frameToObject);
+  const Grasp& g = world.grasps(object)[static_cast<std::size_t>(grasp)];
+  ComposedRobot out = with(world, *frame, object, g.frameToObject);
+  const Robot& holder = world.robot(robot_);
+  for (const auto& [joint, value] : g.fingers) {
+    // The world loader checked that each is a one-value joint of every robot using the grasp.
+    const std::optional<int> j = holder.findJoint(joint);
+    if (!j || holder.ownVariableCount(*j) != 1)
+      throw std::invalid_argument("cannot compose: grasp '" + g.name + "' of '" + world.robot(object).name() +
+                                  "' names finger '" + joint + "', not a one-value joint of '" + holder.name() + "'");
+    out.attachments_.back().holderValues.emplace_back(holder.firstVariable(*j), value);
+  }
+  return out;
+}
+
+ComposedRobot ComposedRobot::withoutHolderValues() const {
+  ComposedRobot out = *this;
+  for (Attachment& a : out.attachments_) a.holderValues.clear();
+  return out;
+}
+
+bool ComposedRobot::setsHolderValues() const {
+  for (const Attachment& a : attachments_)
+    if (!a.holderValues.empty()) return true;
+  return false;
+}
+
+void ComposedRobot::holderConfiguration(std::span<const double> q, std::vector<double>& out) const {
+  out.assign(q.begin(), q.end());
+  for (const Attachment& a : attachments_)
+    for (const auto& [variable, value] : a.holderValues) out.at(static_cast<std::size_t>(variable)) = value;
 }
 
 Eigen::Isometry3d ComposedRobot::loadPose(const World& world, std::size_t attachment,

@@ -11,6 +11,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -23,8 +24,12 @@ struct Attachment {
   RobotId object;
   int frame = 0;  // attachment frame of the holder robot
   Eigen::Isometry3d frameToObject = Eigen::Isometry3d::Identity();
+  // Values some of the holder's variables take while it holds the load (a grasp's fingers,
+  // Grasp::fingers): (variable index, value), whatever the configuration says.
+  std::vector<std::pair<int, double>> holderValues = {};
   friend bool operator==(const Attachment& a, const Attachment& b) {
-    return a.object == b.object && a.frame == b.frame && a.frameToObject.matrix() == b.frameToObject.matrix();
+    return a.object == b.object && a.frame == b.frame && a.frameToObject.matrix() == b.frameToObject.matrix() &&
+           a.holderValues == b.holderValues;
   }
 };
 
@@ -47,8 +52,16 @@ class ComposedRobot {
   ComposedRobot with(const World& world, int frame, RobotId object, const Eigen::Isometry3d& frameToObject) const;
   ComposedRobot with(const World& world, std::string_view frame, RobotId object,
                      const Eigen::Isometry3d& frameToObject) const;
-  // With grasp number `grasp` of `object` (World::grasps); throws when the robot lacks its frame.
+  // With grasp number `grasp` of `object` (World::grasps), the grasp's fingers as holder
+  // values; throws when the robot lacks its frame.
   ComposedRobot withGrasp(const World& world, RobotId object, int grasp) const;
+  // True when some load sets holder values; then `holderConfiguration` gives the configuration
+  // with them applied (what every collision check of this composed robot uses).
+  bool setsHolderValues() const;
+  void holderConfiguration(std::span<const double> q, std::vector<double>& out) const;
+  // The same loads without holder values: checks then take the configuration's own values (the
+  // post-processing's gripper steps, whose fingers move between open and the grasp's values).
+  ComposedRobot withoutHolderValues() const;
 
   // World pose of load `attachment` given the holder's link poses.
   Eigen::Isometry3d loadPose(const World& world, std::size_t attachment,

@@ -162,6 +162,18 @@ std::span<const int> World::approachTouchLinks(RobotId robot, RobotId object, in
   return byGrasp[static_cast<std::size_t>(grasp)].at(robot.index());
 }
 
+std::optional<RobotId> World::initialSupport(RobotId object) const {
+  const Eigen::Isometry3d pose = robot(object).basePose(initialConfiguration(object));
+  for (const Placement& pl : placements(object))
+    for (int si : pl.surfaces) {
+      const SupportSurface& surface = d_.surfaces[static_cast<std::size_t>(si)];
+      if (!surface.onObject()) continue;
+      const Eigen::Isometry3d under = robot(surface.object).basePose(initialConfiguration(surface.object));
+      if (restsOn(surface.worldPose(under), surface.size, pl, pose)) return surface.object;
+    }
+  return std::nullopt;
+}
+
 WorldState World::initialState() const {
   WorldState state;
   for (const auto& e : d_.robots) state.configurations.push_back(e.initial);

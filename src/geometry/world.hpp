@@ -177,6 +177,9 @@ class World {
 
   // Every robot and object at its initial configuration.
   WorldState initialState() const;
+  // Stacking: the object that `object` starts on (it rests, by one of its placements, on a
+  // surface of that object where it starts: restsOn), or nullopt.
+  std::optional<RobotId> initialSupport(RobotId object) const;
 
   const detail::CollisionGeometryCache& collisionGeometry() const { return *geometry_; }
 

@@ -23,17 +23,12 @@ void GeometricModel::addInitialPlacements() {
   const geo::World& w = world();
   const std::size_t n = w.objectIds().size();
   std::vector<Eigen::Isometry3d> poses;
-  for (geo::RobotId o : w.objectIds()) poses.push_back(w.robot(o).basePose(w.initialConfiguration(o)));
   std::vector<int> under(n, -1);  // object index it rests on
-  for (std::size_t k = 0; k < n; ++k)
-    for (const geo::Placement& pl : w.placements(w.objectIds()[k]))
-      for (int si : pl.surfaces) {
-        const geo::SupportSurface& surface = w.surfaces()[static_cast<std::size_t>(si)];
-        if (!surface.onObject() || under[k] >= 0) continue;
-        const int j = objectIndex(surface.object);
-        if (geo::restsOn(surface.worldPose(poses[static_cast<std::size_t>(j)]), surface.size, pl, poses[k]))
-          under[k] = j;
-      }
+  for (std::size_t k = 0; k < n; ++k) {
+    const geo::RobotId o = w.objectIds()[k];
+    poses.push_back(w.robot(o).basePose(w.initialConfiguration(o)));
+    if (const auto support = w.initialSupport(o)) under[k] = objectIndex(*support);
+  }
   initialPlacement_.assign(n, -1);
   // Supports first; a cycle of objects each on the next cannot rest anywhere.
   std::vector<char> visiting(n, 0);

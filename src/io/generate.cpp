@@ -1,5 +1,6 @@
 #include "io/generate.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -106,6 +107,70 @@ std::string basicDomainText() {
 )PDDL";
 }
 
+std::string stackDomainText() {
+  return R"PDDL(; The domain of aSyMov's basic problems with stacking, written by asymov generate: the basic
+; domain's goto, and pick and place with what rests on what. `(clear ?o)`: nothing rests on ?o;
+; `(under ?p ?u)`: object position ?p rests on object ?u; `(on-static ?p)`: on the static world.
+; The geometric layer holds the truth (an object with something on it cannot be taken); these
+; facts let the symbolic heuristic know it too.
+(define (domain asymov-stack)
+  (:requirements :strips :typing)
+  (:types robot position road-type pos-type - object
+          obj - robot)
+  (:constants transit transfer grasp-placement placement - road-type
+              init goal - pos-type)
+  (:predicates
+    (compose ?r - robot ?o - obj ?c - robot)
+    (belongs-to ?p - position ?r - robot ?t - road-type)
+    (is-specific-pos ?p - position ?t - pos-type)
+    (path ?p1 ?p2 - position)
+    (connection ?p1 ?p2 - position)
+    (on ?r - robot ?p - position)
+    (clear ?o - obj)
+    (under ?p - position ?u - obj)
+    (on-static ?p - position))
+
+  ; A motion of ?r within one of its roadmaps.
+  (:action goto
+    :parameters (?r - robot ?from ?to - position ?t - road-type)
+    :precondition (and (on ?r ?from) (belongs-to ?to ?r ?t) (path ?from ?to))
+    :effect (and (not (on ?r ?from)) (on ?r ?to)))
+
+  ; Composition of ?r and ?o, with nothing on ?o, resting on the static world...
+  (:action pick
+    :parameters (?r - robot ?o - obj ?c - robot ?pr ?po ?pc - position)
+    :precondition (and (compose ?r ?o ?c) (on ?r ?pr) (on ?o ?po) (clear ?o) (on-static ?po)
+                       (belongs-to ?pc ?c transfer)
+                       (connection ?pr ?pc) (connection ?po ?pc))
+    :effect (and (not (on ?r ?pr)) (not (on ?o ?po)) (on ?c ?pc)))
+
+  ; ... or on the object ?u, which is clear once ?o is taken.
+  (:action pick-from
+    :parameters (?r - robot ?o - obj ?c - robot ?pr ?po ?pc - position ?u - obj)
+    :precondition (and (compose ?r ?o ?c) (on ?r ?pr) (on ?o ?po) (clear ?o) (under ?po ?u)
+                       (belongs-to ?pc ?c transfer)
+                       (connection ?pr ?pc) (connection ?po ?pc))
+    :effect (and (not (on ?r ?pr)) (not (on ?o ?po)) (on ?c ?pc) (clear ?u)))
+
+  ; Decomposition: ?o left on the static world...
+  (:action place
+    :parameters (?r - robot ?o - obj ?c - robot ?pc ?pr ?po - position)
+    :precondition (and (compose ?r ?o ?c) (on ?c ?pc) (on-static ?po)
+                       (belongs-to ?pr ?r grasp-placement) (belongs-to ?po ?o placement)
+                       (connection ?pc ?pr) (connection ?pc ?po))
+    :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po)))
+
+  ; ... or on the clear object ?u, which is then no longer clear.
+  (:action place-on
+    :parameters (?r - robot ?o - obj ?c - robot ?pc ?pr ?po - position ?u - obj)
+    :precondition (and (compose ?r ?o ?c) (on ?c ?pc) (under ?po ?u) (clear ?u)
+                       (belongs-to ?pr ?r grasp-placement) (belongs-to ?po ?o placement)
+                       (connection ?pc ?pr) (connection ?pc ?po))
+    :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po) (not (clear ?u))))
+)
+)PDDL";
+}
+
 namespace {
 
 // What a meta file says, checked against its world.
@@ -116,7 +181,17 @@ struct Meta {
   std::vector<MetaRobot> robots;
   std::vector<MetaObject> objects;
   std::set<std::string> names;  // of the robots and objects
+  bool stacking = false;         // an object of the problem may rest on another (stackDomainText)
 };
+
+// The support surfaces `object` may rest on, by its placements.
+std::vector<int> placementSurfaces(const geometry::World& world, geometry::RobotId object) {
+  std::vector<int> out;
+  for (const auto& pl : world.placements(object))
+    for (int s : pl.surfaces)
+      if (std::find(out.begin(), out.end(), s) == out.end()) out.push_back(s);
+  return out;
+}
 
 // The name at `n` is a PDDL name of a robot (or, with `object`, an object) of the world.
 void checkWorldName(const Document& doc, const geometry::World& world, const YAML::Node& n, const std::string& s,
@@ -196,6 +271,9 @@ Meta readMeta(const Document& doc, const std::filesystem::path& metaFile, Genera
   for (const auto& r : meta.robots) anyGoal |= !r.goal.empty();
   for (const auto& o : meta.objects) anyGoal |= !o.goal.empty();
   if (!anyGoal) doc.fail(doc.root(), "no goal: give an object a goal or a robot a goal configuration");
+  for (const auto& o : meta.objects)
+    for (int s : placementSurfaces(*meta.world, *meta.world->findRobot(o.name)))
+      if (meta.world->surfaces()[static_cast<std::size_t>(s)].onObject()) meta.stacking = true;
   return meta;
 }
 
@@ -256,10 +334,21 @@ void addRobot(const MetaRobot& r, const std::vector<MetaObject>& objects, BasicF
 }
 
 // An object's start, goal, aside and extra placements, each joined to every composition of it.
-void addObject(const MetaObject& o, BasicFacts& f) {
+void addObject(const MetaObject& o, const Meta& meta, BasicFacts& f) {
   std::vector<std::string> own = addStartAndGoal(o.name, "placement", o.goal, f);
   if (o.movable) {
-    f.positions.push_back({o.name + "-aside", o.name, "placement", "any"});
+    // With stacking, out of the way is on the static world (so that it is not put on what has
+    // to be taken next).
+    std::string aside = "any";
+    if (meta.stacking) {
+      std::string names;
+      for (int s : placementSurfaces(*meta.world, *meta.world->findRobot(o.name))) {
+        const geometry::SupportSurface& surface = meta.world->surfaces()[static_cast<std::size_t>(s)];
+        if (!surface.onObject()) names += (names.empty() ? "" : ", ") + surface.name;
+      }
+      if (!names.empty()) aside = "{on: [" + names + "]}";
+    }
+    f.positions.push_back({o.name + "-aside", o.name, "placement", aside});
     own.push_back(o.name + "-aside");
   }
   for (const auto& [pname, at] : o.placements) {
@@ -274,10 +363,80 @@ void addObject(const MetaObject& o, BasicFacts& f) {
       }
 }
 
+// What an object position's `at` rests on: the static world, one movable object (its name), or
+// either (mixed: "any" over surfaces of both, or surfaces of several objects).
+struct Support {
+  bool onStatic = false;
+  std::set<std::string> objects;
+};
+
+Support supportOf(const geometry::World& world, const std::string& object, const std::string& at) {
+  const geometry::RobotId id = *world.findRobot(object);
+  Support out;
+  auto add = [&](int surface) {
+    const geometry::SupportSurface& s = world.surfaces()[static_cast<std::size_t>(surface)];
+    if (s.onObject())
+      out.objects.insert(world.robot(s.object).name());
+    else
+      out.onStatic = true;
+  };
+  if (at == "initial") {
+    if (auto under = world.initialSupport(id))
+      out.objects.insert(world.robot(*under).name());
+    else
+      out.onStatic = true;
+    return out;
+  }
+  const YAML::Node n = YAML::Load(at);
+  std::vector<std::string> names;
+  if (n.IsMap() && n["on"]) {
+    if (n["on"].IsSequence())
+      for (const auto& e : n["on"]) names.push_back(e.as<std::string>());
+    else
+      names.push_back(n["on"].as<std::string>());
+  }
+  if (names.empty() || (n.IsMap() && n["pose"])) {
+    // Any placement (or a pose: where it is, not known here).
+    for (int s : placementSurfaces(world, id)) add(s);
+    return out;
+  }
+  for (const auto& name : names) {
+    if (auto s = world.findSurface(name)) {
+      add(*s);
+    } else if (auto r = world.findRobot(name); r && world.robot(*r).isObject()) {
+      out.objects.insert(name);
+    } else {
+      out.onStatic = true;  // a static body (the links validation checks the name)
+    }
+  }
+  return out;
+}
+
+// Stacking (stackDomainText): what each object position rests on, and the objects clear at first.
+// A mixed position counts as on the static world: the symbolic facts are then a relaxation,
+// the geometric layer still refuses to take an object with something on it.
+void addStackingFacts(const Document& doc, const Meta& meta, BasicFacts& f) {
+  std::set<std::string> covered;
+  for (const auto& p : f.positions) {
+    if (p.road != "placement") continue;
+    const Support s = supportOf(*meta.world, p.entity, p.at);
+    if (s.objects.size() == 1 && !s.onStatic) {
+      if (*s.objects.begin() == p.entity) doc.fail(doc.root(), "position '" + p.name + "' rests on its own object");
+      f.specific.push_back("(under " + p.name + " " + *s.objects.begin() + ")");
+      if (p.at == "initial") covered.insert(*s.objects.begin());
+    } else {
+      f.specific.push_back("(on-static " + p.name + ")");
+    }
+  }
+  for (const auto& o : meta.objects)
+    if (!covered.count(o.name)) f.initial.push_back("(clear " + o.name + ")");
+}
+
 BasicFacts basicFacts(const Document& doc, const Meta& meta) {
   BasicFacts f;
   for (const auto& r : meta.robots) addRobot(r, meta.objects, f);
-  for (const auto& o : meta.objects) addObject(o, f);
+  for (const auto& o : meta.objects) addObject(o, meta, f);
+  if (meta.stacking) addStackingFacts(doc, meta, f);
   std::set<std::string> names(meta.names);
   for (const auto& c : f.comps)
     if (!names.insert(c.name).second) doc.fail(doc.root(), "generated name '" + c.name + "' is taken");
@@ -291,7 +450,8 @@ std::string problemText(const std::filesystem::path& metaFile, const GeneratedPr
   std::ostringstream pr;
   pr << "; Generated by asymov generate from " << metaFile.filename().string() << "; links in "
      << out.linksFile.filename().string() << ".\n";
-  pr << "(define (problem " << meta.name << ")\n  (:domain asymov-basic)\n  (:objects\n   ";
+  pr << "(define (problem " << meta.name << ")\n  (:domain " << (meta.stacking ? "asymov-stack" : "asymov-basic")
+     << ")\n  (:objects\n   ";
   for (const auto& r : meta.robots) pr << " " << r.name;
   for (const auto& c : f.comps) pr << " " << c.name;
   pr << " - robot\n   ";
@@ -338,7 +498,7 @@ GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile) {
   GeneratedProblem out;
   const Meta meta = readMeta(doc, metaFile, out);
   const BasicFacts facts = basicFacts(doc, meta);
-  out.domain = basicDomainText();
+  out.domain = meta.stacking ? stackDomainText() : basicDomainText();
   out.problem = problemText(metaFile, out, meta, facts);
   out.links = linksText(metaFile, out, meta, facts);
 

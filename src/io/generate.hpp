@@ -16,8 +16,10 @@ struct GeneratedProblem {
   std::filesystem::path domainFile, problemFile, linksFile;
 };
 
-// The domain every generated problem uses.
+// The domain of generated problems: the basic one, or with stacking (`clear`, `under`,
+// `on-static` and pick-from / place-on) when an object of the problem may rest on another.
 std::string basicDomainText();
+std::string stackDomainText();
 
 // Reads the meta file and the world it names, builds the three files and validates them.
 GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile);

@@ -206,7 +206,9 @@ StepModel modelStep(const Model& m, const hybrid::SolutionStep& s, const std::st
       if (it == m.objectIndex.end()) fail(name + ": its object is not an object of the world");
       st.touched.insert(it->second);
       const bool composition = s.kind == ActionKind::kComposition;
-      st.during = composition ? after.robots[r].robot : before.robots[r].robot;
+      // The gripper's step: its fingers move (the configurations say where), not held at the
+      // grasp's values as the search's composed robot has them.
+      st.during = (composition ? after.robots[r].robot : before.robots[r].robot).withoutHolderValues();
       if (!st.during.holds(s.object))
         fail(fmt::format("{}: '{}' does not hold '{}' {} the step", name, world.robot(s.robot).name(),
                          world.robot(s.object).name(), composition ? "after" : "before"));

@@ -33,16 +33,24 @@ TEST(PandaStack, BuildsTheTowerWithAValidPlan) {
   EXPECT_EQ(v.exitCode, 0) << v.output();
   EXPECT_TRUE(has(v.out, "plan valid")) << v.out;
   const std::string plan = readFile(dir + "/plan.txt");
+  // The generated domain is the stacking one (c starts on a: it is taken by pick-from).
+  EXPECT_TRUE(has(readFile(kExample + "domain.pddl"), "(define (domain asymov-stack)"));
   // c rests on a at first: a cannot be taken before c has been.
-  const auto firstPickC = plan.find("(pick panda block-c");
-  const auto firstPickA = plan.find("(pick panda block-a");
+  const auto firstPickC = plan.find("(pick-from panda block-c");
+  const auto firstPickA = plan.find(" panda block-a ");
   ASSERT_NE(firstPickC, std::string::npos) << plan;
   ASSERT_NE(firstPickA, std::string::npos) << plan;
   EXPECT_LT(firstPickC, firstPickA) << plan;
   // The last place of b puts it on a, the last of c on b.
-  EXPECT_NE(plan.rfind("block-b-goal)"), std::string::npos) << plan;
-  EXPECT_GT(plan.rfind("(place panda block-c panda-with-block-c panda-with-block-c-put panda-at-block-c block-c-goal)"),
-            plan.rfind("(place panda block-b")) << plan;
+  const auto lastB = plan.rfind("(place-on panda block-b panda-with-block-b panda-with-block-b-put panda-at-block-b "
+                                "block-b-goal block-a)");
+  const auto lastC = plan.rfind("(place-on panda block-c panda-with-block-c panda-with-block-c-put panda-at-block-c "
+                                "block-c-goal block-b)");
+  ASSERT_NE(lastB, std::string::npos) << plan;
+  ASSERT_NE(lastC, std::string::npos) << plan;
+  EXPECT_GT(lastC, lastB) << plan;
+  EXPECT_EQ(plan.find("block-b", plan.find('\n', lastC)), std::string::npos) << "b moved after c was put on it:\n"
+                                                                          << plan;
   const std::string result = readFile(dir + "/result.json");
   EXPECT_TRUE(std::regex_search(result, std::regex("\"fine_check\": \\{\\s*\"ok\": true"))) << dir;
   EXPECT_TRUE(std::regex_search(result, std::regex("\"collisions\": \\[\\]"))) << dir;

@@ -360,10 +360,11 @@ TEST(GeometricModel, WhatRestsOnAnObjectMustBeTakenFirst) {
   ASSERT_EQ(tookC.verdict, ActionAnswer::Verdict::kFree);
   EXPECT_EQ(model.restingOn(pa, tookC.next), -1);
 
-  // Learning from the state where a rests and c is held samples c's placements on a's top there
-  // (and on the table, and on b): some land on a, each supported by a's placement.
-  const PositionId cGoal = p.positionNamed("block-c-aside");
-  bool onA = false;
+  // Learning from the state where a rests and c is held samples c's placements on b's top (its
+  // goal), each supported by b's placement where it rests.
+  const PositionId cGoal = p.positionNamed("block-c-goal");
+  const int pb = g.objects[static_cast<std::size_t>(b)].placement;
+  bool onB = false;
   for (LearningUnitId l : model.learningFor(composition("panda-with-block-c"), cGoal)) {
     if (model.learningUnit(l).kind != LearningUnit::Kind::kGraspPlacement) continue;
     for (int i = 0; i < 60; ++i) model.learn(l, &tookC.next);
@@ -377,16 +378,16 @@ TEST(GeometricModel, WhatRestsOnAnObjectMustBeTakenFirst) {
     EXPECT_LE(std::abs(d.x()), 0.005 + 1e-9);
     EXPECT_LE(std::abs(d.y()), 0.005 + 1e-9);
     EXPECT_NEAR(d.z(), 0.051, 1e-6);
-    onA = onA || under.objectIndex == a;
+    onB = onB || rec.support == pb;
   }
-  EXPECT_TRUE(onA) << "no placement of block-c sampled on block-a in 60 learning actions";
+  EXPECT_TRUE(onB) << "no placement of block-c sampled on block-b in 60 learning actions";
 
-  // Holding c at a grasp node whose placement is on a: it can be left there while a rests where
-  // the placement needs it, not once a is gone.
+  // Holding c at a grasp node whose placement is on b: it can be left there while b rests where
+  // the placement needs it, not once b is gone.
   const GraspRecord* onTop = nullptr;
   for (const GraspRecord& gr : model.grasps()) {
     const PlacementRecord& rec = model.placements()[static_cast<std::size_t>(gr.placement)];
-    if (rec.objectIndex == c && rec.support == pa) onTop = &gr;
+    if (rec.objectIndex == c && rec.support == pb) onTop = &gr;
   }
   ASSERT_NE(onTop, nullptr);
   GeoState carrying = tookC.next;
@@ -395,7 +396,7 @@ TEST(GeometricModel, WhatRestsOnAnObjectMustBeTakenFirst) {
                                   carrying));
   EXPECT_EQ(leave(model, carrying, 0, c, cGoal).verdict, ActionAnswer::Verdict::kFree);
   GeoState gone = carrying;
-  gone.absent[static_cast<std::size_t>(a)] = true;
+  gone.absent[static_cast<std::size_t>(b)] = true;
   EXPECT_FALSE(model.nodeSatisfies(onTop->transferUnit, onTop->transferNode, p.positionNamed("panda-with-block-c-put"),
                                    gone));
   EXPECT_EQ(leave(model, gone, 0, c, cGoal).verdict, ActionAnswer::Verdict::kMisplaced);

@@ -6,6 +6,8 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "geometry/collision.hpp"
+#include "geometry/composed_robot.hpp"
 #include "io/world_loader.hpp"
 
 namespace asymov::io {
@@ -144,6 +146,37 @@ objects:
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
   }
+}
+
+}  // namespace
+}  // namespace asymov::io
+
+namespace asymov::io {
+namespace {
+
+// The composed robot holds the fingers where its grasp says, in every collision check: a post
+// that the closed left finger (1 cm) reaches and the open one (2 cm) does not is hit only by the
+// hand holding the cube.
+TEST(GraspFingers, TheComposedRobotChecksTheFingersClosed) {
+  const std::string text = world("{finger: 1}") + R"(static:
+  - name: post
+    shapes: [{box: {size: [0.4, 0.4, 0.4]}, pose: {xyz: [0, 0.8, 98.8]}}]
+)";
+  auto w = loadWorldFromString(text, "w.yaml");
+  const geometry::RobotId hand = *w->findRobot("hand"), cube = *w->findRobot("cube");
+  const geometry::ComposedRobot alone(hand);
+  const geometry::ComposedRobot holding = alone.withGrasp(*w, cube, 0);
+  const geometry::Robot& r = w->robot(hand);
+  const int finger = r.firstVariable(*r.findJoint("finger"));
+  ASSERT_EQ(holding.attachments().size(), 1u);
+  EXPECT_EQ(holding.attachments()[0].holderValues, (std::vector<std::pair<int, double>>{{finger, 0.01}}));
+  const std::vector<double> q = w->initialConfiguration(hand);  // fingers open: 0.02
+  std::vector<double> held;
+  holding.holderConfiguration(q, held);
+  EXPECT_DOUBLE_EQ(held[static_cast<std::size_t>(finger)], 0.01);
+  geometry::CollisionChecker checker(w);
+  EXPECT_FALSE(checker.collidesWithStatic(alone, q));
+  EXPECT_TRUE(checker.collidesWithStatic(holding, q));
 }
 
 }  // namespace
