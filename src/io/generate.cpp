@@ -61,13 +61,11 @@ std::filesystem::path relativeTo(const std::filesystem::path& file, const std::f
 
 }  // namespace
 
-std::string basicDomainText() {
-  return R"PDDL(; The domain of aSyMov's "basic" problems (geometry-only goals), written by asymov generate.
-; Only the fixed predicates of the paper (section 3) and the fluent `on`: the hybrid planner
-; derives from the `on` facts an action deletes and adds whether it is a motion in one roadmap
-; (goto), a composition (pick) or a decomposition (place).
-(define (domain asymov-basic)
-  (:requirements :strips :typing)
+namespace {
+
+// What both generated domains share: requirements, types, constants, the fixed predicates and
+// `on` (the predicate list left open), and the goto action.
+constexpr const char* kDomainHead = R"PDDL((:requirements :strips :typing)
   (:types robot position road-type pos-type - object
           obj - robot)
   (:constants transit transfer grasp-placement placement - road-type
@@ -78,14 +76,26 @@ std::string basicDomainText() {
     (is-specific-pos ?p - position ?t - pos-type)
     (path ?p1 ?p2 - position)
     (connection ?p1 ?p2 - position)
-    (on ?r - robot ?p - position))
+    (on ?r - robot ?p - position))PDDL";
 
-  ; A motion of ?r within one of its roadmaps.
+constexpr const char* kGotoAction = R"PDDL(  ; A motion of ?r within one of its roadmaps.
   (:action goto
     :parameters (?r - robot ?from ?to - position ?t - road-type)
     :precondition (and (on ?r ?from) (belongs-to ?to ?r ?t) (path ?from ?to))
     :effect (and (not (on ?r ?from)) (on ?r ?to)))
+)PDDL";
 
+}  // namespace
+
+std::string basicDomainText() {
+  return std::string(R"PDDL(; The domain of aSyMov's "basic" problems (geometry-only goals), written by asymov generate.
+; Only the fixed predicates of the paper (section 3) and the fluent `on`: the hybrid planner
+; derives from the `on` facts an action deletes and adds whether it is a motion in one roadmap
+; (goto), a composition (pick) or a decomposition (place).
+(define (domain asymov-basic)
+  )PDDL" + std::string(kDomainHead) + R"PDDL()
+
+)PDDL" + std::string(kGotoAction) + R"PDDL(
   ; Composition: ?r, at a grasp-placement position, takes ?o where it rests; the composed
   ; robot ?c is then at a position ?pc of its transfer roadmap (the same configuration).
   (:action pick
@@ -104,38 +114,22 @@ std::string basicDomainText() {
                        (connection ?pc ?pr) (connection ?pc ?po))
     :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po)))
 )
-)PDDL";
+)PDDL");
 }
 
 std::string stackDomainText() {
-  return R"PDDL(; The domain of aSyMov's basic problems with stacking, written by asymov generate: the basic
+  return std::string(R"PDDL(; The domain of aSyMov's basic problems with stacking, written by asymov generate: the basic
 ; domain's goto, and pick and place with what rests on what. `(clear ?o)`: nothing rests on ?o;
 ; `(under ?p ?u)`: object position ?p rests on object ?u; `(on-static ?p)`: on the static world.
 ; The geometric layer holds the truth (an object with something on it cannot be taken); these
 ; facts let the symbolic heuristic know it too.
 (define (domain asymov-stack)
-  (:requirements :strips :typing)
-  (:types robot position road-type pos-type - object
-          obj - robot)
-  (:constants transit transfer grasp-placement placement - road-type
-              init goal - pos-type)
-  (:predicates
-    (compose ?r - robot ?o - obj ?c - robot)
-    (belongs-to ?p - position ?r - robot ?t - road-type)
-    (is-specific-pos ?p - position ?t - pos-type)
-    (path ?p1 ?p2 - position)
-    (connection ?p1 ?p2 - position)
-    (on ?r - robot ?p - position)
+  )PDDL" + std::string(kDomainHead) + R"PDDL(
     (clear ?o - obj)
     (under ?p - position ?u - obj)
     (on-static ?p - position))
 
-  ; A motion of ?r within one of its roadmaps.
-  (:action goto
-    :parameters (?r - robot ?from ?to - position ?t - road-type)
-    :precondition (and (on ?r ?from) (belongs-to ?to ?r ?t) (path ?from ?to))
-    :effect (and (not (on ?r ?from)) (on ?r ?to)))
-
+)PDDL" + std::string(kGotoAction) + R"PDDL(
   ; Composition of ?r and ?o, with nothing on ?o, resting on the static world...
   (:action pick
     :parameters (?r - robot ?o - obj ?c - robot ?pr ?po ?pc - position)
@@ -168,7 +162,7 @@ std::string stackDomainText() {
                        (connection ?pc ?pr) (connection ?pc ?po))
     :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po) (not (clear ?u))))
 )
-)PDDL";
+)PDDL");
 }
 
 namespace {

@@ -128,3 +128,37 @@ TEST(Generate, UnknownKey) {
 
 }  // namespace
 }  // namespace asymov::io
+
+namespace asymov::io {
+namespace {
+
+// Objects that rest on objects (examples/panda-stack, block-c starting on block-a) get the
+// stacking domain: what each object position rests on, which objects are clear at first, and
+// out of the way on the static world only.
+TEST(Generate, StackingProblemsSayWhatRestsOnWhat) {
+  const GeneratedProblem g =
+      generateBasicProblem(std::string(ASYMOV_SOURCE_DIR) + "/examples/panda-stack/meta.yaml");
+  EXPECT_NE(g.domain.find("(define (domain asymov-stack)"), std::string::npos);
+  EXPECT_NE(g.domain.find("(:action pick-from"), std::string::npos);
+  EXPECT_NE(g.problem.find("(:domain asymov-stack)"), std::string::npos);
+  auto has = [&](const std::string& fact) { return g.problem.find(fact) != std::string::npos; };
+  EXPECT_TRUE(has("(under block-c-start block-a)"));
+  EXPECT_TRUE(has("(under block-b-goal block-a)"));
+  EXPECT_TRUE(has("(under block-c-goal block-b)"));
+  EXPECT_TRUE(has("(on-static block-a-start)"));
+  EXPECT_TRUE(has("(on-static block-a-goal)"));
+  EXPECT_TRUE(has("(on-static block-c-aside)"));
+  EXPECT_TRUE(has("(clear block-b)"));
+  EXPECT_TRUE(has("(clear block-c)"));
+  EXPECT_FALSE(has("(clear block-a)"));  // block-c rests on it
+  EXPECT_NE(g.links.find("{name: block-c-aside, entity: block-c, road: placement, at: {on: [table/top]}}"),
+            std::string::npos);
+  // Without stacking, the basic domain as before.
+  const GeneratedProblem basic =
+      generateBasicProblem(std::string(ASYMOV_SOURCE_DIR) + "/examples/panda-table/meta.yaml");
+  EXPECT_EQ(basic.domain, basicDomainText());
+  EXPECT_EQ(basic.problem.find("(clear"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace asymov::io
