@@ -3,12 +3,12 @@
 # solvers on the Panda's arm (liborocos-kdl-dev, scripts/packages.txt). Not run by ctest.
 if(TARGET asymov_io AND TARGET asymov_motion)
   add_executable(grasp_node_bench grasp_node_bench.cpp)
-  target_link_libraries(grasp_node_bench PRIVATE asymov_io asymov_motion asymov_geometry fmt::fmt)
+  target_link_libraries(grasp_node_bench PRIVATE asymov_io asymov_motion asymov_geometry CLI11::CLI11 fmt::fmt)
   target_compile_definitions(grasp_node_bench PRIVATE ASYMOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   find_package(orocos_kdl REQUIRED)
   add_executable(ik_bench ik_bench.cpp)
   target_include_directories(ik_bench SYSTEM PRIVATE ${orocos_kdl_INCLUDE_DIRS})
-  target_link_libraries(ik_bench PRIVATE asymov_io asymov_motion asymov_geometry ${orocos_kdl_LIBRARIES} fmt::fmt)
+  target_link_libraries(ik_bench PRIVATE asymov_io asymov_motion asymov_geometry ${orocos_kdl_LIBRARIES} CLI11::CLI11 fmt::fmt)
   target_compile_definitions(ik_bench PRIVATE ASYMOV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -14,6 +14,7 @@
 //
 //   grasp_node_bench [--world FILE] [--nodes 100] [--seed 1] [--csv nodes.csv]
 // The default world is examples/panda-table/world.yaml of the source tree.
+#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <fmt/os.h>
 
@@ -180,21 +181,12 @@ int main(int argc, char** argv) {
   std::string csv;
   int nodes = 100;
   std::uint64_t seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    const bool more = i + 1 < argc;
-    if (!std::strcmp(argv[i], "--world") && more) {
-      worldFile = argv[++i];
-    } else if (!std::strcmp(argv[i], "--nodes") && more) {
-      nodes = std::atoi(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--seed") && more) {
-      seed = std::strtoull(argv[++i], nullptr, 10);
-    } else if (!std::strcmp(argv[i], "--csv") && more) {
-      csv = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: grasp_node_bench [--world FILE] [--nodes N] [--seed S] [--csv FILE]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"The samples, IK solves, collision checks and time of grasp∩placement nodes of the Panda"};
+  app.add_option("--world", worldFile, "world file");
+  app.add_option("--nodes", nodes, "nodes to make")->check(CLI::PositiveNumber);
+  app.add_option("--seed", seed, "first seed");
+  app.add_option("--csv", csv, "one row per node to this file");
+  CLI11_PARSE(app, argc, argv);
   bench::Setup s;
   s.world = io::loadWorld(worldFile);
   if (s.world->robotIds().empty() || s.world->objectIds().empty()) {

@@ -12,6 +12,7 @@
 //   ik_bench [--world FILE] [--targets 300] [--seed 1] [--frame gripper]
 // The KDL chain is built from our robot model (joint origins and axes), not from the URDF, and its
 // forward kinematics is checked against ours before timing.
+#include <CLI/CLI.hpp>
 #include <fmt/core.h>
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -235,21 +236,12 @@ int main(int argc, char** argv) {
   std::string frameName = "gripper";
   int targets = 300;
   std::uint64_t seed = 1;
-  for (int i = 1; i < argc; ++i) {
-    const bool more = i + 1 < argc;
-    if (!std::strcmp(argv[i], "--world") && more) {
-      worldFile = argv[++i];
-    } else if (!std::strcmp(argv[i], "--targets") && more) {
-      targets = std::atoi(argv[++i]);
-    } else if (!std::strcmp(argv[i], "--seed") && more) {
-      seed = std::strtoull(argv[++i], nullptr, 10);
-    } else if (!std::strcmp(argv[i], "--frame") && more) {
-      frameName = argv[++i];
-    } else {
-      std::fprintf(stderr, "usage: ik_bench [--world FILE] [--targets N] [--seed S] [--frame NAME]\n");
-      return 2;
-    }
-  }
+  CLI::App app{"motion/ik's damped least squares against Orocos KDL's solvers on the Panda's arm"};
+  app.add_option("--world", worldFile, "world file");
+  app.add_option("--targets", targets, "reachable targets")->check(CLI::PositiveNumber);
+  app.add_option("--seed", seed, "first seed");
+  app.add_option("--frame", frameName, "attachment frame");
+  CLI11_PARSE(app, argc, argv);
   bench::Context c;
   c.world = io::loadWorld(worldFile);
   const geo::RobotId id = c.world->robotIds().front();

@@ -54,6 +54,13 @@ TEST(PandaStack, BuildsTheTowerWithAValidPlan) {
   const std::string result = readFile(dir + "/result.json");
   EXPECT_TRUE(std::regex_search(result, std::regex("\"fine_check\": \\{\\s*\"ok\": true"))) << dir;
   EXPECT_TRUE(std::regex_search(result, std::regex("\"collisions\": \\[\\]"))) << dir;
+  // Same seed, same plan and trajectories.
+  const std::string again = tempDir() + "/panda-stack-again";
+  auto r2 = runAsymov(
+      {"solve", kExample + "problem.links.yaml", "--seed", std::to_string(seed), "--time-limit", "60", "--out", again, "-q"});
+  ASSERT_EQ(r2.exitCode, 0) << r2.output();
+  EXPECT_EQ(readFile(again + "/plan.txt"), plan);
+  EXPECT_EQ(readFile(again + "/trajectory-panda.csv"), readFile(dir + "/trajectory-panda.csv"));
 }
 
 // The committed files are what `asymov generate meta.yaml` writes.
