@@ -26,6 +26,7 @@
 #include <string>
 #include <vector>
 
+#include "core/statistics.hpp"
 #include "core/timer.hpp"
 #include "geometry/collision.hpp"
 #include "io/world_loader.hpp"
@@ -131,15 +132,6 @@ NodeCost configForNode(const Setup& s, std::uint64_t seed, int grasp) {
   addStats(c, sampler.stats());
   c.checks = static_cast<double>(checkers.checks());
   return c;
-}
-
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double x = p * static_cast<double>(v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(x);
-  const double f = x - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
 }
 
 void printTable(const char* name, const std::vector<NodeCost>& nodes) {

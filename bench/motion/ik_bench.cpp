@@ -33,6 +33,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/statistics.hpp"
 #include "geometry/composed_robot.hpp"
 #include "io/world_loader.hpp"
 #include "motion/grasp_sampler.hpp"
@@ -195,15 +196,6 @@ Solve withRestarts(const Context& c, const Problem& p, int restarts, const Once&
   return s;
 }
 
-double quantile(std::vector<double> v, double p) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const double x = p * static_cast<double>(v.size() - 1);
-  const std::size_t i = static_cast<std::size_t>(x);
-  const double f = x - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-
 void printRow(const std::string& name, const std::vector<Solve>& solves, double baselineMedian) {
   std::vector<double> t, it, tOk;
   double ok = 0, total = 0;
@@ -344,7 +336,7 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     std::vector<double> t;
     for (const Solve& s : rows[i / 4 * 4].second) t.push_back(s.seconds);
-    bench::printRow(rows[i].first, rows[i].second, bench::quantile(t, 0.5) * 1e6);
+    bench::printRow(rows[i].first, rows[i].second, quantile(t, 0.5) * 1e6);
   }
   return 0;
 }

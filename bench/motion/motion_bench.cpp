@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "core/statistics.hpp"
 #include "core/timer.hpp"
 #include "fcl_raw.hpp"
 #include "motion/motion_query.hpp"
@@ -49,13 +50,6 @@ struct Row {
   double length = 0.0;
   bool recheckOk = false;
 };
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // The path at a ten times finer resolution, every configuration checked by a fresh checker.
 bool recheck(const Scene& scene, const motion::ConfigurationSpace& space, const motion::Path& path) {

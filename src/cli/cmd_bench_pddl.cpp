@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/statistics.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
 #include "cli/verbosity.hpp"
@@ -109,13 +110,6 @@ RunRow runInChild(const Instance& inst, const task::PipelineOptions& options) {
   if (!in) row = RunRow{};
   row.peakMb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
   return row;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t m = v.size() / 2;
-  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
 }
 
 void addBenchPddlCommand(CLI::App& app, int& exitCode) {

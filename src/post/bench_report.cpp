@@ -7,13 +7,6 @@
 
 namespace asymov::post {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
 BenchSummary summarize(const std::vector<BenchRun>& runs) {
   std::vector<double> steps, secs, plan, states, learning, nodes, checks, floor;
   BenchSummary s;

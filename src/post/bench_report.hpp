@@ -6,6 +6,7 @@
 //
 //   std::vector<post::BenchRun> runs = ...;  // one per seed, per configuration
 //   fmt::print("{}", post::formatBenchReport(settings, configurations, runsPerConfiguration));
+#include "core/statistics.hpp"
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -56,8 +57,8 @@ struct BenchSummary {
   double floor = 0;
 };
 
-// The median (the mean of the two middle values for an even count); 0 for no value.
-double median(std::vector<double> values);
+// The median (core/statistics.hpp).
+using asymov::median;
 BenchSummary summarize(const std::vector<BenchRun>& runs);
 
 // The report's parts, each ending in a newline.
