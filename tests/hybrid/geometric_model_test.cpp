@@ -17,6 +17,7 @@
 #include "hybrid/geometric_answers.hpp"
 #include "hybrid/planner.hpp"
 #include "motion/cartesian_path.hpp"
+#include "support/temp_dir.hpp"
 
 namespace asymov::hybrid {
 namespace {
@@ -142,16 +143,16 @@ TEST(GeometricModel, ApproachNodesAreTheGraspsDeclaredApproaches) {
   EXPECT_EQ(graspNodesWithAnApproach(none), 0);
 }
 
-// examples/panda-table in a temporary directory (beside a link to ../robots), with `extraStatic`
-// (world-file lines) added to its static bodies.
+// examples/panda-table in a temporary directory of this test process (beside a link to
+// ../robots), with `extraStatic` (world-file lines) added to its static bodies.
 std::shared_ptr<const HybridProblem> pandaTable(const std::string& name, const std::string& extraStatic) {
   namespace fs = std::filesystem;
   const fs::path example = fs::path(ASYMOV_SOURCE_DIR) / "examples";
-  const fs::path dir = fs::temp_directory_path() / name / "panda-table";
+  const fs::path dir = fs::path(testing::tempDir()) / name / "panda-table";
   fs::create_directories(dir);
   for (const char* f : {"domain.pddl", "problem.pddl", "problem.links.yaml", "world.yaml"})
     fs::copy_file(example / "panda-table" / f, dir / f, fs::copy_options::overwrite_existing);
-  if (!fs::exists(dir.parent_path() / "robots"))
+  if (!fs::is_symlink(dir.parent_path() / "robots"))
     fs::create_directory_symlink(example / "robots", dir.parent_path() / "robots");
   std::ifstream in(dir / "world.yaml");
   std::string world((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

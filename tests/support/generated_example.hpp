@@ -17,7 +17,7 @@ inline void expectGeneratedFilesUpToDate(const std::string& exampleDir, const st
   std::filesystem::create_directories(dir);
   for (const char* f : {"meta.yaml", "world.yaml"})
     std::filesystem::copy_file(exampleDir + f, dir + "/" + f, std::filesystem::copy_options::overwrite_existing);
-  if (!std::filesystem::exists(dir + "/../robots"))
+  if (!std::filesystem::is_symlink(dir + "/../robots"))
     std::filesystem::create_directory_symlink(std::filesystem::path(exampleDir) / "../robots", dir + "/../robots");
   auto r = runAsymov({"generate", dir + "/meta.yaml"});
   ASSERT_EQ(r.exitCode, 0) << r.output();
