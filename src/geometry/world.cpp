@@ -182,10 +182,14 @@ WorldState World::initialState() const {
 
 std::vector<bool> World::movingVariables(RobotId id) const {
   const RobotEntry& e = entry(id);
-  const Robot& r = e.robot;
-  std::vector<bool> out(static_cast<std::size_t>(r.variableCount()), !e.moves.has_value());
-  if (!e.moves) return out;
-  for (int j : r.groups()[static_cast<std::size_t>(*e.moves)].joints) {
+  if (!e.moves) return std::vector<bool>(static_cast<std::size_t>(e.robot.variableCount()), true);
+  return groupVariables(id, *e.moves);
+}
+
+std::vector<bool> World::groupVariables(RobotId id, int group) const {
+  const Robot& r = entry(id).robot;
+  std::vector<bool> out(static_cast<std::size_t>(r.variableCount()), false);
+  for (int j : r.groups()[static_cast<std::size_t>(group)].joints) {
     const int first = r.firstVariable(j);
     if (first < 0) continue;  // a mimic joint follows its leader
     for (int k = 0; k < jointVariableCount(r.joints()[static_cast<std::size_t>(j)].type); ++k)

@@ -164,6 +164,9 @@ class World {
   const std::vector<double>& initialConfiguration(RobotId id) const { return entry(id).initial; }
   // Per configuration value of the robot: does its motion move it (RobotEntry::moves)?
   std::vector<bool> movingVariables(RobotId id) const;
+  // Per configuration value of the robot: is it a value of a joint of group `group` (index into
+  // Robot::groups(); a mimic joint has none)?
+  std::vector<bool> groupVariables(RobotId id, int group) const;
   // The line of the source file where the robot or object is defined (0: unknown).
   int sourceLine(RobotId id) const { return entry(id).line; }
   std::span<const Grasp> grasps(RobotId object) const { return entry(object).grasps; }

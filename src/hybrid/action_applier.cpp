@@ -148,7 +148,8 @@ std::optional<Reached> ActionApplier::applyComposition(Draft& d, const History& 
     // Progressive instantiation: choose another node of the robot's last position.
     auto accept = [&](int u, NodeId n) {
       const int gg = model_.graspAt(u, n);
-      return gg >= 0 && model_.grasps()[static_cast<std::size_t>(gg)].placement == ob.placement;
+      return gg >= 0 && model_.grasps()[static_cast<std::size_t>(gg)].placement == ob.placement &&
+             model_.grasps()[static_cast<std::size_t>(gg)].transitUnit == u;
     };
     auto re2 = reinstantiate(history, r, accept);
     if (!re2) {
@@ -220,7 +221,7 @@ std::optional<Reached> ActionApplier::adaptDecomposition(const History& history,
   const std::string& unitName = model_.unit(geo.robots[static_cast<std::size_t>(r)].unit).name;
   auto accept = [&](int u, NodeId n) {
     const int gg = model_.graspAt(u, n);
-    if (gg < 0) return false;
+    if (gg < 0 || model_.grasps()[static_cast<std::size_t>(gg)].transferUnit != u) return false;
     const int placement = model_.grasps()[static_cast<std::size_t>(gg)].placement;
     return model_.placementSatisfies(placement, po) && model_.supported(placement, geo);
   };

@@ -46,6 +46,10 @@ ActionAnswer take(GeometricModel& model, const GeoState& s, int robotIndex, int 
     return answer;
   }
   const GraspRecord& gr = model.grasps()[static_cast<std::size_t>(g)];
+  if (gr.transitUnit != at.unit) {  // a node where the robot leaves what it holds
+    answer.verdict = Verdict::kMisplaced;
+    return answer;
+  }
   if (model.unit(gr.transferUnit).entity != composition) {
     answer.verdict = Verdict::kMismatch;
     return answer;
@@ -68,7 +72,11 @@ ActionAnswer leave(GeometricModel& model, const GeoState& s, int robotIndex, int
   ActionAnswer answer;
   const RobotAt where = s.robots[static_cast<std::size_t>(robotIndex)];
   const int g = model.graspAt(where.unit, where.node);
-  if (g < 0 || !model.placementSatisfies(model.grasps()[static_cast<std::size_t>(g)].placement, at) ||
+  // A node where the robot leaves the object it took last (not one where it takes another).
+  if (g < 0 || model.grasps()[static_cast<std::size_t>(g)].transferUnit != where.unit ||
+      model.placements()[static_cast<std::size_t>(model.grasps()[static_cast<std::size_t>(g)].placement)].objectIndex !=
+          objectIndex ||
+      !model.placementSatisfies(model.grasps()[static_cast<std::size_t>(g)].placement, at) ||
       !model.supported(model.grasps()[static_cast<std::size_t>(g)].placement, s)) {
     answer.verdict = Verdict::kMisplaced;
     return answer;

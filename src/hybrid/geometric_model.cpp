@@ -53,8 +53,8 @@ int GeometricModel::objectIndex(geo::RobotId object) const {
   return it == ids.end() ? -1 : static_cast<int>(it - ids.begin());
 }
 
-int GeometricModel::transferUnit(EntityId c, int grasp) const {
-  auto it = transfer_.find({c, grasp});
+int GeometricModel::transferUnit(EntityId c, int inner, int grasp) const {
+  auto it = transfer_.find({c, inner, grasp});
   return it == transfer_.end() ? -1 : it->second;
 }
 
@@ -65,27 +65,60 @@ std::vector<int> GeometricModel::unitsOf(EntityId entity) const {
   return out;
 }
 
-int GeometricModel::addUnit(EntityId entity, int robotIndex, int grasp) {
+std::vector<bool> GeometricModel::reachVariables(int robotIndex) const {
+  const geo::RobotId robot = world().robotIds()[static_cast<std::size_t>(robotIndex)];
+  const std::vector<bool> moving = world().movingVariables(robot);
+  std::vector<bool> out(moving.size(), false);
+  for (const EntityInfo& c : problem_->entities) {
+    if (c.kind != io::EntityKind::kComposition || c.robot != robot || c.reachGroup < 0) continue;
+    const std::vector<bool> group = world().groupVariables(robot, c.reachGroup);
+    for (std::size_t k = 0; k < out.size(); ++k) out[k] = out[k] || (group[k] && !moving[k]);
+  }
+  return out;
+}
+
+int GeometricModel::addUnit(EntityId entity, int robotIndex, int grasp, int inner) {
   const auto& worldPtr = problem_->linked.world;
   auto u = std::make_unique<Unit>();
   u->entity = entity;
   u->robotIndex = robotIndex;
   u->grasp = grasp;
+  u->inner = inner;
   const geo::RobotId robot = world().robotIds()[static_cast<std::size_t>(robotIndex)];
   u->robot = geo::ComposedRobot(robot);
   const std::string base = entity.valid() ? problem_->entity(entity).name : world().robot(robot).name();
   if (grasp >= 0) {
     const EntityInfo& c = problem_->entity(entity);
+    const Unit& in = unit(inner);
     u->object = c.load;
-    u->robot = u->robot.withGrasp(world(), c.load, grasp);
-    u->name = base + "/transfer/" + world().grasps(c.load)[static_cast<std::size_t>(grasp)].name;
+    u->robot = in.robot.withGrasp(world(), c.load, grasp);
+    // A composition of a composition names the grasps of every load: ".../transfer/side+top".
+    const std::string& graspName = world().grasps(c.load)[static_cast<std::size_t>(grasp)].name;
+    const std::size_t cut = in.name.find("/transfer/");
+    u->name = base + "/transfer/" +
+              (in.grasp >= 0 && cut != std::string::npos ? in.name.substr(cut + 10) + "+" : std::string()) + graspName;
+    // The held values of the robot before, with the reach group at its carry values.
+    u->held = in.held;
+    for (const auto& [v, value] : c.carry)
+      for (auto& h : u->held)
+        if (h.first == v) h.second = value;
   } else {
     u->name = base + "/transit";
+    const std::vector<bool> reach = reachVariables(robotIndex);
+    const std::vector<double>& q0 = world().initialConfiguration(robot);
+    for (std::size_t k = 0; k < reach.size(); ++k)
+      if (reach[k]) u->held.emplace_back(static_cast<int>(k), q0[k]);
   }
   // Every roadmap of one robot uses the transit space (the same metric), so that path lengths
-  // compare across roadmaps.
-  u->space =
-      grasp >= 0 ? unit(transit_[static_cast<std::size_t>(robotIndex)]).space : motion::robotSpace(world(), u->robot);
+  // compare across roadmaps. It frees the reach groups of the robot's compositions too; each
+  // roadmap's own samples hold them (`held`).
+  if (grasp >= 0) {
+    u->space = unit(transit_[static_cast<std::size_t>(robotIndex)]).space;
+  } else {
+    motion::RobotSpaceOptions so;
+    if (!u->held.empty()) so.alsoMoving = reachVariables(robotIndex);
+    u->space = motion::robotSpace(world(), u->robot, so);
+  }
   u->checker = std::make_unique<motion::RobotChecker>(worldPtr, u->robot);
   u->validator = std::make_unique<motion::MotionValidator>(*u->space, *u->checker, options_.resolution);
   u->kappa = motion::displacementBound(world(), u->robot, *u->space);
@@ -100,7 +133,9 @@ int GeometricModel::addUnit(EntityId entity, int robotIndex, int grasp) {
     grower.certifier = u->certifier.get();
   }
   u->roadmap = std::make_unique<motion::Roadmap>(u->space, u->name);
-  u->grower = std::make_unique<motion::VisibilityPrm>(*u->roadmap, *u->validator, nullptr, grower);
+  u->grower = std::make_unique<motion::VisibilityPrm>(
+      *u->roadmap, *u->validator,
+      u->held.empty() ? nullptr : std::make_unique<motion::HeldValuesSampler>(*u->space, u->held), grower);
   u->lazy = std::make_unique<motion::LazyValidator>(*u->roadmap, options_.resolution);
   if (options_.fineResolution > 0.0 && u->kappa > 0.0) {
     // A key no body's (hash of body id and pose) is expected to take.
@@ -132,22 +167,7 @@ void GeometricModel::buildUnits() {
           "the initial configuration of robot '" + w.robot(robots[i]).name() + "' is invalid: " + r.failure);
     un.initialNode = r.node;
   }
-  samplers_.resize(problem_->entities.size());
-  for (std::size_t e = 0; e < problem_->entities.size(); ++e) {
-    const EntityInfo& c = problem_->entities[e];
-    if (c.kind != io::EntityKind::kComposition) continue;
-    int ri = robotIndex(c.robot);
-    const EntityId ce(static_cast<std::int32_t>(e));
-    for (int g : c.grasps) transfer_[{ce, g}] = addUnit(ce, ri, g);
-    motion::GraspPlacementOptions o;
-    o.grasps = c.grasps;
-    try {
-      samplers_[e] = std::make_unique<motion::GraspPlacementSampler>(
-          problem_->linked.world, c.robot, c.load, unit(transit_[static_cast<std::size_t>(ri)]).space, o);
-    } catch (const std::invalid_argument&) {
-      samplers_[e].reset();  // this robot cannot hold the object anywhere: no grasp∩placement
-    }
-  }
+  buildCompositionUnits();
   // Specific configurations of robot positions.
   for (std::size_t p = 0; p < problem_->positions.size(); ++p) {
     const PositionInfo& pos = problem_->positions[p];
@@ -204,6 +224,48 @@ void GeometricModel::buildUnits() {
   }
 }
 
+void GeometricModel::buildCompositionUnits() {
+  // Compositions after the compositions they are built on (a robot holding several objects):
+  // one transfer roadmap per roadmap of the holder before and grasp.
+  samplers_.resize(problem_->entities.size());
+  auto depth = [&](std::size_t e) {
+    int d = 0;
+    for (EntityId k(static_cast<std::int32_t>(e)); problem_->entity(k).kind == io::EntityKind::kComposition;
+         k = problem_->entity(k).inner)
+      ++d;
+    return d;
+  };
+  std::vector<std::size_t> order;
+  for (std::size_t e = 0; e < problem_->entities.size(); ++e)
+    if (problem_->entities[e].kind == io::EntityKind::kComposition) order.push_back(e);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return depth(a) < depth(b); });
+  for (std::size_t e : order) {
+    const EntityInfo& c = problem_->entities[e];
+    int ri = robotIndex(c.robot);
+    const EntityId ce(static_cast<std::int32_t>(e));
+    const std::vector<int> inners = problem_->entity(c.inner).kind == io::EntityKind::kComposition
+                                        ? unitsOf(c.inner)
+                                        : std::vector<int>{transit_[static_cast<std::size_t>(ri)]};
+    for (int in : inners)
+      for (int g : c.grasps) transfer_[{ce, in, g}] = addUnit(ce, ri, g, in);
+    motion::GraspPlacementOptions o;
+    o.grasps = c.grasps;
+    // The sampler's inverse kinematics moves the robot's group and the composition's reach group
+    // only.
+    std::shared_ptr<const motion::ConfigurationSpace> space = unit(transit_[static_cast<std::size_t>(ri)]).space;
+    if (!unit(transit_[static_cast<std::size_t>(ri)]).held.empty()) {
+      motion::RobotSpaceOptions so;
+      if (c.reachGroup >= 0) so.alsoMoving = world().groupVariables(c.robot, c.reachGroup);
+      space = motion::robotSpace(world(), geo::ComposedRobot(c.robot), so);
+    }
+    try {
+      samplers_[e] = std::make_unique<motion::GraspPlacementSampler>(problem_->linked.world, c.robot, c.load, space, o);
+    } catch (const std::invalid_argument&) {
+      samplers_[e].reset();  // this robot cannot hold the object anywhere: no grasp∩placement
+    }
+  }
+}
+
 int GeometricModel::addPlacement(geo::RobotId object, const Eigen::Isometry3d& pose, int surface, int support) {
   PlacementRecord rec;
   rec.object = object;
@@ -225,38 +287,77 @@ void GeometricModel::addGraspsAt(int p) {
   for (std::size_t c = 0; c < problem_->entities.size(); ++c) {
     const EntityInfo& comp = problem_->entities[c];
     if (comp.kind != io::EntityKind::kComposition || comp.load != rec.object || !samplers_[c]) continue;
+    const EntityId ce(static_cast<std::int32_t>(c));
     const int ri = robotIndex(comp.robot);
-    const int tu = transit_[static_cast<std::size_t>(ri)];
     // A closed-form solver has one answer; IK from random starts may need several tries to find
     // a configuration, and one free of the static world.
     const int attempts = samplers_[c]->closedForm() ? 1 : tuning::kGraspIkAttempts;
-    for (int g : comp.grasps) {
-      const int fu = transferUnit(EntityId(static_cast<std::int32_t>(c)), g);
-      Unit& T = unit(tu);
-      Unit& F = unit(fu);
-      std::optional<Config> q;
-      std::optional<std::vector<Config>> way;
-      for (int k = 0; k < attempts && !q; ++k) {
-        q = samplers_[c]->configFor(rec.pose, g, rng_);
-        if (q && (!T.validator->isValid(*q) || !F.validator->isValid(*q))) q.reset();
-        if (q && !(way = armApproach(T, F, *q, rec.object, g))) q.reset();
-      }
-      if (!q) continue;
-      const auto nodes = addGraspNodes(T, F, *q, *way, rec.object, g);
-      if (!nodes) continue;
-      const auto [aNode, bNode] = *nodes;
-      GraspRecord gr{p, ri, g, tu, aNode, fu, bNode};
-      const int gi = static_cast<int>(grasps_.size());
-      grasps_.push_back(gr);
-      placements_[static_cast<std::size_t>(p)].grasps.push_back(gi);
-      for (Unit* un : {&T, &F}) {
-        NodeId n = un == &T ? aNode : bNode;
-        if (un->nodeGrasp.size() <= n.index()) un->nodeGrasp.resize(n.index() + 1, -1);
-        un->nodeGrasp[n.index()] = gi;
-        un->graspNodes.push_back(gi);
+    const std::vector<int> inners = problem_->entity(comp.inner).kind == io::EntityKind::kComposition
+                                        ? unitsOf(comp.inner)
+                                        : std::vector<int>{transit_[static_cast<std::size_t>(ri)]};
+    for (int tu : inners) {
+      for (int g : comp.grasps) {
+        const int fu = transferUnit(ce, tu, g);
+        Unit& T = unit(tu);
+        Unit& F = unit(fu);
+        std::optional<Config> q;
+        std::optional<std::vector<Config>> way;
+        std::vector<Config> wayIn, wayOut;
+        for (int k = 0; k < attempts && !q; ++k) {
+          q = samplers_[c]->configFor(rec.pose, g, rng_);
+          if (q) q = withHeld(T, comp, g, *q);
+          if (q && (!T.validator->isValid(*q) || !F.validator->isValid(*q))) q.reset();
+          if (q && !(way = armApproach(T, F, *q, rec.object, g))) q.reset();
+          if (!q || comp.reachGroup < 0) continue;
+          wayIn = way->empty() ? std::vector<Config>{*q} : *way;
+          wayOut = wayIn;
+          if (!reachBack(T, comp, wayIn) || !reachBack(F, comp, wayOut)) q.reset();
+        }
+        if (!q) continue;
+        if (comp.reachGroup < 0) wayIn = wayOut = *way;
+        const auto nodes = addGraspNodes(T, F, *q, wayIn, wayOut, rec.object, g);
+        if (!nodes) continue;
+        const auto [aNode, bNode] = *nodes;
+        GraspRecord gr{p, ri, g, tu, aNode, fu, bNode};
+        const int gi = static_cast<int>(grasps_.size());
+        grasps_.push_back(gr);
+        placements_[static_cast<std::size_t>(p)].grasps.push_back(gi);
+        for (Unit* un : {&T, &F}) {
+          NodeId n = un == &T ? aNode : bNode;
+          if (un->nodeGrasp.size() <= n.index()) un->nodeGrasp.resize(n.index() + 1, -1);
+          un->nodeGrasp[n.index()] = gi;
+          un->graspNodes.push_back(gi);
+        }
       }
     }
   }
+}
+
+std::optional<Config> GeometricModel::withHeld(const Unit& T, const EntityInfo& c, int grasp, Config q) const {
+  if (T.held.empty()) return q;
+  const std::vector<bool> reach =
+      c.reachGroup >= 0 ? world().groupVariables(c.robot, c.reachGroup) : std::vector<bool>(q.size(), false);
+  const geo::Robot& robot = world().robot(c.robot);
+  const std::optional<int> frame = world().graspFrame(c.robot, c.load, grasp);
+  const Eigen::Isometry3d before = robot.framePose(*frame, toStd(q));
+  for (const auto& [v, value] : T.held)
+    if (!reach[static_cast<std::size_t>(v)]) q[v] = value;
+  const Eigen::Isometry3d after = robot.framePose(*frame, toStd(q));
+  if ((after.translation() - before.translation()).norm() > 1e-6 ||
+      !after.linear().isApprox(before.linear(), 1e-6))
+    return std::nullopt;
+  return q;
+}
+
+bool GeometricModel::reachBack(Unit& u, const EntityInfo& c, std::vector<Config>& way) const {
+  const std::vector<bool> reach = world().groupVariables(c.robot, c.reachGroup);
+  Config back = way.back();
+  for (const auto& [v, value] : u.held)
+    if (reach[static_cast<std::size_t>(v)]) back[v] = value;
+  if (u.space->distance(back, way.back()) < 1e-9) return true;
+  if (!u.validator->isValid(back) || !u.validator->checkMotion(way.back(), back)) return false;
+  way.push_back(std::move(back));
+  return true;
 }
 
 void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::RobotId object, int g) {
@@ -341,8 +442,8 @@ bool GeometricModel::nodeSatisfies(int u, NodeId n, PositionId p, const GeoState
         return false;
       if (!at.surfaces.empty() && !surfaceAllowed(at.surfaces, rec.surface)) return false;
       if (!supported(gr.placement, s)) return false;
-      // A robot alone grasps the object where it rests now.
-      if (un.grasp < 0) {
+      // A robot (or a composition holding other objects) takes the object where it rests now.
+      if (gr.transitUnit == u) {
         const ObjectAt& o = s.objects[static_cast<std::size_t>(rec.objectIndex)];
         if (o.holder >= 0 || o.placement != gr.placement) return false;
       }
@@ -637,6 +738,7 @@ bool GeometricModel::learnRegion(LearningUnit& lu, LearningOutcome& out) {
   const std::uint64_t merges = un.roadmap->mergeCount();
   for (std::size_t i = 0; i < options_.samplesPerLearning; ++i) {
     Config q = un.space->sample(rng_);
+    for (const auto& [v, value] : un.held) q[v] = value;
     q[base] = rng_.uniform(r.min.x(), r.max.x());
     q[base + 1] = rng_.uniform(r.min.y(), r.max.y());
     if (r.yaw) {

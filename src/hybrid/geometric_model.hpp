@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <vector>
@@ -79,7 +80,14 @@ struct Unit {
   EntityId entity;           // the robot or composition entity (invalid: a world robot no entity names)
   int robotIndex = -1;       // index into World::robotIds()
   int grasp = -1;            // transfer roadmaps: the grasp
-  geometry::RobotId object;  // transfer roadmaps: the load
+  geometry::RobotId object;  // transfer roadmaps: the load it took last
+  // Transfer roadmaps: the roadmap of the robot before it took `object` (its transit roadmap, or
+  // a transfer roadmap of the composition holding what it took before).
+  int inner = -1;
+  // Joint groups (docs/links-format.md): the configuration values (index, value) that this
+  // roadmap's own samples hold, the reach groups of the robot's compositions at their rest
+  // (initial) or carry values; the growth moves the rest. Empty: every free value is sampled.
+  std::vector<std::pair<int, double>> held;
   geometry::ComposedRobot robot;
   std::shared_ptr<const motion::ConfigurationSpace> space;
   std::unique_ptr<motion::RobotChecker> checker;
@@ -119,8 +127,9 @@ struct PlacementRecord {
 };
 
 // A grasp∩placement configuration: robot `robotIndex` holds the object of `placement` with
-// grasp `grasp`; the same configuration is node `transitNode` of the robot's transit roadmap and
-// node `transferNode` of the composition's transfer roadmap for that grasp.
+// grasp `grasp`; the same configuration is node `transitNode` of the roadmap the robot is in
+// before it takes the object (its transit roadmap, or the transfer roadmap of what it holds
+// already) and node `transferNode` of the composition's transfer roadmap for that grasp.
 struct GraspRecord {
   int placement = -1;
   int robotIndex = -1;
@@ -193,8 +202,9 @@ class GeometricModel {
   Unit& unit(int u) { return *units_.at(static_cast<std::size_t>(u)); }
   const Unit& unit(int u) const { return *units_.at(static_cast<std::size_t>(u)); }
   int transitUnit(int robotIndex) const { return transit_.at(static_cast<std::size_t>(robotIndex)); }
-  // The transfer roadmap of composition entity `c` for `grasp`, -1 when it has none.
-  int transferUnit(EntityId c, int grasp) const;
+  // The transfer roadmap of composition entity `c` for `grasp`, taken from the robot in unit
+  // `inner` (its transit roadmap, or a transfer roadmap of c's inner composition); -1 when none.
+  int transferUnit(EntityId c, int inner, int grasp) const;
   // Roadmaps of an entity (one for a robot, one per grasp for a composition).
   std::vector<int> unitsOf(EntityId entity) const;
   const std::vector<PlacementRecord>& placements() const { return placements_; }
@@ -278,7 +288,19 @@ class GeometricModel {
 
  private:
   void buildUnits();
-  int addUnit(EntityId entity, int robotIndex, int grasp);
+  // The transfer roadmaps and grasp∩placement samplers of the compositions.
+  void buildCompositionUnits();
+  int addUnit(EntityId entity, int robotIndex, int grasp, int inner = -1);
+  // The values of `robotIndex` that reach groups of its compositions move (and its own group
+  // does not).
+  std::vector<bool> reachVariables(int robotIndex) const;
+  // The grasp node configuration q of composition `c` taken from unit T, with every value
+  // outside c's reach group that T holds set to T's value; nullopt when that moves the grasp's
+  // attachment frame (a held value in its chain).
+  std::optional<motion::Config> withHeld(const Unit& T, const EntityInfo& c, int grasp, motion::Config q) const;
+  // The way from a grasp node's approach end `out` back to the values unit u holds (the reach
+  // group of `c` moving alone), appended to `way` when it is free; false when it is not.
+  bool reachBack(Unit& u, const EntityInfo& c, std::vector<motion::Config>& way) const;
   int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface, int support = -1);
   void addInitialPlacements();
   void addGraspsAt(int placement);
@@ -291,9 +313,12 @@ class GeometricModel {
                                                          geometry::RobotId object, int grasp);
   // The grasp nodes of q in the transit and the transfer unit, with the approach `way`
   // (armApproach) or, when it is empty, joined to the roadmaps directly (and addApproach).
+  // With a reach group, the ways differ after the approach: each ends where its unit's own
+  // samples hold the group (reachBack).
   std::optional<std::pair<motion::NodeId, motion::NodeId>> addGraspNodes(Unit& transit, Unit& transfer,
                                                                          const motion::Config& q,
-                                                                         const std::vector<motion::Config>& way,
+                                                                         const std::vector<motion::Config>& wayIn,
+                                                                         const std::vector<motion::Config>& wayOut,
                                                                          geometry::RobotId object, int grasp);
   bool learnRegion(LearningUnit& lu, LearningOutcome& out);
   bool learnGraspPlacement(LearningUnit& lu, LearningOutcome& out, const GeoState* context);
@@ -307,7 +332,7 @@ class GeometricModel {
   Rng rng_;
   std::vector<std::unique_ptr<Unit>> units_;
   std::vector<int> transit_;                          // per robot index
-  std::map<std::pair<EntityId, int>, int> transfer_;  // (composition entity, grasp) -> unit
+  std::map<std::tuple<EntityId, int, int>, int> transfer_;  // (composition entity, inner unit, grasp) -> unit
   std::vector<PlacementRecord> placements_;
   std::vector<GraspRecord> grasps_;
   std::vector<LearningUnit> learning_;

@@ -39,9 +39,10 @@ std::optional<std::vector<Config>> GeometricModel::armApproach(Unit& T, Unit& F,
 }
 
 std::optional<std::pair<NodeId, NodeId>> GeometricModel::addGraspNodes(Unit& T, Unit& F, const Config& q,
-                                                                       const std::vector<Config>& way,
+                                                                       const std::vector<Config>& wayIn,
+                                                                       const std::vector<Config>& wayOut,
                                                                        geo::RobotId object, int g) {
-  if (way.empty()) {
+  if (wayIn.empty()) {
     motion::AddResult a = T.grower->addConfiguration(q);
     if (!a.ok()) return std::nullopt;
     motion::AddResult b = F.grower->addConfiguration(q);
@@ -53,7 +54,7 @@ std::optional<std::pair<NodeId, NodeId>> GeometricModel::addGraspNodes(Unit& T, 
   // nodes, the grasp node among them, are approach nodes (motion::NodeRole::kApproach): the
   // roadmap's growth never joins them to anything else, so that the grasp is reached along the
   // way only.
-  auto chain = [&](Unit& u) {
+  auto chain = [&](Unit& u, const std::vector<Config>& way) {
     motion::AddResult end = u.grower->addConfiguration(way.back());
     if (!end.ok())
       throw std::logic_error("GeometricModel: the approach's end, checked free, was rejected by " + u.name + ": " +
@@ -66,8 +67,8 @@ std::optional<std::pair<NodeId, NodeId>> GeometricModel::addGraspNodes(Unit& T, 
     }
     return next;
   };
-  const NodeId a = chain(T);
-  return std::pair{a, chain(F)};
+  const NodeId a = chain(T, wayIn);
+  return std::pair{a, chain(F, wayOut)};
 }
 
 }  // namespace asymov::hybrid

@@ -14,6 +14,59 @@ int indexOf(const std::vector<std::string>& names, const std::string& name) {
   return it == names.end() ? -1 : static_cast<int>(it - names.begin());
 }
 
+void setComposition(EntityInfo& info, const io::LinksComposition& c) {
+  info.robot = c.robotId;
+  info.load = c.objectId;
+  info.grasps = c.grasps;
+  info.reachGroup = c.reachGroup;
+  info.carry = c.carry;
+}
+
+void addEntity(HybridProblem& hp, EntityInfo info) {
+  info.object = indexOf(hp.task.objectNames(), info.name);
+  if (info.object >= 0)
+    hp.entityOfObject[static_cast<std::size_t>(info.object)] = EntityId(static_cast<std::int32_t>(hp.entities.size()));
+  hp.entities.push_back(std::move(info));
+}
+
+// The entity table: the links' robots, objects and compositions, with each composition's inner
+// entity.
+void addEntities(HybridProblem& hp) {
+  const io::Links& links = hp.linked.links;
+  const auto& objects = hp.task.objectNames();
+  hp.entityOfObject.assign(objects.size(), EntityId());
+  hp.positionOfObject.assign(objects.size(), PositionId());
+  for (const io::LinksEntity& e : links.entities) {
+    EntityInfo info;
+    info.name = e.name;
+    info.kind = e.kind;
+    info.robot = e.world;
+    if (e.kind == io::EntityKind::kComposition) {
+      const io::LinksComposition* c = links.findComposition(e.name);
+      if (!c) throw InputError(e.where, "composition '" + e.name + "' is not declared");
+      setComposition(info, *c);
+    }
+    addEntity(hp, std::move(info));
+  }
+  // Compositions the links declare but the entity list does not hold (validateLinks adds them;
+  // this keeps the tables whole either way).
+  for (const io::LinksComposition& c : links.compositions) {
+    if (hp.entityNamed(c.name).valid()) continue;
+    EntityInfo info;
+    info.name = c.name;
+    info.kind = io::EntityKind::kComposition;
+    setComposition(info, c);
+    addEntity(hp, std::move(info));
+  }
+  for (EntityInfo& info : hp.entities) {
+    if (info.kind != io::EntityKind::kComposition) continue;
+    info.inner = hp.entityNamed(links.findComposition(info.name)->robot);
+    if (!info.inner.valid())
+      throw InputError(links.findComposition(info.name)->where,
+                       "composition '" + info.name + "': its robot is not an entity of the problem");
+  }
+}
+
 }  // namespace
 
 HybridProblem HybridProblem::load(const std::filesystem::path& linksFile) {
@@ -30,44 +83,9 @@ HybridProblem HybridProblem::fromLinked(io::LinkedProblem linked) {
   hp.compositions = compositionsOf(*hp.linked.problem, hp.task);
   hp.actions = classifyActions(hp.task, *hp.linked.domain, hp.compositions);
 
-  const auto& objects = hp.task.objectNames();
   const io::Links& links = hp.linked.links;
-  hp.entityOfObject.assign(objects.size(), EntityId());
-  hp.positionOfObject.assign(objects.size(), PositionId());
-  for (const io::LinksEntity& e : links.entities) {
-    EntityInfo info;
-    info.object = indexOf(objects, e.name);
-    info.name = e.name;
-    info.kind = e.kind;
-    info.robot = e.world;
-    if (e.kind == io::EntityKind::kComposition) {
-      const io::LinksComposition* c = links.findComposition(e.name);
-      if (!c) throw InputError(e.where, "composition '" + e.name + "' is not declared");
-      info.robot = c->robotId;
-      info.load = c->objectId;
-      info.grasps = c->grasps;
-    }
-    if (info.object >= 0)
-      hp.entityOfObject[static_cast<std::size_t>(info.object)] =
-          EntityId(static_cast<std::int32_t>(hp.entities.size()));
-    hp.entities.push_back(std::move(info));
-  }
-  // Compositions the links declare but the entity list does not hold (validateLinks adds them;
-  // this keeps the tables whole either way).
-  for (const io::LinksComposition& c : links.compositions) {
-    if (hp.entityNamed(c.name).valid()) continue;
-    EntityInfo info;
-    info.object = indexOf(objects, c.name);
-    info.name = c.name;
-    info.kind = io::EntityKind::kComposition;
-    info.robot = c.robotId;
-    info.load = c.objectId;
-    info.grasps = c.grasps;
-    if (info.object >= 0)
-      hp.entityOfObject[static_cast<std::size_t>(info.object)] =
-          EntityId(static_cast<std::int32_t>(hp.entities.size()));
-    hp.entities.push_back(std::move(info));
-  }
+  addEntities(hp);
+  const auto& objects = hp.task.objectNames();
   for (const io::LinksPosition& p : links.positions) {
     PositionInfo info;
     info.object = indexOf(objects, p.name);
@@ -133,10 +151,10 @@ PositionId HybridProblem::positionNamed(const std::string& name) const {
 }
 
 EntityId HybridProblem::compositionOf(EntityId robotEntity, EntityId objectEntity) const {
-  const EntityInfo& r = entity(robotEntity);
   const EntityInfo& o = entity(objectEntity);
   for (std::size_t i = 0; i < entities.size(); ++i)
-    if (entities[i].kind == io::EntityKind::kComposition && entities[i].robot == r.robot && entities[i].load == o.robot)
+    if (entities[i].kind == io::EntityKind::kComposition && entities[i].inner == robotEntity &&
+        entities[i].load == o.robot)
       return EntityId(static_cast<std::int32_t>(i));
   return EntityId();
 }

@@ -28,8 +28,14 @@ struct EntityInfo {
   std::string name;
   io::EntityKind kind = io::EntityKind::kRobot;
   geometry::RobotId robot;  // the world robot (robots, compositions) or object (objects)
-  geometry::RobotId load;   // compositions: the object held
+  geometry::RobotId load;   // compositions: the object it takes (the last one it holds)
   std::vector<int> grasps;  // compositions: the grasps allowed (World::grasps(load) indices)
+  // Compositions: the entity holding the others (the robot, or a composition holding the
+  // objects taken before: io::LinksComposition::robot), and the joint group that reaches the
+  // grasp with the values it carries the load at (io::LinksComposition reach, carry).
+  EntityId inner;
+  int reachGroup = -1;
+  std::vector<std::pair<int, double>> carry;
 };
 
 // A symbolic position (belongs-to p entity road) and its geometric meaning.
@@ -90,7 +96,8 @@ class HybridProblem {
   PositionId positionOfTaskObject(int object) const { return positionOfObject.at(static_cast<std::size_t>(object)); }
   EntityId entityNamed(const std::string& name) const;      // invalid when unknown
   PositionId positionNamed(const std::string& name) const;  // invalid when unknown
-  // The composition of `robot` (entity) holding `object` (entity), invalid when none.
+  // The composition of `robot` (entity: a robot, or a composition) taking `object` (entity),
+  // invalid when none.
   EntityId compositionOf(EntityId robotEntity, EntityId objectEntity) const;
   // The robot entity of a world robot, invalid when the problem has none.
   EntityId robotEntity(geometry::RobotId robot) const;

@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 
 #include "core/error.hpp"
+#include "geometry/composed_robot.hpp"
 #include "geometry/world.hpp"
 
 namespace asymov::io {
@@ -46,15 +47,31 @@ struct LinksEntity {
   SourceLocation where;     // the `entities` entry, or the composition; the file when implicit
 };
 
-// The paper's (compose ?robot ?object ?composition).
+// The paper's (compose ?robot ?object ?composition). `robot` may name another composition: the
+// composed robot then holds several objects (a two-armed robot with a load in each hand), its
+// inner composition's first.
 struct LinksComposition {
   std::string name;   // PDDL object naming the composed robot
-  std::string robot;  // PDDL names
+  std::string robot;  // PDDL names: a robot, or a composition
   std::string object;
   std::vector<std::string> graspNames;  // as written; empty: every grasp the robot can use
-  geometry::RobotId robotId;            // resolved
+  // Joint groups (docs/links-format.md, "Joint groups of a composition"): `reach` is the group
+  // that moves between the grasp and the roadmap, the rest of the robot still; `carry` the
+  // values that group holds while the object is carried (as written, then resolved).
+  std::string reach;  // empty: none (grasp nodes join the roadmap directly)
+  struct JointValue {
+    std::string joint;
+    double value = 0.0;
+    SourceLocation where;
+  };
+  std::vector<JointValue> carryValues;
+  SourceLocation reachWhere;
+  geometry::RobotId robotId;  // resolved: the world robot (of the innermost robot)
   geometry::RobotId objectId;
   std::vector<int> grasps;  // resolved indices into World::grasps(objectId), never empty
+  bool innerIsComposition = false;           // resolved: `robot` names a composition
+  int reachGroup = -1;                       // resolved index into Robot::groups(), -1: none
+  std::vector<std::pair<int, double>> carry;  // resolved: (variable index, value), reach joints only
   SourceLocation where;
 };
 
@@ -143,5 +160,10 @@ struct Links {
   // Positions of one entity, in file order.
   std::vector<const LinksPosition*> positionsOf(const std::string& entity) const;
 };
+
+// The composed robot of composition `c` (resolved by validateLinks) with each combination of
+// the grasps of its loads (the inner composition's loads first), in that order.
+std::vector<geometry::ComposedRobot> composedShapes(const geometry::World& world, const Links& links,
+                                                    const LinksComposition& c);
 
 }  // namespace asymov::io

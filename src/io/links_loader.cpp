@@ -77,7 +77,7 @@ class Reader {
   }
 
   LinksComposition composition(const YAML::Node& n, const Links& links) const {
-    Map m(doc_, n, "composition", {"name", "robot", "object", "grasps"});
+    Map m(doc_, n, "composition", {"name", "robot", "object", "grasps", "reach", "carry"});
     LinksComposition c;
     c.name = name(m.require("name"), "composition name");
     c.where = doc_.at(m.keyNode("name"));
@@ -88,6 +88,25 @@ class Reader {
       c.graspNames.push_back(doc_.string(g, "a grasp name"));
     if (m.has("grasps") && c.graspNames.empty())
       doc_.fail(m.get("grasps"), "empty grasp list (leave `grasps` out to allow every grasp)");
+    if (m.has("reach")) {
+      c.reach = doc_.string(m.get("reach"), "a joint group (reach)");
+      c.reachWhere = doc_.at(m.get("reach"));
+    }
+    if (m.has("carry")) {
+      if (!m.has("reach")) doc_.fail(m.keyNode("carry"), "`carry` goes with `reach` (the group it holds still)");
+      YAML::Node carry = m.get("carry");
+      if (!carry.IsMap() || carry.size() == 0)
+        doc_.fail(carry, "expected a map from joint names to values for carry, got " + Document::kindOf(carry));
+      for (const auto& kv : carry) {
+        LinksComposition::JointValue j;
+        j.joint = doc_.string(kv.first, "a joint name");
+        j.where = doc_.at(kv.first);
+        for (const auto& o : c.carryValues)
+          if (o.joint == j.joint) doc_.fail(kv.first, "duplicate joint '" + j.joint + "'");
+        j.value = doc_.number(kv.second, "the value of joint " + j.joint);
+        c.carryValues.push_back(std::move(j));
+      }
+    }
     return c;
   }
 

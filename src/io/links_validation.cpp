@@ -141,53 +141,116 @@ class Validator {
   }
 
   void resolveCompositions() {
-    for (auto& c : links_.compositions) {
-      const auto* o = object(c.name);
-      if (!o || !ofType(*o, "robot") || ofType(*o, "obj"))
-        fail(c.where, "composition '" + c.name + "' is not a PDDL object of type robot in the domain or problem");
+    std::vector<int> state(links_.compositions.size(), 0);  // 0 unresolved, 1 resolving, 2 done
+    for (std::size_t i = 0; i < links_.compositions.size(); ++i) resolveComposition(i, state);
+    for (auto& e : composedEntities_) links_.entities.push_back(std::move(e));
+  }
+
+  // Resolves composition i after the composition it builds on, if any (a robot holding several
+  // objects: `robot` names a composition).
+  void resolveComposition(std::size_t i, std::vector<int>& state) {
+    LinksComposition& c = links_.compositions[i];
+    if (state[i] == 2) return;
+    if (state[i] == 1) fail(c.where, "composition '" + c.name + "' is built on itself (a cycle of compositions)");
+    state[i] = 1;
+    const auto* o = object(c.name);
+    if (!o || !ofType(*o, "robot") || ofType(*o, "obj"))
+      fail(c.where, "composition '" + c.name + "' is not a PDDL object of type robot in the domain or problem");
+    std::string robotWorldName;
+    std::vector<int> innerFrames;  // attachment frames the inner composition holds its loads with
+    if (const LinksComposition* inner = links_.findComposition(c.robot)) {
+      resolveComposition(static_cast<std::size_t>(inner - links_.compositions.data()), state);
+      c.innerIsComposition = true;
+      c.robotId = inner->robotId;
+      robotWorldName = world().robot(c.robotId).name();
+      for (const LinksComposition* k = inner; k; k = k->innerIsComposition ? links_.findComposition(k->robot) : nullptr) {
+        if (k->object == c.object)
+          fail(c.where, "composition '" + c.name + "': '" + c.robot + "' already holds '" + c.object + "'");
+        for (int g : k->grasps)
+          if (auto f = world().graspFrame(k->robotId, k->objectId, g)) innerFrames.push_back(*f);
+      }
+    } else {
       const LinksEntity* r = links_.findEntity(c.robot);
       if (!r || r->kind != EntityKind::kRobot)
         fail(c.where, "composition '" + c.name + "': '" + c.robot +
-                          "' is not a robot (a PDDL robot standing for a world robot)");
-      const LinksEntity* b = links_.findEntity(c.object);
-      if (!b || b->kind != EntityKind::kObject)
-        fail(c.where, "composition '" + c.name + "': '" + c.object +
-                          "' is not an object (a PDDL obj standing for a world object)");
+                          "' is not a robot (a PDDL robot standing for a world robot) or a composition");
       c.robotId = r->world;
-      c.objectId = b->world;
-      auto grasps = world().grasps(c.objectId);
-      auto usable = [&](int g) { return world().graspFrame(c.robotId, c.objectId, g).has_value(); };
-      c.grasps.clear();
-      if (c.graspNames.empty()) {
-        for (int g = 0; g < static_cast<int>(grasps.size()); ++g)
-          if (usable(g)) c.grasps.push_back(g);
-        if (c.grasps.empty())
-          fail(c.where, "composition '" + c.name + "': robot '" + r->worldName + "' can use none of the grasps of '" +
-                            b->worldName + "'");
-      } else {
-        for (const auto& gn : c.graspNames) {
-          int found = -1;
-          for (int g = 0; g < static_cast<int>(grasps.size()); ++g)
-            if (grasps[static_cast<std::size_t>(g)].name == gn) found = g;
-          if (found < 0)
-            fail(c.where,
-                 "composition '" + c.name + "': object '" + b->worldName + "' has no grasp named '" + gn + "'");
-          if (!usable(found))
-            fail(c.where, "composition '" + c.name + "': robot '" + r->worldName + "' cannot use grasp '" + gn +
-                              "' (it has no attachment frame '" + grasps[static_cast<std::size_t>(found)].frame + "')");
-          c.grasps.push_back(found);
-        }
-      }
-      // The composition itself is an entity (its world id is its robot's).
-      LinksEntity e;
-      e.name = c.name;
-      e.kind = EntityKind::kComposition;
-      e.worldName = r->worldName;
-      e.world = c.robotId;
-      e.where = c.where;
-      composedEntities_.push_back(std::move(e));
+      robotWorldName = r->worldName;
     }
-    for (auto& e : composedEntities_) links_.entities.push_back(std::move(e));
+    const LinksEntity* b = links_.findEntity(c.object);
+    if (!b || b->kind != EntityKind::kObject)
+      fail(c.where, "composition '" + c.name + "': '" + c.object +
+                        "' is not an object (a PDDL obj standing for a world object)");
+    c.objectId = b->world;
+    auto grasps = world().grasps(c.objectId);
+    auto usable = [&](int g) {
+      auto f = world().graspFrame(c.robotId, c.objectId, g);
+      return f && std::find(innerFrames.begin(), innerFrames.end(), *f) == innerFrames.end();
+    };
+    c.grasps.clear();
+    if (c.graspNames.empty()) {
+      for (int g = 0; g < static_cast<int>(grasps.size()); ++g)
+        if (usable(g)) c.grasps.push_back(g);
+      if (c.grasps.empty())
+        fail(c.where, "composition '" + c.name + "': robot '" + robotWorldName + "' can use none of the grasps of '" +
+                          b->worldName + "'" +
+                          (innerFrames.empty() ? "" : " with an attachment frame that does not hold a load already"));
+    } else {
+      for (const auto& gn : c.graspNames) {
+        int found = -1;
+        for (int g = 0; g < static_cast<int>(grasps.size()); ++g)
+          if (grasps[static_cast<std::size_t>(g)].name == gn) found = g;
+        if (found < 0)
+          fail(c.where, "composition '" + c.name + "': object '" + b->worldName + "' has no grasp named '" + gn + "'");
+        const std::string& frame = grasps[static_cast<std::size_t>(found)].frame;
+        if (!world().graspFrame(c.robotId, c.objectId, found))
+          fail(c.where, "composition '" + c.name + "': robot '" + robotWorldName + "' cannot use grasp '" + gn +
+                            "' (it has no attachment frame '" + frame + "')");
+        if (!usable(found))
+          fail(c.where, "composition '" + c.name + "': grasp '" + gn + "' uses the attachment frame '" + frame +
+                            "', which holds a load of '" + c.robot + "' already");
+        c.grasps.push_back(found);
+      }
+    }
+    resolveReach(c);
+    // The composition itself is an entity (its world id is its robot's).
+    LinksEntity e;
+    e.name = c.name;
+    e.kind = EntityKind::kComposition;
+    e.worldName = robotWorldName;
+    e.world = c.robotId;
+    e.where = c.where;
+    composedEntities_.push_back(std::move(e));
+    state[i] = 2;
+  }
+
+  // `reach: GROUP` and `carry: {joint: value}`: a group of the robot, and values of its joints
+  // within their limits.
+  void resolveReach(LinksComposition& c) const {
+    c.reachGroup = -1;
+    c.carry.clear();
+    if (c.reach.empty()) return;
+    const geometry::Robot& robot = world().robot(c.robotId);
+    const geometry::JointGroup* group = robot.findGroup(c.reach);
+    if (!group)
+      fail(c.reachWhere, "composition '" + c.name + "': robot '" + robot.name() + "' has no joint group '" + c.reach +
+                             "' (declare it under the robot's `groups` in the world file)");
+    c.reachGroup = static_cast<int>(group - robot.groups().data());
+    for (const auto& j : c.carryValues) {
+      const std::optional<int> joint = robot.findJoint(j.joint);
+      if (!joint || std::find(group->joints.begin(), group->joints.end(), *joint) == group->joints.end())
+        fail(j.where, "composition '" + c.name + "': carry names '" + j.joint + "', which is not a joint of group '" +
+                          c.reach + "'");
+      const int v = robot.firstVariable(*joint);
+      if (v < 0 || geometry::jointVariableCount(robot.joints()[static_cast<std::size_t>(*joint)].type) != 1)
+        fail(j.where, "composition '" + c.name + "': carry names '" + j.joint +
+                          "', which has no single value of its own (a mimic, fixed or multi-valued joint)");
+      const geometry::Variable& var = robot.variables()[static_cast<std::size_t>(v)];
+      if (var.kind != geometry::VariableKind::kWrappingAngle && (j.value < var.lower - 1e-9 || j.value > var.upper + 1e-9))
+        fail(j.where, "composition '" + c.name + "': carry value " + fmtNumber(j.value) + " of joint '" + j.joint +
+                          "' is outside its limits [" + fmtNumber(var.lower) + ", " + fmtNumber(var.upper) + "]");
+      c.carry.emplace_back(v, j.value);
+    }
   }
 
   std::vector<int> resolveSurfaces(const LinksPosition& p) const {
@@ -223,10 +286,7 @@ class Validator {
   // composition with each of its grasps.
   std::vector<geometry::ComposedRobot> shapesOf(const LinksEntity& e) const {
     if (e.kind != EntityKind::kComposition) return {geometry::ComposedRobot(e.world)};
-    const LinksComposition* c = links_.findComposition(e.name);
-    std::vector<geometry::ComposedRobot> out;
-    for (int g : c->grasps) out.push_back(geometry::ComposedRobot(c->robotId).withGrasp(world(), c->objectId, g));
-    return out;
+    return composedShapes(world(), links_, *links_.findComposition(e.name));
   }
 
   [[noreturn]] static void failAt(const LinksPosition& p, const std::string& what) {
@@ -376,18 +436,19 @@ class Validator {
     if (!o || o->kind != EntityKind::kObject)
       failAt(p, "grasp-placement names '" + p.at.object + "', which is not a PDDL obj");
     p.at.objectId = o->world;
-    if (e.kind == EntityKind::kComposition) {
-      const LinksComposition* c = links_.findComposition(e.name);
-      if (c->object != p.at.object)
-        failAt(p, "composition '" + e.name + "' holds '" + c->object + "', not '" + p.at.object + "'");
-    } else {
-      bool any = false;
-      for (const auto& c : links_.compositions)
-        if (c.robot == e.name && c.object == p.at.object) any = true;
-      if (!any)
-        failAt(p, "no composition of robot '" + e.name + "' and object '" + p.at.object +
-                      "' is declared, so it cannot grasp it");
-    }
+    // A composition leaves its own object there; a robot (or a composition holding other
+    // objects) takes it there by a composition built on it.
+    const LinksComposition* own = e.kind == EntityKind::kComposition ? links_.findComposition(e.name) : nullptr;
+    bool any = own && own->object == p.at.object;
+    for (const auto& c : links_.compositions)
+      if (c.robot == e.name && c.object == p.at.object) any = true;
+    bool builtOn = false;
+    for (const auto& c : links_.compositions) builtOn = builtOn || c.robot == e.name;
+    if (!any && own && !builtOn)
+      failAt(p, "composition '" + e.name + "' holds '" + own->object + "', not '" + p.at.object + "'");
+    if (!any)
+      failAt(p, "no composition of " + std::string(own ? "composition '" : "robot '") + e.name + "' and object '" +
+                    p.at.object + "' is declared, so it cannot grasp it");
     checkPlaceable(p, *o);
   }
 
@@ -553,6 +614,20 @@ class Validator {
 };
 
 }  // namespace
+
+std::vector<geometry::ComposedRobot> composedShapes(const geometry::World& world, const Links& links,
+                                                    const LinksComposition& c) {
+  std::vector<geometry::ComposedRobot> inner;
+  if (c.innerIsComposition) {
+    inner = composedShapes(world, links, *links.findComposition(c.robot));
+  } else {
+    inner.emplace_back(c.robotId);
+  }
+  std::vector<geometry::ComposedRobot> out;
+  for (const auto& r : inner)
+    for (int g : c.grasps) out.push_back(r.withGrasp(world, c.objectId, g));
+  return out;
+}
 
 void validateLinks(Links& links, const std::shared_ptr<const geometry::World>& world, const pddl::Domain& domain,
                    const pddl::Problem& problem) {

@@ -128,7 +128,9 @@ std::shared_ptr<const ConfigurationSpace> robotSpace(const geo::World& world, co
   if (r.variableCount() == 0)
     throw std::invalid_argument(fmt::format("robot '{}' has no configuration values", r.name()));
   const std::vector<double> automatic = automaticAngleWeights(world, robot);
-  const std::vector<bool> moving = world.movingVariables(robot.robot());
+  std::vector<bool> moving = world.movingVariables(robot.robot());
+  for (std::size_t k = 0; k < options.alsoMoving.size() && k < moving.size(); ++k)
+    moving[k] = moving[k] || options.alsoMoving[k];
   const std::vector<double>& initial = world.initialConfiguration(robot.robot());
   std::vector<JointSpec> joints;
   for (int i = 0; i < r.variableCount(); ++i) {

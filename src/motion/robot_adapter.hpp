@@ -32,6 +32,9 @@ struct RobotSpaceOptions {
   // axis, at the neutral configuration, but at least minAngleWeight.
   double angleWeight = 0.0;
   double minAngleWeight = 0.05;
+  // Per configuration value: free besides the group the robot moves (World::movingVariables),
+  // such as the reach groups of its compositions; empty: none.
+  std::vector<bool> alsoMoving = {};
 };
 
 // One coordinate per configuration value of the robot, same order and names ("base.x", ...):

@@ -10,6 +10,19 @@ bool UniformSampler::sample(Rng& rng, Config& out) {
   return true;
 }
 
+HeldValuesSampler::HeldValuesSampler(const ConfigurationSpace& space, std::vector<std::pair<int, double>> held)
+    : space_(&space), held_(std::move(held)) {
+  for (const auto& [i, v] : held_)
+    if (i < 0 || i >= space.dimension())
+      throw std::invalid_argument("held-values sampler: coordinate " + std::to_string(i) + " is outside the space");
+}
+
+bool HeldValuesSampler::sample(Rng& rng, Config& out) {
+  space_->sample(rng, out);
+  for (const auto& [i, v] : held_) out[i] = v;
+  return true;
+}
+
 BridgeTestSampler::BridgeTestSampler(const ConfigurationSpace& space, MotionValidator& validator, double sigma,
                                      double uniformFraction)
     : space_(&space), validator_(&validator), sigma_(sigma), uniformFraction_(uniformFraction) {

@@ -9,6 +9,8 @@
 // grasp∩placement one.
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/rng.hpp"
 #include "motion/config_space.hpp"
@@ -36,6 +38,23 @@ class UniformSampler final : public Sampler {
 
  private:
   const ConfigurationSpace* space_;
+};
+
+// Uniform over the space's bounds with some coordinates held at given values (a robot's arm at
+// its carry configuration while the base roams: hybrid::Unit::held). Constrained, so that a
+// grower never expands around a node, which would move the held coordinates.
+class HeldValuesSampler final : public Sampler {
+ public:
+  // `held`: (coordinate index, value) pairs. Throws std::invalid_argument on an index outside
+  // the space.
+  HeldValuesSampler(const ConfigurationSpace& space, std::vector<std::pair<int, double>> held);
+  bool sample(Rng& rng, Config& out) override;
+  std::string name() const override { return "uniform, held values"; }
+  bool constrained() const override { return true; }
+
+ private:
+  const ConfigurationSpace* space_;
+  std::vector<std::pair<int, double>> held_;
 };
 
 // The bridge test (Hsu et al. 2003) mixed with uniform sampling: with probability
