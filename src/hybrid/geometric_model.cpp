@@ -210,9 +210,15 @@ void GeometricModel::buildUnits() {
         learning_.push_back(lu);
       }
     }
-    if (e.kind == io::EntityKind::kObject && (pos.links->at.kind == K::kAny || pos.links->at.kind == K::kRegion)) {
+    // Placements sampled at `any` and `region` positions; more grasp configurations at the fixed
+    // placements of `initial` and `pose` positions, where inverse kinematics from other starts
+    // finds others (a closed-form solver has one answer).
+    const bool sampled = pos.links->at.kind == K::kAny || pos.links->at.kind == K::kRegion;
+    const bool fixed = pos.links->at.kind == K::kInitial || pos.links->at.kind == K::kPose;
+    if (e.kind == io::EntityKind::kObject && (sampled || fixed)) {
       for (std::size_t c = 0; c < problem_->entities.size(); ++c) {
         if (!samplers_[c] || problem_->entities[c].load != e.robot) continue;
+        if (fixed && samplers_[c]->closedForm()) continue;
         LearningUnit lu;
         lu.kind = LearningUnit::Kind::kGraspPlacement;
         lu.position = PositionId(static_cast<std::int32_t>(p));
@@ -282,11 +288,12 @@ int GeometricModel::addPlacement(geo::RobotId object, const Eigen::Isometry3d& p
   return p;
 }
 
-void GeometricModel::addGraspsAt(int p) {
+void GeometricModel::addGraspsAt(int p, EntityId only) {
   const PlacementRecord rec = placements_[static_cast<std::size_t>(p)];
   for (std::size_t c = 0; c < problem_->entities.size(); ++c) {
     const EntityInfo& comp = problem_->entities[c];
     if (comp.kind != io::EntityKind::kComposition || comp.load != rec.object || !samplers_[c]) continue;
+    if (only.valid() && only.index() != c) continue;
     const EntityId ce(static_cast<std::int32_t>(c));
     const int ri = robotIndex(comp.robot);
     // A closed-form solver has one answer; IK from random starts may need several tries to find
@@ -698,6 +705,20 @@ std::vector<LearningUnitId> GeometricModel::learningFor(EntityId entity, Positio
     for (std::size_t i = 0; i < learning_.size(); ++i)
       if (learning_[i].kind == LearningUnit::Kind::kRegion && learning_[i].unit == u && learning_[i].position == p)
         out.push_back(LearningUnitId(static_cast<std::int32_t>(i)));
+  }
+  // A motion to a grasp of an object at a fixed placement: more grasp configurations there, for
+  // the compositions that take it from this entity or leave it.
+  const io::PositionSpec& at = pos.links->at;
+  if (at.kind == K::kGraspPlacement) {
+    for (std::size_t i = 0; i < learning_.size(); ++i) {
+      const LearningUnit& lu = learning_[i];
+      if (lu.kind != LearningUnit::Kind::kGraspPlacement) continue;
+      const EntityInfo& c = problem_->entity(lu.composition);
+      const K objectAt = problem_->position(lu.position).links->at.kind;
+      if (c.load == at.objectId && (c.inner == pos.entity || lu.composition == pos.entity) &&
+          (objectAt == K::kInitial || objectAt == K::kPose))
+        out.push_back(LearningUnitId(static_cast<std::int32_t>(i)));
+    }
   }
   return out;
 }

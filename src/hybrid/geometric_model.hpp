@@ -303,7 +303,8 @@ class GeometricModel {
   bool reachBack(Unit& u, const EntityInfo& c, std::vector<motion::Config>& way) const;
   int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface, int support = -1);
   void addInitialPlacements();
-  void addGraspsAt(int placement);
+  // The grasp∩placement nodes of every composition (or of `only`) at the placement.
+  void addGraspsAt(int placement, EntityId only = EntityId());
   void addApproach(Unit& transit, motion::NodeId node, const motion::Config& q, geometry::RobotId object, int grasp);
   // The approach of an arm (a robot without a planar base) to grasp `grasp` at q: the straight
   // way out of it (q first), free of the static world in the transit unit and in the transfer

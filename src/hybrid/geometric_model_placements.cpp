@@ -92,6 +92,17 @@ bool GeometricModel::placementSatisfies(int placement, PositionId p) const {
 bool GeometricModel::learnGraspPlacement(LearningUnit& lu, LearningOutcome& out, const GeoState* context) {
   const EntityInfo& c = problem_->entity(lu.composition);
   const io::PositionSpec& at = problem_->position(lu.position).links->at;
+  if (at.kind == K::kInitial || at.kind == K::kPose) {
+    // A fixed placement: other grasp configurations there (inverse kinematics from other
+    // starts), for when those found so far are blocked.
+    const std::size_t before = grasps_.size();
+    for (int p = 0; p < static_cast<int>(placements_.size()); ++p)
+      if (placements_[static_cast<std::size_t>(p)].object == c.load && placementSatisfies(p, lu.position))
+        addGraspsAt(p, lu.composition);
+    out.placements += grasps_.size() - before;
+    if (grasps_.size() > before) ++version_;
+    return grasps_.size() > before;
+  }
   motion::GraspPlacementSampler& sampler = *samplers_[lu.composition.index()];
   // Surfaces on movable objects: where their objects rest in the context (else where they
   // start); none while held or absent. `support`: the placement a sample on a surface rests on.
