@@ -4,3 +4,14 @@ foreach(src ${e2e_tests})
   get_filename_component(name ${src} NAME_WE)
   asymov_add_test(e2e_${name} SOURCES ${src} LIBS asymov_task)
 endforeach()
+
+# The geometry of examples/pr2-two-tables: collision checks, inverse kinematics and straight lines.
+target_link_libraries(e2e_pr2_two_tables_world_test PRIVATE asymov_motion asymov_io)
+
+# The probe behind examples/pr2-two-tables/NOTES.md (temporary; built on request only:
+# cmake -DASYMOV_PR2_TWO_TABLES_PROBE=ON).
+option(ASYMOV_PR2_TWO_TABLES_PROBE "build examples/pr2-two-tables/probe.cpp" OFF)
+if(ASYMOV_PR2_TWO_TABLES_PROBE)
+  add_executable(pr2_two_tables_probe ${PROJECT_SOURCE_DIR}/examples/pr2-two-tables/probe.cpp)
+  target_link_libraries(pr2_two_tables_probe PRIVATE asymov_io asymov_motion asymov_geometry fmt::fmt)
+endif()
