@@ -272,7 +272,10 @@ struct Reach {
   int trials = 0;      // grasp members tried
   int runs = 0, converged = 0;  // IK runs (each solveIk from one start) and how many converged
   int free = 0, approach = 0, line = 0;  // grasp members with some solution: free, + approach free, + straight line free
+  int memberRuns[8] = {}, memberConverged[8] = {}, memberApproach[8] = {}, memberLine[8] = {};
 };
+
+bool lineRetry = false;  // keep trying IK runs until the straight line from the start is free too
 
 bool carrying = false;
 int restarts = 5;   // IK runs per grasp member (the first from the start arm values)
@@ -309,12 +312,15 @@ void reachOnce(Ctx& c, const std::vector<double>& q, const geo::ComposedRobot& h
     motion::MotionValidator mvFine(*space, aloneFine, 0.01);
     const Pose target = objPose * grasps[g].frameToObject.inverse();
     std::string why = "no IK";
-    bool gotFree = false, gotApproach = false;
-    for (int run = 0; run < restarts && !gotApproach; ++run) {
+    bool gotFree = false, gotApproach = false, gotLine = false;
+    const int m = static_cast<int>(g % 4);
+    for (int run = 0; run < restarts && !(lineRetry ? gotLine : gotApproach); ++run) {
       ++out.runs;
+      ++out.memberRuns[m];
       auto res = motion::solveIk(model, *space, target, run == 0 ? toConfig(q) : space->sample(rng));
       if (!res.converged) continue;
       ++out.converged;
+      ++out.memberConverged[m];
       if (!alone.isValid(res.q)) {
         why = "grasp collides:";
         for (auto& l : alone.explain(c, res.q)) why += " [" + l + "]";
@@ -338,7 +344,7 @@ void reachOnce(Ctx& c, const std::vector<double>& q, const geo::ComposedRobot& h
       const Config& pre = line.waypoints.back();
       const bool straight = mv.checkMotion(toConfig(q), pre);
       const bool straightFine = mvFine.checkMotion(toConfig(q), pre);
-      out.line += straight;
+      gotLine = straight;
       if (verbose) {
         fmt::print("  {}: run {} ok; straight line from start: search {} fine {}\n", grasps[g].name, run,
                    straight ? "free" : "COLLIDES", straightFine ? "free" : "COLLIDES");
@@ -361,6 +367,9 @@ void reachOnce(Ctx& c, const std::vector<double>& q, const geo::ComposedRobot& h
     }
     out.free += gotFree;
     out.approach += gotApproach;
+    out.line += gotLine;
+    out.memberApproach[m] += gotApproach;
+    out.memberLine[m] += gotLine;
     if (verbose && !gotApproach) fmt::print("  {}: {}\n", grasps[g].name, why);
   }
 }
@@ -385,6 +394,7 @@ int cmdReach(Ctx& c, const Args& a) {
   const bool verbose = a.opts.count("verbose");
   if (a.opts.count("restarts")) restarts = std::stoi(a.opts.at("restarts"));
   carrying = a.opts.count("carrying") > 0;
+  lineRetry = a.opts.count("line-retry") > 0;
   for (double x : xs)
     for (double y : ys)
       for (double t : ts) {
@@ -406,10 +416,20 @@ int cmdReach(Ctx& c, const Args& a) {
         total.free += r.free;
         total.approach += r.approach;
         total.line += r.line;
+        for (int m = 0; m < 8; ++m) {
+          total.memberRuns[m] += r.memberRuns[m];
+          total.memberConverged[m] += r.memberConverged[m];
+          total.memberApproach[m] += r.memberApproach[m];
+          total.memberLine[m] += r.memberLine[m];
+        }
       }
   fmt::print("total: grasps {} IK runs converged {}/{} ({:.0f}%) free {} approach {} straight {}\n", total.trials,
              total.converged, total.runs, 100.0 * total.converged / std::max(1, total.runs), total.free, total.approach,
              total.line);
+  for (int m = 0; m < 4; ++m)
+    fmt::print("member {}: IK runs converged {}/{} ({:.0f}%), approach {}, straight {}\n", m, total.memberConverged[m],
+               total.memberRuns[m], 100.0 * total.memberConverged[m] / std::max(1, total.memberRuns[m]),
+               total.memberApproach[m], total.memberLine[m]);
   return 0;
 }
 

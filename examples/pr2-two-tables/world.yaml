@@ -60,10 +60,13 @@ robots:
          touch_links: [r_gripper_l_finger_link, r_gripper_r_finger_link, r_gripper_l_finger_tip_link, r_gripper_r_finger_tip_link]}
       - {name: l_gripper, link: l_gripper_tool_frame,
          touch_links: [l_gripper_l_finger_link, l_gripper_r_finger_link, l_gripper_l_finger_tip_link, l_gripper_r_finger_tip_link]}
-    # The first 16 pairs as in ../robots/pr2-world.yaml (why: there). The last two: each upper
-    # arm and its forearm (across the elbow flex and forearm roll joints), whose convex hulls
-    # overlap whenever the elbow is bent past -1.8 rad (the tuck below bends it to -1.862) while
-    # their meshes touch nowhere in the joint range (NOTES.md).
+    # The first 16 pairs as in ../robots/pr2-world.yaml (why: there). The last six have convex
+    # hulls (what the search checks) that overlap where their meshes touch nowhere in the joint
+    # range (tests/e2e/pr2_two_tables_world_test.cpp, NOTES.md): each upper arm and its forearm
+    # (across the elbow flex and forearm roll joints) whenever the elbow is bent past -1.8 rad
+    # (the tuck below bends it to -1.862), and each forearm and its two finger links (across the
+    # wrist flex, wrist roll and finger joints) when the wrist is bent past -1.77 rad with the
+    # fingers open (the tuck: -1.831).
     disabled_collisions:
       - [r_shoulder_pan_link, r_upper_arm_link]
       - [l_shoulder_pan_link, l_upper_arm_link]
@@ -83,6 +86,10 @@ robots:
       - [l_forearm_link, l_gripper_motor_accelerometer_link]
       - [r_upper_arm_link, r_forearm_link]
       - [l_upper_arm_link, l_forearm_link]
+      - [r_forearm_link, r_gripper_l_finger_link]
+      - [r_forearm_link, r_gripper_r_finger_link]
+      - [l_forearm_link, l_gripper_l_finger_link]
+      - [l_forearm_link, l_gripper_r_finger_link]
     # The arms tucked: each gripper in front of the chest, horizontal, turned inward (the right
     # gripper's tool frame 0.35 m ahead of the base centre, 0.10 m right, 1.30 m high, pointing
     # 1.2 rad left of ahead; the left arm the mirror image). The same arm values are the carry

@@ -4,8 +4,9 @@
 // (the links' convex hulls) and the fine check (the meshes); the tucked base drives straight
 // through the doorway, and not beside it; at a base pose before table-1 the right arm reaches
 // box-a by inverse kinematics, backs off along the grasp's approach, and the joint-space
-// straight line from the tuck to that pre-grasp is free; the two link pairs the world adds to
-// the disabled ones (each upper arm and its forearm) touch nowhere in the joint range.
+// straight line from the tuck to that pre-grasp is free; the six link pairs the world adds to
+// the disabled ones (each upper arm and its forearm, each forearm and its finger links) touch
+// nowhere in the joint range.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -207,55 +208,81 @@ TEST(Pr2TwoTablesWorld, TheRightArmReachesBoxAFromTheTuck) {
   EXPECT_TRUE(validator.checkMotion(q0, *pre)) << "the straight line from the tuck to the pre-grasp collides";
 }
 
-// The two pairs the world disables beyond pr2-world.yaml's, each upper arm and its forearm: with
-// them checked (a copy of the world without those two lines), their meshes touch nowhere on a
-// grid of the two joints between them (elbow flex over its range, forearm roll a whole turn),
-// while their hulls do once the elbow bends past about -1.8 rad (the tuck bends it to -1.862).
-TEST(Pr2TwoTablesWorld, TheUpperArmAndForearmMeshesNeverTouch) {
+// The six pairs the world disables beyond pr2-world.yaml's: with them checked (a copy of the world
+// without those lines), their meshes touch nowhere on a grid of the joints between them, while
+// their hulls do. Each upper arm and its forearm: elbow flex over its range by forearm roll over a
+// whole turn (the hulls overlap past about -1.8 rad of elbow flex; the tuck has -1.862). Each
+// forearm and its two finger links: wrist flex over its range by wrist roll over a whole turn by
+// the fingers closed, holding a box and open (the hulls overlap past about -1.77 rad of wrist flex
+// with the fingers open; the tuck has -1.831).
+TEST(Pr2TwoTablesWorld, TheDisabledArmPairsNeverTouchAsMeshes) {
   std::string text = testing::readFile(kWorld);
   ASSERT_FALSE(text.empty());
   const std::string urdf = std::string(ASYMOV_SOURCE_DIR) + "/examples/robots/pr2_description/urdf/pr2_simplified.urdf";
   text = std::regex_replace(text, std::regex("urdf: \\.\\./robots/pr2_description/urdf/pr2_simplified\\.urdf"),
                             "urdf: " + urdf);
-  for (const char* line : {"      - [r_upper_arm_link, r_forearm_link]\n", "      - [l_upper_arm_link, l_forearm_link]\n"}) {
+  struct Pair {
+    std::string a, b;
+    std::vector<std::string> joints;  // the grid's joints, in its nesting order
+  };
+  std::vector<Pair> pairs;
+  for (const std::string s : {"r", "l"}) {
+    pairs.push_back({s + "_upper_arm_link", s + "_forearm_link", {s + "_elbow_flex_joint", s + "_forearm_roll_joint"}});
+    for (const char* finger : {"_gripper_l_finger_link", "_gripper_r_finger_link"})
+      pairs.push_back({s + "_forearm_link", s + finger,
+                       {s + "_wrist_flex_joint", s + "_wrist_roll_joint", s + "_gripper_l_finger_joint"}});
+  }
+  for (const Pair& p : pairs) {
+    const std::string line = "      - [" + p.a + ", " + p.b + "]\n";
     const auto at = text.find(line);
     ASSERT_NE(at, std::string::npos) << line;
-    text.erase(at, std::string(line).size());
+    text.erase(at, line.size());
   }
   const testing::TempDir dir;
   const auto world = io::loadWorld(dir.write("world.yaml", text).string());
   const geo::RobotId pr2 = *world->findRobot("pr2");
   const geo::Robot& robot = world->robot(pr2);
-  for (const char side : {'r', 'l'}) {
-    const std::string s(1, side);
-    const int upper = *robot.findLink(s + "_upper_arm_link"), fore = *robot.findLink(s + "_forearm_link");
-    int elbow = -1, roll = -1;
-    for (std::size_t i = 0; i < robot.variables().size(); ++i) {
-      if (robot.variables()[i].name == s + "_elbow_flex_joint") elbow = static_cast<int>(i);
-      if (robot.variables()[i].name == s + "_forearm_roll_joint") roll = static_cast<int>(i);
+  geo::CollisionChecker fine(world, geo::CollisionDetail::kFine), search(world, geo::CollisionDetail::kSearch);
+  for (const Pair& p : pairs) {
+    const int a = *robot.findLink(p.a), b = *robot.findLink(p.b);
+    // Per joint: its variable and the values of the grid (a continuous joint: 12 over a turn).
+    std::vector<std::pair<int, std::vector<double>>> axes;
+    for (const std::string& joint : p.joints) {
+      int index = -1;
+      for (std::size_t i = 0; i < robot.variables().size(); ++i)
+        if (robot.variables()[i].name == joint) index = static_cast<int>(i);
+      ASSERT_GE(index, 0) << joint;
+      const geo::Variable& v = robot.variables()[static_cast<std::size_t>(index)];
+      std::vector<double> values;
+      if (joint.find("finger") != std::string::npos)
+        values = {0.0, 0.28, v.upper};
+      else if (v.kind == geo::VariableKind::kWrappingAngle)
+        for (int k = 0; k < 12; ++k) values.push_back(-std::numbers::pi + k * std::numbers::pi / 6);
+      else
+        for (int k = 0; k <= 24; ++k) values.push_back(v.lower + (v.upper - v.lower) * k / 24.0);
+      axes.emplace_back(index, values);
     }
-    ASSERT_GE(elbow, 0);
-    ASSERT_GE(roll, 0);
     std::vector<double> q = world->initialConfiguration(pr2);
-    const double lower = robot.variables()[static_cast<std::size_t>(elbow)].lower;
-    int meshTouches = 0, hullTouches = 0;
-    for (geo::CollisionDetail detail : {geo::CollisionDetail::kFine, geo::CollisionDetail::kSearch}) {
-      geo::CollisionChecker checker(world, detail);
-      for (int i = 0; i <= 24; ++i)
-        for (int j = 0; j < 12; ++j) {
-          q[static_cast<std::size_t>(elbow)] = lower * i / 24.0;
-          q[static_cast<std::size_t>(roll)] = -std::numbers::pi + j * std::numbers::pi / 6;
-          geo::CollisionReport report;
-          checker.selfCollides(geo::ComposedRobot(pr2), q, &report);
-          for (const geo::CollisionPair& p : report.pairs)
-            if ((p.a.link == upper && p.b.link == fore) || (p.a.link == fore && p.b.link == upper)) {
-              (detail == geo::CollisionDetail::kFine ? meshTouches : hullTouches) += 1;
-              break;
-            }
-        }
+    int meshTouches = 0, hullTouches = 0, configurations = 0;
+    const auto touches = [&](geo::CollisionChecker& checker) {
+      geo::CollisionReport report;
+      checker.selfCollides(geo::ComposedRobot(pr2), q, &report);
+      for (const geo::CollisionPair& pair : report.pairs)
+        if ((pair.a.link == a && pair.b.link == b) || (pair.a.link == b && pair.b.link == a)) return true;
+      return false;
+    };
+    std::vector<std::size_t> at(axes.size(), 0);
+    while (true) {
+      for (std::size_t k = 0; k < axes.size(); ++k) q[static_cast<std::size_t>(axes[k].first)] = axes[k].second[at[k]];
+      ++configurations;
+      meshTouches += touches(fine);
+      hullTouches += touches(search);
+      std::size_t k = 0;
+      while (k < axes.size() && ++at[k] == axes[k].second.size()) at[k++] = 0;
+      if (k == axes.size()) break;
     }
-    EXPECT_EQ(meshTouches, 0) << side;
-    EXPECT_GT(hullTouches, 0) << side;
+    EXPECT_EQ(meshTouches, 0) << p.a << " -- " << p.b << " of " << configurations;
+    EXPECT_GT(hullTouches, 0) << p.a << " -- " << p.b << " of " << configurations;
   }
 }
 
