@@ -24,16 +24,25 @@ namespace {
 using yaml::Document;
 using yaml::Map;
 
+// One way to reach a goal: the `at` of a goal position in YAML flow style. `suffix` names the
+// position (`o-goal` when empty, else `o-goal-<suffix>`, an option of `any-of`); `empty`: a region
+// that no configuration satisfies (min above max), an option the generator drops.
+struct GoalOption {
+  std::string suffix, at;
+  bool empty = false;
+  std::string where;  // meta file name:line of the option, for the note on a dropped one
+};
+
 struct MetaObject {
   std::string name;
   bool movable = true;
-  std::string goal;  // the `at` of its goal position in YAML flow style; empty: no goal
+  std::vector<GoalOption> goal;  // none: no goal; several (`any-of`): a disjunction
   std::vector<std::pair<std::string, std::string>> placements;  // extra (name, at)
 };
 
 struct MetaRobot {
   std::string name;
-  std::string goal;  // `at` of its goal position, empty: none
+  std::vector<GoalOption> goal;
 };
 
 std::string flow(const YAML::Node& node) {
@@ -197,6 +206,38 @@ void checkWorldName(const Document& doc, const geometry::World& world, const YAM
                     s + "'");
 }
 
+// A goal: one `at`, or `{any-of: [{name, at}, ...]}` (a disjunction: the entity ends at one of
+// them). An option's region may be empty (min above max: "wholly inside" a region narrower than
+// the object); such an option is dropped, and at least one must remain.
+std::vector<GoalOption> readGoal(const Document& doc, const YAML::Node& n) {
+  if (!n.IsMap() || !n["any-of"]) return {GoalOption{"", flow(n), false, ""}};
+  Map m(doc, n, "goal", {"any-of"});
+  std::vector<GoalOption> out;
+  std::set<std::string> names;
+  for (const auto& on : doc.sequence(m.get("any-of"), "any-of")) {
+    Map om(doc, on, "goal option", {"name", "at"});
+    GoalOption o;
+    o.suffix = doc.string(om.require("name"), "goal option name");
+    if (!pddlName(o.suffix)) doc.fail(om.get("name"), "'" + o.suffix + "' is not a lower-case PDDL name");
+    if (!names.insert(o.suffix).second) doc.fail(om.get("name"), "duplicate goal option '" + o.suffix + "'");
+    const YAML::Node at = om.require("at");
+    o.at = flow(at);
+    const SourceLocation at0 = doc.at(on);
+    o.where = std::filesystem::path(at0.file).filename().string() + ":" + std::to_string(at0.line);
+    if (at.IsMap() && at["region"] && at["region"].IsMap()) {
+      Map rm(doc, at["region"], "region", {"min", "max", "yaw"});
+      auto lo = doc.numbers(rm.require("min"), "region min [x, y]", 2);
+      auto hi = doc.numbers(rm.require("max"), "region max [x, y]", 2);
+      o.empty = lo[0] > hi[0] || lo[1] > hi[1];
+    }
+    out.push_back(std::move(o));
+  }
+  if (out.empty()) doc.fail(m.get("any-of"), "any-of needs at least one option");
+  if (std::all_of(out.begin(), out.end(), [](const GoalOption& o) { return o.empty; }))
+    doc.fail(m.get("any-of"), "every option of any-of is an empty region: the goal cannot be reached");
+  return out;
+}
+
 void readRobots(const Document& doc, const Map& top, Meta& meta) {
   for (const auto& n : doc.sequence(top.require("robots"), "robots")) {
     MetaRobot r;
@@ -204,7 +245,7 @@ void readRobots(const Document& doc, const Map& top, Meta& meta) {
     if (n.IsMap()) {
       Map m(doc, n, "robot", {"name", "goal"});
       nameNode = m.require("name");
-      if (m.has("goal")) r.goal = flow(m.get("goal"));
+      if (m.has("goal")) r.goal = readGoal(doc, m.get("goal"));
     }
     r.name = doc.string(nameNode, "robot name");
     checkWorldName(doc, *meta.world, nameNode, r.name, false);
@@ -221,7 +262,7 @@ void readObjects(const Document& doc, const Map& top, Meta& meta) {
     checkWorldName(doc, *meta.world, m.get("name"), o.name, true);
     if (!meta.names.insert(o.name).second) doc.fail(m.get("name"), "duplicate '" + o.name + "'");
     if (m.has("movable")) o.movable = doc.boolean(m.get("movable"), "movable");
-    if (m.has("goal")) o.goal = flow(m.get("goal"));
+    if (m.has("goal")) o.goal = readGoal(doc, m.get("goal"));
     for (const auto& pn : doc.sequence(m.get("placements"), "placements", true)) {
       Map pm(doc, pn, "placement", {"name", "at"});
       std::string pname = doc.string(pm.require("name"), "placement name");
@@ -283,6 +324,7 @@ struct BasicFacts {
   std::vector<Composition> comps;
   std::vector<std::pair<std::string, std::string>> paths, connections;
   std::vector<std::string> initial, goals, specific;
+  std::vector<std::string> notes;  // comments of the problem file: goal options left out
 
   void bothWays(std::vector<std::pair<std::string, std::string>>& list, const std::string& a, const std::string& b) {
     list.emplace_back(a, b);
@@ -290,19 +332,32 @@ struct BasicFacts {
   }
 };
 
-// The start position of `name` (where it is at first) and its goal position when it has one; the
-// positions it owns.
-std::vector<std::string> addStartAndGoal(const std::string& name, const std::string& road, const std::string& goal,
-                                         BasicFacts& f) {
+// The start position of `name` (where it is at first) and its goal positions when it has a goal
+// (one per option of `any-of` that is not empty: the goal is their disjunction); the positions
+// it owns.
+std::vector<std::string> addStartAndGoal(const std::string& name, const std::string& road,
+                                         const std::vector<GoalOption>& goal, BasicFacts& f) {
   std::vector<std::string> own{name + "-start"};
   f.positions.push_back({name + "-start", name, road, "initial"});
   f.specific.push_back("(is-specific-pos " + name + "-start init)");
   f.initial.push_back("(on " + name + " " + name + "-start)");
-  if (!goal.empty()) {
-    f.positions.push_back({name + "-goal", name, road, goal});
-    f.specific.push_back("(is-specific-pos " + name + "-goal goal)");
-    f.goals.push_back("(on " + name + " " + name + "-goal)");
-    own.push_back(name + "-goal");
+  std::vector<std::string> atoms;
+  for (const GoalOption& o : goal) {
+    const std::string p = name + "-goal" + (o.suffix.empty() ? "" : "-" + o.suffix);
+    if (o.empty) {
+      f.notes.push_back(p + " left out: its region (" + o.where + ") is empty, no placement satisfies it");
+      continue;
+    }
+    f.positions.push_back({p, name, road, o.at});
+    f.specific.push_back("(is-specific-pos " + p + " goal)");
+    atoms.push_back("(on " + name + " " + p + ")");
+    own.push_back(p);
+  }
+  if (atoms.size() == 1) f.goals.push_back(atoms[0]);
+  if (atoms.size() > 1) {
+    std::string g = "(or";
+    for (const auto& a : atoms) g += " " + a;
+    f.goals.push_back(g + ")");
   }
   return own;
 }
@@ -444,6 +499,7 @@ std::string problemText(const std::filesystem::path& metaFile, const GeneratedPr
   std::ostringstream pr;
   pr << "; Generated by asymov generate from " << metaFile.filename().string() << "; links in "
      << out.linksFile.filename().string() << ".\n";
+  for (const auto& n : f.notes) pr << "; " << n << ".\n";
   pr << "(define (problem " << meta.name << ")\n  (:domain " << (meta.stacking ? "asymov-stack" : "asymov-basic")
      << ")\n  (:objects\n   ";
   for (const auto& r : meta.robots) pr << " " << r.name;
