@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -119,6 +120,48 @@ TEST(Generate, NoGoal) {
   std::string text = meta(example("world.yaml"));
   text = replaced(text, "    goal: {region: {min: [-4.6, -3.0], max: [-3.4, -2.0]}, on: floor}\n", "");
   expectError(text, "", "no goal");
+}
+
+// A goal with several options (`any-of`): one goal position each, and their disjunction; an option
+// whose region is empty (min above max) is left out with a note; the written files load.
+TEST(Generate, AnyOfGoalIsADisjunction) {
+  const std::string region = "{region: {min: [-4.6, -3.0], max: [-3.4, -2.0]}, on: floor}";
+  std::string text = replaced(meta(example("world.yaml")), "goal: " + region,
+                              "goal:\n      any-of:\n        - {name: left, at: " + region +
+                                  "}\n        - {name: right, at: {on: floor}}\n"
+                                  "        - {name: none, at: {region: {min: [1, 0], max: [0, 1]}}}");
+  TempDir dir;
+  GeneratedProblem g = generateBasicProblem(dir.write("meta.yaml", text));
+  EXPECT_NE(g.problem.find("(or (on flat-box flat-box-goal-left) (on flat-box flat-box-goal-right))"),
+            std::string::npos)
+      << g.problem;
+  EXPECT_NE(g.problem.find("(is-specific-pos flat-box-goal-right goal)"), std::string::npos) << g.problem;
+  const int noneLine =
+      1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(text.find("{name: none")), '\n'));
+  EXPECT_NE(g.problem.find("; flat-box-goal-none left out: its region (meta.yaml:" + std::to_string(noneLine) +
+                           ") is empty"),
+            std::string::npos)
+      << g.problem;
+  EXPECT_EQ(g.problem.find("flat-box-goal-none -"), std::string::npos) << g.problem;
+  EXPECT_NE(g.links.find("{name: flat-box-goal-left, entity: flat-box, road: placement, at: {region:"),
+            std::string::npos)
+      << g.links;
+  writeGeneratedProblem(g);
+  EXPECT_NO_THROW(loadLinkedProblem(dir.path() / "out/problem.links.yaml"));
+  // One option left: a plain goal atom.
+  const std::string one = replaced(text, "        - {name: right, at: {on: floor}}\n", "");
+  g = generateBasicProblem(dir.write("meta.yaml", one));
+  EXPECT_NE(g.problem.find("(:goal (and\n    (on flat-box flat-box-goal-left)))"), std::string::npos) << g.problem;
+}
+
+TEST(Generate, AnyOfErrors) {
+  const std::string region = "{region: {min: [-4.6, -3.0], max: [-3.4, -2.0]}, on: floor}";
+  const std::string base = meta(example("world.yaml"));
+  expectError(replaced(base, "goal: " + region, "goal: {any-of: [{name: a, at: {region: {min: [1, 0], max: [0, 1]}}}]}"),
+              "goal: {any-of", "every option of any-of is an empty region");
+  expectError(replaced(base, "goal: " + region, "goal: {any-of: [{name: a, at: any}, {name: a, at: any}]}"),
+              "goal: {any-of", "duplicate goal option 'a'");
+  expectError(replaced(base, "goal: " + region, "goal: {any-of: []}"), "goal: {any-of", "at least one option");
 }
 
 TEST(Generate, UnknownKey) {
