@@ -26,6 +26,7 @@ static:
     shapes: [{box: {size: [0.5, 0.4, 0.001]}, pose: {xyz: [0.75, 0, 0.0005]}}]
   - name: rail
     color: [0.5, 0.5, 0.55]
+    collides: false   # drawn only: the carriage runs under it (joint x), it never moves up
     shapes: [{box: {size: [2.2, 0.1, 0.05]}, pose: {xyz: [0, 0, 0.93]}}]
 
 models:

@@ -22,6 +22,7 @@ static:
     surfaces: [{name: top, pose: {xyz: [0, 0, 0]}, size: [1.8, 0.02]}]
   - name: rail
     color: [0.5, 0.5, 0.55]
+    collides: false   # drawn only: the carriage runs under it (joint x), it never moves up
     shapes: [{box: {size: [2.2, 0.1, 0.05]}, pose: {xyz: [0, 0, 0.93]}}]
 
 models:
