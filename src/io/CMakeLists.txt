@@ -35,6 +35,11 @@ add_library(asymov_io
   links_loader.cpp
   links_validation.cpp
   mesh_reader.cpp
+  tamp_check.cpp
+  tamp_names.cpp
+  tamp_robot.cpp
+  tamp_xml.cpp
+  tamp_xml_world.cpp
   urdf_loader.cpp
   urdf_xml_check.cpp
   world_approach.cpp
