@@ -88,8 +88,11 @@ void addImportTampCommand(CLI::App& app, int& exitCode) {
     if (!opts->quiet)
       for (const auto& d : import.diagnostics) fmt::print(stderr, "{}\n", d.str());
     if (!opts->quiet) {
-      fmt::print("wrote {}/world.yaml ({} meshes {})\n", opts->out, import.meshCopies.size(),
-                 o.copyMeshes ? "copied" : "referenced");
+      if (o.copyMeshes)
+        fmt::print("wrote {}/world.yaml ({} meshes copied into {}/meshes)\n", opts->out, import.meshCopies.size(),
+                   opts->out);
+      else
+        fmt::print("wrote {}/world.yaml (meshes referenced relative to it)\n", opts->out);
       for (const auto& line : import.summary) fmt::print("  {}\n", line);
       if (check.collisions.empty())
         fmt::print("initial state: no collision\n");

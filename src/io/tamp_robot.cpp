@@ -3,8 +3,10 @@
 #include <fmt/core.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 
 #include "core/error.hpp"
 #include "geometry/pose.hpp"
@@ -189,9 +191,12 @@ std::string RobotWriter::robot(const TampRobot& r, std::vector<Eigen::Vector3d>&
   if (hasBase()) groups += "      base: [x, y, theta]\n";
   if (r.moveBase && hasBase()) moving.insert(moving.end(), {"x", "y", "theta"});
   if (!r.moveBase)
-    note(r.moveBaseLine, "robot '" + r.name + "': <movebase> false: the base joints are left out of the group it "
-                                              "moves (moves: " + std::string(r.moveBase ? "base-torso-arms" : "torso-arms") +
-                             "), so they keep their initial values");
+    note(r.moveBaseLine, "robot '" + r.name + "': <movebase> false: the base joints x, y, theta are left out of the "
+                                              "group it moves (moves: torso-arms): they keep their initial values");
+  else if (!hasBase())
+    warn(r.moveBaseLine ? r.moveBaseLine : r.line,
+         "robot '" + r.name + "': <movebase> true, but the URDF has no mobile base (joints x, y, theta): the base "
+                              "stays where <basepose> puts it");
   joint(r, kTorso, r.line, "the format's <torso> is the PR2's torso lift");
   groups += std::string("      torso: [") + kTorso + "]\n";
   moving.push_back(kTorso);

@@ -409,6 +409,11 @@ Eigen::AlignedBox3d Converter::workspace(const std::vector<Eigen::Vector3d>& rob
   const Eigen::Vector3d margin(1.0, 1.0, 0.1);
   Eigen::AlignedBox3d out(box.min() - margin, box.max() + margin);
   out.max().z() = std::max(out.max().z(), top);
+  // Whole millimetres, outwards.
+  for (int k = 0; k < 3; ++k) {
+    out.min()(k) = std::floor(out.min()(k) * 1000 - 1e-6) / 1000;
+    out.max()(k) = std::ceil(out.max()(k) * 1000 + 1e-6) / 1000;
+  }
   return out;
 }
 
@@ -463,6 +468,7 @@ std::string Converter::worldYaml() {
       scene.hasStatic = true;
     }
   if (!scene.hasStatic) scene.floor = 0.0;
+  scene.floor = std::round(scene.floor * 1e6) / 1e6;  // meshes are single precision
   const detail::TampRobotYaml robots = detail::tampRobotsYaml(p_, scene, outDir_, o_, out_.diagnostics);
   const Eigen::AlignedBox3d ws = workspace(robots.bases);
   std::string y = "# Imported by `asymov import-tamp-xml` from " + fs::path(p_.file).filename().string() +

@@ -126,7 +126,10 @@ TEST(TampXml, ImportsHanoiIntoAWorldThatLoads) {
   // The table's support is 1.5 cm above its mesh: reported at the <sssp> line, kept.
   EXPECT_NE(find(in, 82, "tops out at 0.7653"), nullptr) << all(in);
   // The cups: their hulls overlap over each other's handles, their meshes do not.
-  EXPECT_NE(find(in, 0, "rule 'mesh-model'"), nullptr) << all(in);
+  EXPECT_NE(find(in, 0, "the convex hulls of disc1, disc2, disc3, peg1 collide in the initial state where their meshes "
+                       "do not: rule 'mesh-model'"),
+            nullptr)
+      << all(in);
   EXPECT_TRUE(check.collisions.empty()) << check.collisions.front();
   // The base does not move; the robot starts where the file says.
   const auto pr2 = *world->findRobot("pr2");
@@ -182,6 +185,23 @@ TEST(TampXml, AGraspTemplateThatIsNoRotationIsRepairedByItsType) {
   const auto& grasps = world->grasps(*world->findRobot("a"));
   ASSERT_EQ(grasps.size(), 16u);  // the top family on both grippers; the pinch one dropped
   EXPECT_TRUE(grasps[0].frameToObject.inverse().linear().col(0).isApprox(Eigen::Vector3d(0, 0, -1), 1e-9));
+}
+
+// The imported worlds in examples/tamp-benchmark are what examples/tamp-benchmark/import.sh makes.
+TEST(TampXml, BundledWorldsAreUpToDate) {
+  TampImportOptions o = options();
+  o.copyMeshes = false;
+  o.pddlProblem = kBench / "problem1/hanoi_pb_3.pddl";
+  o.meshCollisionBodies = {"disc1", "disc2", "disc3", "peg1"};  // rule 'mesh-model', as tested above
+  EXPECT_EQ(asymov::io::importTampXml(kHanoi, kBench / "hanoi3", o).worldYaml,
+            asymov::testing::readFile(kBench / "hanoi3/world.yaml"));
+  o.pddlProblem = kBench / "problem2/blocksworld_pb_C.pddl";
+  o.meshCollisionBodies.clear();
+  o.baseHeight = asymov::io::TampBaseHeight::kFloor;
+  EXPECT_EQ(asymov::io::importTampXml(kBlocks, kBench / "blocksworld-C", o).worldYaml,
+            asymov::testing::readFile(kBench / "blocksworld-C/world.yaml"));
+  auto world = asymov::io::loadWorld(kBench / "blocksworld-C/world.yaml");
+  EXPECT_EQ(world->objectIds().size(), 3u);
 }
 
 TEST(TampXml, BaseHeightRuleFloorPutsTheBaseOnTheFloor) {
