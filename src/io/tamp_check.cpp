@@ -37,7 +37,8 @@ TampImport importAndWriteTampXml(const fs::path& file, const fs::path& outDir, T
   writeTampImport(import, outDir);
   auto world = loadWorld(outDir / "world.yaml");
   Checked c = checkWorld(world);
-  if (options.meshCollisionBodies.empty() && c.fine.empty() && !c.search.empty()) {
+  if (options.meshCollisionBodies.empty() && options.objectCollisionModel.empty() && c.fine.empty() &&
+      !c.search.empty()) {
     // Only the hulls touch: the bodies of pairs between objects and static bodies.
     std::set<std::string> bodies;
     bool robotInvolved = false;

@@ -62,15 +62,20 @@ Template readTemplate(const fs::path& file, const fs::path& urdf) {
     throw InputError(SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, e.msg);
   }
   std::error_code ec;
-  for (const auto& robot : root["robots"]) {
-    if (!robot["urdf"]) continue;
-    const fs::path path = file.parent_path() / robot["urdf"].as<std::string>();
-    if (!fs::equivalent(path, urdf, ec)) continue;
-    for (const auto& pair : robot["disabled_collisions"])
-      if (pair.IsSequence() && pair.size() == 2)
-        out.disabled.emplace_back(pair[0].as<std::string>(), pair[1].as<std::string>());
-    if (robot["collision_model"]) out.collisionModel = robot["collision_model"].as<std::string>();
-    return out;
+  try {
+    for (const auto& robot : root["robots"]) {
+      if (!robot["urdf"]) continue;
+      const fs::path path = file.parent_path() / robot["urdf"].as<std::string>();
+      if (!fs::equivalent(path, urdf, ec)) continue;
+      for (const auto& pair : robot["disabled_collisions"])
+        if (pair.IsSequence() && pair.size() == 2)
+          out.disabled.emplace_back(pair[0].as<std::string>(), pair[1].as<std::string>());
+      if (robot["collision_model"]) out.collisionModel = robot["collision_model"].as<std::string>();
+      return out;
+    }
+  } catch (const YAML::Exception& e) {
+    throw InputError(SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1},
+                     "not the robots of a world file (--robot-template): " + e.msg);
   }
   throw InputError(SourceLocation{file.string(), 0, 0},
                    "no robot of this world file loads the URDF '" + urdf.string() + "' (--robot-template)");

@@ -149,7 +149,7 @@ struct TampCheck {
 };
 
 // importTampXml, writeTampImport, then the written world loaded and its initial state checked.
-// Rule 'mesh-model' (unless options.meshCollisionBodies is already given): the objects and
+// Rule 'mesh-model' (unless options.meshCollisionBodies or objectCollisionModel is given): the objects and
 // static bodies whose convex hulls collide where their meshes do not (cups stacked over each
 // other's handles) get `collision_model: mesh`, with a note, and the world is written again.
 TampImport importAndWriteTampXml(const std::filesystem::path& file, const std::filesystem::path& outDir,

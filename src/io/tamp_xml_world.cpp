@@ -159,7 +159,10 @@ class Converter {
     for (const auto& v : b.mesh.vertices) b.worldBox.extend(b.pose * v);
     b.color = meshColor(obj.mesh);
     if (o_.copyMeshes) {
-      b.meshPath = "meshes/" + obj.geom;
+      // Below DIR/meshes whatever the file wrote (a path out of its folder keeps its file name only).
+      const fs::path geom = fs::path(obj.geom).lexically_normal();
+      const bool inside = geom.is_relative() && !geom.empty() && *geom.begin() != "..";
+      b.meshPath = "meshes/" + (inside ? geom : geom.filename()).generic_string();
       bool known = false;
       for (const auto& [src, dst] : out_.meshCopies) known = known || dst == b.meshPath;
       if (!known) out_.meshCopies.emplace_back(obj.mesh, b.meshPath);

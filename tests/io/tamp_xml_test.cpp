@@ -204,6 +204,41 @@ TEST(TampXml, BundledWorldsAreUpToDate) {
   EXPECT_EQ(world->objectIds().size(), 3u);
 }
 
+TEST(TampXml, FixedGraspsStablePosesAndTheirChecks) {
+  TempDir dir;
+  dir.write("p_meshes/box.obj", kBox);
+  // A fixed top grasp whose x axis is not down (a warning), a stable pose lying on its side 2 cm
+  // up, one that is no rotation (dropped), and a support region on a static body.
+  const std::string a = "<obj><name>a</name><geom>box.obj</geom><pose>1 0 0 0.5 0 1 0 0 0 0 1 0.3</pose>\n"
+                        "<moveable>true</moveable><grasps>\n<gf type=\"top\">\n"
+                        "<template>1 0 0 0 0 1 0 0 0 0 1 0.1</template></gf></grasps>\n"
+                        "<sop><template>1 0 0 0 0 -1 0 1 0</template><axis>0 0 1</axis><distance>0.02</distance></sop>\n"
+                        "<sop><template>1 1 1 0 0 0 0 0 0</template><axis>0 0 1</axis></sop></obj>\n";
+  const std::string t = "<obj><name>t</name><geom>box.obj</geom><pose>1 0 0 0 0 1 0 0 0 0 1 0</pose>\n"
+                        "<moveable>false</moveable><sssp><xmin>0</xmin><xmax>0.8</xmax><ymin>-0.2</ymin>"
+                        "<ymax>0.2</ymax><zmin>0.3</zmin><zmax>0.3</zmax></sssp></obj>\n";
+  const fs::path file = dir.write("p_xml/p.xml", "<problem><objects>\n" + a + t +
+                                                     "</objects><robots><robot><name>pr2</name>"
+                                                     "<movebase>true</movebase></robot></robots></problem>\n");
+  const TampImport in = asymov::io::importTampXml(file, dir.path() / "out", options());
+  EXPECT_NE(find(in, 5, "a top grasp whose gripper x axis (its way in) is [1, 0, 0]"), nullptr) << all(in);
+  EXPECT_NE(find(in, 7, "is not a rotation: rule 'drop'"), nullptr) << all(in);
+  EXPECT_NE(in.worldYaml.find("moves: base-torso-arms"), std::string::npos);
+  asymov::io::writeTampImport(in, dir.path() / "out");
+  auto world = asymov::io::loadWorld(dir.path() / "out/world.yaml");
+  const auto object = *world->findRobot("a");
+  ASSERT_EQ(world->grasps(object).size(), 2u);  // one fixed grasp per gripper
+  EXPECT_NEAR(world->grasps(object)[0].frameToObject.translation().z(), -0.1, 1e-12);
+  ASSERT_EQ(world->placements(object).size(), 1u);
+  const auto& offset = world->placements(object)[0].offset;
+  EXPECT_NEAR(offset.translation().z(), 0.021, 1e-12);  // distance + the 1 mm clearance
+  EXPECT_TRUE(offset.linear().col(1).isApprox(Eigen::Vector3d(0, 0, 1), 1e-9));
+  ASSERT_EQ(world->surfaces().size(), 1u);
+  EXPECT_EQ(world->surfaces()[0].name, "t/sssp-0");
+  EXPECT_TRUE(world->surfaces()[0].size.isApprox(Eigen::Vector2d(0.8, 0.4)));
+  EXPECT_TRUE(world->surfaces()[0].pose.translation().isApprox(Eigen::Vector3d(0.4, 0, 0.3)));
+}
+
 TEST(TampXml, BaseHeightRuleFloorPutsTheBaseOnTheFloor) {
   TempDir dir;
   TampImportOptions o = options();
