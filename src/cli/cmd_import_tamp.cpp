@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 #include <string>
@@ -100,6 +101,11 @@ void addImportTampCommand(CLI::App& app, int& exitCode) {
         fmt::print("initial state: {} collisions{}\n", check.collisions.size(),
                    check.hullsOnly ? " of the search's convex hulls only" : "");
       for (const auto& line : check.collisions) fmt::print("  {}\n", line);
+      const bool self = std::any_of(check.collisions.begin(), check.collisions.end(),
+                                    [](const std::string& l) { return l.rfind("self-collision", 0) == 0; });
+      if (self && opts->robotTemplate.empty())
+        fmt::print("  (no --robot-template: the robot has no disabled_collisions; "
+                   "examples/robots/pr2-world.yaml disables the PR2's link pairs that always overlap)\n");
     }
     exitCode = toInt(ExitCode::kSuccess);
   });

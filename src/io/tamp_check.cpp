@@ -37,12 +37,15 @@ TampImport importAndWriteTampXml(const fs::path& file, const fs::path& outDir, T
   writeTampImport(import, outDir);
   auto world = loadWorld(outDir / "world.yaml");
   Checked c = checkWorld(world);
-  if (options.meshCollisionBodies.empty() && options.objectCollisionModel.empty() && c.fine.empty() &&
-      !c.search.empty()) {
-    // Only the hulls touch: the bodies of pairs between objects and static bodies.
+  if (options.meshCollisionBodies.empty() && options.objectCollisionModel.empty() && !c.search.empty()) {
+    // The pairs between objects and static bodies where only the hulls touch.
     std::set<std::string> bodies;
     bool robotInvolved = false;
     for (const auto& pair : c.search.pairs) {
+      const bool meshesToo = std::any_of(c.fine.pairs.begin(), c.fine.pairs.end(), [&](const auto& f) {
+        return (f.a == pair.a && f.b == pair.b) || (f.a == pair.b && f.b == pair.a);
+      });
+      if (meshesToo) continue;
       const std::string a = bodyName(*world, pair.a), b = bodyName(*world, pair.b);
       if (a.empty() || b.empty()) {
         robotInvolved = true;
@@ -61,7 +64,7 @@ TampImport importAndWriteTampXml(const fs::path& file, const fs::path& outDir, T
            "the convex hulls of " + names +
                " collide in the initial state where their meshes do not: rule 'mesh-model': their meshes get "
                "collision_model: mesh (the search checks the triangles)" +
-               (robotInvolved ? "; hull collisions with the robot remain" : "")});
+               (robotInvolved ? "; the robot's hull collisions are left as they are" : "")});
       writeTampImport(import, outDir);
       world = loadWorld(outDir / "world.yaml");
       c = checkWorld(world);
