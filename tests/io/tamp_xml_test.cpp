@@ -279,6 +279,11 @@ TEST(TampXml, MalformedFilesAreErrorsAtTheirLine) {
   const std::string attach = readError(dir, "<problem><objects>\n" + object("a", ok).insert(5, "<attachments>\n<name>zz</name></attachments>") +
                                                 "</objects></problem>\n");
   EXPECT_EQ(attach, file + ":3: error: object 'a' lists 'zz' in its <attachments>, which is no object of the file");
+  EXPECT_EQ(readError(dir, "<problem><robots>\n<robot><name>r</name>\n<left_arm>0.5 0 0</left_arm></robot></robots></problem>"),
+            file + ":3: error: robot 'r' <left_arm> must be 7 numbers (the arm's 7 joint values, shoulder to wrist), got 3");
+  EXPECT_EQ(readError(dir, "<problem><objects>\n" + object("a", ok).replace(object("a", ok).find("true"), 4, "yes") +
+                               "</objects></problem>\n"),
+            file + ":4: error: object 'a' <moveable> must be true or false, got 'yes'");
   EXPECT_EQ(readError(dir, "<problem><objects>\n" + object("a", ok) + object("a", ok) + "</objects></problem>\n"),
             file + ":5: error: two objects are named 'a' (the other at line 2)");
 }
