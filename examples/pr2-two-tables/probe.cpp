@@ -1,7 +1,7 @@
-// The probe behind NOTES.md (temporary, for the lead): collision checks, finger calibration, the
+// The probe behind geometry.md: collision checks, finger calibration, the
 // doorway, inverse kinematics of the carry and of the grasps, approach lines and the joint-space
 // straight lines from the tuck, on examples/pr2-two-tables/world.yaml. Built only with
-// cmake -DASYMOV_PR2_TWO_TABLES_PROBE=ON (tests/e2e/CMakeLists.txt); commands and options: NOTES.md.
+// cmake -DASYMOV_PR2_TWO_TABLES_PROBE=ON (tests/e2e/CMakeLists.txt); commands and options: geometry.md.
 #include <fmt/core.h>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 # The PR2 of ../robots/pr2_description in two rooms joined by a doorway: two boxes stand on
 # table-1 in the west room, and the PR2 brings both to table-2 in the east room, one in each
-# gripper. Configurations and the figures behind them: NOTES.md.
+# gripper. Configurations and the figures behind them: geometry.md.
 asymov_world: 1
 name: pr2-two-tables
 workspace: {min: [-2.2, -1.3, 0], max: [2.2, 1.3, 2.0]}
@@ -46,13 +46,9 @@ robots:
       left_arm: [l_shoulder_pan_joint, l_shoulder_lift_joint, l_upper_arm_roll_joint, l_elbow_flex_joint,
                  l_forearm_roll_joint, l_wrist_flex_joint, l_wrist_roll_joint]
       head: [head_pan_joint, head_tilt_joint]
-      # Base and both arms (torso, head and grippers keep their initial values).
-      base_arms: [x, y, theta,
-                  r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint,
-                  r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint,
-                  l_shoulder_pan_joint, l_shoulder_lift_joint, l_upper_arm_roll_joint, l_elbow_flex_joint,
-                  l_forearm_roll_joint, l_wrist_flex_joint, l_wrist_roll_joint]
-    moves: base_arms
+    # The roadmaps move the base; an arm moves alone between the base's roadmap and a grasp
+    # (the links file's `reach`), the torso, the head and the other arm still.
+    moves: base
     frames:
       # The tool frames between the finger tips (0.18 m along the palm's x axis); the fingers and
       # their tips may touch what the gripper holds.
@@ -62,7 +58,7 @@ robots:
          touch_links: [l_gripper_l_finger_link, l_gripper_r_finger_link, l_gripper_l_finger_tip_link, l_gripper_r_finger_tip_link]}
     # The first 16 pairs as in ../robots/pr2-world.yaml (why: there). The last six have convex
     # hulls (what the search checks) that overlap where their meshes touch nowhere in the joint
-    # range (tests/e2e/pr2_two_tables_world_test.cpp, NOTES.md): each upper arm and its forearm
+    # range (tests/e2e/pr2_two_tables_world_test.cpp, geometry.md): each upper arm and its forearm
     # (across the elbow flex and forearm roll joints) whenever the elbow is bent past -1.8 rad
     # (the tuck below bends it to -1.862), and each forearm and its two finger links (across the
     # wrist flex, wrist roll and finger joints) when the wrist is bent past -1.77 rad with the
@@ -94,7 +90,7 @@ robots:
     # gripper's tool frame 0.35 m ahead of the base centre, 0.10 m right, 1.30 m high, pointing
     # 1.2 rad left of ahead; the left arm the mirror image). The same arm values are the carry
     # configuration of each arm (a box held by any of its grasps stays within 0.341 m of the
-    # base's centre line, the base's half width being 0.334 m). NOTES.md.
+    # base's centre line, the base's half width being 0.334 m). geometry.md.
     initial:
       x: -1.2
       y: 0.8

@@ -100,9 +100,11 @@ post::Trajectories postprocessSolution(const hybrid::HybridProblem& problem, con
   const double postSeconds = postTimer.seconds();
   fmt::print(
       "trajectories: path length {:.2f} -> {:.2f} after shortcuts; makespan {:.1f} s sequential, {:.1f} s "
-      "coordinated; fine check {} ({} samples every {:.4f} s)\n",
+      "coordinated; fine check {} ({} samples{})\n",
       t.pathLengthBefore, t.pathLengthAfter, t.makespanSequential, t.makespanCoordinated,
-      t.check.ok ? "collision-free" : "FAILED", t.check.samples, t.check.timeStep);
+      t.check.ok ? "collision-free" : "FAILED", t.check.samples,
+      t.check.resolution > 0.0 ? fmt::format(", no point moving more than {:.3f} m between two", t.check.resolution)
+                               : fmt::format(" every {:.4f} s", t.check.timeStep));
   for (const auto& c : t.check.collisions) fmt::print("  collision: {}\n", c);
   for (const auto& n : t.notes) fmt::print("  note: {}\n", n);
   if (!o.quiet) fmt::print("time: post-processing {:.3f} s\n", postSeconds);

@@ -340,33 +340,6 @@ void GeometricModel::addGraspsAt(int p, EntityId only) {
   }
 }
 
-std::optional<Config> GeometricModel::withHeld(const Unit& T, const EntityInfo& c, int grasp, Config q) const {
-  if (T.held.empty()) return q;
-  const std::vector<bool> reach =
-      c.reachGroup >= 0 ? world().groupVariables(c.robot, c.reachGroup) : std::vector<bool>(q.size(), false);
-  const geo::Robot& robot = world().robot(c.robot);
-  const std::optional<int> frame = world().graspFrame(c.robot, c.load, grasp);
-  const Eigen::Isometry3d before = robot.framePose(*frame, toStd(q));
-  for (const auto& [v, value] : T.held)
-    if (!reach[static_cast<std::size_t>(v)]) q[v] = value;
-  const Eigen::Isometry3d after = robot.framePose(*frame, toStd(q));
-  if ((after.translation() - before.translation()).norm() > 1e-6 ||
-      !after.linear().isApprox(before.linear(), 1e-6))
-    return std::nullopt;
-  return q;
-}
-
-bool GeometricModel::reachBack(Unit& u, const EntityInfo& c, std::vector<Config>& way) const {
-  const std::vector<bool> reach = world().groupVariables(c.robot, c.reachGroup);
-  Config back = way.back();
-  for (const auto& [v, value] : u.held)
-    if (reach[static_cast<std::size_t>(v)]) back[v] = value;
-  if (u.space->distance(back, way.back()) < 1e-9) return true;
-  if (!u.validator->isValid(back) || !u.validator->checkMotion(way.back(), back)) return false;
-  way.push_back(std::move(back));
-  return true;
-}
-
 void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::RobotId object, int g) {
   // The way in to a resting object, as its grasp declares it (geometry::GraspApproach): the same
   // configuration with the base moved `distance` along the horizontal part of the approach

@@ -1,6 +1,7 @@
 // The approach of an arm to a grasp node (GeometricModel::armApproach, addGraspNodes; a planar
 // base's is GeometricModel::addApproach, in geometric_model.cpp): docs/world-format.md
-// "Approach".
+// "Approach"; and a reach group's way from the approach back to the values its roadmap holds
+// (withHeld, reachBack: docs/links-format.md, "Joint groups of a composition").
 #include <stdexcept>
 
 #include "hybrid/geometric_model.hpp"
@@ -28,7 +29,13 @@ std::optional<std::vector<Config>> GeometricModel::armApproach(Unit& T, Unit& F,
   if (!frame) return std::vector<Config>{};
   const motion::FrameKinematics kinematics(robot, *frame);
   const Eigen::Vector3d out = kinematics.forward(q).linear() * approach->direction * approach->distance;
-  motion::StraightLine line = motion::followStraightLine(kinematics, *T.space, q, out);
+  // With a reach group (a mobile manipulator's arm), the group alone follows the line.
+  const int reach = F.entity.valid() ? problem_->entity(F.entity).reachGroup : -1;
+  const motion::MaskedKinematics armOnly(kinematics,
+                                         reach >= 0 ? w.groupVariables(T.robot.robot(), reach) : std::vector<bool>{});
+  motion::StraightLine line =
+      motion::followStraightLine(reach >= 0 ? static_cast<const motion::KinematicModel&>(armOnly) : kinematics,
+                                 *T.space, q, out);
   if (!line.ok()) return std::nullopt;
   for (Unit* u : {&T, &F})
     for (std::size_t k = 1; k < line.waypoints.size(); ++k)
@@ -36,6 +43,33 @@ std::optional<std::vector<Config>> GeometricModel::armApproach(Unit& T, Unit& F,
           !u->validator->checkMotion(line.waypoints[k - 1], line.waypoints[k]))
         return std::nullopt;
   return std::move(line.waypoints);
+}
+
+std::optional<Config> GeometricModel::withHeld(const Unit& T, const EntityInfo& c, int grasp, Config q) const {
+  if (T.held.empty()) return q;
+  const std::vector<bool> reach =
+      c.reachGroup >= 0 ? world().groupVariables(c.robot, c.reachGroup) : std::vector<bool>(q.size(), false);
+  const geo::Robot& robot = world().robot(c.robot);
+  const std::optional<int> frame = world().graspFrame(c.robot, c.load, grasp);
+  const Eigen::Isometry3d before = robot.framePose(*frame, std::vector<double>(q.data(), q.data() + q.size()));
+  for (const auto& [v, value] : T.held)
+    if (!reach[static_cast<std::size_t>(v)]) q[v] = value;
+  const Eigen::Isometry3d after = robot.framePose(*frame, std::vector<double>(q.data(), q.data() + q.size()));
+  if ((after.translation() - before.translation()).norm() > 1e-6 ||
+      !after.linear().isApprox(before.linear(), 1e-6))
+    return std::nullopt;
+  return q;
+}
+
+bool GeometricModel::reachBack(Unit& u, const EntityInfo& c, std::vector<Config>& way) const {
+  const std::vector<bool> reach = world().groupVariables(c.robot, c.reachGroup);
+  Config back = way.back();
+  for (const auto& [v, value] : u.held)
+    if (reach[static_cast<std::size_t>(v)]) back[v] = value;
+  if (u.space->distance(back, way.back()) < 1e-9) return true;
+  if (!u.validator->isValid(back) || !u.validator->checkMotion(way.back(), back)) return false;
+  way.push_back(std::move(back));
+  return true;
 }
 
 std::optional<std::pair<NodeId, NodeId>> GeometricModel::addGraspNodes(Unit& T, Unit& F, const Config& q,

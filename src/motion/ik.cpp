@@ -8,6 +8,13 @@
 
 namespace asymov::motion {
 
+Eigen::MatrixXd MaskedKinematics::jacobian(const Config& q) const {
+  Eigen::MatrixXd j = model_->jacobian(q);
+  for (Eigen::Index c = 0; c < j.cols(); ++c)
+    if (static_cast<std::size_t>(c) >= moving_.size() || !moving_[static_cast<std::size_t>(c)]) j.col(c).setZero();
+  return j;
+}
+
 Eigen::MatrixXd KinematicModel::jacobian(const Config& q) const {
   const int n = static_cast<int>(q.size());
   Eigen::MatrixXd J(6, n);

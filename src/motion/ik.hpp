@@ -12,6 +12,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/rng.hpp"
 #include "motion/config_space.hpp"
@@ -31,6 +32,21 @@ class KinematicModel {
   // angular velocity, both in world coordinates. The default differentiates forward()
   // numerically (central differences; angles are plain coordinates for this).
   virtual Eigen::MatrixXd jacobian(const Config& q) const;
+};
+
+// Another model with only some configuration values moving: the Jacobian's other columns are
+// zero, so that damped least squares leaves those values where they are (an arm following a
+// line with the mobile base still).
+class MaskedKinematics final : public KinematicModel {
+ public:
+  // `moving`: one flag per configuration value. Keeps a reference to `model`.
+  MaskedKinematics(const KinematicModel& model, std::vector<bool> moving) : model_(&model), moving_(std::move(moving)) {}
+  Pose forward(const Config& q) const override { return model_->forward(q); }
+  Eigen::MatrixXd jacobian(const Config& q) const override;
+
+ private:
+  const KinematicModel* model_;
+  std::vector<bool> moving_;
 };
 
 struct IkOptions {

@@ -227,10 +227,17 @@ double travel(const geo::Joint& joint) {
 }
 }  // namespace
 
-double displacementBound(const geo::World& world, const geo::ComposedRobot& robot, const ConfigurationSpace& space) {
+namespace {
+// For each link, the farthest point moved with it (its subtree and the loads held there) from
+// its frame origin over all configurations, and per joint the extra factor of the mimic joints
+// that follow it.
+struct Reach {
+  std::vector<double> reach;      // per link
+  std::vector<double> followers;  // per joint
+};
+
+Reach reachOf(const geo::World& world, const geo::ComposedRobot& robot) {
   const geo::Robot& r = world.robot(robot.robot());
-  if (space.dimension() != r.variableCount())
-    throw std::invalid_argument("displacementBound: the space does not fit the robot");
   const std::size_t links = static_cast<std::size_t>(r.linkCount());
   // How far from its own frame origin a point of each link (or of a load it holds) can be.
   std::vector<double> own(links, 0.0);
@@ -264,6 +271,15 @@ double displacementBound(const geo::World& world, const geo::ComposedRobot& robo
       followers[static_cast<std::size_t>(j.mimic->joint)] +=
           std::abs(j.mimic->multiplier) *
           (j.type == geo::JointType::kPrismatic ? 1.0 : reach[static_cast<std::size_t>(j.child)]);
+  return Reach{std::move(reach), std::move(followers)};
+}
+}  // namespace
+
+double displacementBound(const geo::World& world, const geo::ComposedRobot& robot, const ConfigurationSpace& space) {
+  const geo::Robot& r = world.robot(robot.robot());
+  if (space.dimension() != r.variableCount())
+    throw std::invalid_argument("displacementBound: the space does not fit the robot");
+  const auto [reach, followers] = reachOf(world, robot);
   // Displacement <= sum over groups of c_g * (weighted change of group g) <= sqrt(sum c_g^2) * metric.
   double sum = 0.0;
   for (std::size_t ji = 0; ji < r.joints().size(); ++ji) {
@@ -295,6 +311,34 @@ double displacementBound(const geo::World& world, const geo::ComposedRobot& robo
     }
   }
   return std::max(std::sqrt(sum), 1e-9);
+}
+
+std::vector<double> displacementFactors(const geo::World& world, const geo::ComposedRobot& robot) {
+  const geo::Robot& r = world.robot(robot.robot());
+  const auto [reach, followers] = reachOf(world, robot);
+  std::vector<double> out(static_cast<std::size_t>(r.variableCount()), 0.0);
+  for (std::size_t ji = 0; ji < r.joints().size(); ++ji) {
+    const geo::Joint& j = r.joints()[ji];
+    if (j.mimic) continue;  // counted with its leader
+    const int first = r.firstVariable(static_cast<int>(ji));
+    const double childReach = reach[static_cast<std::size_t>(j.child)];
+    auto set = [&](int k, double c) { out[static_cast<std::size_t>(first + k)] = c; };
+    switch (j.type) {
+      case geo::JointType::kPrismatic: set(0, 1.0 + followers[ji]); break;
+      case geo::JointType::kRevolute: set(0, childReach + followers[ji]); break;
+      case geo::JointType::kPlanar:
+        set(0, 1.0);
+        set(1, 1.0);
+        set(2, childReach);
+        break;
+      case geo::JointType::kFree:
+        for (int k = 0; k < 3; ++k) set(k, 1.0);
+        for (int k = 3; k < 6; ++k) set(k, childReach);
+        break;
+      case geo::JointType::kFixed: break;
+    }
+  }
+  return out;
 }
 
 std::uint64_t obstacleKey(const geo::ComposedRobot& thing, std::span<const double> q) {

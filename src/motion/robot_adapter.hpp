@@ -95,6 +95,13 @@ class RobotClearance final : public ClearanceFunction {
 double displacementBound(const geometry::World& world, const geometry::ComposedRobot& robot,
                          const ConfigurationSpace& space);
 
+// Per configuration value of the robot: how far a point of the robot (or of its loads) moves at
+// most per unit change of that value alone (metres per metre or per radian; a mimic joint's
+// points counted with its leader), by the same reach as displacementBound. A straight-line
+// change dq moves no point more than  sum_i factor_i |dq_i|  (the free joint's rotation
+// values taken as a rotation vector).
+std::vector<double> displacementFactors(const geometry::World& world, const geometry::ComposedRobot& robot);
+
 // A key for lazy validation that identifies a thing and where it is: equal keys for equal
 // (id, configuration) pairs, different keys otherwise (64-bit hash of the exact bits).
 std::uint64_t obstacleKey(const geometry::ComposedRobot& thing, std::span<const double> q);

@@ -7,8 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <set>
 
+#include "motion/robot_adapter.hpp"
 #include "post/timeline.hpp"
 
 namespace asymov::post {
@@ -37,12 +40,102 @@ void trackAt(const Track& track, double t, std::vector<double>& q) {
     q[k] = track.configs[a][k] + f * (track.configs[b][k] - track.configs[a][k]);
 }
 
+double makespanOf(const Trajectories& t) {
+  double makespan = 0.0;
+  for (const TimedStep& ts : t.coordinated) makespan = std::max(makespan, ts.end);
+  for (const Track& track : t.tracks)
+    if (!track.times.empty()) makespan = std::max(makespan, track.times.back());
+  return makespan;
+}
+
+// Every multiple of timeStep up to the makespan, and the makespan.
+std::vector<double> uniformTimes(double makespan, double timeStep) {
+  std::vector<double> times;
+  const std::size_t steps = static_cast<std::size_t>(std::floor(makespan / timeStep + 1e-9));
+  for (std::size_t k = 0; k <= steps; ++k) times.push_back(static_cast<double>(k) * timeStep);
+  if (makespan - static_cast<double>(steps) * timeStep > 1e-9) times.push_back(makespan);
+  return times;
+}
+
+// The times at which no point of a robot (or its loads) has moved more than `resolution` since
+// the time before: per robot, each keyframe interval of its track split into as many parts as
+// its displacement bound there needs (motion::displacementFactors of every composed robot it
+// is in the solution, the largest per value), merged over robots, with every step's start and
+// end (objects appear and disappear there) and the makespan.
+// `finest`: the shortest spacing any motion needed (0 when nothing moves).
+std::vector<double> adaptiveTimes(const geo::World& w, const hybrid::Solution& solution, const Trajectories& t,
+                                  double resolution, double& finest) {
+  finest = std::numeric_limits<double>::infinity();
+  std::map<std::int32_t, std::vector<double>> factors;  // by robot id
+  auto addFactors = [&](const geo::ComposedRobot& robot) {
+    if (!robot.robot().valid()) return;
+    const std::vector<double> f = motion::displacementFactors(w, robot);
+    std::vector<double>& into = factors[robot.robot().value()];
+    if (into.size() < f.size()) into.resize(f.size(), 0.0);
+    for (std::size_t k = 0; k < f.size(); ++k) into[k] = std::max(into[k], f[k]);
+  };
+  for (const hybrid::SolutionStep& s : solution.steps) {
+    addFactors(s.mover);
+    for (const auto& r : s.before.robots) addFactors(r.robot);
+  }
+  for (const auto& r : solution.final.robots) addFactors(r.robot);
+  std::vector<double> times{0.0, makespanOf(t)};
+  for (const TimedStep& ts : t.coordinated) {
+    times.push_back(ts.start);
+    times.push_back(ts.end);
+  }
+  for (const Track& track : t.tracks) {
+    auto it = factors.find(track.thing.value());
+    if (it == factors.end()) continue;  // an object: it moves with its holder
+    const std::vector<double>& f = it->second;
+    for (std::size_t k = 0; k < track.times.size(); ++k) {
+      times.push_back(track.times[k]);
+      if (k == 0) continue;
+      double moved = 0.0;
+      for (std::size_t v = 0; v < f.size() && v < track.configs[k].size(); ++v)
+        moved += f[v] * std::abs(track.configs[k][v] - track.configs[k - 1][v]);
+      const double parts = std::ceil(moved / resolution);
+      const double a = track.times[k - 1], b = track.times[k];
+      if (moved > 0.0 && b > a) finest = std::min(finest, (b - a) / std::max(parts, 1.0));
+      for (double i = 1.0; i < parts; i += 1.0) times.push_back(a + (b - a) * i / parts);
+    }
+  }
+  std::sort(times.begin(), times.end());
+  times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return b - a <= 1e-12; }),
+              times.end());
+  return times;
+}
+
+FineCheck checkAt(std::shared_ptr<const geo::World> world, const hybrid::Solution& solution, const Trajectories& t,
+                  const std::vector<double>& times);
+
 }  // namespace
 
 FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybrid::Solution& solution,
                             const Trajectories& t, double timeStep) {
   if (!world) fail("no world");
   if (!(timeStep > 0.0)) fail("the fine check's time step must be positive");
+  FineCheck check = checkAt(world, solution, t, uniformTimes(makespanOf(t), timeStep));
+  check.timeStep = timeStep;
+  return check;
+}
+
+FineCheck checkTrajectoriesAdaptive(std::shared_ptr<const geo::World> world, const hybrid::Solution& solution,
+                                    const Trajectories& t, double resolution) {
+  if (!world) fail("no world");
+  if (!(resolution > 0.0)) fail("the fine check's resolution must be positive");
+  double finest = 0.0;
+  const std::vector<double> times = adaptiveTimes(*world, solution, t, resolution, finest);
+  FineCheck check = checkAt(world, solution, t, times);
+  check.resolution = resolution;
+  check.timeStep = std::isfinite(finest) ? finest : 0.0;
+  return check;
+}
+
+namespace {
+
+FineCheck checkAt(std::shared_ptr<const geo::World> world, const hybrid::Solution& solution, const Trajectories& t,
+                  const std::vector<double>& times) {
   const geo::World& w = *world;
   const Model m = buildModel(w, solution);
   checkSchedule(m, t.coordinated);
@@ -60,11 +153,6 @@ FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybri
   }
 
   FineCheck check;
-  check.timeStep = timeStep;
-  double makespan = 0.0;
-  for (const TimedStep& ts : t.coordinated) makespan = std::max(makespan, ts.end);
-  for (const Track& track : t.tracks)
-    if (!track.times.empty()) makespan = std::max(makespan, track.times.back());
 
   geo::CollisionChecker checker(world);
   geo::ObstacleSet set(w);
@@ -76,13 +164,7 @@ FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybri
   std::vector<std::pair<std::size_t, std::vector<int>>> approached;
   std::set<std::string> seen;
   geo::CollisionReport report;
-  const std::size_t steps = static_cast<std::size_t>(std::floor(makespan / timeStep + 1e-9));
-  for (std::size_t k = 0; k <= steps + 1; ++k) {
-    double time = static_cast<double>(k) * timeStep;
-    if (k == steps + 1) {
-      if (makespan - static_cast<double>(steps) * timeStep <= 1e-9) break;
-      time = makespan;
-    }
+  for (const double time : times) {
     ++check.samples;
     for (std::size_t r = 0; r < m.robots.size(); ++r) {
       scene.robots[r] = &tl.compositionAt(r, time);
@@ -125,5 +207,7 @@ FineCheck checkTrajectories(std::shared_ptr<const geo::World> world, const hybri
   check.ok = seen.empty();
   return check;
 }
+
+}  // namespace
 
 }  // namespace asymov::post

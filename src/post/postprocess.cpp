@@ -139,7 +139,8 @@ Trajectories postprocess(std::shared_ptr<const geo::World> world, const hybrid::
       }
     out.grippers.push_back(std::move(g));
   }
-  out.check = checkTrajectories(world, shorter, out, dt);
+  out.check = o.fineTimeStep > 0.0 ? checkTrajectories(world, shorter, out, dt)
+                                   : checkTrajectoriesAdaptive(world, shorter, out, o.resolution);
   return out;
 }
 

@@ -71,7 +71,9 @@ struct PostprocessOptions {
   bool coordinate = true;
   std::uint64_t seed = 1;  // shortcut randomness (core/rng.hpp Rng)
   // 0: chosen so that no robot point moves more than `resolution` between samples
-  // (motion::displacementBound); used by coordination, the fine check and object keyframes.
+  // (motion::displacementBound); used by coordination and object keyframes. The fine check
+  // uses it when it is set; otherwise it samples each robot's track as its motion needs
+  // (checkTrajectoriesAdaptive).
   double fineTimeStep = 0.0;
   // Coordination tries each step at its earliest start, at the end of every step scheduled
   // before it, and every startStep seconds in between (0: not in between).
@@ -112,6 +114,13 @@ Trajectories postprocess(std::shared_ptr<const geometry::World> world, const hyb
 // Collisions are listed once per pair of parts, at the first time seen, at most 20.
 FineCheck checkTrajectories(std::shared_ptr<const geometry::World> world, const hybrid::Solution& solution,
                             const Trajectories& t, double timeStep);
+// The same check at the times that keep every point of every robot (and of its loads) within
+// `resolution` metres of where it was at the time checked before (motion::displacementFactors
+// over each keyframe interval of its track), with every keyframe, step start and end, and the
+// makespan. What postprocess runs unless PostprocessOptions::fineTimeStep is set: a robot
+// moving slowly (a base) is checked less often than one moving fast (an arm).
+FineCheck checkTrajectoriesAdaptive(std::shared_ptr<const geometry::World> world, const hybrid::Solution& solution,
+                                    const Trajectories& t, double resolution);
 
 // The tracks of a schedule (one TimedStep per step of `solution`; each robot's steps and each
 // object's steps in plan order and not overlapping): each motion follows its path in

@@ -245,6 +245,7 @@ void addTrajectorySummary(ojson& doc, const Trajectories* t) {
     doc["path_length"] = {{"before", rounded(t->pathLengthBefore)}, {"after", rounded(t->pathLengthAfter)}};
     doc["fine_check"] = {{"ok", t->check.ok},
                          {"time_step", t->check.timeStep},
+                         {"resolution", t->check.resolution},
                          {"samples", t->check.samples},
                          {"configurations", t->check.configurations},
                          {"collisions", t->check.collisions}};

@@ -31,7 +31,8 @@ struct TimedStep {
 // of its own (not the search's).
 struct FineCheck {
   bool ok = false;
-  double timeStep = 0.0;                // seconds between samples
+  double timeStep = 0.0;                // seconds between samples (adaptive: the finest any motion needed)
+  double resolution = 0.0;              // adaptive: metres a point moves at most between samples; 0: uniform
   std::size_t samples = 0;              // time samples checked
   std::size_t configurations = 0;       // robot configurations checked (samples x robots)
   std::vector<std::string> collisions;  // "t=3.20 s: forklift-1/chassis -- big-box", at most 20

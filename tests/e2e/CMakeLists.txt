@@ -8,7 +8,7 @@ endforeach()
 # The geometry of examples/pr2-two-tables: collision checks, inverse kinematics and straight lines.
 target_link_libraries(e2e_pr2_two_tables_world_test PRIVATE asymov_motion asymov_io)
 
-# The probe behind examples/pr2-two-tables/NOTES.md (temporary; built on request only:
+# The probe behind examples/pr2-two-tables/geometry.md (built on request only:
 # cmake -DASYMOV_PR2_TWO_TABLES_PROBE=ON).
 option(ASYMOV_PR2_TWO_TABLES_PROBE "build examples/pr2-two-tables/probe.cpp" OFF)
 if(ASYMOV_PR2_TWO_TABLES_PROBE)

@@ -1,4 +1,4 @@
-// The geometry of examples/pr2-two-tables (NOTES.md there): the PR2's tucked arms, which are also
+// The geometry of examples/pr2-two-tables (geometry.md there): the PR2's tucked arms, which are also
 // the carry configuration of each arm, are free of the robot and of the static world, alone and
 // holding a box in each gripper by any grasp of their families, under both the search's check
 // (the links' convex hulls) and the fine check (the meshes); the tucked base drives straight

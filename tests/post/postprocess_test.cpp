@@ -621,8 +621,24 @@ TEST(PostProcess, ARobotWithLimitsMovesAsItsTimeParameterisationSays) {
   // forklift-2 has no limits: its motion lasts as long as before.
   EXPECT_DOUBLE_EQ(t.coordinated[4].end - t.coordinated[4].start,
                    plain.coordinated[4].end - plain.coordinated[4].start);
-  // The fine check samples the faster of the two as finely as it needs.
-  EXPECT_LE(t.check.timeStep, plain.check.timeStep);
+  // The fine check splits each keyframe interval of forklift-1's track as its displacement
+  // needs (points moving at most `resolution` between two samples): at least as many samples
+  // as the robot alone needs by its displacement factors (its loads only add to them).
+  const std::vector<double> factors = motion::displacementFactors(*world, geo::ComposedRobot(f1));
+  const Track* f1Track = nullptr;
+  for (const Track& track : t.tracks)
+    if (track.thing == f1) f1Track = &track;
+  ASSERT_NE(f1Track, nullptr);
+  double needed = 0.0;
+  for (std::size_t k = 1; k < f1Track->times.size(); ++k) {
+    double moved = 0.0;
+    for (std::size_t v = 0; v < factors.size(); ++v)
+      moved += factors[v] * std::abs(f1Track->configs[k][v] - f1Track->configs[k - 1][v]);
+    needed += std::ceil(moved / options.resolution);
+  }
+  EXPECT_GT(needed, 100.0);
+  EXPECT_GE(static_cast<double>(t.check.samples), needed);
+  EXPECT_GT(t.check.resolution, 0.0);
 }
 
 TEST(PostProcess, LimitsThatBoundNothingAreAnError) {
