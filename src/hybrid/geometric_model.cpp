@@ -321,6 +321,15 @@ void GeometricModel::addGraspsAt(int p, EntityId only) {
           if (!reachBack(T, comp, wayIn) || !reachBack(F, comp, wayOut)) q.reset();
         }
         if (!q) continue;
+        // Inverse kinematics may find a configuration already there (the only one, for a
+        // gantry): no second node for it.
+        bool known = false;
+        for (int gi : placements_[static_cast<std::size_t>(p)].grasps) {
+          const GraspRecord& other = grasps_[static_cast<std::size_t>(gi)];
+          known = known || (other.transitUnit == tu && other.grasp == g &&
+                            T.space->distance(T.roadmap->config(other.transitNode), *q) < 1e-3);
+        }
+        if (known) continue;
         if (comp.reachGroup < 0) wayIn = wayOut = *way;
         const auto nodes = addGraspNodes(T, F, *q, wayIn, wayOut, rec.object, g);
         if (!nodes) continue;
