@@ -301,7 +301,9 @@ PlannerResult HybridPlanner::solve() {
 std::optional<Reached> HybridPlanner::certifiedPlanOfGoal(std::optional<Reached>& firstFound,
                                                           std::size_t& firstLength) {
   const State& goal = *states_[*goal_];
-  stats_.planLengthFound = goal.history.size();
+  stats_.planLengthFound = static_cast<std::size_t>(
+      std::count_if(goal.history.begin(), goal.history.end(),
+                    [&](const auto& step) { return !problem_->task.isInternal(step->op); }));
   Reached plan;
   plan.history = goal.history;
   plan.geo = goal.geo;

@@ -45,6 +45,9 @@ Solution HybridPlanner::solutionOf(const History& history, const GeoState& final
   Solution out;
   for (const auto& stepPtr : history) {
     const Step& step = *stepPtr;
+    // An internal action (the grounder's reaching of a disjunctive goal) is no step of the plan:
+    // it changes no geometry and no domain action has its name (validate-plan would reject it).
+    if (task.isInternal(step.op)) continue;
     SolutionStep o;
     o.op = step.op.value();
     o.label = task.operatorName(step.op);

@@ -50,7 +50,7 @@ struct PlannerStats {
   double searchSeconds = 0.0;
   double learningSeconds = 0.0;  // within the search
   int initialHeuristic = 0;
-  std::size_t planLengthFound = 0;  // before the plan reduction
+  std::size_t planLengthFound = 0;  // before the plan reduction (internal actions not counted)
   // Replays of the plan after an edge of one of its motions could not be certified free of the
   // static world (GeometricModel::certifyStatic).
   std::size_t certificationReplays = 0;
@@ -78,7 +78,7 @@ struct PlannerResult {
   using Status = PlannerStatus;
   Status status = Status::kLimit;
   std::optional<Solution> solution;
-  std::vector<std::string> plan;  // the grounded actions, "(goto forklift-1 a b transit)"
+  std::vector<std::string> plan;  // the grounded actions, "(goto forklift-1 a b transit)"; no internal one
   PlannerStats stats;
   std::vector<RoadmapSummary> roadmaps;
   std::vector<std::string> explanation;  // when not solved: what stood in the way

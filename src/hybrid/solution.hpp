@@ -66,7 +66,7 @@ struct SolutionStep {
 };
 
 struct Solution {
-  std::vector<SolutionStep> steps;
+  std::vector<SolutionStep> steps;  // the task's internal actions (task::Task::isInternal) left out
   Snapshot final;  // after the last step
 };
 
