@@ -20,8 +20,19 @@ void unwrap(const geo::Robot& robot, const std::vector<double>* previous, std::v
       q[k] = (*previous)[k] + motion::wrapAngle(q[k] - (*previous)[k]);
 }
 
+// Time `f` (0 .. 1) of the way through [start, end]: exactly start at 0 and end at 1 (start +
+// (end - start) * 1 may differ from end in its last bit, and then from the next step's start).
+double timeAt(const TimedStep& ts, double f) {
+  if (f <= 0.0) return ts.start;
+  if (f >= 1.0) return ts.end;
+  return ts.start + (ts.end - ts.start) * f;
+}
+
+// Appends a keyframe; its time never before the last one's (times never decrease: a rounding
+// below the previous time is taken as equal to it).
 void appendKeyframe(const geo::Robot& robot, Track& track, double t, std::vector<double> q) {
   unwrap(robot, track.configs.empty() ? nullptr : &track.configs.back(), q);
+  if (!track.times.empty()) t = std::max(t, track.times.back());
   track.times.push_back(t);
   track.configs.push_back(std::move(q));
 }
@@ -48,11 +59,10 @@ std::vector<Track> tracksOf(const Model& m, const std::vector<TimedStep>& schedu
       if (s.moves() && s.timed()) {
         const std::vector<double>& times = s.timing.times;
         for (std::size_t k = 0; k < times.size(); ++k)
-          appendKeyframe(robot, track, ts.start + (ts.end - ts.start) * times[k] / times.back(),
-                         toVector(s.timing.configs[k]));
+          appendKeyframe(robot, track, timeAt(ts, times[k] / times.back()), toVector(s.timing.configs[k]));
       } else if (s.moves()) {
         for (std::size_t k = 0; k < s.path.size(); ++k)
-          appendKeyframe(robot, track, ts.start + (ts.end - ts.start) * s.arc[k] / s.length, toVector(s.path[k]));
+          appendKeyframe(robot, track, timeAt(ts, s.arc[k] / s.length), toVector(s.path[k]));
       } else {
         appendKeyframe(robot, track, ts.start, toVector(s.config));
         appendKeyframe(robot, track, ts.end, toVector(s.configAfter));
@@ -72,10 +82,9 @@ std::vector<Track> tracksOf(const Model& m, const std::vector<TimedStep>& schedu
       if (s.moves() && s.during.holds(m.objects[o])) {
         carried = true;
         if (s.timed())
-          for (double t : s.timing.times) times.push_back(ts.start + (ts.end - ts.start) * t / s.timing.times.back());
+          for (double t : s.timing.times) times.push_back(timeAt(ts, t / s.timing.times.back()));
         else
-          for (std::size_t k = 0; k < s.path.size(); ++k)
-            times.push_back(ts.start + (ts.end - ts.start) * s.arc[k] / s.length);
+          for (std::size_t k = 0; k < s.path.size(); ++k) times.push_back(timeAt(ts, s.arc[k] / s.length));
         for (double t = ts.start + dt; t < ts.end; t += dt) times.push_back(t);
       }
     }
