@@ -217,6 +217,19 @@ void HybridPlanner::evaluateOption(std::size_t s, Option& o) {
     const EntityId e = problem_->entityOfTaskObject(a.kind == ActionKind::kMotion ? a.entity : a.composed);
     const int r = model_->robotIndex(problem_->entity(e).robot);
     const RobotAt at = st.geo.robots[static_cast<std::size_t>(r)];
+    // A motion to an initial position whose one node (the robot's initial node) is where the
+    // robot stands, there for another position of the same configuration (a goal configuration
+    // equal to the start): no merge can bring another node, so it is not possible from this
+    // state. Left pending, every merge of the robot's component woke it and it was evaluated
+    // again, to the same answer (1583 times in 3 s of pddlstream-2d/blocked seed 1).
+    if (a.kind == ActionKind::kMotion &&
+        problem_->position(problem_->positionOfObject[static_cast<std::size_t>(a.to)]).links->at.kind ==
+            io::PositionSpec::Kind::kInitial &&
+        at.node == model_->unit(at.unit).initialNode) {
+      o.eval.status = Evaluation::Status::kInvalid;
+      o.eval.why += " (it stands on that position's only node)";
+      return;
+    }
     auto comp = model_->unit(at.unit).roadmap->componentOf(at.node);
     pending_[{at.unit, comp.value()}].push_back({s, o.op.value()});
     ++disconnections_[o.eval.why];

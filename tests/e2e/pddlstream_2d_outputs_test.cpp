@@ -5,7 +5,10 @@
 //   internal action, which no plan output lists (printed plan, plan.txt, result.json), so that
 //   `validate-plan` accepts the plan;
 // - mirror, seed 1, with the viewer page: its tracks' times never decrease where a motion ends
-//   and the pick starts (the page's check refused them: "times decrease at keyframe 11").
+//   and the pick starts (the page's check refused them: "times decrease at keyframe 11");
+// - and what the search did over and over in every one of them: the gantry back at r0-goal, which
+//   is its start's configuration, tried `(goto r0 r0-goal r0-start transit)` at every merge of its
+//   roadmap, though r0-start's only node is where it stands.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -104,6 +107,16 @@ TEST(Pddlstream2dOutputs, MirrorSeed1WritesTheViewerPage) {
       ++rows;
     }
   }
+}
+
+// Stopped after 1500 steps (blocked seed 1 with the default strategy is long): before, the
+// explanation named "r0/transit: no node of r0-start connected to where it is (327 times)", and
+// the search had re-tried 328 pending actions after merges.
+TEST(Pddlstream2dOutputs, TheMoveToWhereTheGantryStandsIsNotRetried) {
+  auto s = runAsymov({"solve", kExamples + "blocked/problem.links.yaml", "--seed", "1", "--step-limit", "1500"});
+  ASSERT_EQ(s.exitCode, 11) << s.output();
+  EXPECT_TRUE(has(s.output(), "why: ")) << s.output();
+  EXPECT_FALSE(has(s.output(), "no node of r0-start connected to where it is")) << s.output();
 }
 
 }  // namespace
