@@ -696,9 +696,7 @@ std::vector<LearningUnitId> GeometricModel::learningFor(EntityId entity, Positio
       const LearningUnit& lu = learning_[i];
       if (lu.kind != LearningUnit::Kind::kGraspPlacement) continue;
       const EntityInfo& c = problem_->entity(lu.composition);
-      const K objectAt = problem_->position(lu.position).links->at.kind;
-      if (c.load == at.objectId && (c.inner == pos.entity || lu.composition == pos.entity) &&
-          (objectAt == K::kInitial || objectAt == K::kPose))
+      if (c.load == at.objectId && (c.inner == pos.entity || lu.composition == pos.entity) && atFixedPlacement(lu))
         out.push_back(LearningUnitId(static_cast<std::int32_t>(i)));
     }
   }

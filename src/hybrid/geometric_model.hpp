@@ -264,6 +264,9 @@ class GeometricModel {
   // position `p` by composition `entity` (its kind says which).
   std::vector<LearningUnitId> learningFor(EntityId entity, PositionId p) const;
   std::vector<LearningUnitId> roadmapLearning(int unit) const;
+  // Does grasp∩placement unit lu add configurations at a fixed placement (an object's
+  // `initial` or `pose` position) rather than sample placements?
+  bool atFixedPlacement(const LearningUnit& lu) const;
 
   // Every roadmap as a drawing (the viewer's toggles).
   std::vector<RoadmapDrawing> drawings() const;

@@ -89,10 +89,16 @@ bool GeometricModel::placementSatisfies(int placement, PositionId p) const {
   }
 }
 
+bool GeometricModel::atFixedPlacement(const LearningUnit& lu) const {
+  if (lu.kind != LearningUnit::Kind::kGraspPlacement) return false;
+  const K kind = problem_->position(lu.position).links->at.kind;
+  return kind == K::kInitial || kind == K::kPose;
+}
+
 bool GeometricModel::learnGraspPlacement(LearningUnit& lu, LearningOutcome& out, const GeoState* context) {
   const EntityInfo& c = problem_->entity(lu.composition);
   const io::PositionSpec& at = problem_->position(lu.position).links->at;
-  if (at.kind == K::kInitial || at.kind == K::kPose) {
+  if (atFixedPlacement(lu)) {
     // A fixed placement: other grasp configurations there (inverse kinematics from other
     // starts), for when those found so far are blocked.
     const std::size_t before = grasps_.size();

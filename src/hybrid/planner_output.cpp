@@ -121,8 +121,10 @@ std::vector<std::string> HybridPlanner::explain() const {
   // Where no grasp∩placement node was ever found, although learning tried: the robot may not
   // reach a placement there (its kinematics, the surface's size, the grasps), or each one it
   // reached collided with the static world.
+  // (Units of fixed placements only look for other configurations where some may exist.)
   for (const LearningUnit& lu : model_->learningUnits())
-    if (lu.kind == LearningUnit::Kind::kGraspPlacement && lu.calls > 0 && lu.useful == 0)
+    if (lu.kind == LearningUnit::Kind::kGraspPlacement && lu.calls > 0 && lu.useful == 0 &&
+        !model_->atFixedPlacement(lu))
       out.push_back("no node of " + lu.name + " in " + std::to_string(lu.calls) +
                     " learning actions: the robot may not reach a placement there, or each one it reached collides");
   return out;
