@@ -230,6 +230,11 @@ void GeometricModel::buildUnits() {
   }
 }
 
+std::vector<int> GeometricModel::innerUnits(const EntityInfo& c) const {
+  if (problem_->entity(c.inner).kind == io::EntityKind::kComposition) return unitsOf(c.inner);
+  return {transit_[static_cast<std::size_t>(robotIndex(c.robot))]};
+}
+
 void GeometricModel::buildCompositionUnits() {
   // Compositions after the compositions they are built on (a robot holding several objects):
   // one transfer roadmap per roadmap of the holder before and grasp.
@@ -249,10 +254,7 @@ void GeometricModel::buildCompositionUnits() {
     const EntityInfo& c = problem_->entities[e];
     int ri = robotIndex(c.robot);
     const EntityId ce(static_cast<std::int32_t>(e));
-    const std::vector<int> inners = problem_->entity(c.inner).kind == io::EntityKind::kComposition
-                                        ? unitsOf(c.inner)
-                                        : std::vector<int>{transit_[static_cast<std::size_t>(ri)]};
-    for (int in : inners)
+    for (int in : innerUnits(c))
       for (int g : c.grasps) transfer_[{ce, in, g}] = addUnit(ce, ri, g, in);
     motion::GraspPlacementOptions o;
     o.grasps = c.grasps;
@@ -299,10 +301,7 @@ void GeometricModel::addGraspsAt(int p, EntityId only) {
     // A closed-form solver has one answer; IK from random starts may need several tries to find
     // a configuration, and one free of the static world.
     const int attempts = samplers_[c]->closedForm() ? 1 : tuning::kGraspIkAttempts;
-    const std::vector<int> inners = problem_->entity(comp.inner).kind == io::EntityKind::kComposition
-                                        ? unitsOf(comp.inner)
-                                        : std::vector<int>{transit_[static_cast<std::size_t>(ri)]};
-    for (int tu : inners) {
+    for (int tu : innerUnits(comp)) {
       for (int g : comp.grasps) {
         const int fu = transferUnit(ce, tu, g);
         Unit& T = unit(tu);

@@ -291,6 +291,9 @@ class GeometricModel {
 
  private:
   void buildUnits();
+  // The roadmaps composition c takes its object from: its robot's transit roadmap, or every
+  // roadmap of the composition it is built on.
+  std::vector<int> innerUnits(const EntityInfo& c) const;
   // The transfer roadmaps and grasp∩placement samplers of the compositions.
   void buildCompositionUnits();
   int addUnit(EntityId entity, int robotIndex, int grasp, int inner = -1);

@@ -1,5 +1,6 @@
 // Reading the TAMP benchmark's XML format (tamp_xml.hpp); the conversion is in tamp_xml_world.cpp.
 #include "io/tamp_xml.hpp"
+#include "io/xml_error.hpp"
 
 #include <tinyxml2.h>
 
@@ -40,12 +41,8 @@ class Reader {
 
   TampProblem read(const std::string& text) {
     tinyxml2::XMLDocument doc;
-    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-      const std::string str = doc.ErrorStr();
-      const auto details = str.find(": ", str.find("Line number="));
-      fail(doc.ErrorLineNum(), std::string("not well-formed XML (") + doc.ErrorName() + ")" +
-                                   (details == std::string::npos ? "" : ": " + str.substr(details + 2)));
-    }
+    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+      fail(doc.ErrorLineNum(), detail::xmlParseError(doc));
     const XMLElement* root = doc.RootElement();
     if (!root) fail(1, "no root element");
     if (std::string(root->Name()) != "problem")

@@ -1,4 +1,5 @@
 #include "io/urdf_xml_check.hpp"
+#include "io/xml_error.hpp"
 
 #include <tinyxml2.h>
 
@@ -25,13 +26,8 @@ class XmlChecker {
 
   UrdfXmlIndex check(const std::string& text) {
     tinyxml2::XMLDocument doc;
-    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS) {
-      // ErrorStr() is "Error=NAME ErrorID=N (0xN) Line number=N: details"; keep the name and details.
-      const std::string str = doc.ErrorStr();
-      const auto details = str.find(": ", str.find("Line number="));
-      fail(doc.ErrorLineNum(), std::string("not well-formed XML (") + doc.ErrorName() + ")" +
-                                   (details == std::string::npos ? "" : ": " + str.substr(details + 2)));
-    }
+    if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+      fail(doc.ErrorLineNum(), detail::xmlParseError(doc));
     const XMLElement* robot = doc.RootElement();
     if (!robot) fail(1, "no root element");
     if (std::string(robot->Name()) != "robot")
