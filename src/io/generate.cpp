@@ -40,6 +40,13 @@ struct MetaObject {
   std::vector<std::pair<std::string, std::string>> placements;  // extra (name, at)
   std::optional<std::string> aside;  // `aside:` instead of the default (an at; "" with `aside: false`: none)
   std::vector<std::pair<std::string, YAML::Node>> neverOn;  // objects it may not be put on (`never-on`)
+  YAML::Node node;  // its entry in the meta file, for errors
+};
+
+// A static support surface that holds one object at a time (a meta file's `spots`: a peg).
+struct Spot {
+  int surface = -1;  // index into World::surfaces()
+  std::string name;  // its PDDL name: the body's, or "<body>-<surface>" when the body has several
 };
 
 struct MetaRobot {
@@ -96,6 +103,24 @@ constexpr const char* kGotoAction = R"PDDL(  ; A motion of ?r within one of its 
     :effect (and (not (on ?r ?from)) (on ?r ?to)))
 )PDDL";
 
+constexpr const char* kSpotActions = R"PDDL(
+  ; Composition of ?r and ?o, with nothing on ?o, resting on spot ?s, which is then free...
+  (:action pick-at-spot
+    :parameters (?r - robot ?o - obj ?c - robot ?pr ?po ?pc - position ?s - spot)
+    :precondition (and (compose ?r ?o ?c) (on ?r ?pr) (on ?o ?po) (clear ?o) (at-spot ?po ?s)
+                       (belongs-to ?pc ?c transfer)
+                       (connection ?pr ?pc) (connection ?po ?pc))
+    :effect (and (not (on ?r ?pr)) (not (on ?o ?po)) (on ?c ?pc) (spot-free ?s)))
+
+  ; ... and decomposition onto the free spot ?s.
+  (:action place-at-spot
+    :parameters (?r - robot ?o - obj ?c - robot ?pc ?pr ?po - position ?s - spot)
+    :precondition (and (compose ?r ?o ?c) (on ?c ?pc) (at-spot ?po ?s) (spot-free ?s)
+                       (belongs-to ?pr ?r grasp-placement) (belongs-to ?po ?o placement)
+                       (connection ?pc ?pr) (connection ?pc ?po))
+    :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po) (not (spot-free ?s))))
+)PDDL";
+
 }  // namespace
 
 std::string basicDomainText() {
@@ -128,7 +153,7 @@ std::string basicDomainText() {
 )PDDL");
 }
 
-std::string stackDomainText(bool restingRules) {
+std::string stackDomainText(bool restingRules, bool spots) {
   std::string text(R"PDDL(; The domain of aSyMov's basic problems with stacking, written by asymov generate: the basic
 ; domain's goto, and pick and place with what rests on what. `(clear ?o)`: nothing rests on ?o;
 ; `(under ?p ?u)`: object position ?p rests on object ?u; `(on-static ?p)`: on the static world.
@@ -174,17 +199,27 @@ std::string stackDomainText(bool restingRules) {
     :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po) (not (clear ?u))))
 )
 )PDDL");
-  if (!restingRules) return text;
-  // `never-on` (a disc never on a smaller one): place-on needs the static (may-rest-on ?o ?u).
   auto insertAfter = [&](const std::string& anchor, const std::string& what) {
     const std::size_t at = text.find(anchor);
     if (at == std::string::npos) throw std::logic_error("stackDomainText: no '" + anchor + "'");
     text.insert(at + anchor.size(), what);
   };
-  insertAfter("(on-static ?p - position)", "\n    (may-rest-on ?o ?u - obj)");
-  insertAfter("(under ?po ?u) (clear ?u)", " (may-rest-on ?o ?u)");
+  // `never-on` (a disc never on a smaller one): place-on needs the static (may-rest-on ?o ?u).
+  if (restingRules) {
+    insertAfter("(on-static ?p - position)", "\n    (may-rest-on ?o ?u - obj)");
+    insertAfter("(under ?po ?u) (clear ?u)", " (may-rest-on ?o ?u)");
+    insertAfter("; facts let the symbolic heuristic know it too.",
+                "\n; `(may-rest-on ?o ?u)`: ?o may be put on ?u (every pair but those a meta file's never-on names).");
+  }
+  if (!spots) return text;
+  // Spots (a meta file's `spots`: static surfaces that hold one object at a time, a peg).
   insertAfter("; facts let the symbolic heuristic know it too.",
-              "\n; `(may-rest-on ?o ?u)`: ?o may be put on ?u (every pair but those a meta file's never-on names).");
+              "\n; `(at-spot ?p ?s)`: object position ?p is on spot ?s, a static surface that holds one object at"
+              "\n; a time; `(spot-free ?s)`: nothing is on it.");
+  insertAfter("(:types robot position road-type pos-type", " spot");
+  insertAfter("(on-static ?p - position)", "\n    (at-spot ?p - position ?s - spot)\n    (spot-free ?s - spot)");
+  const std::size_t end = text.rfind(')');
+  text.insert(end, std::string(kSpotActions));
   return text;
 }
 
@@ -200,6 +235,9 @@ struct Meta {
   std::set<std::string> names;  // of the robots and objects
   bool stacking = false;         // an object of the problem may rest on another (stackDomainText)
   bool restingRules = false;     // some object has `never-on` (stackDomainText(true))
+  std::vector<Spot> spots;
+  // The domain with stacking facts: objects rest on each other, or there are spots.
+  bool stackDomain() const { return stacking || !spots.empty(); }
 };
 
 // The support surfaces `object` may rest on, by its placements.
@@ -273,6 +311,7 @@ void readObjects(const Document& doc, const Map& top, Meta& meta) {
   for (const auto& n : doc.sequence(top.get("objects"), "objects", true)) {
     Map m(doc, n, "object", {"name", "goal", "movable", "placements", "aside", "never-on"});
     MetaObject o;
+    o.node = n;
     o.name = doc.string(m.require("name"), "object name");
     checkWorldName(doc, *meta.world, m.get("name"), o.name, true);
     if (!meta.names.insert(o.name).second) doc.fail(m.get("name"), "duplicate '" + o.name + "'");
@@ -304,11 +343,34 @@ void readObjects(const Document& doc, const Map& top, Meta& meta) {
   }
 }
 
+// `spots: [surface, ...]`: static surfaces that hold one object at a time.
+void readSpots(const Document& doc, const Map& top, Meta& meta) {
+  const auto& surfaces = meta.world->surfaces();
+  for (const auto& n : doc.sequence(top.get("spots"), "spots", true)) {
+    const std::string name = doc.string(n, "spot (a support surface)");
+    const std::optional<int> s = meta.world->findSurface(name);
+    if (!s) doc.fail(n, "the world " + meta.world->source() + " has no support surface named '" + name + "'");
+    const geometry::SupportSurface& surface = surfaces[static_cast<std::size_t>(*s)];
+    if (surface.onObject()) doc.fail(n, "spot '" + name + "' is on a movable object: a spot is a static surface");
+    if (std::any_of(meta.spots.begin(), meta.spots.end(), [&](const Spot& x) { return x.surface == *s; }))
+      doc.fail(n, "duplicate spot '" + name + "'");
+    const std::string body = name.substr(0, name.find('/'));
+    const bool alone = std::count_if(surfaces.begin(), surfaces.end(), [&](const geometry::SupportSurface& f) {
+                         return !f.onObject() && f.body == surface.body;
+                       }) == 1;
+    std::string pddl = alone ? body : body + "-" + name.substr(name.find('/') + 1);
+    if (!pddlName(pddl) || meta.names.count(pddl))
+      doc.fail(n, "spot '" + name + "' gives the PDDL name '" + pddl + "', which is not a free lower-case PDDL name");
+    meta.names.insert(pddl);
+    meta.spots.push_back({*s, pddl});
+  }
+}
+
 // Reads the meta file; sets the output file names of `out`.
 Meta readMeta(const Document& doc, const std::filesystem::path& metaFile, GeneratedProblem& out) {
   const auto dir = metaFile.parent_path();
   Map top(doc, doc.root(), "meta file",
-          {"asymov_meta", "name", "world", "domain", "problem", "links", "robots", "objects"});
+          {"asymov_meta", "name", "world", "domain", "problem", "links", "robots", "objects", "spots"});
   YAML::Node version = top.require("asymov_meta");
   if (doc.number(version, "asymov_meta") != 1.0)
     throw InputError(doc.at(version), "meta format version " + version.Scalar() + " (this asymov reads 1)", true);
@@ -331,6 +393,7 @@ Meta readMeta(const Document& doc, const std::filesystem::path& metaFile, Genera
   meta.world = loadWorld(meta.worldFile);
   readRobots(doc, top, meta);
   readObjects(doc, top, meta);
+  readSpots(doc, top, meta);
   bool anyGoal = false;
   for (const auto& r : meta.robots) anyGoal |= !r.goal.empty();
   for (const auto& o : meta.objects) anyGoal |= !o.goal.empty();
@@ -418,8 +481,57 @@ void addRobot(const MetaRobot& r, const std::vector<MetaObject>& objects, BasicF
     for (std::size_t j = i + 1; j < own.size(); ++j) f.bothWays(f.paths, own[i], own[j]);
 }
 
+// The surfaces and bodies an `at` names with `on` (none for any other `at`).
+std::vector<std::string> onNames(const std::string& at) {
+  std::vector<std::string> names;
+  if (at == "initial" || at == "any") return names;
+  const YAML::Node n = YAML::Load(at);
+  if (!n.IsMap() || !n["on"] || n["pose"]) return names;
+  if (n["on"].IsSequence())
+    for (const auto& e : n["on"]) names.push_back(e.as<std::string>());
+  else
+    names.push_back(n["on"].as<std::string>());
+  return names;
+}
+
+// The spot (index into Meta::spots) of the surface named `name`, or -1.
+int spotNamed(const Meta& meta, const std::string& name) {
+  for (std::size_t k = 0; k < meta.spots.size(); ++k)
+    if (meta.world->surfaces()[static_cast<std::size_t>(meta.spots[k].surface)].name == name) return static_cast<int>(k);
+  return -1;
+}
+
+// The spot an object of the world starts on, or -1.
+int startSpot(const Meta& meta, geometry::RobotId object) {
+  const geometry::World& w = *meta.world;
+  const Eigen::Isometry3d pose = w.robot(object).basePose(w.initialConfiguration(object));
+  for (std::size_t k = 0; k < meta.spots.size(); ++k) {
+    const geometry::SupportSurface& s = w.surfaces()[static_cast<std::size_t>(meta.spots[k].surface)];
+    for (const geometry::Placement& pl : w.placements(object))
+      if (std::find(pl.surfaces.begin(), pl.surfaces.end(), meta.spots[k].surface) != pl.surfaces.end() &&
+          geometry::restsOn(s.pose, s.size, pl, pose))
+        return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// The spot of object position `name` (at `at`) of `o`, or -1; a position that names a spot
+// and anything else is an error (a spot holds one object: its position is that spot alone).
+int spotOf(const Document& doc, const Meta& meta, const MetaObject& o, const std::string& name,
+           const std::string& at) {
+  if (at == "initial") return startSpot(meta, *meta.world->findRobot(o.name));
+  const std::vector<std::string> names = onNames(at);
+  for (const std::string& s : names)
+    if (const int k = spotNamed(meta, s); k >= 0) {
+      if (names.size() == 1) return k;
+      doc.fail(o.node, "position '" + name + "' of '" + o.name + "' is on spot " + s +
+                           " and elsewhere: a position on a spot names that spot alone (a goal may be any-of)");
+    }
+  return -1;
+}
+
 // An object's start, goal, aside and extra placements, each joined to every composition of it.
-void addObject(const MetaObject& o, const Meta& meta, BasicFacts& f) {
+void addObject(const Document& doc, const MetaObject& o, const Meta& meta, BasicFacts& f) {
   std::vector<std::string> own = addStartAndGoal(o.name, "placement", o.goal, f);
   if (o.movable) {
     // With stacking, out of the way is on the static world (so that it is not put on what has
@@ -434,6 +546,27 @@ void addObject(const MetaObject& o, const Meta& meta, BasicFacts& f) {
         if (!surface.onObject()) names += (names.empty() ? "" : ", ") + surface.name;
       }
       if (!names.empty()) aside = "{on: [" + names + "]}";
+    }
+    // Out of the way on a spot: a position per spot (but the spot of its goal, a position
+    // already), and the rest of the surfaces named.
+    std::vector<std::string> rest;
+    std::vector<int> goalSpots;
+    for (const GoalOption& g : o.goal)
+      if (!g.empty) goalSpots.push_back(spotOf(doc, meta, o, o.name + "-goal", g.at));
+    for (const std::string& s : onNames(aside)) {
+      const int k = spotNamed(meta, s);
+      if (k < 0) {
+        rest.push_back(s);
+      } else if (std::find(goalSpots.begin(), goalSpots.end(), k) == goalSpots.end()) {
+        const std::string p = o.name + "-at-" + meta.spots[static_cast<std::size_t>(k)].name;
+        f.positions.push_back({p, o.name, "placement", "{on: " + s + "}"});
+        own.push_back(p);
+      }
+    }
+    if (rest.size() != onNames(aside).size()) {
+      aside.clear();
+      for (const std::string& s : rest) aside += (aside.empty() ? "" : ", ") + s;
+      if (!aside.empty()) aside = "{on: [" + aside + "]}";
     }
     if (!aside.empty()) {
       f.positions.push_back({o.name + "-aside", o.name, "placement", aside});
@@ -476,15 +609,8 @@ Support supportOf(const geometry::World& world, const std::string& object, const
       out.onStatic = true;
     return out;
   }
-  const YAML::Node n = YAML::Load(at);
-  std::vector<std::string> names;
-  if (n.IsMap() && n["on"]) {
-    if (n["on"].IsSequence())
-      for (const auto& e : n["on"]) names.push_back(e.as<std::string>());
-    else
-      names.push_back(n["on"].as<std::string>());
-  }
-  if (names.empty() || (n.IsMap() && n["pose"])) {
+  const std::vector<std::string> names = onNames(at);
+  if (names.empty()) {
     // Any placement (or a pose: where it is, not known here).
     for (int s : placementSurfaces(world, id)) add(s);
     return out;
@@ -508,6 +634,11 @@ void addStackingFacts(const Document& doc, const Meta& meta, BasicFacts& f) {
   std::set<std::string> covered;
   for (const auto& p : f.positions) {
     if (p.road != "placement") continue;
+    const auto o = std::find_if(meta.objects.begin(), meta.objects.end(), [&](const MetaObject& x) { return x.name == p.entity; });
+    if (const int k = spotOf(doc, meta, *o, p.name, p.at); k >= 0) {
+      f.specific.push_back("(at-spot " + p.name + " " + meta.spots[static_cast<std::size_t>(k)].name + ")");
+      continue;
+    }
     const Support s = supportOf(*meta.world, p.entity, p.at);
     if (s.objects.size() == 1 && !s.onStatic) {
       if (*s.objects.begin() == p.entity) doc.fail(doc.root(), "position '" + p.name + "' rests on its own object");
@@ -519,6 +650,12 @@ void addStackingFacts(const Document& doc, const Meta& meta, BasicFacts& f) {
   }
   for (const auto& o : meta.objects)
     if (!covered.count(o.name)) f.initial.push_back("(clear " + o.name + ")");
+  // A spot is free when no object of the world starts on it.
+  std::vector<bool> taken(meta.spots.size(), false);
+  for (geometry::RobotId id : meta.world->objectIds())
+    if (const int k = startSpot(meta, id); k >= 0) taken[static_cast<std::size_t>(k)] = true;
+  for (std::size_t k = 0; k < meta.spots.size(); ++k)
+    if (!taken[k]) f.initial.push_back("(spot-free " + meta.spots[k].name + ")");
   // `never-on`: every other pair may rest on each other (stackDomainText(true)).
   if (!meta.restingRules) return;
   for (const auto& o : meta.objects)
@@ -531,8 +668,8 @@ void addStackingFacts(const Document& doc, const Meta& meta, BasicFacts& f) {
 BasicFacts basicFacts(const Document& doc, const Meta& meta) {
   BasicFacts f;
   for (const auto& r : meta.robots) addRobot(r, meta.objects, f);
-  for (const auto& o : meta.objects) addObject(o, meta, f);
-  if (meta.stacking) addStackingFacts(doc, meta, f);
+  for (const auto& o : meta.objects) addObject(doc, o, meta, f);
+  if (meta.stackDomain()) addStackingFacts(doc, meta, f);
   std::set<std::string> names(meta.names);
   for (const auto& c : f.comps)
     if (!names.insert(c.name).second) doc.fail(doc.root(), "generated name '" + c.name + "' is taken");
@@ -547,13 +684,18 @@ std::string problemText(const std::filesystem::path& metaFile, const GeneratedPr
   pr << "; Generated by asymov generate from " << metaFile.filename().string() << "; links in "
      << out.linksFile.filename().string() << ".\n";
   for (const auto& n : f.notes) pr << "; " << n << ".\n";
-  pr << "(define (problem " << meta.name << ")\n  (:domain " << (meta.stacking ? "asymov-stack" : "asymov-basic")
+  pr << "(define (problem " << meta.name << ")\n  (:domain " << (meta.stackDomain() ? "asymov-stack" : "asymov-basic")
      << ")\n  (:objects\n   ";
   for (const auto& r : meta.robots) pr << " " << r.name;
   for (const auto& c : f.comps) pr << " " << c.name;
   pr << " - robot\n   ";
   for (const auto& o : meta.objects) pr << " " << o.name;
   pr << " - obj\n";
+  if (!meta.spots.empty()) {
+    pr << "   ";
+    for (const auto& sp : meta.spots) pr << " " << sp.name;
+    pr << " - spot\n";
+  }
   for (const auto& p : f.positions) pr << "    " << p.name << " - position\n";
   pr << "  )\n  (:init\n";
   for (const auto& c : f.comps) pr << "    (compose " << c.robot << " " << c.object << " " << c.name << ")\n";
@@ -595,7 +737,7 @@ GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile) {
   GeneratedProblem out;
   const Meta meta = readMeta(doc, metaFile, out);
   const BasicFacts facts = basicFacts(doc, meta);
-  out.domain = meta.stacking ? stackDomainText(meta.restingRules) : basicDomainText();
+  out.domain = meta.stackDomain() ? stackDomainText(meta.restingRules, !meta.spots.empty()) : basicDomainText();
   out.problem = problemText(metaFile, out, meta, facts);
   out.links = linksText(metaFile, out, meta, facts);
 

@@ -18,9 +18,12 @@ struct GeneratedProblem {
 
 // The domain of generated problems: the basic one, or with stacking (`clear`, `under`,
 // `on-static` and pick-from / place-on) when an object of the problem may rest on another;
-// with `restingRules`, place-on also needs the static `(may-rest-on ?o ?u)` (a meta file's never-on).
+// with `restingRules`, place-on also needs the static `(may-rest-on ?o ?u)` (a meta file's
+// never-on); with `spots`, objects at a spot (a static surface that holds one object at a time, a
+// meta file's `spots`) are taken and left by pick-at-spot and place-at-spot, which keep
+// `(spot-free ?s)`.
 std::string basicDomainText();
-std::string stackDomainText(bool restingRules = false);
+std::string stackDomainText(bool restingRules = false, bool spots = false);
 
 // Reads the meta file and the world it names, builds the three files and validates them.
 GeneratedProblem generateBasicProblem(const std::filesystem::path& metaFile);

@@ -3,11 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
 #include "geometry/world.hpp"
+#include "io/generate.hpp"
 #include "io/links_loader.hpp"
 #include "io/tamp_xml.hpp"
 #include "io/world_loader.hpp"
@@ -372,6 +375,75 @@ TEST(TampXml, Hanoi3TaskSideUsesTheMovingGripperOnly) {
   EXPECT_NE(problem.find("(may-rest-on disc1 disc2)"), std::string::npos);
   EXPECT_EQ(problem.find("(may-rest-on disc2 disc1)"), std::string::npos);
   EXPECT_EQ(problem.find("(may-rest-on disc3 disc2)"), std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+// Spots (a meta file's `spots`): a peg holds one disc directly. hanoi3's generated files are what
+// its meta file writes; with them the task planner's plan is a real Hanoi solution, which needs
+// the middle peg, and never puts a disc directly on a peg that holds one. Without spots a disc
+// "aside" on the static world was any peg, and the symbolic plan put two discs on one peg.
+TEST(Generate, SpotsHoldOneObjectAtATime) {
+  const asymov::io::GeneratedProblem g = asymov::io::generateBasicProblem(kBench / "hanoi3/meta.yaml");
+  EXPECT_EQ(g.domain, asymov::testing::readFile(kBench / "hanoi3/domain.pddl"));
+  EXPECT_EQ(g.problem, asymov::testing::readFile(kBench / "hanoi3/problem.pddl"));
+  EXPECT_EQ(g.links, asymov::testing::readFile(kBench / "hanoi3/problem.links.yaml"));
+  for (const char* fact : {"(at-spot disc3-start peg1)", "(at-spot disc3-goal peg3)", "(at-spot disc1-at-peg2 peg2)",
+                           "(spot-free peg2)", "(spot-free peg3)"})
+    EXPECT_NE(g.problem.find(fact), std::string::npos) << fact;
+  EXPECT_EQ(g.problem.find("(spot-free peg1)"), std::string::npos);  // disc3 starts on it
+  EXPECT_EQ(g.problem.find("disc3-at-peg3"), std::string::npos);     // the goal is that spot
+  EXPECT_EQ(g.problem.find("disc1-aside"), std::string::npos);       // every surface is a spot
+
+  asymov::testing::TempDir dir;
+  const fs::path planFile = dir.path() / "plan.txt";
+  auto run = asymov::testing::runAsymov(
+      {"plan", (kBench / "hanoi3/domain.pddl").string(), (kBench / "hanoi3/problem.pddl").string(), "--plan-file", planFile.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output();
+  auto check = asymov::testing::runAsymov({"validate-plan", (kBench / "hanoi3/domain.pddl").string(),
+                                           (kBench / "hanoi3/problem.pddl").string(), planFile.string()});
+  EXPECT_EQ(check.exitCode, 0) << check.output();
+  // Replay: which disc is directly on each peg.
+  std::map<std::string, std::string> onPeg{{"peg1", "disc3"}};
+  std::istringstream plan(asymov::testing::readFile(planFile));
+  bool middle = false;
+  for (std::string line; std::getline(plan, line);) {
+    std::istringstream words(line.substr(line.find('(') + 1));
+    std::vector<std::string> w;
+    for (std::string x; words >> x;) w.push_back(x.back() == ')' ? x.substr(0, x.size() - 1) : x);
+    if (w.empty()) continue;
+    if (w[0] == "place-at-spot") {
+      EXPECT_EQ(onPeg.count(w[7]), 0u) << line << ": " << w[7] << " holds " << onPeg[w[7]];
+      onPeg[w[7]] = w[2];
+      middle = middle || w[7] == "peg2";
+    }
+    if (w[0] == "pick-at-spot") onPeg.erase(w[7]);
+  }
+  EXPECT_TRUE(middle);
+  EXPECT_EQ(onPeg, (std::map<std::string, std::string>{{"peg3", "disc3"}}));
+
+  // Errors, at their line.
+  const std::string meta = asymov::testing::readFile(kBench / "hanoi3/meta.yaml");
+  auto error = [&](const std::string& spots, const std::string& message) {
+    std::string text = meta;
+    const std::string from = "spots: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]";
+    text.replace(text.find(from), from.size(), "spots: " + spots);
+    const std::string world = "world: world.yaml";
+    text.replace(text.find(world), world.size(), "world: " + (kBench / "hanoi3/world.yaml").string());
+    const fs::path file = dir.write("meta.yaml", text);
+    try {
+      (void)asymov::io::generateBasicProblem(file);
+      ADD_FAILURE() << "no error for spots " << spots;
+    } catch (const asymov::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+      EXPECT_EQ(e.where().line, 12) << e.what();
+    }
+  };
+  error("[disc2/sssp-0]", "spot 'disc2/sssp-0' is on a movable object");
+  error("[peg4/sssp-0]", "has no support surface named 'peg4/sssp-0'");
+  error("[peg1/sssp-0, peg1/sssp-0]", "duplicate spot 'peg1/sssp-0'");
 }
 
 }  // namespace

@@ -3,10 +3,12 @@
 ; `(under ?p ?u)`: object position ?p rests on object ?u; `(on-static ?p)`: on the static world.
 ; The geometric layer holds the truth (an object with something on it cannot be taken); these
 ; facts let the symbolic heuristic know it too.
+; `(at-spot ?p ?s)`: object position ?p is on spot ?s, a static surface that holds one object at
+; a time; `(spot-free ?s)`: nothing is on it.
 ; `(may-rest-on ?o ?u)`: ?o may be put on ?u (every pair but those a meta file's never-on names).
 (define (domain asymov-stack)
   (:requirements :strips :typing)
-  (:types robot position road-type pos-type - object
+  (:types robot position road-type pos-type spot - object
           obj - robot)
   (:constants transit transfer grasp-placement placement - road-type
               init goal - pos-type)
@@ -20,6 +22,8 @@
     (clear ?o - obj)
     (under ?p - position ?u - obj)
     (on-static ?p - position)
+    (at-spot ?p - position ?s - spot)
+    (spot-free ?s - spot)
     (may-rest-on ?o ?u - obj))
 
   ; A motion of ?r within one of its roadmaps.
@@ -59,4 +63,20 @@
                        (belongs-to ?pr ?r grasp-placement) (belongs-to ?po ?o placement)
                        (connection ?pc ?pr) (connection ?pc ?po))
     :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po) (not (clear ?u))))
+
+  ; Composition of ?r and ?o, with nothing on ?o, resting on spot ?s, which is then free...
+  (:action pick-at-spot
+    :parameters (?r - robot ?o - obj ?c - robot ?pr ?po ?pc - position ?s - spot)
+    :precondition (and (compose ?r ?o ?c) (on ?r ?pr) (on ?o ?po) (clear ?o) (at-spot ?po ?s)
+                       (belongs-to ?pc ?c transfer)
+                       (connection ?pr ?pc) (connection ?po ?pc))
+    :effect (and (not (on ?r ?pr)) (not (on ?o ?po)) (on ?c ?pc) (spot-free ?s)))
+
+  ; ... and decomposition onto the free spot ?s.
+  (:action place-at-spot
+    :parameters (?r - robot ?o - obj ?c - robot ?pc ?pr ?po - position ?s - spot)
+    :precondition (and (compose ?r ?o ?c) (on ?c ?pc) (at-spot ?po ?s) (spot-free ?s)
+                       (belongs-to ?pr ?r grasp-placement) (belongs-to ?po ?o placement)
+                       (connection ?pc ?pr) (connection ?pc ?po))
+    :effect (and (not (on ?c ?pc)) (on ?r ?pr) (on ?o ?po) (not (spot-free ?s))))
 )

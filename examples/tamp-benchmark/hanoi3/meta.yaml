@@ -1,5 +1,6 @@
 # Towers of Hanoi with 3 discs (the TAMP benchmark's problem 1): the tower from peg1 to peg3, one
-# disc at a time, never a disc on a smaller one. `asymov generate meta.yaml` writes domain.pddl,
+# disc at a time, never a disc on a smaller one. A peg holds one disc directly (a spot); the
+# others rest on discs. `asymov generate meta.yaml` writes domain.pddl,
 # problem.pddl and problem.links.yaml (docs/links-format.md, "Generating basic problems").
 asymov_meta: 1
 name: hanoi3
@@ -8,6 +9,7 @@ domain: domain.pddl
 problem: problem.pddl
 links: problem.links.yaml
 robots: [pr2]
+spots: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]
 objects:
   - name: disc3
     goal: {on: peg3/sssp-0}

@@ -20,10 +20,15 @@ positions:
   - {name: pr2-with-disc1-carry, entity: pr2-with-disc1, road: transfer, at: any}
   - {name: disc3-start, entity: disc3, road: placement, at: initial}
   - {name: disc3-goal, entity: disc3, road: placement, at: {on: peg3/sssp-0}}
-  - {name: disc3-aside, entity: disc3, road: placement, at: {on: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]}}
+  - {name: disc3-at-peg1, entity: disc3, road: placement, at: {on: peg1/sssp-0}}
+  - {name: disc3-at-peg2, entity: disc3, road: placement, at: {on: peg2/sssp-0}}
   - {name: disc2-start, entity: disc2, road: placement, at: initial}
   - {name: disc2-goal, entity: disc2, road: placement, at: {on: disc3/sssp-0}}
-  - {name: disc2-aside, entity: disc2, road: placement, at: {on: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]}}
+  - {name: disc2-at-peg1, entity: disc2, road: placement, at: {on: peg1/sssp-0}}
+  - {name: disc2-at-peg2, entity: disc2, road: placement, at: {on: peg2/sssp-0}}
+  - {name: disc2-at-peg3, entity: disc2, road: placement, at: {on: peg3/sssp-0}}
   - {name: disc1-start, entity: disc1, road: placement, at: initial}
   - {name: disc1-goal, entity: disc1, road: placement, at: {on: disc2/sssp-0}}
-  - {name: disc1-aside, entity: disc1, road: placement, at: {on: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]}}
+  - {name: disc1-at-peg1, entity: disc1, road: placement, at: {on: peg1/sssp-0}}
+  - {name: disc1-at-peg2, entity: disc1, road: placement, at: {on: peg2/sssp-0}}
+  - {name: disc1-at-peg3, entity: disc1, road: placement, at: {on: peg3/sssp-0}}

@@ -4,6 +4,7 @@
   (:objects
     pr2 pr2-with-disc3 pr2-with-disc2 pr2-with-disc1 - robot
     disc3 disc2 disc1 - obj
+    peg1 peg2 peg3 - spot
     pr2-start - position
     pr2-at-disc3 - position
     pr2-with-disc3-put - position
@@ -16,13 +17,18 @@
     pr2-with-disc1-carry - position
     disc3-start - position
     disc3-goal - position
-    disc3-aside - position
+    disc3-at-peg1 - position
+    disc3-at-peg2 - position
     disc2-start - position
     disc2-goal - position
-    disc2-aside - position
+    disc2-at-peg1 - position
+    disc2-at-peg2 - position
+    disc2-at-peg3 - position
     disc1-start - position
     disc1-goal - position
-    disc1-aside - position
+    disc1-at-peg1 - position
+    disc1-at-peg2 - position
+    disc1-at-peg3 - position
   )
   (:init
     (compose pr2 disc3 pr2-with-disc3)
@@ -40,13 +46,18 @@
     (belongs-to pr2-with-disc1-carry pr2-with-disc1 transfer)
     (belongs-to disc3-start disc3 placement)
     (belongs-to disc3-goal disc3 placement)
-    (belongs-to disc3-aside disc3 placement)
+    (belongs-to disc3-at-peg1 disc3 placement)
+    (belongs-to disc3-at-peg2 disc3 placement)
     (belongs-to disc2-start disc2 placement)
     (belongs-to disc2-goal disc2 placement)
-    (belongs-to disc2-aside disc2 placement)
+    (belongs-to disc2-at-peg1 disc2 placement)
+    (belongs-to disc2-at-peg2 disc2 placement)
+    (belongs-to disc2-at-peg3 disc2 placement)
     (belongs-to disc1-start disc1 placement)
     (belongs-to disc1-goal disc1 placement)
-    (belongs-to disc1-aside disc1 placement)
+    (belongs-to disc1-at-peg1 disc1 placement)
+    (belongs-to disc1-at-peg2 disc1 placement)
+    (belongs-to disc1-at-peg3 disc1 placement)
     (is-specific-pos pr2-start init)
     (is-specific-pos disc3-start init)
     (is-specific-pos disc3-goal goal)
@@ -54,15 +65,20 @@
     (is-specific-pos disc2-goal goal)
     (is-specific-pos disc1-start init)
     (is-specific-pos disc1-goal goal)
-    (on-static disc3-start)
-    (on-static disc3-goal)
-    (on-static disc3-aside)
+    (at-spot disc3-start peg1)
+    (at-spot disc3-goal peg3)
+    (at-spot disc3-at-peg1 peg1)
+    (at-spot disc3-at-peg2 peg2)
     (under disc2-start disc3)
     (under disc2-goal disc3)
-    (on-static disc2-aside)
+    (at-spot disc2-at-peg1 peg1)
+    (at-spot disc2-at-peg2 peg2)
+    (at-spot disc2-at-peg3 peg3)
     (under disc1-start disc2)
     (under disc1-goal disc2)
-    (on-static disc1-aside)
+    (at-spot disc1-at-peg1 peg1)
+    (at-spot disc1-at-peg2 peg2)
+    (at-spot disc1-at-peg3 peg3)
     (may-rest-on disc2 disc3)
     (may-rest-on disc1 disc3)
     (may-rest-on disc1 disc2)
@@ -94,25 +110,37 @@
     (connection pr2-with-disc3-put disc3-start)
     (connection disc3-goal pr2-with-disc3-carry)
     (connection pr2-with-disc3-put disc3-goal)
-    (connection disc3-aside pr2-with-disc3-carry)
-    (connection pr2-with-disc3-put disc3-aside)
+    (connection disc3-at-peg1 pr2-with-disc3-carry)
+    (connection pr2-with-disc3-put disc3-at-peg1)
+    (connection disc3-at-peg2 pr2-with-disc3-carry)
+    (connection pr2-with-disc3-put disc3-at-peg2)
     (connection disc2-start pr2-with-disc2-carry)
     (connection pr2-with-disc2-put disc2-start)
     (connection disc2-goal pr2-with-disc2-carry)
     (connection pr2-with-disc2-put disc2-goal)
-    (connection disc2-aside pr2-with-disc2-carry)
-    (connection pr2-with-disc2-put disc2-aside)
+    (connection disc2-at-peg1 pr2-with-disc2-carry)
+    (connection pr2-with-disc2-put disc2-at-peg1)
+    (connection disc2-at-peg2 pr2-with-disc2-carry)
+    (connection pr2-with-disc2-put disc2-at-peg2)
+    (connection disc2-at-peg3 pr2-with-disc2-carry)
+    (connection pr2-with-disc2-put disc2-at-peg3)
     (connection disc1-start pr2-with-disc1-carry)
     (connection pr2-with-disc1-put disc1-start)
     (connection disc1-goal pr2-with-disc1-carry)
     (connection pr2-with-disc1-put disc1-goal)
-    (connection disc1-aside pr2-with-disc1-carry)
-    (connection pr2-with-disc1-put disc1-aside)
+    (connection disc1-at-peg1 pr2-with-disc1-carry)
+    (connection pr2-with-disc1-put disc1-at-peg1)
+    (connection disc1-at-peg2 pr2-with-disc1-carry)
+    (connection pr2-with-disc1-put disc1-at-peg2)
+    (connection disc1-at-peg3 pr2-with-disc1-carry)
+    (connection pr2-with-disc1-put disc1-at-peg3)
     (on pr2 pr2-start)
     (on disc3 disc3-start)
     (on disc2 disc2-start)
     (on disc1 disc1-start)
     (clear disc1)
+    (spot-free peg2)
+    (spot-free peg3)
   )
   (:goal (and
     (on disc3 disc3-goal)
