@@ -310,8 +310,10 @@ void GeometricModel::addGraspsAt(int p, EntityId only) {
         std::optional<Config> q;
         std::optional<GraspWays> ways;
         std::vector<Config> wayIn, wayOut;
+        const std::vector<Config> seeds = graspSeeds(rec, tu, g);
         for (int k = 0; k < attempts && !q; ++k) {
-          q = samplers_[c]->configFor(rec.pose, g, rng_);
+          const Config* seed = k < static_cast<int>(seeds.size()) ? &seeds[static_cast<std::size_t>(k)] : nullptr;
+          q = samplers_[c]->configFor(rec.pose, g, rng_, seed);
           if (q) q = withHeld(T, comp, g, *q);
           if (q && (!T.validator->isValid(*q) || !F.validator->isValid(*q))) q.reset();
           if (q && !(ways = armApproach(T, F, *q, rec.object, g, rec.lift))) q.reset();
@@ -350,6 +352,31 @@ void GeometricModel::addGraspsAt(int p, EntityId only) {
       }
     }
   }
+}
+
+std::vector<Config> GeometricModel::graspSeeds(const PlacementRecord& rec, int tu, int g) const {
+  // The grasp configurations of the same object, grasp and roadmap at the other placements
+  // nearest this one (at most tuning::kGraspIkSeeds): inverse kinematics from them first finds
+  // configurations on the same branch, which the roadmap joins more easily, and converges more
+  // often at the edge of the arm's reach than from random starts.
+  std::vector<std::pair<double, int>> near;
+  for (std::size_t gi = 0; gi < grasps_.size(); ++gi) {
+    const GraspRecord& other = grasps_[gi];
+    if (other.transitUnit != tu || other.grasp != g) continue;
+    const PlacementRecord& at = placements_[static_cast<std::size_t>(other.placement)];
+    const double d = (at.pose.translation() - rec.pose.translation()).norm();
+    // Not the same pose: a start there gives the configuration known already.
+    if (at.object != rec.object || d < 1e-6) continue;
+    near.emplace_back(d, static_cast<int>(gi));
+  }
+  const std::size_t n = std::min(near.size(), static_cast<std::size_t>(tuning::kGraspIkSeeds));
+  std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(n), near.end());
+  std::vector<Config> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    const GraspRecord& other = grasps_[static_cast<std::size_t>(near[k].second)];
+    out.push_back(unit(tu).roadmap->config(other.transitNode));
+  }
+  return out;
 }
 
 void GeometricModel::addApproach(Unit& T, NodeId grasp, const Config& q, geo::RobotId object, int g) {

@@ -315,6 +315,8 @@ class GeometricModel {
   void addInitialPlacements();
   // The grasp∩placement nodes of every composition (or of `only`) at the placement.
   void addGraspsAt(int placement, EntityId only = EntityId());
+  // Starts for the inverse kinematics of a grasp node (addGraspsAt).
+  std::vector<motion::Config> graspSeeds(const PlacementRecord& placement, int transitUnit, int grasp) const;
   void addApproach(Unit& transit, motion::NodeId node, const motion::Config& q, geometry::RobotId object, int grasp);
   // The lift of `placement`'s object off its support, when a placement of it with a `lift`
   // rests it there (PlacementRecord::lift).

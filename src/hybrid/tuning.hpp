@@ -51,5 +51,8 @@ inline constexpr int kCertificationReplays = 3;
 // configuration that collides with the static world, and the object's initial placement gets
 // its grasp nodes once.
 inline constexpr int kGraspIkAttempts = 8;
+// Of those, how many start from the grasp configurations found at the nearest placements
+// (GeometricModel::graspSeeds) before random starts.
+inline constexpr int kGraspIkSeeds = 2;
 
 }  // namespace asymov::hybrid::tuning

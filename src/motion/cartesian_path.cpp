@@ -72,7 +72,12 @@ StraightLine followStraightLine(const KinematicModel& model, const Configuration
     Pose target = first;
     target.translation() = from + displacement * (static_cast<double>(k) / steps);
     const IkResult r = solveIk(model, space, target, solved.back(), options.ik);
-    if (!r.converged)
+    // A step that stops short of the IK tolerance but well within the line's own bounds (half
+    // of them) is kept: near the edge of an arm's reach, or a joint at its limit, the solver
+    // creeps and the line is still followed; the segments are checked against the bounds below.
+    const bool closeEnough =
+        r.positionError <= options.maxDeviation / 2 && r.orientationError <= options.maxAngleDeviation / 2;
+    if (!r.converged && !closeEnough)
       return fail(
           fmt::format("inverse kinematics does not follow the line at {:.3f} m of {:.3f} m (left {:.2g} m, "
                       "{:.2g} rad from it)",

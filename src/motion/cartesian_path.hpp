@@ -2,7 +2,8 @@
 // A straight line of a robot frame in the workspace (the approach and retreat of a grasp, docs/
 // world-format.md "Approach"), followed through inverse kinematics: the frame moves by
 // `displacement` (world coordinates) and keeps its orientation. The line is solved in steps of
-// `step` metres, each by damped least squares (ik.hpp) seeded with the previous solution, within
+// `step` metres, each by damped least squares (ik.hpp) seeded with the previous solution (a step
+// short of the IK tolerance but within half the deviation bounds is kept), within
 // the space's bounds (coordinates the space pins, such as joints outside the group a robot
 // moves, keep their value). The solutions are then thinned to as few waypoints as the bound
 // allows: two waypoints are joined by a straight C-space segment only when the frame, at points

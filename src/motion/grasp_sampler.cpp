@@ -305,10 +305,14 @@ std::optional<Config> GraspPlacementSampler::withinBounds(const Config& q) const
   return clamped;
 }
 
-std::optional<Config> GraspPlacementSampler::configFor(const Pose& objectPose, int grasp, Rng& rng) const {
+std::optional<Config> GraspPlacementSampler::configFor(const Pose& objectPose, int grasp, Rng& rng,
+                                                       const Config* seed) const {
   ++stats_.configForCalls;
-  for (const GraspSolver& solver : grasps_)
-    if (solver.grasp == grasp) return solve(solver, objectPose, rng);
+  for (const GraspSolver& solver : grasps_) {
+    if (solver.grasp != grasp) continue;
+    if (seed && !solver.closed && seed->size() == space_->dimension()) return solveFrom(solver, objectPose, *seed);
+    return solve(solver, objectPose, rng);
+  }
   return std::nullopt;
 }
 

@@ -112,7 +112,10 @@ class GraspPlacementSampler final : public Sampler {
   // The configuration holding the object by grasp `grasp` (index into World::grasps) while the
   // object is at `objectPose`, within the space's bounds; nullopt when this robot does not use
   // that grasp or there is no solution. Draws from `rng` only for the DLS solver's restarts.
-  std::optional<Config> configFor(const Pose& objectPose, int grasp, Rng& rng) const;
+  // With `seed` (a configuration of the space), the DLS solver starts from it alone, without
+  // restarts: a grasp configuration found for a pose near this one gives a solution on the same
+  // branch, near it in the joints (the closed-form solver ignores it).
+  std::optional<Config> configFor(const Pose& objectPose, int grasp, Rng& rng, const Config* seed = nullptr) const;
   // The grasps this sampler uses, ascending.
   std::vector<int> grasps() const;
   // The last successful sample of either call.

@@ -109,10 +109,10 @@ TEST(Pddlstream2dOutputs, MirrorSeed1WritesTheViewerPage) {
   }
 }
 
-// Stopped after 150 steps (blocked seed 1 solves in 175): before, the explanation named
+// Stopped after 60 steps (blocked seed 1 solves in 76): before, the explanation named
 // "r0/transit: no node of r0-start connected to where it is (14 times)".
 TEST(Pddlstream2dOutputs, TheMoveToWhereTheGantryStandsIsNotRetried) {
-  auto s = runAsymov({"solve", kExamples + "blocked/problem.links.yaml", "--seed", "1", "--step-limit", "150"});
+  auto s = runAsymov({"solve", kExamples + "blocked/problem.links.yaml", "--seed", "1", "--step-limit", "60"});
   ASSERT_EQ(s.exitCode, 11) << s.output();
   EXPECT_TRUE(has(s.output(), "why: ")) << s.output();
   EXPECT_FALSE(has(s.output(), "no node of r0-start connected to where it is")) << s.output();

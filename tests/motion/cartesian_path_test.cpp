@@ -94,6 +94,53 @@ TEST(CartesianPath, ThePandasGripperBacksOffAlongAStraightLine) {
   EXPECT_NE(far.failure.find("inverse kinematics does not follow the line at"), std::string::npos) << far.failure;
 }
 
+// A step whose IK stops short of its own tolerance is kept when it is within half the line's
+// bounds (near the edge of an arm's reach the solver creeps): with a tolerance no DLS step
+// reaches in two iterations the line is still followed, and within its bounds; with bounds
+// tighter than what two iterations leave it is not.
+TEST(CartesianPath, AStepShortOfTheIkToleranceButOnTheLineIsKept) {
+  const PandaAtTheBlock p;
+  ASSERT_TRUE(p.grasp) << "no IK solution for the grasp";
+  const FrameKinematics kinematics(p.world->robot(p.panda), p.frame);
+  const Eigen::Vector3d displacement = 0.08 * (kinematics.forward(*p.grasp).linear() * Eigen::Vector3d(0, 0, -1));
+  StraightLineOptions creeping;
+  creeping.ik.positionTolerance = 1e-12;
+  creeping.ik.orientationTolerance = 1e-12;
+  creeping.ik.maxIterations = 2;
+  const StraightLine line = followStraightLine(kinematics, *p.space, *p.grasp, displacement, creeping);
+  ASSERT_TRUE(line.ok()) << line.failure;
+  EXPECT_LE(line.deviation, creeping.maxDeviation);
+  EXPECT_LE(line.angleDeviation, creeping.maxAngleDeviation);
+  StraightLineOptions tight = creeping;
+  tight.maxDeviation = 1e-13;
+  tight.maxAngleDeviation = 1e-13;
+  const StraightLine refused = followStraightLine(kinematics, *p.space, *p.grasp, displacement, tight);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.failure.find("inverse kinematics does not follow the line"), std::string::npos) << refused.failure;
+}
+
+// A grasp configuration from a seed (GraspPlacementSampler::configFor's `seed`, the hybrid
+// planner's graspSeeds): for the block 2 cm away, DLS from the grasp found where it starts ends
+// near that grasp in the joints, holds the block there, and draws nothing from the generator.
+TEST(CartesianPath, AGraspFromASeedStaysOnItsBranch) {
+  const PandaAtTheBlock p;
+  ASSERT_TRUE(p.grasp) << "no IK solution for the grasp";
+  GraspPlacementSampler sampler(p.world, p.panda, p.block, p.space);
+  const geometry::Robot& b = p.world->robot(p.block);
+  const Eigen::Isometry3d start = b.linkPoses(p.world->initialConfiguration(
+      p.block))[static_cast<std::size_t>(b.joints()[static_cast<std::size_t>(b.baseJoint())].child)];
+  const Eigen::Isometry3d moved = Eigen::Translation3d(0.02, 0.0, 0.0) * start;
+  Rng one(1), two(2);
+  const std::optional<Config> a = sampler.configFor(moved, 0, one, &*p.grasp);
+  const std::optional<Config> c = sampler.configFor(moved, 0, two, &*p.grasp);
+  ASSERT_TRUE(a && c);
+  EXPECT_EQ(*a, *c);
+  EXPECT_LT(p.space->distance(*a, *p.grasp), 0.2);
+  const FrameKinematics kinematics(p.world->robot(p.panda), p.frame);
+  const Pose held = kinematics.forward(*a) * p.world->grasps(p.block)[0].frameToObject;
+  EXPECT_LT((held.translation() - moved.translation()).norm(), 1e-3);
+}
+
 TEST(CartesianPath, RejectsBadArguments) {
   const PandaAtTheBlock p;
   ASSERT_TRUE(p.grasp);
