@@ -52,6 +52,8 @@ struct Spot {
 struct MetaRobot {
   std::string name;
   std::vector<GoalOption> goal;
+  std::vector<std::string> hands;  // attachment frames it holds objects with (`hands`; none: every one)
+  YAML::Node handsNode;
 };
 
 std::string flow(const YAML::Node& node) {
@@ -296,12 +298,19 @@ void readRobots(const Document& doc, const Map& top, Meta& meta) {
     MetaRobot r;
     YAML::Node nameNode = n;
     if (n.IsMap()) {
-      Map m(doc, n, "robot", {"name", "goal"});
+      Map m(doc, n, "robot", {"name", "goal", "hands"});
       nameNode = m.require("name");
       if (m.has("goal")) r.goal = readGoal(doc, m.get("goal"));
+      r.handsNode = m.get("hands");
+      for (const auto& h : doc.sequence(m.get("hands"), "hands", true)) r.hands.push_back(doc.string(h, "hand (an attachment frame)"));
     }
     r.name = doc.string(nameNode, "robot name");
     checkWorldName(doc, *meta.world, nameNode, r.name, false);
+    const geometry::Robot& robot = meta.world->robot(*meta.world->findRobot(r.name));
+    for (std::size_t k = 0; k < r.hands.size(); ++k)
+      if (std::none_of(robot.frames().begin(), robot.frames().end(),
+                       [&](const geometry::AttachmentFrame& f) { return f.name == r.hands[k]; }))
+        doc.fail(r.handsNode[k], "robot '" + r.name + "' has no attachment frame named '" + r.hands[k] + "'");
     if (!meta.names.insert(r.name).second) doc.fail(nameNode, "duplicate '" + r.name + "'");
     meta.robots.push_back(std::move(r));
   }
@@ -418,6 +427,7 @@ struct BasicFacts {
   };
   struct Composition {
     std::string name, robot, object;
+    std::vector<std::string> grasps;  // none: every usable one
   };
   std::vector<Position> positions;
   std::vector<Composition> comps;
@@ -461,13 +471,28 @@ std::vector<std::string> addStartAndGoal(const std::string& name, const std::str
   return own;
 }
 
+// The grasps of `o` that `r` holds with one of its hands (every one without `hands`).
+std::vector<std::string> handGrasps(const Document& doc, const Meta& meta, const MetaRobot& r, const MetaObject& o) {
+  std::vector<std::string> out;
+  if (r.hands.empty()) return out;
+  const geometry::World& w = *meta.world;
+  const geometry::RobotId robot = *w.findRobot(r.name), object = *w.findRobot(o.name);
+  const auto grasps = w.grasps(object);
+  for (std::size_t g = 0; g < grasps.size(); ++g)
+    if (w.graspFrame(robot, object, static_cast<int>(g)) &&
+        std::find(r.hands.begin(), r.hands.end(), grasps[g].frame) != r.hands.end())
+      out.push_back(grasps[g].name);
+  if (out.empty()) doc.fail(r.handsNode, "robot '" + r.name + "' holds '" + o.name + "' with none of its hands");
+  return out;
+}
+
 // A robot's start and goal, and for every movable object where it takes it and the composition.
-void addRobot(const MetaRobot& r, const std::vector<MetaObject>& objects, BasicFacts& f) {
+void addRobot(const Document& doc, const Meta& meta, const MetaRobot& r, BasicFacts& f) {
   std::vector<std::string> own = addStartAndGoal(r.name, "transit", r.goal, f);
-  for (const auto& o : objects) {
+  for (const auto& o : meta.objects) {
     if (!o.movable) continue;
     std::string c = r.name + "-with-" + o.name;
-    f.comps.push_back({c, r.name, o.name});
+    f.comps.push_back({c, r.name, o.name, handGrasps(doc, meta, r, o)});
     f.positions.push_back({r.name + "-at-" + o.name, r.name, "grasp-placement", "{grasp-placement: " + o.name + "}"});
     own.push_back(r.name + "-at-" + o.name);
     f.positions.push_back({c + "-put", c, "grasp-placement", "{grasp-placement: " + o.name + "}"});
@@ -667,7 +692,7 @@ void addStackingFacts(const Document& doc, const Meta& meta, BasicFacts& f) {
 
 BasicFacts basicFacts(const Document& doc, const Meta& meta) {
   BasicFacts f;
-  for (const auto& r : meta.robots) addRobot(r, meta.objects, f);
+  for (const auto& r : meta.robots) addRobot(doc, meta, r, f);
   for (const auto& o : meta.objects) addObject(doc, o, meta, f);
   if (meta.stackDomain()) addStackingFacts(doc, meta, f);
   std::set<std::string> names(meta.names);
@@ -721,8 +746,15 @@ std::string linksText(const std::filesystem::path& metaFile, const GeneratedProb
   lk << "problem: " << relativeTo(out.problemFile, linksDir).string() << "\n";
   if (!f.comps.empty()) {
     lk << "compositions:\n";
-    for (const auto& c : f.comps)
-      lk << "  - {name: " << c.name << ", robot: " << c.robot << ", object: " << c.object << "}\n";
+    for (const auto& c : f.comps) {
+      lk << "  - {name: " << c.name << ", robot: " << c.robot << ", object: " << c.object;
+      if (!c.grasps.empty()) {
+        lk << ", grasps: [";
+        for (std::size_t k = 0; k < c.grasps.size(); ++k) lk << (k ? ", " : "") << c.grasps[k];
+        lk << "]";
+      }
+      lk << "}\n";
+    }
   }
   lk << "positions:\n";
   for (const auto& p : f.positions)

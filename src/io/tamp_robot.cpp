@@ -225,6 +225,12 @@ std::string RobotWriter::robot(const TampRobot& r, std::vector<Eigen::Vector3d>&
     group(side[0] == 'r' ? "right_arm" : "left_arm", arm);
     moving.insert(moving.end(), arm.begin(), arm.end());
   }
+  // One arm with the torso: its reach up and down (a disc at the edge of the reach).
+  for (const char* side : {"right", "left"}) {
+    std::vector<std::string> joints{kTorso};
+    for (std::size_t k = 0; k < 7; ++k) joints.push_back(std::string(1, side[0]) + "_" + kArmJoints[k]);
+    group(std::string("torso-") + side + "_arm", joints);
+  }
   if (joints_.count(kHead[0]) && joints_.count(kHead[1])) group("head", {kHead[0], kHead[1]});
   const std::string allName = r.moveBase && hasBase() ? "base-torso-arms" : "torso-arms";
   group(allName, moving);

@@ -34,11 +34,12 @@ const fs::path kBench = kSource + "/examples/tamp-benchmark";
 const fs::path kUrdf = kSource + "/examples/robots/pr2_description/urdf/pr2_simplified.urdf";
 const fs::path kTemplate = kSource + "/examples/robots/pr2-world.yaml";
 
-TampImportOptions options() {
+// As examples/tamp-benchmark/import.sh: the PR2 moves its right arm, with the torso for Hanoi.
+TampImportOptions options(const std::string& moves = "right_arm") {
   TampImportOptions o;
   o.robotUrdf = kUrdf;
   o.robotTemplate = kTemplate;
-  o.moves = "right_arm";  // as examples/tamp-benchmark/import.sh
+  o.moves = moves;
   return o;
 }
 
@@ -56,13 +57,14 @@ struct Expected {
   std::size_t notes;                         // every diagnostic is a note (no warning)
   std::map<std::string, std::string> rests;  // object -> the body it starts on
   std::vector<std::string> meshBodies;       // rule 'mesh-model'
+  std::string moves = "right_arm";           // --moves
 };
 
 void checkInstance(const Expected& e) {
   SCOPED_TRACE(e.xml.string());
   TempDir dir;
   asymov::io::TampCheck check;
-  const TampImport in = asymov::io::importAndWriteTampXml(kBench / e.xml, dir.path(), options(), &check);
+  const TampImport in = asymov::io::importAndWriteTampXml(kBench / e.xml, dir.path(), options(e.moves), &check);
   for (const auto& d : in.diagnostics) EXPECT_EQ(d.kind, TampDiagnostic::Kind::kNote) << d.str();
   EXPECT_EQ(in.diagnostics.size(), e.notes) << all(in);
   EXPECT_TRUE(check.collisions.empty()) << check.collisions.front();
@@ -91,7 +93,7 @@ void checkInstance(const Expected& e) {
   }
 
   // The committed world is the import's (meshes referenced, as import.sh writes it).
-  TampImportOptions o = options();
+  TampImportOptions o = options(e.moves);
   o.copyMeshes = false;
   o.meshCollisionBodies = e.meshBodies;
   const TampImport bundled = asymov::io::importTampXml(kBench / e.xml, kBench / e.dir, o);
@@ -107,7 +109,8 @@ TEST(TampXmlInstances, Hanoi4) {
                  7,
                  10,
                  {{"disc1", "disc2"}, {"disc2", "disc3"}, {"disc3", "disc4"}, {"disc4", "peg1"}},
-                 {"disc1", "disc2", "disc3", "disc4", "peg1"}});
+                 {"disc1", "disc2", "disc3", "disc4", "peg1"},
+                 "torso-right_arm"});
 }
 
 TEST(TampXmlInstances, Clutter) {

@@ -195,13 +195,14 @@ TEST(TampXml, AGraspTemplateThatIsNoRotationIsRepairedByItsType) {
 TEST(TampXml, BundledWorldsAreUpToDate) {
   TampImportOptions o = options();
   o.copyMeshes = false;
-  o.moves = "right_arm";  // as examples/tamp-benchmark/import.sh
+  o.moves = "torso-right_arm";  // as examples/tamp-benchmark/import.sh
   o.pddlProblem = kBench / "problem1/hanoi_pb_3.pddl";
   o.meshCollisionBodies = {"disc1", "disc2", "disc3", "peg1"};  // rule 'mesh-model', as tested above
   EXPECT_EQ(asymov::io::importTampXml(kHanoi, kBench / "hanoi3", o).worldYaml,
             asymov::testing::readFile(kBench / "hanoi3/world.yaml"));
   o.pddlProblem = kBench / "problem2/blocksworld_pb_C.pddl";
   o.meshCollisionBodies.clear();
+  o.moves = "right_arm";
   o.baseHeight = asymov::io::TampBaseHeight::kFloor;
   EXPECT_EQ(asymov::io::importTampXml(kBlocks, kBench / "blocksworld-C", o).worldYaml,
             asymov::testing::readFile(kBench / "blocksworld-C/world.yaml"));
@@ -360,14 +361,15 @@ TEST(TampXml, CommandWritesTheWorldAndReportsErrorsWithFileAndLine) {
 
 namespace {
 
-// hanoi3's task side (examples/tamp-benchmark/hanoi3/meta.yaml): the PR2 moves its right arm, so
-// its compositions, which name no grasp, take every grasp of the right gripper and none of the
-// left one (whose frame no joint it moves can move); the domain has the rule of the smaller disc.
+// hanoi3's task side (examples/tamp-benchmark/hanoi3/meta.yaml): the PR2 moves its torso and
+// right arm, and its `hands: [r_gripper]` gives its compositions every grasp of the right
+// gripper and none of the left one, which the torso moves too; the domain has the rule of the
+// smaller disc.
 TEST(TampXml, Hanoi3TaskSideUsesTheMovingGripperOnly) {
   const asymov::io::LinkedProblem lp = asymov::io::loadLinkedProblem(kBench / "hanoi3/problem.links.yaml");
   ASSERT_EQ(lp.links.compositions.size(), 3u);
   for (const auto& c : lp.links.compositions) {
-    EXPECT_TRUE(c.graspNames.empty()) << c.name;
+    EXPECT_EQ(c.graspNames.size(), 8u) << c.name;
     EXPECT_EQ(c.grasps.size(), 8u) << c.name;  // side-r-0 .. side-r-7
     for (int g : c.grasps) EXPECT_EQ(lp.world->grasps(c.objectId)[static_cast<std::size_t>(g)].frame, "r_gripper");
   }
@@ -426,24 +428,26 @@ TEST(Generate, SpotsHoldOneObjectAtATime) {
 
   // Errors, at their line.
   const std::string meta = asymov::testing::readFile(kBench / "hanoi3/meta.yaml");
-  auto error = [&](const std::string& spots, const std::string& message) {
+  auto error = [&](const std::string& from, const std::string& to, const std::string& message, int line) {
     std::string text = meta;
-    const std::string from = "spots: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]";
-    text.replace(text.find(from), from.size(), "spots: " + spots);
+    text.replace(text.find(from), from.size(), to);
     const std::string world = "world: world.yaml";
     text.replace(text.find(world), world.size(), "world: " + (kBench / "hanoi3/world.yaml").string());
     const fs::path file = dir.write("meta.yaml", text);
     try {
       (void)asymov::io::generateBasicProblem(file);
-      ADD_FAILURE() << "no error for spots " << spots;
+      ADD_FAILURE() << "no error for " << to;
     } catch (const asymov::InputError& e) {
       EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
-      EXPECT_EQ(e.where().line, 12) << e.what();
+      EXPECT_EQ(e.where().line, line) << e.what();
     }
   };
-  error("[disc2/sssp-0]", "spot 'disc2/sssp-0' is on a movable object");
-  error("[peg4/sssp-0]", "has no support surface named 'peg4/sssp-0'");
-  error("[peg1/sssp-0, peg1/sssp-0]", "duplicate spot 'peg1/sssp-0'");
+  const std::string spots = "spots: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]";
+  error(spots, "spots: [disc2/sssp-0]", "spot 'disc2/sssp-0' is on a movable object", 12);
+  error(spots, "spots: [peg4/sssp-0]", "has no support surface named 'peg4/sssp-0'", 12);
+  error(spots, "spots: [peg1/sssp-0, peg1/sssp-0]", "duplicate spot 'peg1/sssp-0'", 12);
+  // `hands`: an attachment frame of the robot.
+  error("hands: [r_gripper]", "hands: [x_gripper]", "robot 'pr2' has no attachment frame named 'x_gripper'", 11);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@ world: world.yaml
 domain: domain.pddl
 problem: problem.pddl
 links: problem.links.yaml
-robots: [pr2]
+robots: [{name: pr2, hands: [r_gripper]}]   # the right gripper only (the torso moves the left one too)
 spots: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]
 objects:
   - name: disc3

@@ -4,9 +4,9 @@ world: world.yaml
 domain: domain.pddl
 problem: problem.pddl
 compositions:
-  - {name: pr2-with-disc3, robot: pr2, object: disc3}
-  - {name: pr2-with-disc2, robot: pr2, object: disc2}
-  - {name: pr2-with-disc1, robot: pr2, object: disc1}
+  - {name: pr2-with-disc3, robot: pr2, object: disc3, grasps: [side-r-0, side-r-1, side-r-2, side-r-3, side-r-4, side-r-5, side-r-6, side-r-7]}
+  - {name: pr2-with-disc2, robot: pr2, object: disc2, grasps: [side-r-0, side-r-1, side-r-2, side-r-3, side-r-4, side-r-5, side-r-6, side-r-7]}
+  - {name: pr2-with-disc1, robot: pr2, object: disc1, grasps: [side-r-0, side-r-1, side-r-2, side-r-3, side-r-4, side-r-5, side-r-6, side-r-7]}
 positions:
   - {name: pr2-start, entity: pr2, road: transit, at: initial}
   - {name: pr2-at-disc3, entity: pr2, road: grasp-placement, at: {grasp-placement: disc3}}
