@@ -110,37 +110,37 @@ bool GeometricModel::learnGraspPlacement(LearningUnit& lu, LearningOutcome& out,
     return grasps_.size() > before;
   }
   motion::GraspPlacementSampler& sampler = *samplers_[lu.composition.index()];
-  // Surfaces on movable objects: where their objects rest in the context (else where they
-  // start); none while held or absent. `support`: the placement a sample on a surface rests on.
+  // Where each surface is: a static one where it is, one on a movable object where its object
+  // rests in the context (else where it starts), none while held or absent; and none that the
+  // position does not allow, so that no draw is spent on them. `support`: the placement a sample
+  // on a surface rests on.
   const auto surfaces = world().surfaces();
   std::vector<std::optional<Eigen::Isometry3d>> surfacePoses;
   std::vector<int> support(surfaces.size(), -1);
-  if (std::any_of(surfaces.begin(), surfaces.end(), [](const geo::SupportSurface& f) { return f.onObject(); })) {
-    for (std::size_t i = 0; i < surfaces.size(); ++i) {
-      const geo::SupportSurface& f = surfaces[i];
-      if (!f.onObject()) {
-        surfacePoses.emplace_back(f.pose);
-        continue;
-      }
-      const std::size_t j = static_cast<std::size_t>(objectIndex(f.object));
-      const ObjectAt o = context ? context->objects[j] : ObjectAt{initialPlacement_[j], -1, -1};
-      if (o.holder >= 0 || o.placement < 0 || (context && context->absent[j]) || f.object == c.load) {
-        surfacePoses.emplace_back(std::nullopt);
-        continue;
-      }
-      surfacePoses.emplace_back(f.worldPose(placements_[static_cast<std::size_t>(o.placement)].pose));
-      support[i] = o.placement;
+  for (std::size_t i = 0; i < surfaces.size(); ++i) {
+    const geo::SupportSurface& f = surfaces[i];
+    if (!surfaceAllowed(at.surfaces, static_cast<int>(i))) {
+      surfacePoses.emplace_back(std::nullopt);
+      continue;
     }
+    if (!f.onObject()) {
+      surfacePoses.emplace_back(f.pose);
+      continue;
+    }
+    const std::size_t j = static_cast<std::size_t>(objectIndex(f.object));
+    const ObjectAt o = context ? context->objects[j] : ObjectAt{initialPlacement_[j], -1, -1};
+    if (o.holder >= 0 || o.placement < 0 || (context && context->absent[j]) || f.object == c.load) {
+      surfacePoses.emplace_back(std::nullopt);
+      continue;
+    }
+    surfacePoses.emplace_back(f.worldPose(placements_[static_cast<std::size_t>(o.placement)].pose));
+    support[i] = o.placement;
   }
   for (std::size_t i = 0; i < options_.placementsPerLearning; ++i) {
     std::optional<motion::GraspPlacementSample> s;
     for (int tries = 0; tries < 200 && !s; ++tries) {
       s = sampler.sampleDetailed(rng_, surfacePoses);
       if (!s) continue;
-      if (!surfaceAllowed(at.surfaces, s->surface)) {
-        s.reset();
-        continue;
-      }
       if (at.region &&
           !at.region->contains(s->objectPose.translation().x(), s->objectPose.translation().y(), yawOf(s->objectPose)))
         s.reset();
