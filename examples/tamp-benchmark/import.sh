@@ -10,8 +10,10 @@ PR2="--robot examples/robots/pr2_description/urdf/pr2_simplified.urdf --robot-te
 $ASYMOV import-tamp-xml $B/problem1/hanoi_xml/hanoi3.xml $PR2 --pddl $B/problem1/hanoi_pb_3.pddl \
   --moves torso-right_arm --meshes reference -o $B/hanoi3
 # The PR2's base is 0.73 m below the table's legs in this file: put on their floor (rule 'floor').
+# Block b on the blue tray is out of the right arm's reach, block c on the red tray out of the
+# left one's: both arms and the torso move.
 $ASYMOV import-tamp-xml $B/problem2/blocksworld_xml/blocksworldC.xml $PR2 --pddl $B/problem2/blocksworld_pb_C.pddl \
-  --base-height floor --moves right_arm --meshes reference -o $B/blocksworld-C
+  --base-height floor --moves torso-arms --meshes reference -o $B/blocksworld-C
 # Instances of our own in the benchmark's format (each folder's README says what and why): a
 # 4-disc Hanoi on problem 1's meshes; clutter and non-monotonic after the paper's problems 3 and
 # 4, with their XML written by make_xml.py in their folders (the table mesh is problem 1's).

@@ -31,6 +31,7 @@ endif()
 
 add_library(asymov_io
   generate.cpp
+  generate_domains.cpp
   links.cpp
   links_loader.cpp
   links_validation.cpp

@@ -132,7 +132,9 @@ TEST(Generate, AnyOfGoalIsADisjunction) {
                                   "        - {name: none, at: {region: {min: [1, 0], max: [0, 1]}}}");
   TempDir dir;
   GeneratedProblem g = generateBasicProblem(dir.write("meta.yaml", text));
-  EXPECT_NE(g.problem.find("(or (on flat-box flat-box-goal-left) (on flat-box flat-box-goal-right))"),
+  // The flat-box starts on the floor, which `right` names: its start is an option too.
+  EXPECT_NE(g.problem.find("(or (on flat-box flat-box-start) (on flat-box flat-box-goal-left) (on flat-box "
+                           "flat-box-goal-right))"),
             std::string::npos)
       << g.problem;
   EXPECT_NE(g.problem.find("(is-specific-pos flat-box-goal-right goal)"), std::string::npos) << g.problem;

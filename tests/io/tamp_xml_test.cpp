@@ -202,22 +202,23 @@ TEST(TampXml, BundledWorldsAreUpToDate) {
             asymov::testing::readFile(kBench / "hanoi3/world.yaml"));
   o.pddlProblem = kBench / "problem2/blocksworld_pb_C.pddl";
   o.meshCollisionBodies.clear();
-  o.moves = "right_arm";
+  o.moves = "torso-arms";
   o.baseHeight = asymov::io::TampBaseHeight::kFloor;
   EXPECT_EQ(asymov::io::importTampXml(kBlocks, kBench / "blocksworld-C", o).worldYaml,
             asymov::testing::readFile(kBench / "blocksworld-C/world.yaml"));
   auto world = asymov::io::loadWorld(kBench / "blocksworld-C/world.yaml");
   EXPECT_EQ(world->objectIds().size(), 3u);
-  // Every placement lifts the object 0.1 m off its support (--lift); the robot moves its right
-  // arm (--moves).
+  // Every placement lifts the object 0.1 m off its support (--lift); the robot moves its torso
+  // and both arms (--moves torso-arms), not its base, head or fingers.
   for (auto id : world->objectIds())
     for (const auto& pl : world->placements(id)) EXPECT_DOUBLE_EQ(pl.lift, 0.1);
   const auto& pr2 = world->robot(*world->findRobot("pr2"));
   std::vector<bool> moving = world->movingVariables(*world->findRobot("pr2"));
-  for (std::size_t v = 0; v < moving.size(); ++v)
-    EXPECT_EQ(moving[v], pr2.variables()[v].name.rfind("r_", 0) == 0 && pr2.variables()[v].name.find("gripper") ==
-                                                                              std::string::npos)
-        << pr2.variables()[v].name;
+  for (std::size_t v = 0; v < moving.size(); ++v) {
+    const std::string& name = pr2.variables()[v].name;
+    const bool arm = (name.rfind("r_", 0) == 0 || name.rfind("l_", 0) == 0) && name.find("gripper") == std::string::npos;
+    EXPECT_EQ(moving[v], arm || name == "torso_lift_joint") << name;
+  }
 }
 
 TEST(TampXml, MovesNamesAWrittenGroup) {
@@ -448,6 +449,30 @@ TEST(Generate, SpotsHoldOneObjectAtATime) {
   error(spots, "spots: [peg1/sssp-0, peg1/sssp-0]", "duplicate spot 'peg1/sssp-0'", 12);
   // `hands`: an attachment frame of the robot.
   error("hands: [r_gripper]", "hands: [x_gripper]", "robot 'pr2' has no attachment frame named 'x_gripper'", 11);
+}
+
+}  // namespace
+
+namespace {
+
+// blocksworld-C's task side (examples/tamp-benchmark/blocksworld-C/meta.yaml): block a starts on
+// the table, which one option of its goal names, so its start position is one more option; the
+// task planner's plan then builds the tower without moving a (four moves: take and put b, take
+// and put c). Without it a was taken and put back on the table first.
+TEST(Generate, AGoalMetWhereTheObjectStartsIsAnOptionOfIt) {
+  const fs::path dir = kBench / "blocksworld-C";
+  const asymov::io::GeneratedProblem g = asymov::io::generateBasicProblem(dir / "meta.yaml");
+  EXPECT_EQ(g.problem, asymov::testing::readFile(dir / "problem.pddl"));
+  EXPECT_EQ(g.links, asymov::testing::readFile(dir / "problem.links.yaml"));
+  EXPECT_NE(g.problem.find("(or (on block_a block_a-start) (on block_a block_a-goal-table) (on block_a "
+                           "block_a-goal-blue) (on block_a block_a-goal-red))"),
+            std::string::npos)
+      << g.problem;
+  EXPECT_NE(g.problem.find("\n    (on block_b block_b-goal)"), std::string::npos);  // b does not start on a
+  auto run = asymov::testing::runAsymov({"plan", (dir / "domain.pddl").string(), (dir / "problem.pddl").string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output();
+  EXPECT_EQ(run.output().find("block_a-start pr2-with-block_a-carry"), std::string::npos) << run.output();
+  EXPECT_NE(run.output().find("; cost = 8"), std::string::npos) << run.output();
 }
 
 }  // namespace

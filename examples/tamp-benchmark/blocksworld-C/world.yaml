@@ -40,7 +40,7 @@ robots:
       torso-left_arm: [torso_lift_joint, l_shoulder_pan_joint, l_shoulder_lift_joint, l_upper_arm_roll_joint, l_elbow_flex_joint, l_forearm_roll_joint, l_wrist_flex_joint, l_wrist_roll_joint]
       head: [head_pan_joint, head_tilt_joint]
       torso-arms: [torso_lift_joint, r_shoulder_pan_joint, r_shoulder_lift_joint, r_upper_arm_roll_joint, r_elbow_flex_joint, r_forearm_roll_joint, r_wrist_flex_joint, r_wrist_roll_joint, l_shoulder_pan_joint, l_shoulder_lift_joint, l_upper_arm_roll_joint, l_elbow_flex_joint, l_forearm_roll_joint, l_wrist_flex_joint, l_wrist_roll_joint]
-    moves: right_arm
+    moves: torso-arms
     frames:
       - {name: r_gripper, link: r_gripper_tool_frame, touch_links: [r_gripper_l_finger_link, r_gripper_r_finger_link, r_gripper_l_finger_tip_link, r_gripper_r_finger_tip_link]}
       - {name: l_gripper, link: l_gripper_tool_frame, touch_links: [l_gripper_l_finger_link, l_gripper_r_finger_link, l_gripper_l_finger_tip_link, l_gripper_r_finger_tip_link]}
