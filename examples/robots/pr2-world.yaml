@@ -33,8 +33,8 @@ robots:
     # The collision meshes are the visual ones: each shoulder's pan link and upper arm (two moving
     # joints apart, lift and roll) overlap around the roll joint at nearly every configuration
     # (tried shoulder lift 0 to 1.2 with upper arm roll -3 to 0): never checked.
-    # The search checks the links' convex hulls (collision_model, docs/world-format.md): these
-    # pairs, two moving joints apart, have hulls that overlap at every one of 2000 random
+    # The search checks the links' convex hulls (collision_model, docs/world-format.md): the
+    # next pairs, two moving joints apart, have hulls that overlap at every one of 2000 random
     # configurations (bench/geometry/collision_model_bench), while their meshes touched at none.
     disabled_collisions:
       - [r_shoulder_pan_link, r_upper_arm_link]
@@ -53,6 +53,28 @@ robots:
       - [l_forearm_link, l_gripper_palm_link]
       - [r_forearm_link, r_gripper_motor_accelerometer_link]
       - [l_forearm_link, l_gripper_motor_accelerometer_link]
+      # These pairs' hulls overlap at 100 or more of 20000 random configurations of the torso
+      # and both arms (up to 35%: the torso and an upper arm), their meshes at none (MoveIt's
+      # "never in collision" test, on the meshes): with them checked, every configuration that
+      # folds an arm close to the body was refused, such as the left arm's top grasps of
+      # blocksworld C's block b. A pair left out is never checked, by the fine check either.
+      - [torso_lift_link, r_upper_arm_link]
+      - [torso_lift_link, l_upper_arm_link]
+      - [r_upper_arm_link, r_forearm_link]
+      - [l_upper_arm_link, l_forearm_link]
+      - [r_forearm_link, r_gripper_r_finger_link]
+      - [r_forearm_link, r_gripper_l_finger_link]
+      - [l_forearm_link, l_gripper_l_finger_link]
+      - [l_forearm_link, l_gripper_r_finger_link]
+      - [base_link, r_upper_arm_link]
+      - [base_link, l_upper_arm_link]
+      - [l_shoulder_pan_link, l_elbow_flex_link]
+      - [r_upper_arm_link, r_forearm_cam_frame]
+      - [l_upper_arm_link, l_forearm_cam_frame]
+      - [r_shoulder_pan_link, r_forearm_roll_link]
+      - [l_shoulder_pan_link, l_forearm_roll_link]
+      - [torso_lift_link, r_upper_arm_roll_link]
+      - [torso_lift_link, l_upper_arm_roll_link]
     initial:
       x: 0
       y: 0

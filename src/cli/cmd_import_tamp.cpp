@@ -113,7 +113,8 @@ void addImportTampCommand(CLI::App& app, int& exitCode) {
                                     [](const std::string& l) { return l.rfind("self-collision", 0) == 0; });
       if (self && opts->robotTemplate.empty())
         fmt::print("  (no --robot-template: the robot has no disabled_collisions; "
-                   "examples/robots/pr2-world.yaml disables the PR2's link pairs that always overlap)\n");
+                   "examples/robots/pr2-world.yaml disables the PR2's link pairs whose hulls overlap where their "
+                   "meshes do not)\n");
     }
     exitCode = toInt(ExitCode::kSuccess);
   });

@@ -61,6 +61,23 @@ robots:
       - [l_forearm_link, l_gripper_palm_link]
       - [r_forearm_link, r_gripper_motor_accelerometer_link]
       - [l_forearm_link, l_gripper_motor_accelerometer_link]
+      - [torso_lift_link, r_upper_arm_link]
+      - [torso_lift_link, l_upper_arm_link]
+      - [r_upper_arm_link, r_forearm_link]
+      - [l_upper_arm_link, l_forearm_link]
+      - [r_forearm_link, r_gripper_r_finger_link]
+      - [r_forearm_link, r_gripper_l_finger_link]
+      - [l_forearm_link, l_gripper_l_finger_link]
+      - [l_forearm_link, l_gripper_r_finger_link]
+      - [base_link, r_upper_arm_link]
+      - [base_link, l_upper_arm_link]
+      - [l_shoulder_pan_link, l_elbow_flex_link]
+      - [r_upper_arm_link, r_forearm_cam_frame]
+      - [l_upper_arm_link, l_forearm_cam_frame]
+      - [r_shoulder_pan_link, r_forearm_roll_link]
+      - [l_shoulder_pan_link, l_forearm_roll_link]
+      - [torso_lift_link, r_upper_arm_roll_link]
+      - [torso_lift_link, l_upper_arm_roll_link]
     initial:
       x: 0.1
       y: 0
