@@ -132,17 +132,17 @@ TEST(TampXmlInstances, NonMonotonic) {
   checkInstance({"non-monotonic/nonmono_xml/nonmono.xml", "non-monotonic", 9, 14, 10, 12, rests, {}});
 }
 
-// The world of examples/tamp-benchmark/DIR with the PR2 moving `group` only (import.sh writes
-// `moves: right_arm`).
+// The world of examples/tamp-benchmark/DIR with the PR2 moving `group` only (instead of what
+// import.sh writes).
 std::shared_ptr<const asymov::geometry::World> withGroup(const std::string& dir, const std::string& group) {
   static std::map<std::string, std::shared_ptr<const asymov::geometry::World>> loaded;  // loaded once
   auto& world = loaded[dir + " " + group];
   if (world) return world;
   std::string text = asymov::testing::readFile(kBench / dir / "world.yaml");
-  const std::string moves = "moves: right_arm";
+  const std::string moves = "    moves: ";
   const auto at = text.find(moves);
   EXPECT_NE(at, std::string::npos);
-  text.replace(at, moves.size(), "moves: " + group);
+  text.replace(at, text.find('\n', at) - at, moves + group);
   world = asymov::io::loadWorldFromString(text, dir + "/world.yaml", kBench / dir);
   return world;
 }
@@ -205,6 +205,14 @@ TEST(TampXmlInstances, WhatIsInTheWayIsInTheWay) {
   for (int i = 1; i <= 14; ++i) reds.insert("stick_red" + std::to_string(i));
   EXPECT_EQ(freeHolds("clutter", "stick_blue1", blue, {}), 0);
   EXPECT_GT(freeHolds("clutter", "stick_blue1", blue, reds), 0);
+}
+
+// blocksworld C's block b, on the blue tray at the PR2's left: its left arm holds it from above
+// without touching itself, which the convex hulls that the search checks refused for every IK
+// solution before the PR2 template disabled the pairs whose hulls overlap where their meshes do
+// not (the torso and an upper arm, an upper arm and its forearm, a forearm and its fingers).
+TEST(TampXmlInstances, TheLeftArmHoldsBlockBFromAbove) {
+  EXPECT_GT(freeHolds("blocksworld-C", "block_b", initialPose("blocksworld-C", "block_b"), {}), 0);
 }
 
 // The benchmark's published non-monotonic problem lists static targets and walls among the
