@@ -430,6 +430,46 @@ bool startsOn(const Meta& meta, const std::string& object, const std::string& at
   return false;
 }
 
+// A plain `{on: [...]}` aside split by what it names: a position per spot (`o-at-SPOT`) and per
+// surface of a movable object (`o-on-OBJECT`: stacking, what rests on what stated symbolically),
+// but those a goal option names alone (positions already); `aside` keeps the rest, or becomes
+// empty. An aside with a region or a pose is kept whole.
+void splitAside(const Document& doc, const Meta& meta, const MetaObject& o, std::string& aside, BasicFacts& f,
+                std::vector<std::string>& own) {
+  const YAML::Node n = YAML::Load(aside);
+  if (!n.IsMap() || n.size() != 1 || !n["on"]) return;
+  std::vector<std::string> goals;  // what a goal option names alone
+  for (const GoalOption& g : o.goal)
+    if (!g.empty) {
+      spotOf(doc, meta, o, o.name + "-goal", g.at);  // a goal naming a spot among others is an error
+      if (const auto names = onNames(g.at); names.size() == 1) goals.push_back(names[0]);
+    }
+  const geometry::World& w = *meta.world;
+  std::vector<std::string> rest;
+  const std::vector<std::string> names = onNames(aside);
+  for (const std::string& s : names) {
+    const int k = spotNamed(meta, s);
+    const std::optional<int> surface = w.findSurface(s);
+    std::string object;
+    if (surface && w.surfaces()[static_cast<std::size_t>(*surface)].onObject())
+      object = w.robot(w.surfaces()[static_cast<std::size_t>(*surface)].object).name();
+    else if (const auto id = w.findRobot(s); id && w.robot(*id).isObject())
+      object = s;
+    if (k < 0 && object.empty()) {
+      rest.push_back(s);
+      continue;
+    }
+    if (std::find(goals.begin(), goals.end(), s) != goals.end()) continue;
+    const std::string p = o.name + (k >= 0 ? "-at-" + meta.spots[static_cast<std::size_t>(k)].name : "-on-" + object);
+    f.positions.push_back({p, o.name, "placement", "{on: " + s + "}"});
+    own.push_back(p);
+  }
+  if (rest.size() == names.size()) return;
+  aside.clear();
+  for (const std::string& s : rest) aside += (aside.empty() ? "" : ", ") + s;
+  if (!aside.empty()) aside = "{on: [" + aside + "]}";
+}
+
 // An object's start, goal, aside and extra placements, each joined to every composition of it.
 void addObject(const Document& doc, const MetaObject& o, const Meta& meta, BasicFacts& f) {
   const std::size_t goals = f.goals.size();
@@ -456,27 +496,7 @@ void addObject(const Document& doc, const MetaObject& o, const Meta& meta, Basic
       }
       if (!names.empty()) aside = "{on: [" + names + "]}";
     }
-    // Out of the way on a spot: a position per spot (but the spot of its goal, a position
-    // already), and the rest of the surfaces named.
-    std::vector<std::string> rest;
-    std::vector<int> goalSpots;
-    for (const GoalOption& g : o.goal)
-      if (!g.empty) goalSpots.push_back(spotOf(doc, meta, o, o.name + "-goal", g.at));
-    for (const std::string& s : onNames(aside)) {
-      const int k = spotNamed(meta, s);
-      if (k < 0) {
-        rest.push_back(s);
-      } else if (std::find(goalSpots.begin(), goalSpots.end(), k) == goalSpots.end()) {
-        const std::string p = o.name + "-at-" + meta.spots[static_cast<std::size_t>(k)].name;
-        f.positions.push_back({p, o.name, "placement", "{on: " + s + "}"});
-        own.push_back(p);
-      }
-    }
-    if (rest.size() != onNames(aside).size()) {
-      aside.clear();
-      for (const std::string& s : rest) aside += (aside.empty() ? "" : ", ") + s;
-      if (!aside.empty()) aside = "{on: [" + aside + "]}";
-    }
+    splitAside(doc, meta, o, aside, f, own);
     if (!aside.empty()) {
       f.positions.push_back({o.name + "-aside", o.name, "placement", aside});
       own.push_back(o.name + "-aside");

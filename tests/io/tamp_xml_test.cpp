@@ -476,3 +476,31 @@ TEST(Generate, AGoalMetWhereTheObjectStartsIsAnOptionOfIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// An aside naming surfaces of movable objects gets a position per object (`o-on-OBJECT`, what it
+// rests on stated symbolically), as it gets one per spot: hanoi4's disc1 may wait on disc3 or
+// disc4, which no 4-disc solution can do without (before, its task plan was proven unsolvable:
+// disc1's only position on a disc was its goal, on disc2).
+TEST(Generate, AnAsideOnObjectsIsAPositionPerObject) {
+  const fs::path dir = kBench / "hanoi4";
+  const asymov::io::GeneratedProblem g = asymov::io::generateBasicProblem(dir / "meta.yaml");
+  EXPECT_EQ(g.problem, asymov::testing::readFile(dir / "problem.pddl"));
+  EXPECT_EQ(g.links, asymov::testing::readFile(dir / "problem.links.yaml"));
+  for (const char* fact : {"(under disc1-on-disc3 disc3)", "(under disc1-on-disc4 disc4)", "(under disc2-on-disc4 disc4)",
+                           "(at-spot disc1-at-peg2 peg2)", "(at-spot disc4-start peg1)"})
+    EXPECT_NE(g.problem.find(fact), std::string::npos) << fact;
+  EXPECT_EQ(g.problem.find("disc1-on-disc2"), std::string::npos);  // its goal names disc2 alone
+  EXPECT_EQ(g.problem.find("-aside"), std::string::npos);          // every surface named is split off
+  asymov::testing::TempDir tmp;
+  const fs::path planFile = tmp.path() / "plan.txt";
+  auto run = asymov::testing::runAsymov({"plan", (dir / "domain.pddl").string(), (dir / "problem.pddl").string(),
+                                         "--plan-file", planFile.string()});
+  ASSERT_EQ(run.exitCode, 0) << run.output();
+  auto check = asymov::testing::runAsymov(
+      {"validate-plan", (dir / "domain.pddl").string(), (dir / "problem.pddl").string(), planFile.string()});
+  EXPECT_EQ(check.exitCode, 0) << check.output();
+}
+
+}  // namespace

@@ -21,4 +21,4 @@ objects:
     never-on: [disc1]
   - name: disc1
     goal: {on: disc2/sssp-0}
-    aside: {on: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0]}
+    aside: {on: [peg1/sssp-0, peg2/sssp-0, peg3/sssp-0, disc3/sssp-0]}

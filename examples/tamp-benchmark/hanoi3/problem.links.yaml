@@ -32,3 +32,4 @@ positions:
   - {name: disc1-at-peg1, entity: disc1, road: placement, at: {on: peg1/sssp-0}}
   - {name: disc1-at-peg2, entity: disc1, road: placement, at: {on: peg2/sssp-0}}
   - {name: disc1-at-peg3, entity: disc1, road: placement, at: {on: peg3/sssp-0}}
+  - {name: disc1-on-disc3, entity: disc1, road: placement, at: {on: disc3/sssp-0}}

@@ -29,6 +29,7 @@
     disc1-at-peg1 - position
     disc1-at-peg2 - position
     disc1-at-peg3 - position
+    disc1-on-disc3 - position
   )
   (:init
     (compose pr2 disc3 pr2-with-disc3)
@@ -58,6 +59,7 @@
     (belongs-to disc1-at-peg1 disc1 placement)
     (belongs-to disc1-at-peg2 disc1 placement)
     (belongs-to disc1-at-peg3 disc1 placement)
+    (belongs-to disc1-on-disc3 disc1 placement)
     (is-specific-pos pr2-start init)
     (is-specific-pos disc3-start init)
     (is-specific-pos disc3-goal goal)
@@ -79,6 +81,7 @@
     (at-spot disc1-at-peg1 peg1)
     (at-spot disc1-at-peg2 peg2)
     (at-spot disc1-at-peg3 peg3)
+    (under disc1-on-disc3 disc3)
     (may-rest-on disc2 disc3)
     (may-rest-on disc1 disc3)
     (may-rest-on disc1 disc2)
@@ -134,6 +137,8 @@
     (connection pr2-with-disc1-put disc1-at-peg2)
     (connection disc1-at-peg3 pr2-with-disc1-carry)
     (connection pr2-with-disc1-put disc1-at-peg3)
+    (connection disc1-on-disc3 pr2-with-disc1-carry)
+    (connection pr2-with-disc1-put disc1-on-disc3)
     (on pr2 pr2-start)
     (on disc3 disc3-start)
     (on disc2 disc2-start)
