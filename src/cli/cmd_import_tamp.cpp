@@ -66,7 +66,8 @@ void addImportTampCommand(CLI::App& app, int& exitCode) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--moves", opts->import.moves,
-                  "the joint group the robot moves (base, torso, right_arm, left_arm, torso-right_arm, torso-left_arm, head, torso-arms or, when "
+                  "the joint group the robot moves (base, torso, right_arm, left_arm, torso-right_arm, "
+                  "torso-left_arm, head, torso-arms or, when "
                   "<movebase> is true, base-torso-arms); the others keep their initial values (default: torso-arms, "
                   "or base-torso-arms)");
   cmd->add_option("--settle", opts->import.settle,

@@ -154,7 +154,8 @@ void readRobots(const Document& doc, const Map& top, Meta& meta) {
       nameNode = m.require("name");
       if (m.has("goal")) r.goal = readGoal(doc, m.get("goal"));
       r.handsNode = m.get("hands");
-      for (const auto& h : doc.sequence(m.get("hands"), "hands", true)) r.hands.push_back(doc.string(h, "hand (an attachment frame)"));
+      for (const auto& h : doc.sequence(m.get("hands"), "hands", true))
+        r.hands.push_back(doc.string(h, "hand (an attachment frame)"));
     }
     r.name = doc.string(nameNode, "robot name");
     checkWorldName(doc, *meta.world, nameNode, r.name, false);
@@ -374,7 +375,8 @@ std::vector<std::string> onNames(const std::string& at) {
 // The spot (index into Meta::spots) of the surface named `name`, or -1.
 int spotNamed(const Meta& meta, const std::string& name) {
   for (std::size_t k = 0; k < meta.spots.size(); ++k)
-    if (meta.world->surfaces()[static_cast<std::size_t>(meta.spots[k].surface)].name == name) return static_cast<int>(k);
+    if (meta.world->surfaces()[static_cast<std::size_t>(meta.spots[k].surface)].name == name)
+      return static_cast<int>(k);
   return -1;
 }
 
@@ -477,7 +479,8 @@ void addObject(const Document& doc, const MetaObject& o, const Meta& meta, Basic
   // A goal the object meets where it starts (blocksworld C's block a, anywhere on the table or a
   // tray, starts on the table): its start position is one more option of the goal.
   if (f.goals.size() > goals &&
-      std::any_of(o.goal.begin(), o.goal.end(), [&](const GoalOption& g) { return !g.empty && startsOn(meta, o.name, g.at); })) {
+      std::any_of(o.goal.begin(), o.goal.end(),
+                  [&](const GoalOption& g) { return !g.empty && startsOn(meta, o.name, g.at); })) {
     std::string& g = f.goals.back();
     const std::string start = "(on " + o.name + " " + o.name + "-start)";
     g = g.rfind("(or", 0) == 0 ? "(or " + start + g.substr(3) : "(or " + start + " " + g + ")";
@@ -563,7 +566,8 @@ void addStackingFacts(const Document& doc, const Meta& meta, BasicFacts& f) {
   std::set<std::string> covered;
   for (const auto& p : f.positions) {
     if (p.road != "placement") continue;
-    const auto o = std::find_if(meta.objects.begin(), meta.objects.end(), [&](const MetaObject& x) { return x.name == p.entity; });
+    const auto o =
+        std::find_if(meta.objects.begin(), meta.objects.end(), [&](const MetaObject& x) { return x.name == p.entity; });
     if (const int k = spotOf(doc, meta, *o, p.name, p.at); k >= 0) {
       f.specific.push_back("(at-spot " + p.name + " " + meta.spots[static_cast<std::size_t>(k)].name + ")");
       continue;

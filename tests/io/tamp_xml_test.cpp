@@ -216,7 +216,8 @@ TEST(TampXml, BundledWorldsAreUpToDate) {
   std::vector<bool> moving = world->movingVariables(*world->findRobot("pr2"));
   for (std::size_t v = 0; v < moving.size(); ++v) {
     const std::string& name = pr2.variables()[v].name;
-    const bool arm = (name.rfind("r_", 0) == 0 || name.rfind("l_", 0) == 0) && name.find("gripper") == std::string::npos;
+    const bool arm =
+        (name.rfind("r_", 0) == 0 || name.rfind("l_", 0) == 0) && name.find("gripper") == std::string::npos;
     EXPECT_EQ(moving[v], arm || name == "torso_lift_joint") << name;
   }
 }
@@ -403,7 +404,8 @@ TEST(Generate, SpotsHoldOneObjectAtATime) {
   asymov::testing::TempDir dir;
   const fs::path planFile = dir.path() / "plan.txt";
   auto run = asymov::testing::runAsymov(
-      {"plan", (kBench / "hanoi3/domain.pddl").string(), (kBench / "hanoi3/problem.pddl").string(), "--plan-file", planFile.string()});
+      {"plan", (kBench / "hanoi3/domain.pddl").string(), (kBench / "hanoi3/problem.pddl").string(), "--plan-file",
+       planFile.string()});
   ASSERT_EQ(run.exitCode, 0) << run.output();
   auto check = asymov::testing::runAsymov({"validate-plan", (kBench / "hanoi3/domain.pddl").string(),
                                            (kBench / "hanoi3/problem.pddl").string(), planFile.string()});
@@ -488,8 +490,9 @@ TEST(Generate, AnAsideOnObjectsIsAPositionPerObject) {
   const asymov::io::GeneratedProblem g = asymov::io::generateBasicProblem(dir / "meta.yaml");
   EXPECT_EQ(g.problem, asymov::testing::readFile(dir / "problem.pddl"));
   EXPECT_EQ(g.links, asymov::testing::readFile(dir / "problem.links.yaml"));
-  for (const char* fact : {"(under disc1-on-disc3 disc3)", "(under disc1-on-disc4 disc4)", "(under disc2-on-disc4 disc4)",
-                           "(at-spot disc1-at-peg2 peg2)", "(at-spot disc4-start peg1)"})
+  for (const char* fact : {"(under disc1-on-disc3 disc3)", "(under disc1-on-disc4 disc4)",
+                           "(under disc2-on-disc4 disc4)", "(at-spot disc1-at-peg2 peg2)",
+                           "(at-spot disc4-start peg1)"})
     EXPECT_NE(g.problem.find(fact), std::string::npos) << fact;
   EXPECT_EQ(g.problem.find("disc1-on-disc2"), std::string::npos);  // its goal names disc2 alone
   EXPECT_EQ(g.problem.find("-aside"), std::string::npos);          // every surface named is split off
