@@ -360,14 +360,14 @@ std::vector<Config> GeometricModel::graspSeeds(const PlacementRecord& rec, int t
   // configurations on the same branch, which the roadmap joins more easily, and converges more
   // often at the edge of the arm's reach than from random starts.
   std::vector<std::pair<double, int>> near;
-  for (std::size_t gi = 0; gi < grasps_.size(); ++gi) {
-    const GraspRecord& other = grasps_[gi];
+  for (int gi : unit(tu).graspNodes) {  // the grasp records with a node in that roadmap
+    const GraspRecord& other = grasps_[static_cast<std::size_t>(gi)];
     if (other.transitUnit != tu || other.grasp != g) continue;
     const PlacementRecord& at = placements_[static_cast<std::size_t>(other.placement)];
     const double d = (at.pose.translation() - rec.pose.translation()).norm();
     // Not the same pose: a start there gives the configuration known already.
     if (at.object != rec.object || d < 1e-6) continue;
-    near.emplace_back(d, static_cast<int>(gi));
+    near.emplace_back(d, gi);
   }
   const std::size_t n = std::min(near.size(), static_cast<std::size_t>(tuning::kGraspIkSeeds));
   std::partial_sort(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(n), near.end());

@@ -385,6 +385,20 @@ TEST(TampXml, Hanoi3TaskSideUsesTheMovingGripperOnly) {
 
 namespace {
 
+// The task planner's plan for the generated files of examples/tamp-benchmark/DIR, checked by
+// validate-plan; empty (and a failure) when there is none.
+std::string validTaskPlan(const fs::path& dir) {
+  asymov::testing::TempDir tmp;
+  const fs::path planFile = tmp.path() / "plan.txt";
+  const std::string domain = (dir / "domain.pddl").string(), problem = (dir / "problem.pddl").string();
+  auto run = asymov::testing::runAsymov({"plan", domain, problem, "--plan-file", planFile.string()});
+  EXPECT_EQ(run.exitCode, 0) << run.output();
+  if (run.exitCode != 0) return "";
+  auto check = asymov::testing::runAsymov({"validate-plan", domain, problem, planFile.string()});
+  EXPECT_EQ(check.exitCode, 0) << check.output();
+  return asymov::testing::readFile(planFile);
+}
+
 // Spots (a meta file's `spots`): a peg holds one disc directly. hanoi3's generated files are what
 // its meta file writes; with them the task planner's plan is a real Hanoi solution, which needs
 // the middle peg, and never puts a disc directly on a peg that holds one. Without spots a disc
@@ -401,18 +415,11 @@ TEST(Generate, SpotsHoldOneObjectAtATime) {
   EXPECT_EQ(g.problem.find("disc3-at-peg3"), std::string::npos);     // the goal is that spot
   EXPECT_EQ(g.problem.find("disc1-aside"), std::string::npos);       // every surface is a spot
 
-  asymov::testing::TempDir dir;
-  const fs::path planFile = dir.path() / "plan.txt";
-  auto run = asymov::testing::runAsymov(
-      {"plan", (kBench / "hanoi3/domain.pddl").string(), (kBench / "hanoi3/problem.pddl").string(), "--plan-file",
-       planFile.string()});
-  ASSERT_EQ(run.exitCode, 0) << run.output();
-  auto check = asymov::testing::runAsymov({"validate-plan", (kBench / "hanoi3/domain.pddl").string(),
-                                           (kBench / "hanoi3/problem.pddl").string(), planFile.string()});
-  EXPECT_EQ(check.exitCode, 0) << check.output();
+  const std::string text = validTaskPlan(kBench / "hanoi3");
+  ASSERT_FALSE(text.empty());
   // Replay: which disc is directly on each peg.
   std::map<std::string, std::string> onPeg{{"peg1", "disc3"}};
-  std::istringstream plan(asymov::testing::readFile(planFile));
+  std::istringstream plan(text);
   bool middle = false;
   for (std::string line; std::getline(plan, line);) {
     std::istringstream words(line.substr(line.find('(') + 1));
@@ -431,6 +438,7 @@ TEST(Generate, SpotsHoldOneObjectAtATime) {
 
   // Errors, at their line.
   const std::string meta = asymov::testing::readFile(kBench / "hanoi3/meta.yaml");
+  asymov::testing::TempDir dir;
   auto error = [&](const std::string& from, const std::string& to, const std::string& message, int line) {
     std::string text = meta;
     text.replace(text.find(from), from.size(), to);
@@ -496,14 +504,7 @@ TEST(Generate, AnAsideOnObjectsIsAPositionPerObject) {
     EXPECT_NE(g.problem.find(fact), std::string::npos) << fact;
   EXPECT_EQ(g.problem.find("disc1-on-disc2"), std::string::npos);  // its goal names disc2 alone
   EXPECT_EQ(g.problem.find("-aside"), std::string::npos);          // every surface named is split off
-  asymov::testing::TempDir tmp;
-  const fs::path planFile = tmp.path() / "plan.txt";
-  auto run = asymov::testing::runAsymov({"plan", (dir / "domain.pddl").string(), (dir / "problem.pddl").string(),
-                                         "--plan-file", planFile.string()});
-  ASSERT_EQ(run.exitCode, 0) << run.output();
-  auto check = asymov::testing::runAsymov(
-      {"validate-plan", (dir / "domain.pddl").string(), (dir / "problem.pddl").string(), planFile.string()});
-  EXPECT_EQ(check.exitCode, 0) << check.output();
+  EXPECT_FALSE(validTaskPlan(dir).empty());
 }
 
 }  // namespace
