@@ -38,6 +38,10 @@ struct PlannerOptions {
   // blocked (progressive instantiation of the acting robot's own node still happens).
   bool adaptBlockers = true;
   double revisitPenalty = 3.0;  // added to an action that leads to a known state
+  // Leaves out actions that cannot reach anything new: a robot's motion right after its own
+  // motion (the parent's direct one reaches the same), and putting an object back at the start
+  // pose it was just taken from, its robot having only moved (docs/hybrid.md, "Pruning").
+  bool pruneNeedless = true;
   // Per search step: one applicable motion of the selected state is evaluated again towards a
   // random node of its accessibility list (new geometric choices even with static roadmaps).
   double variantProbability = 0.15;

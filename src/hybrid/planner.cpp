@@ -236,11 +236,51 @@ void HybridPlanner::evaluateOption(std::size_t s, Option& o) {
   }
 }
 
+// Motion `op` of the robot that reached `st` by a motion from A to B, going on from B to C: one
+// roadmap, the same obstacles, so the parent's own motion from A to C (or the parent itself, for
+// C = A) reaches what this one would, and with the parent's choice of nodes. Only where that
+// motion exists in the parent and was not ruled out (a symbolic graph of positions keeps its
+// chains).
+bool HybridPlanner::chainedMotion(const State& st, OperatorId op) const {
+  if (st.history.empty() || st.parent >= states_.size()) return false;
+  const Step& last = *st.history.back();
+  const ActionGeometry& a = problem_->actions[op.index()];
+  const ActionGeometry& b = problem_->actions[last.op.index()];
+  if (a.kind != ActionKind::kMotion || last.kind != ActionKind::kMotion || a.entity != b.entity || a.from != b.to)
+    return false;
+  if (a.to == b.from) return true;
+  for (const Option& o : states_[st.parent]->options) {
+    const ActionGeometry& d = problem_->actions[o.op.index()];
+    if (d.kind == ActionKind::kMotion && d.entity == a.entity && d.from == b.from && d.to == a.to)
+      return o.evaluated && o.eval.status != Evaluation::Status::kInvalid;
+  }
+  return false;
+}
+
+// Place `op` of an object back at the fixed start pose it was taken from, its robot having only
+// moved since: the state before the pick, with the robot at a grasp node of it, has everything
+// this one would. Another robot's step in between keeps it (the object held may have let it pass).
+bool HybridPlanner::undoesPick(const State& st, OperatorId op) const {
+  const ActionGeometry& a = problem_->actions[op.index()];
+  if (a.kind != ActionKind::kDecomposition ||
+      problem_->position(problem_->positionOfObject[static_cast<std::size_t>(a.objectPosition)]).links->at.kind !=
+          io::PositionSpec::Kind::kInitial)
+    return false;
+  for (auto it = st.history.rbegin(); it != st.history.rend(); ++it) {
+    const Step& step = **it;
+    const ActionGeometry& b = problem_->actions[step.op.index()];
+    if (step.kind == ActionKind::kMotion && b.entity == a.composed) continue;
+    return step.kind == ActionKind::kComposition && b.object == a.object && b.objectPosition == a.objectPosition;
+  }
+  return false;
+}
+
 std::vector<std::pair<OperatorId, HybridPlanner::Evaluation>> HybridPlanner::evaluate(std::size_t s) {
   State& st = *states_[s];
   if (!st.evaluated) {
     st.evaluated = true;
     for (OperatorId op : successors_.applicableOperators(task::StateView(st.facts))) {
+      if (options_.pruneNeedless && (chainedMotion(st, op) || undoesPick(st, op))) continue;
       Option o;
       o.op = op;
       st.options.push_back(std::move(o));

@@ -109,6 +109,10 @@ class HybridPlanner {
   std::optional<std::size_t> findState(const std::vector<std::uint64_t>& facts, const GeoState& geo) const;
   std::size_t addState(std::size_t parent, Reached&& r);
   void evaluateOption(std::size_t s, Option& option);
+  // Is motion `op` of state `st` one its parent's own motion makes needless?
+  bool chainedMotion(const State& st, task::OperatorId op) const;
+  // Is place `op` of state `st` the undoing of its own pick (nothing else having happened)?
+  bool undoesPick(const State& st, task::OperatorId op) const;
   void scoreOption(Option& option);  // its result's heuristic, now
   void refineHeuristic(State& state);
   void onMerge(int unit, motion::ComponentId a, motion::ComponentId b);

@@ -11,6 +11,8 @@
 //   roadmap, though r0-start's only node is where it stands.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <sstream>
 #include <string>
 #include <vector>
@@ -92,9 +94,15 @@ TEST(Pddlstream2dOutputs, MirrorSeed1WritesTheViewerPage) {
   ASSERT_EQ(s.exitCode, 0) << s.output();
   EXPECT_FALSE(readFile(d + "/view.html").empty());
   // The CSV rows' times increase strictly (a repeated configuration at the same time is written once).
-  for (const char* thing : {"r0", "a"}) {  // r0 carries a; r1 stays
-    SCOPED_TRACE(thing);
-    std::istringstream in(readFile(d + "/out/trajectory-" + std::string(thing) + ".csv"));
+  // One robot carries a (which one depends on the seed's search); the other may stay.
+  std::vector<std::string> csvs;
+  for (const auto& e : std::filesystem::directory_iterator(d + "/out"))
+    if (e.path().extension() == ".csv") csvs.push_back(e.path().string());
+  EXPECT_GE(csvs.size(), 2u);  // a and the robot that carries it
+  EXPECT_TRUE(std::filesystem::exists(d + "/out/trajectory-a.csv"));
+  for (const std::string& csv : csvs) {
+    SCOPED_TRACE(csv);
+    std::istringstream in(readFile(csv));
     std::string line;
     ASSERT_TRUE(std::getline(in, line));  // the header
     double previous = -1.0;

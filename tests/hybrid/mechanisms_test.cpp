@@ -84,7 +84,9 @@ TEST(HybridMechanisms, PlanReductionMergesADetourThroughAPlaceNothingNeeds) {
                                          kForklift1CarriesBoxA[1], kForklift1CarriesBoxA[2], kPlaceBoxAAtGoal};
   for (std::uint64_t seed : {1, 2, 3}) {
     SCOPED_TRACE(seed);
-    HybridPlanner planner(sp, handDriven(seed));
+    PlannerOptions o = handDriven(seed);
+    o.pruneNeedless = false;  // the search leaves such a detour out; a plan can still hold one
+    HybridPlanner planner(sp, o);
     planner.start();
     learnPlacesAt(planner, p, "forklift-1-with-box-a", "box-a-goal");
     const std::vector<std::size_t> states = applyAll(planner, p, plan);
@@ -100,6 +102,50 @@ TEST(HybridMechanisms, PlanReductionMergesADetourThroughAPlaceNothingNeeds) {
     for (const auto& l : labels) text += l + "\n";
     auto v = task::validatePlan(*p.linked.domain, *p.linked.problem, task::parsePlan(text, "plan"));
     EXPECT_TRUE(v.valid) << v.reason;
+  }
+}
+
+// A motion right after the same robot's motion, and a place back at the start pose an object was
+// just taken from, are left out of a state's actions (PlannerOptions::pruneNeedless); another
+// robot's actions stay, and so does the first motion's parent's own direct motion.
+TEST(HybridMechanisms, NeedlessActionsAreLeftOut) {
+  const auto sp = hall::problem({"needless", {-1.0, 2.5}, {2.5, -1.5}, {3.0, 1.5}, {4.0, 2.5}, {0.1, 1.9}, {0.9, 3.1}});
+  const HybridProblem& p = *sp;
+  const std::string toB = "(goto forklift-1 forklift-1-start forklift-1-at-box-b grasp-placement)";
+  const std::string onToA = "(goto forklift-1 forklift-1-at-box-b forklift-1-at-box-a grasp-placement)";
+  const std::string back = "(goto forklift-1 forklift-1-at-box-b forklift-1-start transit)";
+  const std::string placeBack =
+      "(place forklift-1 box-a forklift-1-with-box-a forklift-1-with-box-a-put forklift-1-at-box-a box-a-start)";
+  auto names = [&](HybridPlanner& planner, std::size_t s) {
+    std::vector<std::string> out;
+    for (const auto& [op, e] : planner.evaluate(s)) out.push_back(p.task.operatorName(op));
+    return out;
+  };
+  auto has = [](const std::vector<std::string>& v, const std::string& x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+  };
+  for (bool prune : {true, false}) {
+    SCOPED_TRACE(prune);
+    PlannerOptions o = handDriven(1);
+    o.pruneNeedless = prune;
+    HybridPlanner planner(sp, o);
+    const std::vector<std::size_t> atB = applyAll(planner, p, {toB});
+    ASSERT_EQ(atB.size(), 2u);
+    ASSERT_TRUE(has(names(planner, 0), kGotoBoxA));  // the direct motion the chain would repeat
+    const auto fromB = names(planner, atB[1]);
+    EXPECT_EQ(has(fromB, onToA), !prune);
+    EXPECT_EQ(has(fromB, back), !prune);
+    EXPECT_TRUE(std::any_of(fromB.begin(), fromB.end(), [](const std::string& n) {
+      return n.starts_with("(goto forklift-2 ");
+    }));  // the other robot's motions stay
+    learnPlacesAt(planner, p, "forklift-1-with-box-a", "box-a-aside");
+    const std::vector<std::size_t> held = applyAll(planner, p, kForklift1CarriesBoxA);
+    ASSERT_EQ(held.size(), 4u);
+    const auto holding = names(planner, held[3]);
+    EXPECT_EQ(has(holding, placeBack), !prune);
+    EXPECT_TRUE(std::any_of(holding.begin(), holding.end(), [](const std::string& n) {
+      return n.starts_with("(place forklift-1 box-a ") && n.ends_with(" box-a-aside)");
+    }));  // leaving it elsewhere stays
   }
 }
 
