@@ -88,6 +88,11 @@ ActionAnswer leave(GeometricModel& model, const GeoState& s, int robotIndex, int
   answer.placement = gr.placement;
   answer.grasp = gr.grasp;
   if (!model.placementFree(gr.placement, answer.next, robotIndex)) answer.verdict = Verdict::kBlocked;
+  // Letting go, the robot takes its transit roadmap's configuration there (an arm's gripper
+  // opens): it must be clear of the others too, the object it leaves touched only as its grasp
+  // allows. The fine check of the trajectories found an opened finger in a block beside the place.
+  else if (!model.configurationFree(gr.transitUnit, gr.transitNode, answer.next))
+    answer.verdict = Verdict::kBlocked;
   return answer;
 }
 

@@ -412,5 +412,55 @@ TEST(Blockers, AddKeepsEachNameOnceAndEveryIndex) {
   EXPECT_TRUE(a.searchLimited);
 }
 
+// examples/clutter/n01 in a temporary directory (beside a link to examples/robots), with
+// clutter-01 (beside red's +x face) at table x `x` instead of where it stands.
+std::shared_ptr<const HybridProblem> clutterN01(const std::string& name, const std::string& x) {
+  namespace fs = std::filesystem;
+  const fs::path example = fs::path(ASYMOV_SOURCE_DIR) / "examples";
+  const fs::path dir = fs::path(testing::tempDir()) / name / "clutter" / "n01";
+  fs::create_directories(dir);
+  for (const char* f : {"domain.pddl", "problem.pddl", "clutter-n01.links.yaml", "world.yaml"})
+    fs::copy_file(example / "clutter" / "n01" / f, dir / f, fs::copy_options::overwrite_existing);
+  const fs::path robots = fs::path(testing::tempDir()) / name / "robots";
+  if (!fs::is_symlink(robots)) fs::create_directory_symlink(example / "robots", robots);
+  std::ifstream in(dir / "world.yaml");
+  std::string world((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string from = "pose: {xyz: [-0.0899, -0.2682";
+  const std::size_t at = world.find(from);
+  EXPECT_NE(at, std::string::npos);
+  world.replace(at, from.size(), "pose: {xyz: [" + x + ", -0.2682");
+  std::ofstream(dir / "world.yaml") << world;
+  return HybridProblem::share(HybridProblem::load(dir / "clutter-n01.links.yaml"));
+}
+
+// A place lets go: the robot takes its transit roadmap's configuration at the grasp node (the
+// Panda's fingers open from 0.015 to 0.04), which must be clear of the other objects as well as
+// the object left where it is. Here clutter-01 stands 3 cm from red's +x face, where a finger of
+// red's grasp along x opens and a closed one does not reach.
+TEST(GeometricModel, APlaceIsBlockedWhereTheOpeningGripperHitsANeighbour) {
+  const auto sp = clutterN01("asymov_hybrid_opening_gripper", "-0.08");
+  const HybridProblem& p = *sp;
+  GeometricModel model(sp, {});
+  const GeoState g = model.initialState(task::FactSet(p.task, p.task.initialFacts()));
+  const int red = model.objectIndex(*p.world().findRobot("red"));
+  const int neighbour = model.objectIndex(*p.world().findRobot("clutter-01"));
+  const PositionId start = p.positionNamed("red-start");
+  int tested = 0;
+  for (const GraspRecord& gr : model.grasps()) {
+    if (gr.placement != g.objects[static_cast<std::size_t>(red)].placement) continue;
+    GeoState carrying = g;
+    carrying.robots[0] = {gr.transferUnit, gr.transferNode};
+    carrying.objects[static_cast<std::size_t>(red)] = {-1, 0, gr.grasp};
+    if (!model.configurationFree(gr.transferUnit, gr.transferNode, carrying)) continue;  // closed: clear
+    if (model.configurationFree(gr.transitUnit, gr.transitNode, g)) continue;             // open: in clutter-01
+    ++tested;
+    EXPECT_EQ(leave(model, carrying, 0, red, start).verdict, ActionAnswer::Verdict::kBlocked);
+    GeoState gone = carrying;
+    gone.absent[static_cast<std::size_t>(neighbour)] = true;
+    EXPECT_EQ(leave(model, gone, 0, red, start).verdict, ActionAnswer::Verdict::kFree);
+  }
+  EXPECT_EQ(tested, 1) << "one grasp of red (along x) has open fingers alone in clutter-01";
+}
+
 }  // namespace
 }  // namespace asymov::hybrid
