@@ -148,22 +148,27 @@ std::shared_ptr<const asymov::geometry::World> withGroup(const std::string& dir,
 }
 
 // How many IK solutions of the PR2 holding `object` at `pose` (every grasp its moving arm can
-// use, `tries` seeded restarts each; each arm in turn, the other at its initial values) are free
-// of itself, the static world and the objects at their initial poses (but `object` and those in
-// `absent`), checked as the search checks (convex hulls).
+// use, `tries` seeded restarts each; each group of `groups` in turn, the rest at its initial
+// values) are free of itself, the static world and the objects at their initial poses or those
+// of `moved` (but `object` and those in `absent`), checked as the search checks (convex hulls).
 int freeHolds(const std::string& dir, const std::string& object, const Eigen::Isometry3d& pose,
-              const std::set<std::string>& absent, int tries = 4) {
+              const std::set<std::string>& absent, int tries = 4,
+              const std::vector<std::string>& groups = {"right_arm", "left_arm"},
+              const std::map<std::string, Eigen::Isometry3d>& moved = {}) {
   namespace geo = asymov::geometry;
   int free = 0;
-  for (const std::string group : {"right_arm", "left_arm"}) {
+  for (const std::string& group : groups) {
     const auto world = withGroup(dir, group);
     const geo::RobotId pr2 = *world->findRobot("pr2"), held = *world->findRobot(object);
     auto space = asymov::motion::robotSpace(*world, geo::ComposedRobot(pr2));
     asymov::motion::GraspPlacementSampler sampler(world, pr2, held, space);
     geo::ObstacleSet others(*world);
     for (geo::RobotId id : world->objectIds())
-      if (id != held && !absent.count(world->robot(id).name()))
-        others.addObject(id, world->robot(id).basePose(world->initialConfiguration(id)));
+      if (id != held && !absent.count(world->robot(id).name())) {
+        const auto m = moved.find(world->robot(id).name());
+        others.addObject(id, m != moved.end() ? m->second
+                                               : world->robot(id).basePose(world->initialConfiguration(id)));
+      }
     geo::CollisionChecker checker(world, geo::CollisionDetail::kSearch);
     for (int grasp : sampler.grasps()) {
       const geo::ComposedRobot holding = geo::ComposedRobot(pr2).withGrasp(*world, held, grasp);
@@ -205,6 +210,29 @@ TEST(TampXmlInstances, WhatIsInTheWayIsInTheWay) {
   for (int i = 1; i <= 14; ++i) reds.insert("stick_red" + std::to_string(i));
   EXPECT_EQ(freeHolds("clutter", "stick_blue1", blue, {}), 0);
   EXPECT_GT(freeHolds("clutter", "stick_blue1", blue, reds), 0);
+}
+
+// Why hanoi3 has no solution with this PR2 (examples/tamp-benchmark/README.md): the middle peg,
+// 10 cm behind the two others and at the edge of the reach, is reached between them, and with a
+// disc on each of them the gripper (its palm 10 cm wide, its half-open fingers 14 cm) does not
+// pass between their stems (12 cm apart) at the height of a disc at the bottom of the middle peg.
+// Every solution of the 3-disc tower holds such a step. Disc2 at the bottom of peg2 with disc3 on
+// peg1 and disc1 on peg3 (the optimal order's second move): no free hold, either arm with the
+// torso, any yaw; with peg3 empty, some.
+TEST(TampXmlInstances, Hanoi3sMiddlePegIsOutOfReachBetweenTwoHeldPegs) {
+  auto at = [](double x, double y, double yaw) {
+    return Eigen::Isometry3d(Eigen::Translation3d(x, y, 0.1) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  };
+  const std::vector<std::string> arms = {"torso-right_arm", "torso-left_arm"};
+  const std::map<std::string, Eigen::Isometry3d> disc1OnPeg3 = {{"disc1", at(0.75, -0.075, 0)}};
+  int between = 0, beside = 0;
+  for (int k = 0; k < 8; ++k) {
+    const Eigen::Isometry3d middle = at(0.85, 0, k * 3.14159265358979 / 16);  // the 8 grasps turn by pi/4
+    between += freeHolds("hanoi3", "disc2", middle, {}, 5, arms, disc1OnPeg3);
+    beside += freeHolds("hanoi3", "disc2", middle, {"disc1"}, 5, arms);
+  }
+  EXPECT_EQ(between, 0);
+  EXPECT_GT(beside, 0);
 }
 
 // blocksworld C's block b, on the blue tray at the PR2's left: its left arm holds it from above
