@@ -20,6 +20,7 @@
 #include "cli/solve_common.hpp"
 #include "cli/verbosity.hpp"
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "core/timer.hpp"
 #include "hybrid/registry.hpp"
 #include "post/bench_report.hpp"
@@ -130,7 +131,7 @@ post::BenchRun runOnce(const std::shared_ptr<const hybrid::HybridProblem>& probl
 
 // The first line of the report: the bench, and every planner setting not at its default.
 post::BenchSettings settingsOf(const BenchOptions& o, const std::string& problem) {
-  post::BenchSettings s{problem, o.runs, o.seed, o.timeLimit, o.strategy, o.staticLearning, {}};
+  post::BenchSettings s{problem, o.runs, o.seed, o.timeLimit, o.strategy, o.staticLearning, {}, Provenance::current()};
   const PlannerCommandOptions defaults;
   if (o.prmSteps) s.notes.push_back(fmt::format("{} PRM steps per learning action", o.prmSteps));
   if (o.stepLimit) s.notes.push_back(fmt::format("step limit {}", o.stepLimit));
@@ -168,6 +169,7 @@ int runBench(const BenchOptions& o) {
   const auto linksFile = findLinksFile(o.problem);
   const std::string problemName = linksFile.filename().string();
   auto problem = hybrid::HybridProblem::share(hybrid::HybridProblem::load(linksFile));
+  const Provenance provenance = Provenance::current();
   std::ofstream csv;
   if (!o.csv.empty()) {
     csv.open(o.csv);
@@ -187,7 +189,7 @@ int runBench(const BenchOptions& o) {
                    configs[c].name, o.seed + i);
       const post::BenchRun run = runOnce(problem, runOptions(o, configs[c], o.seed + i), o.post);
       runs[c].push_back(run);
-      if (csv) csv << post::benchCsvRow(problemName, configs[c].name, run);
+      if (csv) csv << post::benchCsvRow(problemName, configs[c].name, run, provenance);
       ++done;
     }
     const PlannerCommandOptions any = runOptions(o, configs[c], o.seed);

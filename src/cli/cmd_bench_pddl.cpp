@@ -13,6 +13,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/provenance.hpp"
 #include "core/statistics.hpp"
 #include "cli/commands.hpp"
 #include "cli/search_options.hpp"
@@ -132,7 +133,9 @@ void addBenchPddlCommand(CLI::App& app, int& exitCode) {
     std::ofstream csv(opts->csv);
     if (!csv) throw InputError({opts->csv, 0, 0}, "cannot write the CSV file");
     csv << "instance,run,search,heuristic,status,cost,facts,operators,expansions,parse_s,ground_s,search_s,total_s,"
-           "peak_rss_mb\n";
+           "peak_rss_mb,commit,machine\n";
+    const Provenance provenance = Provenance::current();
+    fmt::print("{}\n", provenance.line());
 
     fmt::print("{:<46} {:>7} {:>8} {:>6} {:>9} {:>8} {:>8} {:>8} {:>8} {:>8}\n", "instance", "facts", "ops", "cost",
                "expanded", "parse", "ground", "search", "total", "rss MB");
@@ -143,9 +146,10 @@ void addBenchPddlCommand(CLI::App& app, int& exitCode) {
       std::vector<RunRow> rows;
       for (int run = 0; run < opts->repeat; ++run) {
         RunRow row = runInChild(inst, options);
-        csv << fmt::format("{},{},{},{},{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f}\n", inst.name, run,
+        csv << fmt::format("{},{},{},{},{},{},{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{:.1f},{},\"{}\"\n", inst.name, run,
                            opts->search.search, opts->search.heuristic, row.status, row.cost, row.facts, row.operators,
-                           row.expanded, row.parse, row.ground, row.search, row.total(), row.peakMb);
+                           row.expanded, row.parse, row.ground, row.search, row.total(), row.peakMb, provenance.commit,
+                           provenance.machine);
         rows.push_back(row);
       }
       auto med = [&](auto field) {

@@ -37,7 +37,8 @@ BenchSummary summarize(const std::vector<BenchRun>& runs) {
 std::string benchSettingsLine(const BenchSettings& b) {
   std::string notes;
   for (const auto& n : b.notes) notes += ", " + n;
-  return fmt::format(
+  const std::string provenance = b.provenance.commit.empty() ? "" : b.provenance.line() + "\n";
+  return provenance + fmt::format(
       "{}: {} runs per configuration (seeds {}..{}), time limit {} s, strategy {} (unless a configuration "
       "names one), static roadmaps: {} learning actions per unit{}\n",
       b.problem, b.runs, b.firstSeed, b.firstSeed + b.runs - 1, b.timeLimit, b.strategy, b.staticLearning, notes);
@@ -95,15 +96,16 @@ std::string formatBenchReport(const BenchSettings& settings, const std::vector<B
 
 std::string benchCsvHeader() {
   return "problem,configuration,seed,solved,steps,seconds,search_seconds,states,plan_length,learning_actions,"
-         "roadmap_nodes,collision_checks,post_seconds,fine_check_ok,cpu_seconds\n";
+         "roadmap_nodes,collision_checks,post_seconds,fine_check_ok,cpu_seconds,commit,machine\n";
 }
 
-std::string benchCsvRow(const std::string& problem, const std::string& configuration, const BenchRun& r) {
+std::string benchCsvRow(const std::string& problem, const std::string& configuration, const BenchRun& r,
+                        const Provenance& provenance) {
   const std::string post = r.postSeconds ? fmt::format("{:.6f}", *r.postSeconds) : "";
   const std::string fine = r.fineCheckOk ? (*r.fineCheckOk ? "1" : "0") : "";
-  return fmt::format("{},{},{},{},{},{:.6f},{:.6f},{},{},{},{},{},{},{},{:.6f}\n", problem, configuration, r.seed,
-                     r.solved ? 1 : 0, r.steps, r.seconds, r.searchSeconds, r.states, r.planLength, r.learning, r.nodes,
-                     r.checks, post, fine, r.cpuSeconds);
+  return fmt::format("{},{},{},{},{},{:.6f},{:.6f},{},{},{},{},{},{},{},{:.6f},{},\"{}\"\n", problem, configuration,
+                     r.seed, r.solved ? 1 : 0, r.steps, r.seconds, r.searchSeconds, r.states, r.planLength, r.learning,
+                     r.nodes, r.checks, post, fine, r.cpuSeconds, provenance.commit, provenance.machine);
 }
 
 }  // namespace asymov::post

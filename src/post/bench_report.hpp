@@ -6,6 +6,7 @@
 //
 //   std::vector<post::BenchRun> runs = ...;  // one per seed, per configuration
 //   fmt::print("{}", post::formatBenchReport(settings, configurations, runsPerConfiguration));
+#include "core/provenance.hpp"
 #include "core/statistics.hpp"
 #include <cstddef>
 #include <cstdint>
@@ -54,6 +55,7 @@ struct BenchSettings {
   std::string strategy;
   std::size_t staticLearning = 0;
   std::vector<std::string> notes;  // settings that differ from the defaults, "40 PRM steps per learning action"
+  Provenance provenance;           // the build and the machine (Provenance::current()); empty: not printed
 };
 
 // The medians of a configuration over its solved runs (0 when none is solved).
@@ -69,7 +71,8 @@ struct BenchSummary {
 using asymov::median;
 BenchSummary summarize(const std::vector<BenchRun>& runs);
 
-// The report's parts, each ending in a newline.
+// The report's parts, each ending in a newline. The settings line follows the provenance line
+// (Provenance::line()) when the settings hold one.
 std::string benchSettingsLine(const BenchSettings& settings);
 std::string benchTable(const std::vector<BenchConfiguration>& configurations,
                        const std::vector<BenchSummary>& summaries);
@@ -84,8 +87,9 @@ std::string formatBenchReport(const BenchSettings& settings, const std::vector<B
                               const std::vector<std::vector<BenchRun>>& runs);
 
 // The CSV: the header line and one row per run (post_seconds and fine_check_ok empty without
-// `bench --post` and for an unsolved run), then cpu_seconds.
+// `bench --post` and for an unsolved run), then cpu_seconds, the commit and the machine.
 std::string benchCsvHeader();
-std::string benchCsvRow(const std::string& problem, const std::string& configuration, const BenchRun& run);
+std::string benchCsvRow(const std::string& problem, const std::string& configuration, const BenchRun& run,
+                        const Provenance& provenance);
 
 }  // namespace asymov::post

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/provenance.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_dir.hpp"
 
@@ -167,6 +168,10 @@ TEST(CliExitCodes, BenchPddlRunsEveryInstanceOfAFolder) {
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 1 + 2 * 2) << rows;
   EXPECT_NE(rows.find("tiny/p1.pddl,0,lazy-gbfs,ff,solved,1,"), std::string::npos) << rows;
   EXPECT_NE(rows.find("tiny/p2.pddl,1,lazy-gbfs,ff,unsolvable,-1,"), std::string::npos) << rows;
+  // Where the figures come from: the commit and the machine, first line and every row.
+  EXPECT_EQ(r.out.rfind("asymov at commit " + std::string(buildCommit()) + " on ", 0), 0u) << r.out;
+  EXPECT_NE(rows.find(",peak_rss_mb,commit,machine\n"), std::string::npos) << rows;
+  EXPECT_NE(rows.find("," + std::string(buildCommit()) + ",\""), std::string::npos) << rows;
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/provenance.hpp"
 #include "support/run_program.hpp"
 #include "support/temp_dir.hpp"
 
@@ -205,6 +206,14 @@ TEST(HybridBench, PrintsTheTableAndOneCsvRowPerRun) {
   EXPECT_TRUE(has(r.out, "| none-learning |")) << r.out;
   const std::string rows = readFile(csv);
   EXPECT_EQ(std::count(rows.begin(), rows.end(), '\n'), 5);  // header + 2 configurations x 2 runs
+  // Every figure says where it comes from: the build's commit and the machine, first line and
+  // every row.
+  const std::string provenance = "asymov at commit " + std::string(buildCommit()) + " on ";
+  EXPECT_EQ(r.out.rfind(provenance, 0), 0u) << r.out;
+  EXPECT_TRUE(has(r.out.substr(0, r.out.find('\n')), " cores")) << r.out;
+  EXPECT_TRUE(has(rows, ",cpu_seconds,commit,machine\n")) << rows;
+  EXPECT_EQ(std::count(rows.begin(), rows.end(), '"'), 2 * 4) << rows;  // the machine, quoted, in each row
+  EXPECT_TRUE(has(rows, "," + std::string(buildCommit()) + ",\"")) << rows;
   auto bad = runAsymov({"bench", kForklifts + "problem1.links.yaml", "--configs", "fast-learning"});
   EXPECT_EQ(bad.exitCode, 2);
 }

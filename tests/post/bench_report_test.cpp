@@ -87,7 +87,7 @@ TEST(BenchReport, GainLinesPairAHeuristicWithAComparableConfigurationWithout) {
 }
 
 TEST(BenchReport, TheSettingsLineAndTheCsvRows) {
-  BenchSettings b{"problem1.links.yaml", 20, 1, 60.0, "auto", 120, {}};
+  BenchSettings b{"problem1.links.yaml", 20, 1, 60.0, "auto", 120, {}, {}};
   EXPECT_EQ(benchSettingsLine(b),
             "problem1.links.yaml: 20 runs per configuration (seeds 1..20), time limit 60 s, strategy auto (unless a "
             "configuration names one), static roadmaps: 120 learning actions per unit\n");
@@ -96,19 +96,28 @@ TEST(BenchReport, TheSettingsLineAndTheCsvRows) {
             std::string::npos);
   EXPECT_EQ(benchCsvHeader(),
             "problem,configuration,seed,solved,steps,seconds,search_seconds,states,plan_length,learning_actions,"
-            "roadmap_nodes,collision_checks,post_seconds,fine_check_ok,cpu_seconds\n");
-  EXPECT_EQ(benchCsvRow("p.links.yaml", "none-static", run(7, true, 12, 1.5, 4, 2)),
-            "p.links.yaml,none-static,7,1,12,1.500000,0.750000,120,4,2,6,1200,,,0.000000\n");
+            "roadmap_nodes,collision_checks,post_seconds,fine_check_ok,cpu_seconds,commit,machine\n");
+  const Provenance at{"abc1234", "Some CPU @ 2.20GHz, 2 cores, 24 GiB"};
+  EXPECT_EQ(benchCsvRow("p.links.yaml", "none-static", run(7, true, 12, 1.5, 4, 2), at),
+            "p.links.yaml,none-static,7,1,12,1.500000,0.750000,120,4,2,6,1200,,,0.000000,abc1234,"
+            "\"Some CPU @ 2.20GHz, 2 cores, 24 GiB\"\n");
   BenchRun post = run(7, true, 12, 1.5, 4, 2);
   post.postSeconds = 0.25;
   post.fineCheckOk = false;
   post.cpuSeconds = 1.125;
-  EXPECT_EQ(benchCsvRow("p.links.yaml", "none-static", post),
-            "p.links.yaml,none-static,7,1,12,1.500000,0.750000,120,4,2,6,1200,0.250000,0,1.125000\n");
+  EXPECT_EQ(benchCsvRow("p.links.yaml", "none-static", post, at),
+            "p.links.yaml,none-static,7,1,12,1.500000,0.750000,120,4,2,6,1200,0.250000,0,1.125000,abc1234,"
+            "\"Some CPU @ 2.20GHz, 2 cores, 24 GiB\"\n");
+  // With the provenance, it comes first.
+  b.provenance = at;
+  EXPECT_EQ(benchSettingsLine(b).rfind("asymov at commit abc1234 on Some CPU @ 2.20GHz, 2 cores, 24 GiB\n"
+                                       "problem1.links.yaml: 20 runs",
+                                       0),
+            0u);
 }
 
 TEST(BenchReport, TheWholeReportIsTheSettingsTheTableAndTheGains) {
-  const BenchSettings b{"p.links.yaml", 1, 5, 30.0, "auto", 120, {}};
+  const BenchSettings b{"p.links.yaml", 1, 5, 30.0, "auto", 120, {}, {}};
   const std::vector<BenchConfiguration> configs{{"hybrid-static", true, false, "auto"},
                                                 {"none-static", false, false, "auto"}};
   const std::vector<std::vector<BenchRun>> runs{{run(5, true, 10, 1.0, 4, 0)}, {run(5, true, 30, 2.0, 4, 0)}};
