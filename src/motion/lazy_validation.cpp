@@ -2,6 +2,7 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace asymov::motion {
@@ -38,6 +39,47 @@ void LazyValidator::SlotVerdicts::block(std::uint32_t slot) {
 void LazyValidator::condemn(EdgeId e, std::uint64_t key) {
   cache_[key].block(edgeSlot(e));
   namings_.clear();  // they were computed with the edge free
+}
+
+std::vector<std::uint64_t> LazyValidator::keys() const {
+  std::vector<std::uint64_t> out;
+  for (const auto& [key, v] : cache_)
+    if (v.size() > 0) out.push_back(key);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+KnownVerdicts LazyValidator::verdicts(std::uint64_t key) const {
+  KnownVerdicts out;
+  auto it = cache_.find(key);
+  if (it == cache_.end()) return out;
+  for (const auto& [slot, free] : it->second.slots) {
+    const auto i = static_cast<std::int32_t>(slotIndex(slot));
+    if (isEdgeSlot(slot))
+      (free ? out.freeEdges : out.blockedEdges).emplace_back(i);
+    else
+      (free ? out.freeNodes : out.blockedNodes).emplace_back(i);
+  }
+  for (auto* v : {&out.freeNodes, &out.blockedNodes}) std::sort(v->begin(), v->end());
+  for (auto* v : {&out.freeEdges, &out.blockedEdges}) std::sort(v->begin(), v->end());
+  return out;
+}
+
+void LazyValidator::restore(std::uint64_t key, const KnownVerdicts& known) {
+  for (const auto* v : {&known.freeNodes, &known.blockedNodes})
+    for (NodeId n : *v)
+      if (!roadmap_->contains(n))
+        throw std::invalid_argument(fmt::format("lazy validation: no node {} to restore a verdict of", n.value()));
+  for (const auto* v : {&known.freeEdges, &known.blockedEdges})
+    for (EdgeId e : *v)
+      if (!roadmap_->contains(e))
+        throw std::invalid_argument(fmt::format("lazy validation: no edge {} to restore a verdict of", e.value()));
+  SlotVerdicts& verdicts = cache_[key];
+  for (NodeId n : known.freeNodes) verdicts.put(nodeSlot(n), true);
+  for (NodeId n : known.blockedNodes) verdicts.put(nodeSlot(n), false);
+  for (EdgeId e : known.freeEdges) verdicts.put(edgeSlot(e), true);
+  for (EdgeId e : known.blockedEdges) verdicts.put(edgeSlot(e), false);
+  namings_.clear();
 }
 
 std::optional<bool> LazyValidator::known(std::uint64_t key, std::uint32_t slot) const {

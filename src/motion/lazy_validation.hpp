@@ -49,6 +49,14 @@ struct LazyStats {
   std::uint64_t knownFailures = 0;  // first searches skipped: the same query failed before
 };
 
+// The verdicts known for one obstacle key, sorted by id (what a roadmap kept across problems
+// carries: hybrid/kept_roadmaps.hpp).
+struct KnownVerdicts {
+  std::vector<NodeId> freeNodes, blockedNodes;
+  std::vector<EdgeId> freeEdges, blockedEdges;
+  bool empty() const { return freeNodes.empty() && blockedNodes.empty() && freeEdges.empty() && blockedEdges.empty(); }
+};
+
 struct LazyPathResult {
   std::optional<RoadmapPath> path;  // valid against every obstacle
   std::size_t searches = 0;         // graph searches made
@@ -86,6 +94,13 @@ class LazyValidator {
   // Edge e is blocked for `key` from now on, whatever was found before (a finer test than this
   // validator's refuted it).
   void condemn(EdgeId e, std::uint64_t key);
+  // The keys with verdicts, sorted, and the verdicts of one of them.
+  std::vector<std::uint64_t> keys() const;
+  KnownVerdicts verdicts(std::uint64_t key) const;
+  // Takes verdicts found earlier for `key` (the same body at the same pose, checked at the same
+  // resolution, against the same roadmap's nodes and edges) as known. Throws
+  // std::invalid_argument for a node or edge the roadmap does not have.
+  void restore(std::uint64_t key, const KnownVerdicts& known);
   // Forgets every verdict about this key (the body's geometry changed under the same key).
   void forget(std::uint64_t key) {
     cache_.erase(key);

@@ -107,6 +107,41 @@ TEST(MotionLazyValidator, ACondemnedEdgeIsNotUsedAgain) {
   EXPECT_EQ(second.path->edges.size(), 7u);  // the long way round the ring
 }
 
+// The verdicts of one key, handed to another validator of the same roadmap (what a roadmap kept
+// across problems carries): known there without a check, blocked ones avoided.
+TEST(MotionLazyValidator, VerdictsHandedOverAreKnownWithoutACheck) {
+  Ring r;
+  DiscObstacle onEdge(5 + 3 * std::cos(std::numbers::pi / 8), 5 + 3 * std::sin(std::numbers::pi / 8));
+  LazyValidator first(r.map, 0.05);
+  const Obstacle o{9, &onEdge, "on edge 0-1"};
+  const EdgeId blocked = r.map.findEdge(r.n[0], r.n[1]), free = r.map.findEdge(r.n[4], r.n[5]);
+  EXPECT_FALSE(first.edgeValid(blocked, o));
+  EXPECT_TRUE(first.edgeValid(free, o));
+  EXPECT_EQ(first.keys(), std::vector<std::uint64_t>{9});
+  const KnownVerdicts known = first.verdicts(9);
+  EXPECT_EQ(known.freeEdges, std::vector<EdgeId>{free});
+  EXPECT_EQ(known.blockedEdges, std::vector<EdgeId>{blocked});
+  EXPECT_EQ(known.freeNodes, (std::vector<NodeId>{r.n[0], r.n[1], r.n[4], r.n[5]}));
+  EXPECT_TRUE(first.verdicts(10).empty());
+
+  LazyValidator second(r.map, 0.05);
+  second.restore(9, known);
+  const long calls = onEdge.calls;
+  EXPECT_EQ(second.knownEdge(blocked, 9), false);
+  EXPECT_FALSE(second.edgeValid(blocked, o));
+  EXPECT_TRUE(second.edgeValid(free, o));
+  EXPECT_EQ(onEdge.calls, calls);  // no check: both verdicts were handed over
+  const std::array from{r.n[0]}, to{r.n[1]};
+  const std::array obstacles{o};
+  auto path = second.findPath(from, to, obstacles);
+  ASSERT_TRUE(path.path);
+  EXPECT_EQ(path.path->edges.size(), 7u);  // around the blocked edge
+  // A verdict about an edge the roadmap does not have is refused.
+  KnownVerdicts stray;
+  stray.freeEdges.push_back(EdgeId(99));
+  EXPECT_THROW(second.restore(9, stray), std::invalid_argument);
+}
+
 TEST(MotionLazyValidator, PathCheckReusesEveryEarlierVerdict) {
   Ring r;
   DiscObstacle a(0.5, 9.5), b(9.5, 0.5);
