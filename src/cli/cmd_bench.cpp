@@ -107,10 +107,13 @@ double processorSeconds() {
   return seconds(u.ru_utime) + seconds(u.ru_stime);
 }
 
+// One run; `kept`: the roadmaps of --roadmaps as the file holds them (every run starts from them).
 post::BenchRun runOnce(const std::shared_ptr<const hybrid::HybridProblem>& problem, const PlannerCommandOptions& options,
-                       bool post) {
+                       const std::shared_ptr<const hybrid::KeptRoadmaps>& kept, bool post) {
   const double cpuStart = processorSeconds();
-  hybrid::HybridPlanner planner(problem, toPlannerOptions(options));
+  hybrid::PlannerOptions plannerOptions = toPlannerOptions(options);
+  plannerOptions.geometry.kept = kept;
+  hybrid::HybridPlanner planner(problem, plannerOptions);
   const hybrid::PlannerResult r = planner.solve();
   post::BenchRun run;
   run.seed = options.seed;
@@ -139,6 +142,7 @@ post::BenchSettings settingsOf(const BenchOptions& o, const std::string& problem
     s.notes.push_back(fmt::format("fine resolution {} m", o.fineResolution));
   if (o.connectionDistance > 0) s.notes.push_back(fmt::format("connection distance {}", o.connectionDistance));
   if (o.certify) s.notes.push_back("roadmap edges certified");
+  if (!o.roadmaps.empty()) s.notes.push_back("every run starts from the roadmaps of " + o.roadmaps);
   return s;
 }
 
@@ -168,6 +172,7 @@ int runBench(const BenchOptions& o) {
   const auto linksFile = findLinksFile(o.problem);
   const std::string problemName = linksFile.filename().string();
   auto problem = hybrid::HybridProblem::share(hybrid::HybridProblem::load(linksFile));
+  const auto kept = readRoadmapsOption(o.roadmaps, true, o.quiet);
   std::ofstream csv;
   if (!o.csv.empty()) {
     csv.open(o.csv);
@@ -185,7 +190,7 @@ int runBench(const BenchOptions& o) {
       if (terminal)
         fmt::print(stderr, "\r{:7.1f} s  run {}/{}  {} seed {}        ", wall.seconds(), done + 1, total,
                    configs[c].name, o.seed + i);
-      const post::BenchRun run = runOnce(problem, runOptions(o, configs[c], o.seed + i), o.post);
+      const post::BenchRun run = runOnce(problem, runOptions(o, configs[c], o.seed + i), kept, o.post);
       runs[c].push_back(run);
       if (csv) csv << post::benchCsvRow(problemName, configs[c].name, run);
       ++done;
@@ -207,7 +212,7 @@ void addBenchCommand(CLI::App& app, int& exitCode) {
       "Run the hybrid planner on PROBLEM (a links file or a folder holding one) for several seeds and "
       "configurations and print the paper's results table (success rate, median search steps, median "
       "time, ...). --csv writes one row per run. The planner options are those of `solve`.\n"
-      "Exit codes: 0 table printed, 3 input error, 2 bad command line.");
+      "Exit codes: 0 table printed, 3 input error, 2 bad command line, 16 --roadmaps learnt in another world.");
   cmd->add_option("problem", opts->problem, "links file (docs/links-format.md), or a folder holding one")->required();
   cmd->add_option("--runs", opts->runs, "seeds per configuration")->capture_default_str()->check(CLI::PositiveNumber);
   cmd->add_option("--configs", opts->configs,

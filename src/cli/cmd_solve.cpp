@@ -26,7 +26,7 @@ void addSolveCommand(CLI::App& app, int& exitCode) {
       "object that moves (docs/result-format.md).\n"
       "Exit codes: 0 solved (every motion certified), 10 unsolvable, 11 no plan within the limits, 3 input error, 4 "
       "unsupported input, 14 a plan whose final trajectories failed the fine collision check, 15 a plan with a motion "
-      "not certified free of the static world.");
+      "not certified free of the static world, 16 a --roadmaps file learnt in another world.");
   addSolveOptions(*cmd, *opts);
   cmd->add_option("--out", opts->out, "folder for plan.txt, result.json and the trajectory CSV files (created)");
   cmd->add_option("--html", opts->html, "write a self-contained 3D replay page (docs/viewer.md)");

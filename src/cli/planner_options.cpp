@@ -67,6 +67,12 @@ void addPlannerOptions(CLI::App& cmd, PlannerCommandOptions& o, PlannerCommand c
   cmd.add_option("--connection-distance", o.connectionDistance,
                  "longest local path tried when growing roadmaps, in metric units (default 6)")
       ->check(CLI::NonNegativeNumber);
+  cmd.add_option("--roadmaps", o.roadmaps,
+                 bench ? "every run starts from the roadmaps kept in this file (written by `solve --roadmaps`; "
+                         "never written by bench), learnt in the same world (docs/roadmaps-format.md)"
+                       : "start from the roadmaps kept in this file, learnt earlier in the same world, and write them "
+                         "back grown after the search; a missing file: start empty and write it "
+                         "(docs/roadmaps-format.md; exit 16 when it was learnt in another world)");
   cmd.add_flag("--certify", o.certify,
                "certify every roadmap edge by clearance as well (about 4x slower; the final trajectories are "
                "re-checked finely either way)");

@@ -27,13 +27,14 @@ struct PlannerCommandOptions {
   bool certify = false;
   std::size_t prmSteps = 0;       // 0: the planner's default
   double connectionDistance = 0;  // 0: the planner's default
+  std::string roadmaps;           // --roadmaps FILE (docs/roadmaps-format.md); empty: none
 };
 
 enum class PlannerCommand { kSolve, kBench };
 
 // --seed, --time-limit, --step-limit, --heuristic (solve only), --strategy, --static (bench: also
 // the deprecated --static-learning), --resolution, --fine-resolution, --prm-steps,
-// --connection-distance, --certify. For bench, set options.staticLearning to its default first.
+// --connection-distance, --certify, --roadmaps. For bench, set options.staticLearning to its default first.
 void addPlannerOptions(CLI::App& cmd, PlannerCommandOptions& options, PlannerCommand command);
 
 // Throws std::invalid_argument for a heuristic or strategy name not registered (the command line

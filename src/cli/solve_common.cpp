@@ -48,6 +48,28 @@ std::filesystem::path findLinksFile(const std::string& problem) {
 
 namespace {
 
+// "8 roadmaps: 720 nodes, 1093 edges, 5120 verdicts; 14 placements" (what a roadmaps file holds).
+std::string keptSummary(const hybrid::KeptRoadmaps& k) {
+  std::size_t nodes = 0, edges = 0, verdicts = 0;
+  for (const auto& r : k.roadmaps) {
+    nodes += r.nodes.size();
+    edges += r.edges.size();
+    for (const auto& v : r.verdicts)
+      verdicts += v.verdicts.freeNodes.size() + v.verdicts.blockedNodes.size() + v.verdicts.freeEdges.size() +
+                  v.verdicts.blockedEdges.size();
+  }
+  return fmt::format("{} roadmaps: {} nodes, {} edges, {} verdicts; {} placements", k.roadmaps.size(), nodes, edges,
+                     verdicts, k.placements.size());
+}
+
+// --roadmaps: the model's roadmaps, grown by this run, written back.
+void writeRoadmaps(const std::string& file, const hybrid::GeometricModel& model, bool quiet) {
+  Timer timer;
+  const hybrid::KeptRoadmaps kept = model.kept();
+  hybrid::writeKeptRoadmaps(file, kept);
+  if (!quiet) fmt::print("kept roadmaps: wrote {} ({}) in {:.3f} s\n", file, keptSummary(kept), timer.seconds());
+}
+
 // The status line, the plan and, unless quiet, the search's statistics; why when not solved.
 void printSearchResult(const hybrid::PlannerResult& r, bool quiet) {
   const auto& s = r.stats;
@@ -157,11 +179,27 @@ int exitCodeOf(const hybrid::PlannerResult& r, const std::optional<post::Traject
 
 }  // namespace
 
+std::shared_ptr<const hybrid::KeptRoadmaps> readRoadmapsOption(const std::string& file, bool mustExist, bool quiet) {
+  if (file.empty()) return nullptr;
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    if (mustExist)
+      throw InputError(SourceLocation{file}, "no such roadmaps file (`asymov solve --roadmaps FILE` writes one)");
+    if (!quiet) fmt::print("kept roadmaps: {} does not exist yet: starting empty\n", file);
+    return nullptr;
+  }
+  Timer timer;
+  auto kept = std::make_shared<const hybrid::KeptRoadmaps>(hybrid::readKeptRoadmaps(file));
+  if (!quiet) fmt::print("kept roadmaps: read {} ({}) in {:.3f} s\n", file, keptSummary(*kept), timer.seconds());
+  return kept;
+}
+
 int runSolve(const SolveOptions& o) {
   const auto linksFile = findLinksFile(o.problem);
   auto shared = hybrid::HybridProblem::share(hybrid::HybridProblem::load(linksFile));
   const hybrid::HybridProblem& problem = *shared;
   hybrid::PlannerOptions options = toPlannerOptions(o);
+  options.geometry.kept = readRoadmapsOption(o.roadmaps, false, o.quiet);
   const bool terminal = !o.quiet && isatty(STDERR_FILENO);
   if (terminal) {
     options.progress = [](const hybrid::PlannerOptions::Progress& p) {
@@ -173,6 +211,7 @@ int runSolve(const SolveOptions& o) {
   hybrid::PlannerResult r = planner.solve();
   if (terminal) fmt::print(stderr, "\r{:80}\r", "");
   printSearchResult(r, o.quiet);
+  if (!o.roadmaps.empty()) writeRoadmaps(o.roadmaps, planner.model(), o.quiet);
   std::optional<post::Trajectories> trajectories;
   if (r.solution) trajectories = postprocessSolution(problem, *r.solution, o);
   post::SolveReport report;

@@ -38,6 +38,14 @@ InputError::InputError(SourceLocation where, const std::string& message, bool un
     : std::runtime_error(formatInputError(where, message, unsupported)),
       where_(std::move(where)),
       message_(message),
-      unsupported_(unsupported) {}
+      unsupported_(unsupported),
+      code_(unsupported ? ExitCode::kUnsupported : ExitCode::kInputError) {}
+
+InputError::InputError(SourceLocation where, const std::string& message, ExitCode code)
+    : std::runtime_error(formatInputError(where, message, code == ExitCode::kUnsupported)),
+      where_(std::move(where)),
+      message_(message),
+      unsupported_(code == ExitCode::kUnsupported),
+      code_(code) {}
 
 }  // namespace asymov

@@ -34,7 +34,8 @@ struct SourceLocation {
   X(kPlanInvalid, 12, "plan invalid", "validate-plan: the plan does not solve the problem")                \
   X(kInitialCollision, 13, "initial collision", "check: the world's initial state has collisions")         \
   X(kTrajectoryCollision, 14, "trajectory collision", "solve: a plan, but its final trajectories collide") \
-  X(kPlanNotCertified, 15, "plan not certified", "solve: a plan, but a motion not proven free of the static world")
+  X(kPlanNotCertified, 15, "plan not certified", "solve: a plan, but a motion not proven free of the static world") \
+  X(kRoadmapsMismatch, 16, "roadmaps of another world", "solve, bench: --roadmaps FILE learnt in another world")
 
 enum class ExitCode : int {
 #define ASYMOV_EXIT_CODE_ENUMERATOR(id, number, name, meaning) id = number,
@@ -59,16 +60,19 @@ inline int toInt(ExitCode code) { return static_cast<int>(code); }
 class InputError : public std::runtime_error {
  public:
   InputError(SourceLocation where, const std::string& message, bool unsupported = false);
+  // An error of the input with an exit code of its own (kRoadmapsMismatch), worded as an error.
+  InputError(SourceLocation where, const std::string& message, ExitCode code);
 
   const SourceLocation& where() const { return where_; }
   const std::string& message() const { return message_; }
   bool unsupported() const { return unsupported_; }
-  ExitCode exitCode() const { return unsupported_ ? ExitCode::kUnsupported : ExitCode::kInputError; }
+  ExitCode exitCode() const { return code_; }
 
  private:
   SourceLocation where_;
   std::string message_;
   bool unsupported_;
+  ExitCode code_;
 };
 
 }  // namespace asymov

@@ -36,6 +36,7 @@ GeometricModel::GeometricModel(std::shared_ptr<const HybridProblem> problem, Geo
       options_(options),
       rng_(options.seed),
       objectChecker_(problem_->linked.world, geo::CollisionDetail::kSearch) {
+  if (options_.kept) checkKept();
   buildUnits();
 }
 
@@ -158,9 +159,10 @@ void GeometricModel::buildUnits() {
     const EntityId e = problem_->robotEntity(robots[i]);
     int u = addUnit(e, static_cast<int>(i), -1);
     transit_[i] = u;
+    if (options_.kept) restoreRoadmap(u);
     Unit& un = unit(u);
     const Config q0 = toConfig(w.initialConfiguration(robots[i]));
-    motion::AddResult r = un.grower->addConfiguration(q0);
+    motion::AddResult r = addSpecific(un, q0);
     if (!r.ok())
       throw InputError(
           SourceLocation{w.source(), w.sourceLine(robots[i]), 0},
@@ -168,12 +170,14 @@ void GeometricModel::buildUnits() {
     un.initialNode = r.node;
   }
   buildCompositionUnits();
+  if (options_.kept)
+    for (std::size_t u = robots.size(); u < units_.size(); ++u) restoreRoadmap(static_cast<int>(u));
   // Specific configurations of robot positions.
   for (std::size_t p = 0; p < problem_->positions.size(); ++p) {
     const PositionInfo& pos = problem_->positions[p];
     if (pos.links->at.kind != K::kConfiguration) continue;
     for (int u : unitsOf(pos.entity)) {
-      motion::AddResult r = unit(u).grower->addConfiguration(toConfig(pos.links->at.configuration));
+      motion::AddResult r = addSpecific(unit(u), toConfig(pos.links->at.configuration));
       if (!r.ok())
         throw InputError(pos.links->atWhere, "the configuration of position '" + pos.links->name + "' is invalid for " +
                                                  unit(u).name + ": " + r.failure);
@@ -188,6 +192,7 @@ void GeometricModel::buildUnits() {
     if (addPlacement(o.robot, pos.links->at.pose, -1) < 0)
       throw InputError(pos.links->atWhere, "the pose of position '" + pos.links->name + "' is in collision");
   }
+  if (options_.kept) restorePlacements();
   // Learning units.
   for (std::size_t u = 0; u < units_.size(); ++u) {
     if (!units_[u]->entity.valid()) continue;

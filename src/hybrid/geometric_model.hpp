@@ -19,6 +19,7 @@
 
 #include "core/rng.hpp"
 #include "geometry/collision.hpp"
+#include "hybrid/kept_roadmaps.hpp"
 #include "hybrid/problem.hpp"
 #include "hybrid/result.hpp"
 #include "motion/grasp_sampler.hpp"
@@ -49,6 +50,10 @@ struct GeometricOptions {
   // centimetres; the static verdicts are kept per edge. 0: movable obstacles at `resolution`,
   // the static world not checked again.
   double fineResolution = 0.01;
+  // Roadmaps learnt before in the same world (`solve --roadmaps`, kept_roadmaps.hpp): the model
+  // starts from them instead of empty ones. Their fingerprint must be this problem's and these
+  // options' (InputError, exit kRoadmapsMismatch, otherwise).
+  std::shared_ptr<const KeptRoadmaps> kept;
 };
 
 // Where one world robot is: a node of one of its roadmaps (transit, or the transfer roadmap of
@@ -272,6 +277,10 @@ class GeometricModel {
   // `initial` or `pose` position) rather than sample placements?
   bool atFixedPlacement(const LearningUnit& lu) const;
 
+  // What stays true in every problem of this world (kept_roadmaps.hpp): every roadmap with its
+  // verdicts, and the placements on static surfaces with their grasp records.
+  KeptRoadmaps kept() const;
+
   // Every roadmap as a drawing (the viewer's toggles).
   std::vector<RoadmapDrawing> drawings() const;
 
@@ -313,6 +322,17 @@ class GeometricModel {
   bool reachBack(Unit& u, const EntityInfo& c, std::vector<motion::Config>& way) const;
   int addPlacement(geometry::RobotId object, const Eigen::Isometry3d& pose, int surface, int support = -1);
   void addInitialPlacements();
+  // ---- roadmaps kept from before (geometric_model_kept.cpp)
+  // Refuses kept roadmaps of another world (fingerprint), before any unit is built.
+  void checkKept() const;
+  // The kept roadmap of unit u (built, still empty): its nodes, edges and verdicts.
+  void restoreRoadmap(int u);
+  // The kept placements and their grasp records, once every unit has its roadmap.
+  void restorePlacements();
+  // A specific configuration of unit u: a kept node at exactly q (the problem before started
+  // there too), else added (motion::RoadmapGrower::addConfiguration).
+  motion::AddResult addSpecific(Unit& un, const motion::Config& q);
+  [[noreturn]] void failKept(const std::string& message, bool mismatch) const;
   // The grasp∩placement nodes of every composition (or of `only`) at the placement.
   void addGraspsAt(int placement, EntityId only = EntityId());
   // Starts for the inverse kinematics of a grasp node (addGraspsAt).
