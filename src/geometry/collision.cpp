@@ -405,10 +405,15 @@ struct CollisionChecker::Impl {
         distanceCandidates.push_back(
             {boxDistance(box, staticBounds[i]), static_cast<std::uint32_t>(k), static_cast<std::uint32_t>(i)});
     }
-    std::sort(distanceCandidates.begin(), distanceCandidates.end(), [](const auto& x, const auto& y) {
-      return std::tie(x.bound, x.shape, x.fixed) < std::tie(y.bound, y.shape, y.fixed);
-    });
-    for (const DistanceCandidate& c : distanceCandidates) {
+    // Smallest bound first, as a sort would give them, from a heap: the measuring stops after a
+    // few pairs, and sorting all of them was 7% of a forklift run's post-processing.
+    const auto later = [](const DistanceCandidate& x, const DistanceCandidate& y) {
+      return std::tie(y.bound, y.shape, y.fixed) < std::tie(x.bound, x.shape, x.fixed);
+    };
+    std::make_heap(distanceCandidates.begin(), distanceCandidates.end(), later);
+    for (auto end = distanceCandidates.end(); end != distanceCandidates.begin(); --end) {
+      std::pop_heap(distanceCandidates.begin(), end, later);
+      const DistanceCandidate& c = *(end - 1);
       if (c.bound >= data.best.distance) break;
       double ignored = 0.0;
       // (static, mover), the order the tree gives them in
