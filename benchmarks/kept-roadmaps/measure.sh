@@ -22,15 +22,15 @@ mkdir -p "$out"
 rm -f "$out/problem1.roadmaps.json"
 nice -n 10 "$asymov" solve "$root/examples/forklifts/problem1.links.yaml" --seed 1 \
   --roadmaps "$out/problem1.roadmaps.json" | grep -E "^status|^kept roadmaps"
-head="problem,configuration,seed,solved,steps,seconds,search_seconds,states,plan_length,learning_actions,roadmap_nodes,collision_checks,post_seconds,fine_check_ok,cpu_seconds"
-echo "$head" >"$out/empty.csv"
-echo "$head" >"$out/kept.csv"
+rm -f "$out/empty.csv" "$out/kept.csv"
 for goal in "$here"/goals/goal-*.links.yaml; do
   for mode in empty kept; do
     extra=()
     [ "$mode" = kept ] && extra=(--roadmaps "$out/problem1.roadmaps.json")
     nice -n 10 "$asymov" bench "$goal" --runs "$runs" --configs hybrid-learning --post -q \
       --csv "$out/run.csv" "${extra[@]}" >/dev/null
+    # The header as bench writes it, once.
+    [ -f "$out/$mode.csv" ] || head -n 1 "$out/run.csv" >"$out/$mode.csv"
     tail -n +2 "$out/run.csv" >>"$out/$mode.csv"
   done
   echo "$(basename "$goal") done" >&2
