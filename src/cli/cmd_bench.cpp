@@ -133,8 +133,8 @@ post::BenchRun runOnce(const std::shared_ptr<const hybrid::HybridProblem>& probl
 }
 
 // The first line of the report: the bench, and every planner setting not at its default.
-post::BenchSettings settingsOf(const BenchOptions& o, const std::string& problem) {
-  post::BenchSettings s{problem, o.runs, o.seed, o.timeLimit, o.strategy, o.staticLearning, {}, Provenance::current()};
+post::BenchSettings settingsOf(const BenchOptions& o, const std::string& problem, const Provenance& provenance) {
+  post::BenchSettings s{problem, o.runs, o.seed, o.timeLimit, o.strategy, o.staticLearning, {}, provenance};
   const PlannerCommandOptions defaults;
   if (o.prmSteps) s.notes.push_back(fmt::format("{} PRM steps per learning action", o.prmSteps));
   if (o.stepLimit) s.notes.push_back(fmt::format("step limit {}", o.stepLimit));
@@ -202,7 +202,7 @@ int runBench(const BenchOptions& o) {
                               configs[c].learning, any.strategy});
   }
   if (terminal) fmt::print(stderr, "\r{:80}\r", "");
-  fmt::print("{}", post::formatBenchReport(settingsOf(o, problemName), configurations, runs));
+  fmt::print("{}", post::formatBenchReport(settingsOf(o, problemName, provenance), configurations, runs));
   if (o.post) printPostLines(configurations, runs);
   return toInt(ExitCode::kSuccess);
 }

@@ -385,6 +385,15 @@ TEST(TampXml, Hanoi3TaskSideUsesTheMovingGripperOnly) {
 
 namespace {
 
+// The files `asymov generate` writes from examples/tamp-benchmark/DIR/meta.yaml, checked to be
+// the problem and links files committed there.
+asymov::io::GeneratedProblem generatedAsCommitted(const fs::path& dir) {
+  asymov::io::GeneratedProblem g = asymov::io::generateBasicProblem(dir / "meta.yaml");
+  EXPECT_EQ(g.problem, asymov::testing::readFile(dir / "problem.pddl"));
+  EXPECT_EQ(g.links, asymov::testing::readFile(dir / "problem.links.yaml"));
+  return g;
+}
+
 // The task planner's plan for the generated files of examples/tamp-benchmark/DIR, checked by
 // validate-plan; empty (and a failure) when there is none.
 std::string validTaskPlan(const fs::path& dir) {
@@ -404,10 +413,8 @@ std::string validTaskPlan(const fs::path& dir) {
 // the middle peg, and never puts a disc directly on a peg that holds one. Without spots a disc
 // "aside" on the static world was any peg, and the symbolic plan put two discs on one peg.
 TEST(Generate, SpotsHoldOneObjectAtATime) {
-  const asymov::io::GeneratedProblem g = asymov::io::generateBasicProblem(kBench / "hanoi3/meta.yaml");
+  const asymov::io::GeneratedProblem g = generatedAsCommitted(kBench / "hanoi3");
   EXPECT_EQ(g.domain, asymov::testing::readFile(kBench / "hanoi3/domain.pddl"));
-  EXPECT_EQ(g.problem, asymov::testing::readFile(kBench / "hanoi3/problem.pddl"));
-  EXPECT_EQ(g.links, asymov::testing::readFile(kBench / "hanoi3/problem.links.yaml"));
   for (const char* fact : {"(at-spot disc3-start peg1)", "(at-spot disc3-goal peg3)", "(at-spot disc1-at-peg2 peg2)",
                            "(spot-free peg2)", "(spot-free peg3)"})
     EXPECT_NE(g.problem.find(fact), std::string::npos) << fact;
@@ -471,9 +478,7 @@ namespace {
 // and put c). Without it a was taken and put back on the table first.
 TEST(Generate, AGoalMetWhereTheObjectStartsIsAnOptionOfIt) {
   const fs::path dir = kBench / "blocksworld-C";
-  const asymov::io::GeneratedProblem g = asymov::io::generateBasicProblem(dir / "meta.yaml");
-  EXPECT_EQ(g.problem, asymov::testing::readFile(dir / "problem.pddl"));
-  EXPECT_EQ(g.links, asymov::testing::readFile(dir / "problem.links.yaml"));
+  const asymov::io::GeneratedProblem g = generatedAsCommitted(dir);
   EXPECT_NE(g.problem.find("(or (on block_a block_a-start) (on block_a block_a-goal-table) (on block_a "
                            "block_a-goal-blue) (on block_a block_a-goal-red))"),
             std::string::npos)
@@ -495,9 +500,7 @@ namespace {
 // disc1's only position on a disc was its goal, on disc2).
 TEST(Generate, AnAsideOnObjectsIsAPositionPerObject) {
   const fs::path dir = kBench / "hanoi4";
-  const asymov::io::GeneratedProblem g = asymov::io::generateBasicProblem(dir / "meta.yaml");
-  EXPECT_EQ(g.problem, asymov::testing::readFile(dir / "problem.pddl"));
-  EXPECT_EQ(g.links, asymov::testing::readFile(dir / "problem.links.yaml"));
+  const asymov::io::GeneratedProblem g = generatedAsCommitted(dir);
   for (const char* fact : {"(under disc1-on-disc3 disc3)", "(under disc1-on-disc4 disc4)",
                            "(under disc2-on-disc4 disc4)", "(at-spot disc1-at-peg2 peg2)",
                            "(at-spot disc4-start peg1)"})
